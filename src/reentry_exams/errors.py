@@ -1,0 +1,49 @@
+"""The errors reentry-exams raises: one base class, each also a built-in."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+__all__ = ("CheckTimeout", "DocumentError", "ReentryExamsError", "ReadingError")
+
+
+class ReentryExamsError(Exception):
+    """Base class of every error this package raises on purpose."""
+
+
+class DocumentError(ValueError, ReentryExamsError):
+    """A solution document is malformed: syntax, unknown directive, missing unit, ...
+
+    Reads like Jinja's ``TemplateSyntaxError``: file, line, the offending source
+    line and what was expected.
+    """
+
+    def __init__(
+        self, path: Path | str, line: int, message: str, source: str | None = None
+    ) -> None:
+        self.path = Path(path)
+        self.line = line
+        self.message = message
+        self.source = source
+        super().__init__(str(self))
+
+    def __str__(self) -> str:
+        text = f"{self.path}:{self.line}: {self.message}"
+        if self.source is not None and self.source.strip():
+            text += f"\n    {self.source.strip()}"
+        return text
+
+
+class ReadingError(ValueError, ReentryExamsError):
+    """The LaTeX of an equation could not be read safely (parse error or dropped input)."""
+
+
+class CheckTimeout(TimeoutError, ReentryExamsError):
+    """A SymPy operation ran past the time limit of its check."""
+
+    def __init__(self, seconds: float) -> None:
+        self.seconds = seconds
+        super().__init__(str(self))
+
+    def __str__(self) -> str:
+        return f"timed out after {self.seconds:g} s"
