@@ -85,6 +85,8 @@ def _evaluate(expr: sp.Expr, env: dict[sp.Symbol, object], ctx: object, function
         return ctx.mpf(int(expr))  # type: ignore[attr-defined]
     if expr.is_Rational:
         return ctx.mpf(int(expr.p)) / ctx.mpf(int(expr.q))  # type: ignore[attr-defined]
+    if expr.is_Float:
+        return ctx.mpf(mpmath.mpf(expr._mpf_))  # type: ignore[attr-defined]
     if expr is sp.pi:
         return ctx.pi  # type: ignore[attr-defined]
     if expr is sp.E:

@@ -67,11 +67,13 @@ def parse_unit(text: str) -> Unit:
     ``1`` or ``""`` for a pure number.
     """
     cleaned = text.strip()
-    if cleaned in ("", "1", "-"):
+    if cleaned in ("", "1", "-"):  # a pure number
         return Unit(cleaned if cleaned != "-" else "", sp.Integer(1), u.Dimension(1))
     expr: sp.Expr = sp.Integer(1)
     pieces = re.split(r"([*/])", cleaned.replace(" ", "*"))
     for operator, part in zip(["*", *pieces[1::2]], pieces[0::2], strict=True):
+        if part == "1":  # "1/m"
+            continue
         match = _FACTOR.match(part)
         if match is None or match["name"] not in _NAMED:
             known = ", ".join(sorted(_NAMED))

@@ -1,0 +1,32 @@
+"""The planar equations of motion of an entry vehicle over a non-rotating spherical Earth.
+
+.. math::
+    m \\dot V = -D - m g \\sin\\gamma, \\quad
+    m V \\dot\\gamma = L - m g \\cos\\gamma \\left(1 - V^2/V_c^2\\right), \\quad
+    \\dot h = \\dot r = V \\sin\\gamma
+
+Source: the lecture notes of AE4870B (Mooij, Re-entry Systems), as written in the
+document's eqs. (1) and (19). Derivatives are ratios of differentials.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+from derivations.symbols import SYMBOLS as S
+
+from reentry_exams.derivation import Given, Step, system
+from reentry_exams.symbols import differential as d
+
+m, g, V, V_c, gamma, L, D, h, r, t = (S[n] for n in "m g V V_c gamma L D h r t".split())
+
+EQUATIONS = system(
+    (m * d(V) / d(t), -D - m * g * sp.sin(gamma)),
+    (m * V * d(gamma) / d(t), L - m * g * sp.cos(gamma) * (1 - V**2 / V_c**2)),
+    (d(h) / d(t), V * sp.sin(gamma)),
+    (d(r) / d(t), d(h) / d(t)),
+)
+
+
+def start(name: str = "eom") -> Step:
+    """The first step of every entry derivation: the equations of motion, given."""
+    return Step(name, Given("planar equations of motion, lecture notes AE4870B"), EQUATIONS)

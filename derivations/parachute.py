@@ -1,0 +1,83 @@
+"""Parachute sizing: the radius for a given descent velocity (document section 3e/3f).
+
+.. math::
+    R_p = \\sqrt{\\frac{2 m g}{\\rho V^2 C_{D_p} \\pi}} = \\frac{K}{V}
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from derivations.symbols import SYMBOLS as S
+from reentry_exams.derivation import (
+    Assumption,
+    Derivation,
+    Formula,
+    Given,
+    Neglect,
+    Solve,
+    Step,
+    Substitute,
+    system,
+)
+
+m, g, V, rho = (S[n] for n in "m g V rho".split())
+D_p, D_EV, S_p, C_Dp, S_EV, C_DEV, R_p, K = (
+    S[n] for n in "D_p D_EV S_p C_Dp S_EV C_DEV R_p K".split()
+)
+
+STEADY = Assumption("steady vertical descent", "drag balances weight: D_p + D_EV = m g")
+CAPSULE_DRAG = Assumption(
+    "entry-vehicle drag negligible", "S_EV C_DEV << S_p C_Dp: the vehicle's drag area is dropped"
+)
+CIRCULAR = Assumption("circular canopy", "S_p = pi R_p^2")
+
+
+def _drag(area: sp.Expr, coefficient: sp.Expr) -> sp.Expr:
+    return sp.Rational(1, 2) * rho * V**2 * area * coefficient
+
+
+_K_SQUARED = 2 * m * g / (rho * C_Dp * sp.pi)
+
+chute = Derivation(
+    name="parachute",
+    title="Parachute radius for a given descent velocity",
+    assumptions=(STEADY, CAPSULE_DRAG, CIRCULAR),
+    steps=(
+        Step("equilibrium", Given("vertical equilibrium of a steady descent"), system(
+            (D_p + D_EV, m * g),
+        ), note="eq. (13)"),
+        Step("drag-law", Substitute({D_p: _drag(S_p, C_Dp), D_EV: _drag(S_EV, C_DEV)},
+                                    "D = 1/2 rho V^2 S C_D"), system(
+            (sp.Rational(1, 2) * rho * V**2 * (S_p * C_Dp + S_EV * C_DEV), m * g),
+        ), note="eq. (14)"),
+        Step("impact-velocity", Solve(V**2), system(
+            (V**2, 2 * m * g / rho / (S_p * C_Dp + S_EV * C_DEV)),
+        ), note="eq. (15)"),
+        Step("parachute-only", Neglect({S_EV * C_DEV: 0}, CAPSULE_DRAG), system(
+            (sp.Rational(1, 2) * rho * V**2 * S_p * C_Dp, m * g),
+        ), source="drag-law", note="eq. (16)"),
+        Step("area", Solve(S_p), system((S_p, 2 * m * g / (rho * V**2 * C_Dp))), note="eq. (17)"),
+        Step("circular", Substitute({S_p: sp.pi * R_p**2}, CIRCULAR.statement), system(
+            (sp.pi * R_p**2, 2 * m * g / (rho * V**2 * C_Dp)),
+        )),
+        Step("radius", Solve(R_p), system(
+            (R_p, sp.sqrt(2 * m * g / (rho * V**2 * C_Dp * sp.pi))),
+        ), note="eq. (18), first form"),
+        Step("radius-constant", Given("definition of K, the velocity-independent factor of eq. (18)"),
+             system((K, sp.sqrt(_K_SQUARED)))),
+        Step("radius-over-velocity", Substitute({m: K**2 * rho * C_Dp * sp.pi / (2 * g)},
+                                                "K^2 = 2 m g/(rho C_Dp pi)"), system(
+            (R_p, K / V),
+        ), source="radius", note="eq. (18), second form; the document quotes K = 45.16 m^2/s"),
+    ),
+)
+
+DERIVATIONS = (chute,)
+
+FORMULAS = {
+    "radius": Formula.from_step("radius", chute, "radius-over-velocity", "m"),
+    "radius_constant": Formula.from_step("radius_constant", chute, "radius-constant", "m^2/s"),
+}
+
+CLAIMS: dict = {}

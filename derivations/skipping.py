@@ -1,0 +1,210 @@
+"""Skipping re-entry: velocity and flight-path angle of a skip (document section 4).
+
+.. math::
+    \\frac{V}{V_E} = \\exp\\left(-\\frac{\\gamma - \\gamma_E}{L/D}\\right), \\quad
+    \\cos\\gamma - \\cos\\gamma_E = \\frac{g}{2\\beta}\\frac{\\rho}{(W/S)/C_L}, \\quad
+    h_p = -H \\ln\\frac{\\rho_p}{\\rho_0}
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from derivations import eom
+from derivations.symbols import SYMBOLS as S
+from reentry_exams.derivation import (
+    Assumption,
+    Claim,
+    ClaimResult,
+    Derivation,
+    Divide,
+    DivideEquations,
+    Formula,
+    Given,
+    Integrate,
+    Multiply,
+    Neglect,
+    Separate,
+    Solve,
+    Step,
+    Substitute,
+    system,
+)
+from reentry_exams.symbols import differential as d
+
+m, g, V, V_c, V_E, V_h, gamma, gamma_E, L, D, LD = (
+    S[n] for n in "m g V V_c V_E V_h gamma gamma_E L D LD".split()
+)
+h, r, t, p, p_E, rho, rho_E, rho_0, rho_p, beta, H = (
+    S[n] for n in "h r t p p_E rho rho_E rho_0 rho_p beta H".split()
+)
+C_L, S_ref, W, h_p = (S[n] for n in "C_L S W h_p".split())
+
+NO_WEIGHT = Assumption(
+    "weight negligible",
+    "W << L, D: the weight terms m g sin(gamma) and m g cos(gamma)(1 - V^2/V_c^2) are dropped",
+)
+CONSTANT_LD = Assumption("constant L/D", "the lift-to-drag ratio is constant along the skip")
+CONSTANT_CL = Assumption("constant C_L", "the lift coefficient and W/S are constant along the skip")
+ISOTHERMAL = Assumption(
+    "isothermal exponential atmosphere",
+    "dp/dh = -rho g and p = rho R T with T and g constant: p = rho g/beta, rho = rho_0 exp(-beta h)",
+)
+EMPTY_TOP = Assumption("top of the atmosphere", "the density at entry rho_E ~ 0")
+
+#: The document writes L/D as a ratio of two symbols; the derivation names it LD.
+DEFINITIONS = {D: L / LD}
+
+#: The weight-less equations of motion, eq. (20).
+_SKIP = system(
+    (m * d(V) / d(t), -D),
+    (m * V * d(gamma) / d(t), L),
+    (d(h) / d(t), V * sp.sin(gamma)),
+    (d(r) / d(t), d(h) / d(t)),
+)
+_LIFT_LAW = sp.Rational(1, 2) * rho * C_L * V**2 * S_ref
+
+skip = Derivation(
+    name="skipping",
+    title="Velocity, flight-path angle and pull-up altitude of a skipping entry",
+    assumptions=(NO_WEIGHT, CONSTANT_LD, CONSTANT_CL, ISOTHERMAL, EMPTY_TOP),
+    steps=(
+        eom.start(),
+        Step("skip", Neglect({g: 0}, NO_WEIGHT), _SKIP, note="eq. (20)"),
+        Step("ratio", DivideEquations(0, 1), system(
+            (d(V) / d(t) / (V * d(gamma) / d(t)), -D / L),
+        ), note="eq. (21)"),
+        Step("slope", Multiply(V), system((d(V) / d(gamma), -V * D / L)), note="eq. (22)"),
+        Step("lift-over-drag", Substitute(DEFINITIONS, "LD = L/D"), system(
+            (d(V) / d(gamma), -V / LD),
+        )),
+        Step("separated", Separate(V, gamma), system((d(V) / V, -d(gamma) / LD)), note="eq. (23)"),
+        Step("velocity-integral", Integrate((V, V_E, V), (gamma, gamma_E, gamma)), system(
+            (sp.log(V / V_E), -(gamma - gamma_E) / LD),
+        ), note="eq. (24), second line"),
+        Step("velocity-law", Solve(V), system(
+            (V / V_E, sp.exp(-(gamma - gamma_E) / LD)),
+        ), note="eq. (24), third line"),
+        Step("chain-rule", Given("chain rule"), system(
+            (d(gamma) / d(t), d(gamma) / d(p) * d(p) / d(h) * d(h) / d(t)),
+        ), note="eq. (25)"),
+        Step("hydrostatic", Given("hydrostatic equilibrium"), system((d(p) / d(h), -rho * g))),
+        Step("pressure-rate", Multiply(d(p) / (m * V * d(gamma)), on=1), system(
+            (d(p) / d(t), L / (m * V) * d(p) / d(gamma)),
+        ), source="skip", note="eq. (26), first line, from the second equation of (20)"),
+        Step("per-altitude", Substitute({d(t): d(h) / (V * sp.sin(gamma))}, "dh/dt = V sin(gamma)"),
+             system((V * sp.sin(gamma) * d(p) / d(h), L / (m * V) * d(p) / d(gamma)))),
+        Step("per-pressure", Substitute({d(h): -d(p) / (rho * g)}, "dp/dh = -rho g"), system(
+            (-rho * g * V * sp.sin(gamma), L / (m * V) * d(p) / d(gamma)),
+        )),
+        Step("per-pressure-divided", Divide(-rho * g), system(
+            (-L / (rho * g * m * V) * d(p) / d(gamma), V * sp.sin(gamma)),
+        ), note="eq. (26), second line; the document's 'q' is g"),
+        Step("angle-separated", Separate(gamma, p), system(
+            (sp.sin(gamma) * d(gamma), -L / (rho * g * m) / V**2 * d(p)),
+        ), note="eq. (27), first line"),
+        Step("lift-law", Substitute({L: _LIFT_LAW}, "L = 1/2 rho C_L V^2 S"), system(
+            (sp.sin(gamma) * d(gamma), -_LIFT_LAW / (rho * g * m) / V**2 * d(p)),
+        ), note="eq. (27), second line"),
+        Step("weight", Substitute({m: W / g}, "W = m g"), system(
+            (sp.sin(gamma) * d(gamma), -C_L * S_ref / (2 * W) * d(p)),
+        ), note="eq. (27), third line; the document keeps a factor rho that cancels"),
+        Step("angle-integral", Integrate((gamma, gamma_E, gamma), (p, p_E, p)), system(
+            (sp.cos(gamma) - sp.cos(gamma_E), C_L * S_ref / (2 * W) * (p - p_E)),
+        ), note="eq. (28)"),
+        Step("density", Substitute({p: g * rho / beta, p_E: g * rho_E / beta}, ISOTHERMAL.statement),
+             system((sp.cos(gamma) - sp.cos(gamma_E),
+                     C_L * S_ref / (2 * W) * g / beta * (rho - rho_E)))),
+        Step("angle-law", Neglect({rho_E: 0}, EMPTY_TOP), system(
+            (sp.cos(gamma) - sp.cos(gamma_E), g / (2 * beta) * rho / ((W / S_ref) / C_L)),
+        ), note="eq. (29)"),
+        Step("lowest-point", Substitute({gamma: 0}, "dh/dt = V sin(gamma) = 0 at the lowest point"),
+             system((1 - sp.cos(gamma_E), g / (2 * beta) * rho / ((W / S_ref) / C_L))),
+             note="eq. (32)"),
+        Step("pull-up-named", Substitute({rho: rho_p}, "rho_p is the density at the lowest point"),
+             system((1 - sp.cos(gamma_E), g / (2 * beta) * rho_p / ((W / S_ref) / C_L)))),
+        Step("pull-up-solved", Solve(rho_p), system(
+            (rho_p, (1 - sp.cos(gamma_E)) * 2 * beta / g * (W / S_ref) / C_L),
+        )),
+        Step("pull-up-density", Substitute({sp.cos(gamma_E): 1 - 2 * sp.sin(gamma_E / 2) ** 2},
+                                           "1 - cos(gamma_E) = 2 sin^2(gamma_E/2)"), system(
+            (rho_p, sp.sin(gamma_E / 2) ** 2 * 4 * beta / g * (W / S_ref) / C_L),
+        ), note="eq. (33): 2 sin^2(gamma_E/2) 2beta/g (W/S)/C_L = sin^2(gamma_E/2) 4beta/g (W/S)/C_L"),
+        Step("exponential-atmosphere", Given("isothermal exponential atmosphere, beta = 1/H"), system(
+            (rho, rho_0 * sp.exp(-beta * h)),
+            (beta, 1 / H),
+        ), note="eq. (34)"),
+        Step("scale-height", Substitute({beta: 1 / H}, "beta = 1/H", on=0), system(
+            (rho, rho_0 * sp.exp(-h / H)),
+        ), note="eq. (34), second form"),
+        Step("at-pull-up", Substitute({rho: rho_p, h: h_p}, "at the lowest point"), system(
+            (rho_p, rho_0 * sp.exp(-h_p / H)),
+        )),
+        Step("pull-up-altitude", Solve(h_p), system((h_p, -H * sp.log(rho_p / rho_0))),
+             note="eq. (35)"),
+        Step("horizontal-velocity", Given("kinematics: the horizontal velocity is V cos(gamma)"),
+             system((V_h, V * sp.cos(gamma)))),
+    ),
+)
+
+DERIVATIONS = (skip,)
+
+_HORIZONTAL = skip.step("horizontal-velocity").result[0].rhs
+
+FORMULAS = {
+    "velocity": Formula.from_step("velocity", skip, "velocity-law", "m/s", solve_for=V),
+    "horizontal_velocity": Formula.from_step(
+        "horizontal_velocity", skip, "horizontal-velocity", "m/s"
+    ),
+    "cosine": Formula(
+        "cosine", sp.Symbol("cos(gamma)"), sp.simplify(_HORIZONTAL / V), "1",
+        "skipping/horizontal-velocity",
+    ),
+    "pull_up_density": Formula.from_step("pull_up_density", skip, "pull-up-density", "kg/m^3"),
+    "pull_up_altitude": Formula.from_step("pull_up_altitude", skip, "pull-up-altitude", "m"),
+}
+
+
+def _pull_up_density_free_of_entry_velocity() -> ClaimResult:
+    density = skip.step("pull-up-density").result[0].rhs
+    derivative = sp.simplify(sp.diff(density, V_E))
+    free = V_E not in density.free_symbols
+    return ClaimResult(
+        derivative == 0 and free,
+        f"$\\rho_p = {sp.latex(density)}$, $\\partial \\rho_p/\\partial V_E = {sp.latex(derivative)}$",
+    )
+
+
+def _exit_angle_is_minus_entry_angle() -> ClaimResult:
+    law = skip.step("angle-law").result[0]
+    outside = law.lhs.subs(rho, 0) - law.rhs.subs(rho, 0)
+    # cos(a) - cos(b) = -2 sin((a+b)/2) sin((a-b)/2): sp.solve then gives the angles themselves
+    # rather than acos(cos(gamma_E)).
+    product = -2 * sp.sin((gamma + gamma_E) / 2) * sp.sin((gamma - gamma_E) / 2)
+    identity = sp.simplify(sp.expand_trig(product - outside)) == 0
+    solutions = sp.solve(product, gamma)
+    satisfied = all(sp.simplify(outside.subs(gamma, s)) == 0 for s in solutions)
+    nontrivial = [s for s in solutions if sp.simplify(s - gamma_E) != 0]
+    holds = identity and satisfied and any(sp.simplify(s + gamma_E) == 0 for s in nontrivial)
+    return ClaimResult(
+        holds,
+        f"with $\\rho = 0$ in eq. (29): ${sp.latex(outside)} = {sp.latex(product)} = 0$, "
+        f"solutions $\\gamma \\in \\{{{', '.join(sp.latex(s) for s in solutions)}\\}}$; "
+        f"besides the entry angle itself, $\\gamma = -\\gamma_E$ (and the same angles plus $2\\pi$)",
+    )
+
+
+CLAIMS = {
+    "pull_up_density_independent_of_entry_velocity": Claim(
+        "pull_up_density_independent_of_entry_velocity",
+        "the density at the lowest point of a skip does not depend on the entry velocity",
+        (NO_WEIGHT, CONSTANT_CL, ISOTHERMAL, EMPTY_TOP),
+        _pull_up_density_free_of_entry_velocity,
+    ),
+    "exit_angle_is_minus_entry_angle": Claim(
+        "exit_angle_is_minus_entry_angle",
+        "the vehicle leaves the atmosphere (rho ~ 0) at the flight-path angle -gamma_E",
+        (NO_WEIGHT, CONSTANT_CL, ISOTHERMAL, EMPTY_TOP),
+        _exit_angle_is_minus_entry_angle,
+    ),
+}

@@ -1,0 +1,71 @@
+"""What verification writes: verification.json (documented in the README) and a plain table."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import tempfile
+from collections import Counter
+from pathlib import Path
+
+from .verdicts import Check, Status
+
+__all__ = ("SCHEMA_VERSION", "summary", "table", "write_build")
+
+SCHEMA_VERSION = 1
+
+
+def verification_json(exam: str, checks: list[Check]) -> str:
+    document = {"schema_version": SCHEMA_VERSION, "exam": exam, "checks": [c.as_json() for c in checks]}
+    return json.dumps(document, indent=2, ensure_ascii=False) + "\n"
+
+
+def write_build(build: Path, exam: str, files: dict[str, str]) -> Path:
+    """Write ``files`` into ``build/<exam>/`` at once: a full new folder swapped in for the old.
+
+    Nothing is half-written: the files go to a temporary folder beside the
+    target, which replaces the target only when all are written.
+    """
+    build.mkdir(parents=True, exist_ok=True)
+    target = build / exam
+    staging = Path(tempfile.mkdtemp(prefix=f".{exam}-", dir=build))
+    try:
+        for name, text in files.items():
+            (staging / name).write_text(text, encoding="utf-8")
+        old = build / f".{exam}-old"
+        if old.exists():
+            shutil.rmtree(old)
+        if target.exists():
+            os.replace(target, old)
+        os.replace(staging, target)
+        if old.exists():
+            shutil.rmtree(old)
+    except BaseException:
+        shutil.rmtree(staging, ignore_errors=True)
+        raise
+    return target
+
+
+def summary(checks: list[Check]) -> str:
+    counts = Counter(c.status for c in checks)
+    return ", ".join(f"{counts.get(s, 0)} {s}" for s in Status)
+
+
+def _cut(text: str | None, width: int) -> str:
+    text = (text or "").replace("\n", " ")
+    return text if len(text) <= width else text[: width - 1] + "…"
+
+
+def table(checks: list[Check]) -> str:
+    """ref | document says | parsed as | recomputed | verdict, one row per check."""
+    rows = [("ref", "document says", "parsed as", "recomputed", "verdict")]
+    for check in checks:
+        if check.kind == "step":
+            continue
+        ref = check.ref + (f" l{check.line}" if check.line else "") + (f".{check.pair}" if check.pair and check.pair > 1 else "")
+        says = check.claimed_text + f" {check.unit}" if check.claimed_text else check.latex
+        recomputed = check.corrected or (f"{check.computed:.6g}" if check.computed is not None else "")
+        rows.append((ref, _cut(says, 44), _cut(check.parsed, 44), _cut(recomputed, 16), str(check.status)))
+    widths = [max(len(r[i]) for r in rows) for i in range(5)]
+    return "\n".join("  ".join(cell.ljust(w) for cell, w in zip(row, widths, strict=True)).rstrip() for row in rows)

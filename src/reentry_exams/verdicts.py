@@ -1,0 +1,55 @@
+"""Verdicts: one :class:`Check` per equation, step, quoted number and claim."""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+from enum import StrEnum
+
+__all__ = ("Check", "Status")
+
+
+class Status(StrEnum):
+    VERIFIED = "verified"
+    """The document agrees with the recomputation or the derivation."""
+    ERRATUM = "erratum"
+    """The document is wrong, and the correction verifies."""
+    INPUT = "input"
+    """A value the solution takes from data: shown with its provenance, not counted as verified."""
+    UNCHECKED = "unchecked"
+    """Nothing to check, with the reason."""
+    FAILED = "failed"
+    """A broken step, an unrecorded disagreement, a misreading, or a check that timed out."""
+
+
+@dataclass(frozen=True, slots=True)
+class Check:
+    """One verdict, as it goes into verification.json."""
+
+    id: str
+    """Stable across runs: built from the kind, the document's label and the position."""
+    kind: str
+    """``equation``, ``step``, ``answer`` or ``claim``."""
+    ref: str
+    """The document's label: ``(28)``, ``2d``, or ``derivation/step`` for a step."""
+    where: str
+    """``solutions/<file>:<line>``, or ``derivations/<module>`` for a step."""
+    status: Status
+    detail: str
+    line: int | None = None
+    """Index (1-based) of the line within a multi-line equation."""
+    pair: int | None = None
+    """Index (1-based) of the equation within a chain ``a = b = c`` on one line."""
+    latex: str | None = None
+    parsed: str | None = None
+    corrected: str | None = None
+    claimed: float | None = None
+    claimed_text: str | None = None
+    claimed_interval: tuple[float, float] | None = None
+    computed: float | None = None
+    computed_range: tuple[float, float] | None = None
+    unit: str | None = None
+
+    def as_json(self) -> dict[str, object]:
+        data = asdict(self)
+        data["status"] = str(self.status)
+        return data
