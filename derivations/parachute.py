@@ -64,7 +64,8 @@ chute = Derivation(
         Step("radius", Solve(R_p), system(
             (R_p, sp.sqrt(2 * m * g / (rho * V**2 * C_Dp * sp.pi))),
         ), note="eq. (18), first form"),
-        Step("radius-constant", Given("definition of K, the velocity-independent factor of eq. (18)"),
+        Step("radius-constant",
+             Given("definition of K, the velocity-independent factor of eq. (18)"),
              system((K, sp.sqrt(_K_SQUARED)))),
         Step("radius-over-velocity", Substitute({m: K**2 * rho * C_Dp * sp.pi / (2 * g)},
                                                 "K^2 = 2 m g/(rho C_Dp pi)"), system(

@@ -48,12 +48,13 @@ CONSTANT_LD = Assumption("constant L/D", "the lift-to-drag ratio is constant alo
 CONSTANT_CL = Assumption("constant C_L", "the lift coefficient and W/S are constant along the skip")
 ISOTHERMAL = Assumption(
     "isothermal exponential atmosphere",
-    "dp/dh = -rho g and p = rho R T with T and g constant: p = rho g/beta, rho = rho_0 exp(-beta h)",
+    "dp/dh = -rho g and p = rho R T with T and g constant: "
+    "p = rho g/beta, rho = rho_0 exp(-beta h)",
 )
 EMPTY_TOP = Assumption("top of the atmosphere", "the density at entry rho_E ~ 0")
 
 #: The document writes L/D as a ratio of two symbols; the derivation names it LD.
-DEFINITIONS = {D: L / LD}
+DEFINITIONS = {D: L / LD, beta: 1 / H}
 
 #: The weight-less equations of motion, eq. (20).
 _SKIP = system(
@@ -112,7 +113,8 @@ skip = Derivation(
         Step("angle-integral", Integrate((gamma, gamma_E, gamma), (p, p_E, p)), system(
             (sp.cos(gamma) - sp.cos(gamma_E), C_L * S_ref / (2 * W) * (p - p_E)),
         ), note="eq. (28)"),
-        Step("density", Substitute({p: g * rho / beta, p_E: g * rho_E / beta}, ISOTHERMAL.statement),
+        Step("density",
+             Substitute({p: g * rho / beta, p_E: g * rho_E / beta}, ISOTHERMAL.statement),
              system((sp.cos(gamma) - sp.cos(gamma_E),
                      C_L * S_ref / (2 * W) * g / beta * (rho - rho_E)))),
         Step("angle-law", Neglect({rho_E: 0}, EMPTY_TOP), system(
@@ -129,8 +131,10 @@ skip = Derivation(
         Step("pull-up-density", Substitute({sp.cos(gamma_E): 1 - 2 * sp.sin(gamma_E / 2) ** 2},
                                            "1 - cos(gamma_E) = 2 sin^2(gamma_E/2)"), system(
             (rho_p, sp.sin(gamma_E / 2) ** 2 * 4 * beta / g * (W / S_ref) / C_L),
-        ), note="eq. (33): 2 sin^2(gamma_E/2) 2beta/g (W/S)/C_L = sin^2(gamma_E/2) 4beta/g (W/S)/C_L"),
-        Step("exponential-atmosphere", Given("isothermal exponential atmosphere, beta = 1/H"), system(
+        ), note="eq. (33): 2 sin^2(gamma_E/2) 2beta/g (W/S)/C_L "
+                "= sin^2(gamma_E/2) 4beta/g (W/S)/C_L"),
+        Step("exponential-atmosphere",
+             Given("isothermal exponential atmosphere, beta = 1/H"), system(
             (rho, rho_0 * sp.exp(-beta * h)),
             (beta, 1 / H),
         ), note="eq. (34)"),
@@ -171,7 +175,8 @@ def _pull_up_density_free_of_entry_velocity() -> ClaimResult:
     free = V_E not in density.free_symbols
     return ClaimResult(
         derivative == 0 and free,
-        f"$\\rho_p = {sp.latex(density)}$, $\\partial \\rho_p/\\partial V_E = {sp.latex(derivative)}$",
+        f"$\\rho_p = {sp.latex(density)}$, "
+        f"$\\partial \\rho_p/\\partial V_E = {sp.latex(derivative)}$",
     )
 
 
@@ -190,7 +195,8 @@ def _exit_angle_is_minus_entry_angle() -> ClaimResult:
         holds,
         f"with $\\rho = 0$ in eq. (29): ${sp.latex(outside)} = {sp.latex(product)} = 0$, "
         f"solutions $\\gamma \\in \\{{{', '.join(sp.latex(s) for s in solutions)}\\}}$; "
-        f"besides the entry angle itself, $\\gamma = -\\gamma_E$ (and the same angles plus $2\\pi$)",
+        "besides the entry angle itself, $\\gamma = -\\gamma_E$ "
+        "(and the same angles plus $2\\pi$)",
     )
 
 

@@ -9,10 +9,24 @@ from .timelimit import DEFAULT_LIMIT, within
 __all__ = ("equivalent", "residual")
 
 
+def carry_out(expr: sp.Expr) -> sp.Expr:
+    """``expr`` with its integrals done, by manualintegrate first.
+
+    manualintegrate keeps ``log(1 - x)`` real, where the default algorithm
+    returns ``log(x - 1)``, complex for the x < 1 of a glide.
+    """
+
+    def integrate(integral: sp.Integral) -> sp.Expr:
+        done = integral.doit(manual=True)
+        return integral.doit() if done.has(sp.Integral) else done
+
+    return expr.replace(lambda e: isinstance(e, sp.Integral), integrate).doit()
+
+
 def residual(equation: sp.Eq | tuple[sp.Expr, sp.Expr]) -> sp.Expr:
     """``lhs - rhs`` with integrals carried out."""
     lhs, rhs = (equation.lhs, equation.rhs) if isinstance(equation, sp.Eq) else equation
-    return (lhs - rhs).doit()
+    return carry_out(lhs - rhs)
 
 
 def equivalent(

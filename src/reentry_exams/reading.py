@@ -85,9 +85,15 @@ class Reading:
     dimensions: tuple[sp.Expr | None, ...] = field(default=())
     """The dimension of each side; None where the units are inconsistent."""
     dimension_error: str | None = None
+    numbers: dict[sp.Symbol, sp.Expr] = field(default_factory=dict)
+    """Each decimal or quantity of the line, held as a symbol named by its text, and its SI value."""
 
     def pairs(self) -> list[tuple[sp.Expr, sp.Expr]]:
-        """The equations of the chain: (a, b), (b, c), ..."""
+        """The equations of the chain: (a, b), (b, c), ..., numbers in place."""
+        return [(a.xreplace(self.numbers), b.xreplace(self.numbers)) for a, b in self.held_pairs()]
+
+    def held_pairs(self) -> list[tuple[sp.Expr, sp.Expr]]:
+        """The equations of the chain with each written number still a symbol of its own."""
         return list(zip(self.sides, self.sides[1:], strict=False))
 
 
@@ -97,6 +103,7 @@ class _Placeholders:
     dimensions: dict[str, object] = field(default_factory=dict)
     raw_variables: dict[str, sp.Symbol] = field(default_factory=dict)
     quantities: list[Quantity] = field(default_factory=list)
+    numbers: dict[sp.Symbol, sp.Expr] = field(default_factory=dict)
 
     def add(self, value: sp.Expr, dimension: object) -> str:
         name = "ZQ" + "".join(next(_names(len(self.values))))
@@ -224,7 +231,10 @@ class _Normaliser:
         if match and unit_text:
             while end < len(tokens) and tokens[end][1] < match.end():
                 end += 1
-        return self.holders.add(quantity.si, unit.dimension), end
+        # Held as a symbol, so that SymPy cannot fold -2 * 0.9408 into one number.
+        held = sp.Symbol(f"{number.text} {unit.text}".strip())
+        self.holders.numbers[held] = quantity.si
+        return self.holders.add(held, unit.dimension), end
 
     def _bracket(self, tokens: list[tuple[str, int]], index: int) -> tuple[str, int] | None:
         r"""``\left[ F \right]_{a}^{b}`` at ``index`` -> (placeholder, end), else None."""
@@ -419,7 +429,9 @@ def _read_side(
     dimension: object = None
     # A side of numbers is a substitution, whose bare numbers stand for the values of
     # symbols: it has no dimension to check unless it is one quantity with its unit.
-    if expr.free_symbols or (parsed.is_Symbol and before + 1 == len(holders.quantities)):
+    if (expr.free_symbols - set(holders.numbers)) or (
+        parsed.is_Symbol and before + 1 == len(holders.quantities)
+    ):
         try:
             dimension = _dimension(parsed, _dims(holders, parsed), lambda e: e.xreplace(mapping))
         except ValueError as error:
@@ -457,6 +469,7 @@ def read_equation(latex: str, table: SymbolTable) -> Reading:
     if len(sides) < 2:
         raise ReadingError("not an equation: no '=' outside braces")
     declared = {e.symbol for e in table.entries} | {differential(e.symbol) for e in table.entries}
+    declared |= set(holders.numbers)
     undeclared = sorted(
         {str(s) for expr in sides for s in expr.free_symbols if s not in declared}
     )
@@ -472,6 +485,7 @@ def read_equation(latex: str, table: SymbolTable) -> Reading:
         sides=tuple(sides),
         undeclared=tuple(undeclared),
         quantities=tuple(holders.quantities),
+        numbers=dict(holders.numbers),
         dimensions=tuple(None if isinstance(d, ValueError) else d for d in dimensions),  # type: ignore[misc]
         dimension_error=error,
     )

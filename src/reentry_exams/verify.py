@@ -170,12 +170,14 @@ class _Verifier:
             raise KeyError(f"step {binding} has {len(result)} equations")
         return result[index], self.registry.definitions.get(derivation.name, {})
 
-    def pair_holds(self, pair: tuple[sp.Expr, sp.Expr], binding: str) -> tuple[bool, str]:
-        if binding == "identity":
-            residual = within(self.limit, lambda: sp.simplify((pair[0] - pair[1]).doit()))
-            return residual == 0, "an identity" if residual == 0 else f"not an identity: the difference is ${sp.latex(residual)}$"
+    def pair_holds(self, reading: Reading, index: int, binding: str) -> tuple[bool, str]:
         if binding.startswith("@"):
-            return self.substitution_holds(pair, binding[1:])
+            return self.substitution_holds(reading, index, binding[1:])
+        pair = reading.pairs()[index]
+        if binding == "identity":
+            definitions = {k: v for d in self.registry.definitions.values() for k, v in d.items()}
+            residual = within(self.limit, lambda: sp.simplify((pair[0] - pair[1]).subs(definitions).doit()))
+            return residual == 0, "an identity" if residual == 0 else f"not an identity: the difference is ${sp.latex(residual)}$"
         target, definitions = self.target(binding)
         assert target is not None
         mine = (pair[0].subs(definitions), pair[1].subs(definitions))
@@ -184,19 +186,30 @@ class _Verifier:
             return True, f"equivalent to {binding}: ${sp.latex(target)}$"
         return False, f"not equivalent to {binding}: ${sp.latex(target)}$"
 
-    def substitution_holds(self, pair: tuple[sp.Expr, sp.Expr], id: str) -> tuple[bool, str]:
-        """A line that substitutes numbers: with the formula's inputs and result in place, it holds."""
+    def substitution_holds(self, reading: Reading, index: int, id: str) -> tuple[bool, str]:
+        """A line that substitutes numbers: with the formula's inputs and result in place, it holds.
+
+        The quoted number and the formula's result symbol become the recomputed
+        value, the formula's arguments their values; every other number stays
+        as written. What remains must be an identity.
+        """
         block = self.exam.number(id)
         if block is None or block.formula is None:
             raise KeyError(f"@{id}: no number with a :formula: has this id")
         formula = self.registry.formulas[block.formula]
         _, points, _ = self.formula_env(block, formula)
         value = formula.expression.subs({s: sp.Float(points[s], 40) for s in points})
-        quoted = block.number.rational() * block.unit.factor
         mapping: dict[sp.Expr, sp.Expr] = {s: sp.Float(points[s], 40) for s in points}
         mapping[formula.result] = value
+        held = {
+            symbol: value if str(symbol).split(" ")[0] == block.number.text else number
+            for symbol, number in reading.numbers.items()
+        }
         definitions = {k: v for d in self.registry.definitions.values() for k, v in d.items()}
-        sides = [side.subs(definitions).xreplace({quoted: value}).subs(mapping) for side in pair]
+        pair = reading.held_pairs()[index]
+        # A side that is one symbol names the result: V_{F,1} = 8000 exp(...).
+        sides = [value if side.is_Symbol and side not in held else
+                 side.xreplace(held).subs(definitions).subs(mapping) for side in pair]
         difference = within(self.limit, lambda: sp.simplify((sides[0] - sides[1]).doit()))
         size = abs(complex(difference.evalf(30))) if not difference.free_symbols else None
         holds = difference == 0 or (size is not None and size < 1e-20 * max(1.0, abs(complex(value.evalf(30)))))
@@ -223,15 +236,15 @@ class _Verifier:
         except (ReadingError, CheckTimeout) as error:
             return None, f"cannot read the LaTeX: {error}"
 
-    def verdict(self, reading: Reading | None, pair: tuple[sp.Expr, sp.Expr] | None, binding: str, error: str | None) -> tuple[bool, str]:
-        if error is not None or reading is None or pair is None:
+    def verdict(self, reading: Reading | None, index: int, binding: str, error: str | None) -> tuple[bool, str]:
+        if error is not None or reading is None or index >= len(reading.pairs()):
             return False, error or "cannot read the LaTeX"
         if reading.undeclared:
             return False, f"undeclared symbols {', '.join(reading.undeclared)} (a misreading or a typo)"
         if reading.dimension_error:
             return False, f"dimensionally inconsistent: {reading.dimension_error}"
         try:
-            return self.pair_holds(pair, binding)
+            return self.pair_holds(reading, index, binding)
         except CheckTimeout as timeout:
             return False, f"the equivalence check {timeout}"
         except KeyError as missing:
@@ -244,7 +257,7 @@ class _Verifier:
                       latex=line.latex, parsed=_shown_pair(pair))
         if binding.startswith("unchecked"):
             return Check(status=Status.UNCHECKED, detail=binding.removeprefix("unchecked").strip() or "unchecked", **common)  # type: ignore[arg-type]
-        holds, detail = self.verdict(reading, pair, binding, error)
+        holds, detail = self.verdict(reading, index, binding, error)
         number_status = self.numbers.get(binding[1:]) if binding.startswith("@") else None
         correction = line.corrections.get(index)
         if correction is None:
@@ -255,8 +268,9 @@ class _Verifier:
         if holds:
             return Check(status=Status.FAILED, detail=f"an erratum is recorded, but the document's equation verifies: {detail}", **common)  # type: ignore[arg-type]
         fixed, fixed_error = self.read(correction)
-        fixed_pairs = fixed.pairs() if fixed else []
-        fixed_holds, fixed_detail = self.verdict(fixed, fixed_pairs[0] if len(fixed_pairs) == 1 else None, binding, fixed_error)
+        if fixed is not None and len(fixed.pairs()) != 1:
+            fixed, fixed_error = None, "a correction is one equation, lhs = rhs"
+        fixed_holds, fixed_detail = self.verdict(fixed, 0, binding, fixed_error)
         if not fixed_holds:
             return Check(status=Status.FAILED, corrected=correction,
                          detail=f"{detail}; and the recorded correction does not verify either: {fixed_detail}", **common)  # type: ignore[arg-type]

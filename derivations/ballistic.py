@@ -1,0 +1,169 @@
+"""Ballistic entry after Allen and Eggers: straight line, gravity neglected (document 1a, 1j).
+
+.. math::
+    V = V_E \\exp\\left(\\frac{\\rho}{2 B \\beta \\sin\\gamma_E}\\right), \\quad
+    B = \\frac{m}{C_D S}, \\quad
+    \\left(-\\frac{dV}{dt}\\right)_{max} = \\frac{\\beta V_E^2 |\\sin\\gamma_E|}{2 e}
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from derivations import eom
+from derivations.symbols import SYMBOLS as S
+from reentry_exams.derivation import (
+    Assumption,
+    ChangeVariable,
+    Claim,
+    ClaimResult,
+    Derivation,
+    Divide,
+    Integrate,
+    Neglect,
+    Separate,
+    Solve,
+    Step,
+    Substitute,
+    system,
+)
+from reentry_exams.symbols import differential as d
+
+m, g, V, V_c, V_E, gamma, gamma_E, L, D = (S[n] for n in "m g V V_c V_E gamma gamma_E L D".split())
+h, r, t, rho, rho_E, rho_0, beta, C_D, S_ref, B = (
+    S[n] for n in "h r t rho rho_E rho_0 beta C_D S B".split()
+)
+
+NO_LIFT = Assumption("ballistic flight", "no lift: L = 0")
+NO_GRAVITY = Assumption(
+    "gravity negligible", "the gravity terms are small against drag and against the inertia of "
+    "the flight path (Allen-Eggers): m g sin(gamma) << D, g cos(gamma)(1 - V^2/V_c^2) -> 0"
+)
+STRAIGHT = Assumption(
+    "straight-line flight", "gamma = gamma_E is constant (follows from dgamma/dt = 0)"
+)
+EXPONENTIAL = Assumption("exponential atmosphere", "rho = rho_0 exp(-beta h)")
+EMPTY_TOP = Assumption("top of the atmosphere", "the density at entry rho_E ~ 0")
+
+_BALLISTIC = system(
+    (m * d(V) / d(t), -D),
+    (m * V * d(gamma) / d(t), 0),
+    (d(h) / d(t), V * sp.sin(gamma)),
+    (d(r) / d(t), d(h) / d(t)),
+)
+
+ballistic = Derivation(
+    name="ballistic",
+    title="Velocity along a straight-line ballistic entry (Allen-Eggers)",
+    assumptions=(NO_LIFT, NO_GRAVITY, STRAIGHT, EXPONENTIAL, EMPTY_TOP),
+    steps=(
+        eom.start(),
+        Step("no-lift", Neglect({L: 0}, NO_LIFT), system(
+            (m * d(V) / d(t), -D - m * g * sp.sin(gamma)),
+            (m * V * d(gamma) / d(t), -m * g * sp.cos(gamma) * (1 - V**2 / V_c**2)),
+            eom.EQUATIONS[2], eom.EQUATIONS[3],
+        )),
+        Step("ballistic", Neglect({g: 0}, NO_GRAVITY), _BALLISTIC),
+        Step("straight-line", Substitute({gamma: gamma_E}, STRAIGHT.statement), system(
+            (m * d(V) / d(t), -D),
+            (m * V * d(gamma) / d(t), 0),
+            (d(h) / d(t), V * sp.sin(gamma_E)),
+            (d(r) / d(t), d(h) / d(t)),
+        )),
+        Step("drag-law", Substitute({D: sp.Rational(1, 2) * rho * V**2 * C_D * S_ref},
+                                    "D = 1/2 rho V^2 C_D S", on=0), system(
+            (m * d(V) / d(t), -sp.Rational(1, 2) * rho * V**2 * C_D * S_ref),
+        )),
+        Step("ballistic-coefficient", Substitute({m: B * C_D * S_ref}, "B = m/(C_D S)"), system(
+            (B * C_D * S_ref * d(V) / d(t), -sp.Rational(1, 2) * rho * V**2 * C_D * S_ref),
+        )),
+        Step("deceleration", Divide(C_D * S_ref), system((B * d(V) / d(t), -rho * V**2 / 2))),
+        Step("per-altitude", Substitute({d(t): d(h) / (V * sp.sin(gamma_E))},
+                                        "dh/dt = V sin(gamma_E)"), system(
+            (B * V * sp.sin(gamma_E) * d(V) / d(h), -rho * V**2 / 2),
+        )),
+        Step("per-density", ChangeVariable(h, rho, -sp.log(rho / rho_0) / beta), system(
+            (-B * beta * rho * V * sp.sin(gamma_E) * d(V) / d(rho), -rho * V**2 / 2),
+        ), note="rho = rho_0 exp(-beta h), so dh = -drho/(beta rho)"),
+        Step("separated", Separate(V, rho), system(
+            (d(V) / V, d(rho) / (2 * B * beta * sp.sin(gamma_E))),
+        )),
+        Step("velocity-integral", Integrate((V, V_E, V), (rho, rho_E, rho)), system(
+            (sp.log(V / V_E), (rho - rho_E) / (2 * B * beta * sp.sin(gamma_E))),
+        )),
+        Step("from-empty-top", Neglect({rho_E: 0}, EMPTY_TOP), system(
+            (sp.log(V / V_E), rho / (2 * B * beta * sp.sin(gamma_E))),
+        )),
+        Step("velocity-law", Solve(V), system(
+            (V, V_E * sp.exp(rho / (2 * B * beta * sp.sin(gamma_E)))),
+        ), note="sin(gamma_E) < 0 on the way down: V = V_E exp(-rho/(2 B beta |sin gamma_E|))"),
+    ),
+)
+
+DERIVATIONS = (ballistic,)
+
+
+def _rate(equation: sp.Eq, top: sp.Symbol, bottom: sp.Symbol) -> sp.Expr:
+    """d(top)/d(bottom) from an equation written in differentials."""
+    rate = sp.Symbol("rate")
+    (solution,) = sp.solve(
+        (equation.lhs - equation.rhs).subs(d(top), rate * d(bottom)), rate
+    )
+    return sp.simplify(solution)
+
+
+#: |sin(gamma_E)| of a descending entry, sin(gamma_E) = -sigma.
+sigma = sp.Symbol("sigma", positive=True)
+
+
+def _max_deceleration_free_of_drag_coefficient() -> ClaimResult:
+    deceleration = -_rate(ballistic.step("deceleration").result[0], V, t)
+    velocity = ballistic.step("velocity-law").result[0].rhs
+    along = deceleration.subs(V, velocity).subs(B, m / (C_D * S_ref)).subs(sp.sin(gamma_E), -sigma)
+    along = sp.simplify(along)
+    critical = sp.solve(sp.diff(along, rho), rho)
+    if len(critical) != 1:
+        return ClaimResult(False, f"stationary densities ${sp.latex(critical)}$, not one")
+    (rho_star,) = critical
+    curvature = sp.simplify(sp.diff(along, rho, 2).subs(rho, rho_star))
+    peak = sp.simplify(along.subs(rho, rho_star))
+    expected = V_E**2 * beta * sigma / (2 * sp.E)
+    holds = (
+        bool(curvature.is_negative)
+        and C_D not in peak.free_symbols
+        and sp.simplify(peak - expected) == 0
+    )
+    return ClaimResult(
+        holds,
+        f"$-\\frac{{dV}}{{dt}} = {sp.latex(along)}$ with $|\\sin\\gamma_E| = \\sigma$; maximum at "
+        f"$\\rho = {sp.latex(rho_star)}$ (second derivative ${sp.latex(curvature)}$), value "
+        f"${sp.latex(peak)}$, free of $C_D$ (only the density where it occurs depends on $C_D$)",
+    )
+
+
+def _flight_path_constant() -> ClaimResult:
+    ballistic_rate = _rate(ballistic.step("ballistic").result[1], gamma, t)
+    lift_only = _rate(ballistic.step("no-lift").result[1], gamma, t)
+    holds = ballistic_rate == 0 and sp.simplify(lift_only) != 0
+    return ClaimResult(
+        holds,
+        f"with $L = 0$ (ballistic) alone $\\frac{{d\\gamma}}{{dt}} = {sp.latex(lift_only)}$; "
+        "neglecting gravity as well (Allen-Eggers) "
+        f"$\\frac{{d\\gamma}}{{dt}} = {sp.latex(ballistic_rate)}$",
+    )
+
+
+CLAIMS = {
+    "max_deceleration_independent_of_drag_coefficient": Claim(
+        "max_deceleration_independent_of_drag_coefficient",
+        "the maximum deceleration of a ballistic entry does not depend on the drag coefficient",
+        (NO_LIFT, NO_GRAVITY, STRAIGHT, EXPONENTIAL, EMPTY_TOP),
+        _max_deceleration_free_of_drag_coefficient,
+    ),
+    "ballistic_flight_path_constant": Claim(
+        "ballistic_flight_path_constant",
+        "in ballistic flight dgamma/dt = 0",
+        (NO_LIFT, NO_GRAVITY),
+        _flight_path_constant,
+    ),
+}

@@ -1,0 +1,63 @@
+"""Malformed documents: a message with file, line and what was expected; exit 2; nothing written."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from reentry_exams.cli import main
+from reentry_exams.document import read_document
+from reentry_exams.errors import DocumentError
+
+from .conftest import HEADER, ROOT
+
+
+def _error(write_doc, registry, body: str) -> DocumentError:  # type: ignore[no-untyped-def]
+    with pytest.raises(DocumentError) as caught:
+        read_document(write_doc(body), registry.vocabulary)
+    return caught.value
+
+
+def test_unknown_directive(write_doc, registry) -> None:  # type: ignore[no-untyped-def]
+    error = _error(write_doc, registry, "```{equashun} (1)\n:1: identity\nV = V\n```\n")
+    assert error.line == HEADER.count("\n") + 1
+    assert "unknown directive {equashun}" in str(error)
+    assert str(error).startswith(f"{error.path}:{error.line}: ")
+
+
+def test_number_without_unit(write_doc, registry) -> None:  # type: ignore[no-untyped-def]
+    body = "The speed is 6157.\n\n```{number} 6157\n:id: v\n:unchecked: x\n```\n"
+    error = _error(write_doc, registry, body)
+    assert "has no unit" in error.message
+
+
+def test_undeclared_input(write_doc, registry) -> None:  # type: ignore[no-untyped-def]
+    body = "It is 6157m/s.\n\n```{number} 6157m/s\n:id: v\n:formula: skipping.velocity\n:with: V_E=V_entry\n```\n"
+    error = _error(write_doc, registry, body)
+    assert "undeclared input 'V_entry'" in error.message
+
+
+def test_number_not_in_the_text(write_doc, registry) -> None:  # type: ignore[no-untyped-def]
+    error = _error(write_doc, registry, "It is 6157m/s.\n\n```{number} 6158m/s\n:id: v\n:unchecked: x\n```\n")
+    assert "does not occur in the block before it" in error.message
+
+
+def test_parser_artefact_cannot_be_declared(tmp_path: Path, registry) -> None:  # type: ignore[no-untyped-def]
+    path = tmp_path / "bad.md"
+    path.write_text(HEADER.replace("t | t | s | var | time", "d | t | s | var | time"), encoding="utf-8")
+    with pytest.raises(DocumentError, match="parser artefact"):
+        read_document(path, registry.vocabulary)
+
+
+def test_equation_line_without_binding(write_doc, registry) -> None:  # type: ignore[no-untyped-def]
+    error = _error(write_doc, registry, "```{equation} (1)\nV = V\n```\n")
+    assert "has no :1: option" in error.message
+
+
+def test_cli_exit_2_and_nothing_written(write_doc, tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    path = write_doc("```{equashun} (1)\n```\n")
+    build = tmp_path / "build"
+    assert main(["verify", "--root", str(ROOT), "--build-dir", str(build), str(path)]) == 2
+    assert "unknown directive" in capsys.readouterr().err
+    assert not build.exists()

@@ -1,0 +1,66 @@
+"""End to end: the 2013-04-18 solution, through ``main`` as the CLI runs it."""
+
+from __future__ import annotations
+
+import json
+import re
+from pathlib import Path
+
+import pytest
+
+from reentry_exams.cli import main
+
+from .conftest import EXAM, ROOT
+
+
+@pytest.fixture(scope="module")
+def result(tmp_path_factory: pytest.TempPathFactory) -> tuple[int, dict]:  # type: ignore[type-arg]
+    build = tmp_path_factory.mktemp("build")
+    code = main(["verify", "--quiet", "--root", str(ROOT), "--build-dir", str(build)])
+    data = json.loads((build / EXAM.stem / "verification.json").read_text())
+    return code, data
+
+
+def test_nothing_failed(result) -> None:  # type: ignore[no-untyped-def]
+    code, data = result
+    failed = [f"{c['id']}: {c['detail']}" for c in data["checks"] if c["status"] == "failed"]
+    assert failed == []
+    assert code == 0
+
+
+def test_schema(result) -> None:  # type: ignore[no-untyped-def]
+    _, data = result
+    assert data["schema_version"] == 1 and data["exam"] == EXAM.stem
+    ids = [c["id"] for c in data["checks"]]
+    assert len(ids) == len(set(ids))
+    for check in data["checks"]:
+        assert check["kind"] in ("equation", "step", "answer", "claim")
+        assert check["status"] in ("verified", "erratum", "input", "unchecked", "failed")
+        if check["kind"] != "step":
+            assert re.match(r"solutions/.+\.md:\d+$", check["where"])
+
+
+def test_every_numbered_equation_line_by_line(result) -> None:  # type: ignore[no-untyped-def]
+    _, data = result
+    refs = {c["ref"] for c in data["checks"] if c["kind"] == "equation"}
+    assert {f"({n})" for n in range(1, 36)} <= refs
+    lines = {(c["ref"], c["line"]) for c in data["checks"] if c["kind"] == "equation"}
+    assert {("(8)", 1), ("(8)", 2), ("(8)", 3)} <= lines
+
+
+@pytest.mark.parametrize(("id", "corrected"), [
+    ("answer-range-ratio", "0.9407"),   # 6000/6378.137
+    ("answer-ld-needed", "1.841"),      # -(-1.881)/ln(0.36); the document multiplied
+])
+def test_errata_carry_the_recomputed_value(result, id: str, corrected: str) -> None:  # type: ignore[no-untyped-def]
+    _, data = result
+    check = next(c for c in data["checks"] if c["id"] == id)
+    assert check["status"] == "erratum"
+    assert check["corrected"] == corrected
+
+
+@pytest.mark.parametrize("id", ["equation-2-2-1", "equation-10-1-1", "equation-11-1-1", "equation-12-1-1"])
+def test_equation_errata(result, id: str) -> None:  # type: ignore[no-untyped-def]
+    _, data = result
+    check = next(c for c in data["checks"] if c["id"] == id)
+    assert check["status"] == "erratum" and check["corrected"]
