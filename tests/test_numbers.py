@@ -30,7 +30,7 @@ def test_not_a_number() -> None:
 def test_interval_contains_the_value_and_is_one_unit_wide(value: Decimal) -> None:
     number = Number(f"{value:.3f}")
     interval = number.interval()
-    assert interval.a <= number.value <= interval.b
+    assert float(interval.a) <= float(number.value) <= float(interval.b)
     assert abs(float(interval.b - interval.a) - 0.001) < 1e-9
 
 
