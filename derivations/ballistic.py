@@ -29,9 +29,9 @@ from reentry_exams.derivation import (
 )
 from reentry_exams.symbols import differential as d
 
-m, g, V, V_c, V_E, gamma, gamma_E, L, D = (S[n] for n in "m g V V_c V_E gamma gamma_E L D".split())
+m, g, V, V_c, V_E, gamma, gamma_E, L, D = (S[n] for n in ["m", "g", "V", "V_c", "V_E", "gamma", "gamma_E", "L", "D"])
 h, r, t, rho, rho_E, rho_0, beta, C_D, S_ref, B = (
-    S[n] for n in "h r t rho rho_E rho_0 beta C_D S B".split()
+    S[n] for n in ["h", "r", "t", "rho", "rho_E", "rho_0", "beta", "C_D", "S", "B"]
 )
 
 NO_LIFT = Assumption("ballistic flight", "no lift: L = 0")

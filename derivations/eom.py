@@ -12,12 +12,12 @@ document's eqs. (1) and (19). Derivatives are ratios of differentials.
 from __future__ import annotations
 
 import sympy as sp
-from derivations.symbols import SYMBOLS as S
 
+from derivations.symbols import SYMBOLS as S
 from reentry_exams.derivation import Given, Step, system
 from reentry_exams.symbols import differential as d
 
-m, g, V, V_c, gamma, L, D, h, r, t = (S[n] for n in "m g V V_c gamma L D h r t".split())
+m, g, V, V_c, gamma, L, D, h, r, t = (S[n] for n in ["m", "g", "V", "V_c", "gamma", "L", "D", "h", "r", "t"])
 
 EQUATIONS = system(
     (m * d(V) / d(t), -D - m * g * sp.sin(gamma)),

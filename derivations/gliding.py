@@ -30,9 +30,9 @@ from reentry_exams.derivation import (
 from reentry_exams.symbols import differential as d
 
 m, g, V, V_c, V_E, V_F, gamma, L, D, LD = (
-    S[n] for n in "m g V V_c V_E V_F gamma L D LD".split()
+    S[n] for n in ["m", "g", "V", "V_c", "V_E", "V_F", "gamma", "L", "D", "LD"]
 )
-h, r, s, t, x, x_1, x_2, R_f, R, R_e = (S[n] for n in "h r s t x x_1 x_2 R_f R R_e".split())
+h, r, s, t, x, x_1, x_2, R_f, R, R_e = (S[n] for n in ["h", "r", "s", "t", "x", "x_1", "x_2", "R_f", "R", "R_e"])
 
 SHALLOW = Assumption("shallow glide", "gamma ~ 0 and dgamma/dt ~ 0: sin(gamma) -> 0, cos(gamma) -> 1")
 GROUND_SPEED = Assumption("ground speed", "ds/dt = V cos(gamma) ~ V in a shallow glide")

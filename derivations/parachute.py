@@ -21,9 +21,9 @@ from reentry_exams.derivation import (
     system,
 )
 
-m, g, V, rho = (S[n] for n in "m g V rho".split())
+m, g, V, rho = (S[n] for n in ["m", "g", "V", "rho"])
 D_p, D_EV, S_p, C_Dp, S_EV, C_DEV, R_p, K = (
-    S[n] for n in "D_p D_EV S_p C_Dp S_EV C_DEV R_p K".split()
+    S[n] for n in ["D_p", "D_EV", "S_p", "C_Dp", "S_EV", "C_DEV", "R_p", "K"]
 )
 
 STEADY = Assumption("steady vertical descent", "drag balances weight: D_p + D_EV = m g")

@@ -33,12 +33,12 @@ from reentry_exams.derivation import (
 from reentry_exams.symbols import differential as d
 
 m, g, V, V_c, V_E, V_h, gamma, gamma_E, L, D, LD = (
-    S[n] for n in "m g V V_c V_E V_h gamma gamma_E L D LD".split()
+    S[n] for n in ["m", "g", "V", "V_c", "V_E", "V_h", "gamma", "gamma_E", "L", "D", "LD"]
 )
 h, r, t, p, p_E, rho, rho_E, rho_0, rho_p, beta, H = (
-    S[n] for n in "h r t p p_E rho rho_E rho_0 rho_p beta H".split()
+    S[n] for n in ["h", "r", "t", "p", "p_E", "rho", "rho_E", "rho_0", "rho_p", "beta", "H"]
 )
-C_L, S_ref, W, h_p = (S[n] for n in "C_L S W h_p".split())
+C_L, S_ref, W, h_p = (S[n] for n in ["C_L", "S", "W", "h_p"])
 
 NO_WEIGHT = Assumption(
     "weight negligible",

@@ -8,9 +8,9 @@ import pytest
 import sympy as sp
 
 from reentry_exams.derivation import Given
+from reentry_exams.registry import load_registry
 
 from .conftest import ROOT
-from reentry_exams.registry import load_registry
 
 REGISTRY = load_registry(ROOT)
 STEPS = [(d, i) for d in REGISTRY.derivations.values() for i in range(len(d.steps))]

@@ -26,7 +26,7 @@ def test_canonical_braces_subscripts() -> None:
 
 def test_tag_stripped_and_symbols_declared(table, registry) -> None:  # type: ignore[no-untyped-def]
     reading = read_equation(r"m\frac{dV}{dt} = -D - mg\sin(\gamma) \tag{1}", table)
-    V, t, m, D, g, gamma = (registry.vocabulary[n] for n in "V t m D g gamma".split())
+    V, t, m, D, g, gamma = (registry.vocabulary[n] for n in ["V", "t", "m", "D", "g", "gamma"])
     assert reading.sides[0] == m * differential(V) / differential(t)
     assert reading.sides[1] == -D - m * g * sp.sin(gamma)
     assert reading.undeclared == ()

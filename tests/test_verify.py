@@ -3,17 +3,16 @@
 from __future__ import annotations
 
 import time
-from pathlib import Path
+
+import pytest
 
 from reentry_exams.document import read_document
-from reentry_exams.timelimit import within
 from reentry_exams.errors import CheckTimeout
+from reentry_exams.timelimit import within
 from reentry_exams.verdicts import Status
 from reentry_exams.verify import verify_exam
 
 from .conftest import ROOT
-
-import pytest
 
 
 def _verdicts(write_doc, registry, body: str) -> dict[str, object]:  # type: ignore[no-untyped-def]
