@@ -68,6 +68,11 @@ def _eq(lhs: sp.Expr, rhs: sp.Expr) -> sp.Eq:
     return sp.Eq(lhs, rhs, evaluate=False)
 
 
+def _substituted(equation: sp.Eq, mapping: dict[sp.Expr, sp.Expr]) -> sp.Eq:
+    """Both sides with ``mapping`` substituted (a substitution and a neglect alike)."""
+    return _eq(equation.lhs.subs(mapping), equation.rhs.subs(mapping))
+
+
 @dataclass(frozen=True)
 class Given(Operation):
     """The start of a derivation: equations taken from a source, not derived."""
@@ -92,7 +97,7 @@ class Substitute(Operation):
     name = "substitute"
 
     def apply_one(self, equation: sp.Eq) -> sp.Eq:
-        return _eq(equation.lhs.subs(self.mapping), equation.rhs.subs(self.mapping))
+        return _substituted(equation, self.mapping)
 
     def describe(self) -> str:
         pairs = ", ".join(f"{sp.latex(k)} \\to {sp.latex(v)}" for k, v in self.mapping.items())
@@ -109,7 +114,7 @@ class Neglect(Operation):
     name = "neglect"
 
     def apply_one(self, equation: sp.Eq) -> sp.Eq:
-        return _eq(equation.lhs.subs(self.mapping), equation.rhs.subs(self.mapping))
+        return _substituted(equation, self.mapping)
 
     def describe(self) -> str:
         pairs = ", ".join(f"{sp.latex(k)} \\approx {sp.latex(v)}" for k, v in self.mapping.items())
