@@ -22,10 +22,14 @@ def within(seconds: float, compute: Callable[[], T]) -> T:
 
     Uses ``SIGALRM``, which interrupts pure-Python loops such as SymPy's; it is
     only available in the main thread, elsewhere the computation runs unguarded.
+    Inside another ``within`` the outer limit already guards the computation,
+    and a second timer would cancel it.
     """
     if threading.current_thread() is not threading.main_thread() or not hasattr(
         signal, "setitimer"
     ):
+        return compute()
+    if signal.getitimer(signal.ITIMER_REAL)[0] > 0:
         return compute()
 
     def expire(signum: int, frame: object) -> None:

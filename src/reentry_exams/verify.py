@@ -16,7 +16,7 @@ import sympy as sp
 from mpmath import iv
 
 from .derivation import Formula
-from .equivalence import equivalent
+from .equivalence import equivalent, vanishes
 from .errors import CheckTimeout, ReadingError
 from .model import ClaimBlock, EquationBlock, EquationLine, Exam, NumberBlock
 from .numbers import Number, evaluate_interval, evaluate_point, meets
@@ -176,8 +176,11 @@ class _Verifier:
         pair = reading.pairs()[index]
         if binding == "identity":
             definitions = {k: v for d in self.registry.definitions.values() for k, v in d.items()}
-            residual = within(self.limit, lambda: sp.simplify((pair[0] - pair[1]).subs(definitions).doit()))
-            return residual == 0, "an identity" if residual == 0 else f"not an identity: the difference is ${sp.latex(residual)}$"
+            difference = (pair[0] - pair[1]).subs(definitions).doit()
+            if vanishes(difference, self.limit):
+                return True, "an identity"
+            residual = within(self.limit, lambda: sp.simplify(difference))
+            return False, f"not an identity: the difference is ${sp.latex(residual)}$"
         target, definitions = self.target(binding)
         assert target is not None
         mine = (pair[0].subs(definitions), pair[1].subs(definitions))
@@ -210,9 +213,13 @@ class _Verifier:
         # A side that is one symbol names the result: V_{F,1} = 8000 exp(...).
         sides = [value if side.is_Symbol and side not in held else
                  side.xreplace(held).subs(definitions).subs(mapping) for side in pair]
-        difference = within(self.limit, lambda: sp.simplify((sides[0] - sides[1]).doit()))
+        difference = (sides[0] - sides[1]).doit()
         size = abs(complex(difference.evalf(30))) if not difference.free_symbols else None
-        holds = difference == 0 or (size is not None and size < 1e-20 * max(1.0, abs(complex(value.evalf(30)))))
+        holds = (size is not None and size < 1e-20 * max(1.0, abs(complex(value.evalf(30))))) or vanishes(
+            difference, self.limit
+        )
+        if not holds:
+            difference = within(self.limit, lambda: sp.simplify(difference))
         text = f"the substitution of {block.formula} at the values of {block.quoted}"
         return holds, text + (" as written" if holds else f" differs by ${sp.latex(difference)}$")
 
