@@ -1,6 +1,7 @@
 """Time ``reentry-exams verify`` on every exam as a cold process: median of 5 runs.
 
-There is no cache yet, so every run is cold. Run with ``make bench``.
+There is no cache yet, so every run is cold; checks run on the default number of
+processes (the cores, at most 4). Run with ``make bench``.
 """
 
 from __future__ import annotations

@@ -63,3 +63,11 @@ def test_equation_errata(result, id: str) -> None:  # type: ignore[no-untyped-de
     _, data = result
     check = next(c for c in data["checks"] if c["id"] == id)
     assert check["status"] == "erratum" and check["corrected"]
+
+
+def test_parallel_checks_give_the_same_json(result, tmp_path) -> None:  # type: ignore[no-untyped-def]
+    # The module fixture ran on the default processes; one process must agree byte for byte.
+    _, data = result
+    code = main(["verify", "--quiet", "-j", "1", "--root", str(ROOT), "--build-dir", str(tmp_path)])
+    assert code == 0
+    assert json.loads((tmp_path / EXAM.stem / "verification.json").read_text()) == data

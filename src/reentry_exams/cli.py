@@ -8,13 +8,13 @@ import time
 from collections.abc import Sequence
 from pathlib import Path
 
+from .checking import check_all, default_jobs
 from .document import read_document
 from .errors import DocumentError
 from .output import summary, table, verification_json, write_build
 from .registry import load_registry
 from .timelimit import DEFAULT_LIMIT
 from .verdicts import Status
-from .verify import verify_exam, verify_steps
 
 __all__ = ("main",)
 
@@ -36,6 +36,8 @@ def _parser() -> argparse.ArgumentParser:
         command.add_argument("--build-dir", type=Path, default=None, help="output folder (default: ROOT/build)")
         command.add_argument("--time-limit", type=float, default=DEFAULT_LIMIT,
                              help=f"seconds allowed for one SymPy operation (default {DEFAULT_LIMIT:g})")
+        command.add_argument("-j", "--jobs", type=int, default=default_jobs(),
+                             help=f"processes checking in parallel (default {default_jobs()}: the cores, at most 4)")
         command.add_argument("--quiet", action="store_true", help="print only the summary lines")
     return parser
 
@@ -55,11 +57,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"reentry-exams: {error}", file=sys.stderr)
         return 2
     started = time.perf_counter()
-    steps = verify_steps(registry, args.time_limit)
-    failed = any(c.status is Status.FAILED for c in steps)
+    checked = check_all(exams, registry, root, args.time_limit, args.jobs,
+                        progress=lambda message: print(message, file=sys.stderr, flush=True))
+    failed = any(c.status is Status.FAILED for c in checked.steps)
     for exam in exams:
-        print(f"{exam.id}: checking {exam.path.name} ...", file=sys.stderr, flush=True)
-        checks = verify_exam(exam, registry, root, args.time_limit) + steps
+        checks = checked.exams[exam.id] + checked.steps
         failed = failed or any(c.status is Status.FAILED for c in checks)
         if not args.quiet:
             print(table(checks))

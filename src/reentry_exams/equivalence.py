@@ -42,7 +42,7 @@ def residual(equation: sp.Eq | tuple[sp.Expr, sp.Expr]) -> sp.Expr:
 
 def _cheap(expr: sp.Expr) -> sp.Expr:
     """A normal form that costs little: logs split, then a rational function."""
-    return sp.cancel(sp.expand_log(sp.powsimp(expr, force=True), force=True))
+    return sp.cancel(sp.expand_log(expr, force=True))
 
 
 def _sample(symbol: sp.Symbol, chooser: random.Random) -> sp.Float:

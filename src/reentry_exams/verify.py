@@ -307,22 +307,29 @@ class _Verifier:
             return Check(status=Status.ERRATUM, detail=f"{block.erratum} {detail}", **common)  # type: ignore[arg-type]
         return Check(status=Status.FAILED, detail=detail, **common)  # type: ignore[arg-type]
 
-    def run(self) -> list[Check]:
-        checks: list[Check] = []
+    def run(self, part: str | None = None) -> list[tuple[int, list[Check]]]:
+        """The checks of each block (by index) of the kinds in ``part``, or of all blocks."""
         # Numbers first: a line that substitutes a number reports the number's verdict too.
         for block in self.exam.blocks:
             if isinstance(block, NumberBlock):
                 check = self.check_number(block)
                 self.numbers[block.id] = check
-        for block in self.exam.blocks:
+        done: list[tuple[int, list[Check]]] = []
+        for index, block in enumerate(self.exam.blocks):
+            if part is not None and _PARTS.get(type(block)) != part:
+                continue
             if isinstance(block, EquationBlock):
-                for number, line in enumerate(block.lines, 1):
-                    checks.extend(self.check_line(block, number, line))
+                done.append((index, [c for n, line in enumerate(block.lines, 1) for c in self.check_line(block, n, line)]))
             elif isinstance(block, NumberBlock):
-                checks.append(self.numbers[block.id])
+                done.append((index, [self.numbers[block.id]]))
             elif isinstance(block, ClaimBlock):
-                checks.append(self.check_claim(block))
-        return checks
+                done.append((index, [self.check_claim(block)]))
+        return done
+
+
+#: How an exam's checks split into parts that can run in parallel.
+PARTS = ("equations", "claims")
+_PARTS: dict[type, str] = {EquationBlock: "equations", NumberBlock: "equations", ClaimBlock: "claims"}
 
 
 def _iv(value: sp.Expr) -> iv.mpf:
@@ -343,7 +350,14 @@ def _shown_pair(pair: tuple[sp.Expr, sp.Expr] | None) -> str | None:
 
 def verify_exam(exam: Exam, registry: Registry, root: Path, limit: float = DEFAULT_LIMIT) -> list[Check]:
     """Every equation line, quoted number and claim of ``exam``, in document order."""
-    return _Verifier(exam, registry, root, limit).run()
+    return [check for _, checks in _Verifier(exam, registry, root, limit).run() for check in checks]
+
+
+def verify_part(
+    exam: Exam, registry: Registry, root: Path, part: str, limit: float = DEFAULT_LIMIT
+) -> list[tuple[int, list[Check]]]:
+    """The checks of one of :data:`PARTS` of ``exam``, keyed by block index so parts merge in order."""
+    return _Verifier(exam, registry, root, limit).run(part)
 
 
 def verify_steps(registry: Registry, limit: float = DEFAULT_LIMIT) -> list[Check]:
