@@ -61,3 +61,33 @@ def test_cli_exit_2_and_nothing_written(write_doc, tmp_path: Path, capsys) -> No
     assert main(["verify", "--root", str(ROOT), "--build-dir", str(build), str(path)]) == 2
     assert "unknown directive" in capsys.readouterr().err
     assert not build.exists()
+
+
+def test_a_quoted_number_needs_a_directive(write_doc, registry) -> None:  # type: ignore[no-untyped-def]
+    body = "The speed is 6157 m/s,\nthen 4737 m/s.\n\n```{number} 6157 m/s\n:id: v\n:unchecked: x\n```\n"
+    error = _error(write_doc, registry, body)
+    assert error.line == HEADER.count("\n") + 2
+    assert error.message.startswith("4737 is quoted without a {number} directive after its block")
+
+
+def test_a_number_in_an_equation_needs_a_directive(write_doc, registry) -> None:  # type: ignore[no-untyped-def]
+    body = "```{equation} (1)\n:1: identity\nV = 0.5 V\n```\n"
+    error = _error(write_doc, registry, body)
+    assert error.line == HEADER.count("\n") + 3 and "0.5 is quoted" in error.message
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "See eq. (10.32[1]) and (28).",          # labels of equations
+        "1. first\n2. second",                  # list markers
+        "With $V^2$ and $2 g$ it follows.",     # single digits
+        "Read https://example.org/2013/04/18.",  # addresses
+    ],
+)
+def test_what_is_not_a_quoted_number(write_doc, registry, text: str) -> None:  # type: ignore[no-untyped-def]
+    read_document(write_doc(text + "\n"), registry.vocabulary)
+
+
+def test_the_reference_list_quotes_no_numbers(write_doc, registry) -> None:  # type: ignore[no-untyped-def]
+    read_document(write_doc("# References {#references}\n\n[1] A. Author, page 15, 2019-04-27.\n"), registry.vocabulary)

@@ -55,7 +55,7 @@ def test_recorded_correction_is_an_erratum(write_doc, registry) -> None:  # type
     assert check.corrected == r"m\frac{dV}{dt} = -D - mg\sin(\gamma)"
 
 
-SKIP = ("The lowest point: $V = 8000 \\cdot \\exp(-0.262) = {quoted}$.\n\n"
+SKIP = ("The lowest point of the skip: $V = {quoted}$.\n\n"
         "```{{number}} {quoted}\n:id: v-low\n:formula: skipping.velocity\n"
         ":with: V_E=V_E, gamma=0 rad, gamma_E=gamma_E_rad, LD=LD\n{extra}```\n")
 

@@ -14,6 +14,7 @@ from pathlib import Path
 from markdown_it import MarkdownIt
 
 from .errors import DocumentError
+from .quoted import unaccounted_numbers
 from .model import (
     Block,
     ClaimBlock,
@@ -303,6 +304,9 @@ def read_document(path: Path, vocabulary: dict[str, object]) -> Exam:
     exam = Exam(path.stem, path, reader.metadata, SymbolTable(tuple(reader.symbols)),
                 tuple(reader.inputs), tuple(reader.blocks))
     _check_references(reader, exam)
+    for quoted, line in unaccounted_numbers(exam.blocks):
+        raise reader.error(line, f"{quoted} is quoted without a {{number}} directive after its block "
+                                 f"(add ```{{number}} {quoted} with its check, or :unchecked: and the reason)")
     return exam
 
 
