@@ -164,6 +164,13 @@ FORMULAS = {
         "cosine", sp.Symbol("cos(gamma)"), sp.simplify(_HORIZONTAL / V), "1",
         "skipping/horizontal-velocity",
     ),
+    # The document multiplies by the rounded cosine it quotes (4737 * 0.966), so the
+    # check takes that cosine, with its interval, as the argument.
+    "horizontal_velocity_from_cosine": Formula(
+        "horizontal_velocity_from_cosine", V_h,
+        _HORIZONTAL.subs(sp.cos(gamma), sp.Symbol("cos_gamma", positive=True)), "m/s",
+        "skipping/horizontal-velocity",
+    ),
     "pull_up_density": Formula.from_step("pull_up_density", skip, "pull-up-density", "kg/m^3"),
     "pull_up_altitude": Formula.from_step("pull_up_altitude", skip, "pull-up-altitude", "m"),
 }
