@@ -22,12 +22,16 @@ def main() -> int:
         started = time.perf_counter()
         done = subprocess.run(
             [sys.executable, "-m", "reentry_exams", "verify", "--quiet"],
-            cwd=ROOT, capture_output=True, text=True,
+            cwd=ROOT,
+            capture_output=True,
+            text=True,
         )
         times.append(time.perf_counter() - started)
         print(f"run {run + 1}: {times[-1]:.2f} s (exit {done.returncode})", flush=True)
-    print(f"reentry-exams verify, cold process: median {statistics.median(times):.2f} s "
-          f"over {RUNS} runs (min {min(times):.2f}, max {max(times):.2f}); target < 6 s")
+    print(
+        f"reentry-exams verify, cold process: median {statistics.median(times):.2f} s "
+        f"over {RUNS} runs (min {min(times):.2f}, max {max(times):.2f}); target < 6 s"
+    )
     return 0
 
 

@@ -11,7 +11,9 @@ import sympy as sp
 from derivations.symbols import SYMBOLS as S
 from reentry_exams.derivation import Assumption, Claim, ClaimResult
 
-g, g_0, h, rho_0, T, R_gas, R_e, H = (S[n] for n in ["g", "g_0", "h", "rho_0", "T", "R_gas", "R_e", "H"])
+g, g_0, h, rho_0, T, R_gas, R_e, H = (
+    S[n] for n in ["g", "g_0", "h", "rho_0", "T", "R_gas", "R_e", "H"]
+)
 
 HYDROSTATIC = Assumption("hydrostatic equilibrium", "dp/dh = -rho g")
 IDEAL_GAS = Assumption("ideal gas", "p = rho R T")

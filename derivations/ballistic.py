@@ -29,15 +29,18 @@ from reentry_exams.derivation import (
 )
 from reentry_exams.symbols import differential as d
 
-m, g, V, V_c, V_E, gamma, gamma_E, L, D = (S[n] for n in ["m", "g", "V", "V_c", "V_E", "gamma", "gamma_E", "L", "D"])
+m, g, V, V_c, V_E, gamma, gamma_E, L, D = (
+    S[n] for n in ["m", "g", "V", "V_c", "V_E", "gamma", "gamma_E", "L", "D"]
+)
 h, r, t, rho, rho_E, rho_0, beta, C_D, S_ref, B = (
     S[n] for n in ["h", "r", "t", "rho", "rho_E", "rho_0", "beta", "C_D", "S", "B"]
 )
 
 NO_LIFT = Assumption("ballistic flight", "no lift: L = 0")
 NO_GRAVITY = Assumption(
-    "gravity negligible", "the gravity terms are small against drag and against the inertia of "
-    "the flight path (Allen-Eggers): m g sin(gamma) << D, g cos(gamma)(1 - V^2/V_c^2) -> 0"
+    "gravity negligible",
+    "the gravity terms are small against drag and against the inertia of "
+    "the flight path (Allen-Eggers): m g sin(gamma) << D, g cos(gamma)(1 - V^2/V_c^2) -> 0",
 )
 STRAIGHT = Assumption(
     "straight-line flight", "gamma = gamma_E is constant (follows from dgamma/dt = 0)"
@@ -58,45 +61,88 @@ ballistic = Derivation(
     assumptions=(NO_LIFT, NO_GRAVITY, STRAIGHT, EXPONENTIAL, EMPTY_TOP),
     steps=(
         eom.start(),
-        Step("no-lift", Neglect({L: 0}, NO_LIFT), system(
-            (m * d(V) / d(t), -D - m * g * sp.sin(gamma)),
-            (m * V * d(gamma) / d(t), -m * g * sp.cos(gamma) * (1 - V**2 / V_c**2)),
-            eom.EQUATIONS[2], eom.EQUATIONS[3],
-        )),
+        Step(
+            "no-lift",
+            Neglect({L: 0}, NO_LIFT),
+            system(
+                (m * d(V) / d(t), -D - m * g * sp.sin(gamma)),
+                (m * V * d(gamma) / d(t), -m * g * sp.cos(gamma) * (1 - V**2 / V_c**2)),
+                eom.EQUATIONS[2],
+                eom.EQUATIONS[3],
+            ),
+        ),
         Step("ballistic", Neglect({g: 0}, NO_GRAVITY), _BALLISTIC),
-        Step("straight-line", Substitute({gamma: gamma_E}, STRAIGHT.statement), system(
-            (m * d(V) / d(t), -D),
-            (m * V * d(gamma) / d(t), 0),
-            (d(h) / d(t), V * sp.sin(gamma_E)),
-            (d(r) / d(t), d(h) / d(t)),
-        )),
-        Step("drag-law", Substitute({D: sp.Rational(1, 2) * rho * V**2 * C_D * S_ref},
-                                    "D = 1/2 rho V^2 C_D S", on=0), system(
-            (m * d(V) / d(t), -sp.Rational(1, 2) * rho * V**2 * C_D * S_ref),
-        )),
-        Step("ballistic-coefficient", Substitute({m: B * C_D * S_ref}, "B = m/(C_D S)"), system(
-            (B * C_D * S_ref * d(V) / d(t), -sp.Rational(1, 2) * rho * V**2 * C_D * S_ref),
-        )),
+        Step(
+            "straight-line",
+            Substitute({gamma: gamma_E}, STRAIGHT.statement),
+            system(
+                (m * d(V) / d(t), -D),
+                (m * V * d(gamma) / d(t), 0),
+                (d(h) / d(t), V * sp.sin(gamma_E)),
+                (d(r) / d(t), d(h) / d(t)),
+            ),
+        ),
+        Step(
+            "drag-law",
+            Substitute(
+                {D: sp.Rational(1, 2) * rho * V**2 * C_D * S_ref}, "D = 1/2 rho V^2 C_D S", on=0
+            ),
+            system(
+                (m * d(V) / d(t), -sp.Rational(1, 2) * rho * V**2 * C_D * S_ref),
+            ),
+        ),
+        Step(
+            "ballistic-coefficient",
+            Substitute({m: B * C_D * S_ref}, "B = m/(C_D S)"),
+            system(
+                (B * C_D * S_ref * d(V) / d(t), -sp.Rational(1, 2) * rho * V**2 * C_D * S_ref),
+            ),
+        ),
         Step("deceleration", Divide(C_D * S_ref), system((B * d(V) / d(t), -rho * V**2 / 2))),
-        Step("per-altitude", Substitute({d(t): d(h) / (V * sp.sin(gamma_E))},
-                                        "dh/dt = V sin(gamma_E)"), system(
-            (B * V * sp.sin(gamma_E) * d(V) / d(h), -rho * V**2 / 2),
-        )),
-        Step("per-density", ChangeVariable(h, rho, -sp.log(rho / rho_0) / beta), system(
-            (-B * beta * rho * V * sp.sin(gamma_E) * d(V) / d(rho), -rho * V**2 / 2),
-        ), note="rho = rho_0 exp(-beta h), so dh = -drho/(beta rho)"),
-        Step("separated", Separate(V, rho), system(
-            (d(V) / V, d(rho) / (2 * B * beta * sp.sin(gamma_E))),
-        )),
-        Step("velocity-integral", Integrate((V, V_E, V), (rho, rho_E, rho)), system(
-            (sp.log(V / V_E), (rho - rho_E) / (2 * B * beta * sp.sin(gamma_E))),
-        )),
-        Step("from-empty-top", Neglect({rho_E: 0}, EMPTY_TOP), system(
-            (sp.log(V / V_E), rho / (2 * B * beta * sp.sin(gamma_E))),
-        )),
-        Step("velocity-law", Solve(V), system(
-            (V, V_E * sp.exp(rho / (2 * B * beta * sp.sin(gamma_E)))),
-        ), note="sin(gamma_E) < 0 on the way down: V = V_E exp(-rho/(2 B beta |sin gamma_E|))"),
+        Step(
+            "per-altitude",
+            Substitute({d(t): d(h) / (V * sp.sin(gamma_E))}, "dh/dt = V sin(gamma_E)"),
+            system(
+                (B * V * sp.sin(gamma_E) * d(V) / d(h), -rho * V**2 / 2),
+            ),
+        ),
+        Step(
+            "per-density",
+            ChangeVariable(h, rho, -sp.log(rho / rho_0) / beta),
+            system(
+                (-B * beta * rho * V * sp.sin(gamma_E) * d(V) / d(rho), -rho * V**2 / 2),
+            ),
+            note="rho = rho_0 exp(-beta h), so dh = -drho/(beta rho)",
+        ),
+        Step(
+            "separated",
+            Separate(V, rho),
+            system(
+                (d(V) / V, d(rho) / (2 * B * beta * sp.sin(gamma_E))),
+            ),
+        ),
+        Step(
+            "velocity-integral",
+            Integrate((V, V_E, V), (rho, rho_E, rho)),
+            system(
+                (sp.log(V / V_E), (rho - rho_E) / (2 * B * beta * sp.sin(gamma_E))),
+            ),
+        ),
+        Step(
+            "from-empty-top",
+            Neglect({rho_E: 0}, EMPTY_TOP),
+            system(
+                (sp.log(V / V_E), rho / (2 * B * beta * sp.sin(gamma_E))),
+            ),
+        ),
+        Step(
+            "velocity-law",
+            Solve(V),
+            system(
+                (V, V_E * sp.exp(rho / (2 * B * beta * sp.sin(gamma_E)))),
+            ),
+            note="sin(gamma_E) < 0 on the way down: V = V_E exp(-rho/(2 B beta |sin gamma_E|))",
+        ),
     ),
 )
 
@@ -106,9 +152,7 @@ DERIVATIONS = (ballistic,)
 def _rate(equation: sp.Eq, top: sp.Symbol, bottom: sp.Symbol) -> sp.Expr:
     """d(top)/d(bottom) from an equation written in differentials."""
     rate = sp.Symbol("rate")
-    (solution,) = sp.solve(
-        (equation.lhs - equation.rhs).subs(d(top), rate * d(bottom)), rate
-    )
+    (solution,) = sp.solve((equation.lhs - equation.rhs).subs(d(top), rate * d(bottom)), rate)
     return sp.simplify(solution)
 
 

@@ -17,7 +17,9 @@ from derivations.symbols import SYMBOLS as S
 from reentry_exams.derivation import Given, Step, system
 from reentry_exams.symbols import differential as d
 
-m, g, V, V_c, gamma, L, D, h, r, t = (S[n] for n in ["m", "g", "V", "V_c", "gamma", "L", "D", "h", "r", "t"])
+m, g, V, V_c, gamma, L, D, h, r, t = (
+    S[n] for n in ["m", "g", "V", "V_c", "gamma", "L", "D", "h", "r", "t"]
+)
 
 EQUATIONS = system(
     (m * d(V) / d(t), -D - m * g * sp.sin(gamma)),

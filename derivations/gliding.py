@@ -32,9 +32,13 @@ from reentry_exams.symbols import differential as d
 m, g, V, V_c, V_E, V_F, gamma, L, D, LD = (
     S[n] for n in ["m", "g", "V", "V_c", "V_E", "V_F", "gamma", "L", "D", "LD"]
 )
-h, r, s, t, x, x_1, x_2, R_f, R, R_e = (S[n] for n in ["h", "r", "s", "t", "x", "x_1", "x_2", "R_f", "R", "R_e"])
+h, r, s, t, x, x_1, x_2, R_f, R, R_e = (
+    S[n] for n in ["h", "r", "s", "t", "x", "x_1", "x_2", "R_f", "R", "R_e"]
+)
 
-SHALLOW = Assumption("shallow glide", "gamma ~ 0 and dgamma/dt ~ 0: sin(gamma) -> 0, cos(gamma) -> 1")
+SHALLOW = Assumption(
+    "shallow glide", "gamma ~ 0 and dgamma/dt ~ 0: sin(gamma) -> 0, cos(gamma) -> 1"
+)
 GROUND_SPEED = Assumption("ground speed", "ds/dt = V cos(gamma) ~ V in a shallow glide")
 CONSTANT_LD = Assumption("constant L/D", "the lift-to-drag ratio is constant along the glide")
 CONSTANT_G = Assumption("constant g", "g is constant, h << R_e")
@@ -50,53 +54,118 @@ glide = Derivation(
     assumptions=(SHALLOW, GROUND_SPEED, CONSTANT_LD, CONSTANT_G, ENDS_AT_REST, SURFACE_ORBIT),
     steps=(
         eom.start(),
-        Step("lift-over-drag", Substitute(DEFINITIONS, "LD = L/D"), system(
-            (m * d(V) / d(t), -L / LD - m * g * sp.sin(gamma)),
-            eom.EQUATIONS[1], eom.EQUATIONS[2], eom.EQUATIONS[3],
-        )),
-        Step("glide", Neglect({sp.sin(gamma): 0, sp.cos(gamma): 1, d(gamma): 0}, SHALLOW), system(
-            (m * d(V) / d(t), -L / LD),
-            (0, L - m * g * (1 - V**2 / V_c**2)),
-            (d(h) / d(t), 0),
-            (d(r) / d(t), d(h) / d(t)),
-        )),
+        Step(
+            "lift-over-drag",
+            Substitute(DEFINITIONS, "LD = L/D"),
+            system(
+                (m * d(V) / d(t), -L / LD - m * g * sp.sin(gamma)),
+                eom.EQUATIONS[1],
+                eom.EQUATIONS[2],
+                eom.EQUATIONS[3],
+            ),
+        ),
+        Step(
+            "glide",
+            Neglect({sp.sin(gamma): 0, sp.cos(gamma): 1, d(gamma): 0}, SHALLOW),
+            system(
+                (m * d(V) / d(t), -L / LD),
+                (0, L - m * g * (1 - V**2 / V_c**2)),
+                (d(h) / d(t), 0),
+                (d(r) / d(t), d(h) / d(t)),
+            ),
+        ),
         Step("chain-rule", Given("chain rule"), system((d(V) / d(t), d(V) / d(s) * d(s) / d(t)))),
-        Step("ground-speed", Given("kinematics, ds/dt = V cos(gamma) ~ V"), system((d(s) / d(t), V))),
-        Step("per-distance", Substitute({d(t): d(s) / V}, "ds/dt = V", on=0), system(
-            (m * V * d(V) / d(s), -L / LD),
-        ), source="glide", note="first equation of the glide"),
+        Step(
+            "ground-speed", Given("kinematics, ds/dt = V cos(gamma) ~ V"), system((d(s) / d(t), V))
+        ),
+        Step(
+            "per-distance",
+            Substitute({d(t): d(s) / V}, "ds/dt = V", on=0),
+            system(
+                (m * V * d(V) / d(s), -L / LD),
+            ),
+            source="glide",
+            note="first equation of the glide",
+        ),
         Step("per-distance-divided", Divide(m), system((V * d(V) / d(s), -L / (LD * m)))),
-        Step("equilibrium-lift", Solve(L, on=1), system((L, m * g * (1 - V**2 / V_c**2))),
-             source="glide"),
-        Step("slope", Substitute({L: m * g * (1 - V**2 / V_c**2)}, "equilibrium glide, eq. (2)"),
-             system((V * d(V) / d(s), -g * (1 - V**2 / V_c**2) / LD)), source="per-distance-divided"),
-        Step("slope-divided", Divide(V), system((d(V) / d(s), -g * (1 - V**2 / V_c**2) / (LD * V)))),
-        Step("separated", Multiply(V * d(s)), system((V * d(V), -g * (1 - V**2 / V_c**2) * d(s) / LD))),
-        Step("in-x", ChangeVariable(V, x, V_c * sp.sqrt(x)), system(
-            (V_c**2 / 2 * d(x), -g * (1 - x) * d(s) / LD),
-        )),
-        Step("ds", Multiply(-LD / (g * (1 - x))), system(
-            (-LD / g * V_c**2 / 2 / (1 - x) * d(x), d(s)),
-        )),
-        Step("range-integral", Integrate((x, x_1, x_2), (s, 0, R_f)), system(
-            (LD / g * V_c**2 / 2 * sp.log((1 - x_2) / (1 - x_1)), R_f),
-        )),
-        Step("range-velocities", Substitute({x_1: V_E**2 / V_c**2, x_2: V_F**2 / V_c**2},
-                                            "x_1 = V_E^2/V_c^2, x_2 = V_F^2/V_c^2"), system(
-            (LD / g * V_c**2 / 2 * sp.log((1 - V_F**2 / V_c**2) / (1 - V_E**2 / V_c**2)), R_f),
-        )),
-        Step("range-at-rest", Neglect({V_F: 0}, ENDS_AT_REST), system(
-            (-LD / g * V_c**2 / 2 * sp.log(1 - V_E**2 / V_c**2), R_f),
-        )),
-        Step("range-ratio", Substitute({g: V_c**2 / R_e, R_f: R}, SURFACE_ORBIT.statement), system(
-            (-LD * R_e / 2 * sp.log(1 - V_E**2 / V_c**2), R),
-        )),
-        Step("range-ratio-divided", Divide(R_e), system(
-            (R / R_e, -LD / 2 * sp.log(1 - V_E**2 / V_c**2)),
-        )),
-        Step("lift-to-drag-needed", Solve(LD), system(
-            (LD, -2 * R / R_e / sp.log(1 - V_E**2 / V_c**2)),
-        )),
+        Step(
+            "equilibrium-lift",
+            Solve(L, on=1),
+            system((L, m * g * (1 - V**2 / V_c**2))),
+            source="glide",
+        ),
+        Step(
+            "slope",
+            Substitute({L: m * g * (1 - V**2 / V_c**2)}, "equilibrium glide, eq. (2)"),
+            system((V * d(V) / d(s), -g * (1 - V**2 / V_c**2) / LD)),
+            source="per-distance-divided",
+        ),
+        Step(
+            "slope-divided", Divide(V), system((d(V) / d(s), -g * (1 - V**2 / V_c**2) / (LD * V)))
+        ),
+        Step(
+            "separated",
+            Multiply(V * d(s)),
+            system((V * d(V), -g * (1 - V**2 / V_c**2) * d(s) / LD)),
+        ),
+        Step(
+            "in-x",
+            ChangeVariable(V, x, V_c * sp.sqrt(x)),
+            system(
+                (V_c**2 / 2 * d(x), -g * (1 - x) * d(s) / LD),
+            ),
+        ),
+        Step(
+            "ds",
+            Multiply(-LD / (g * (1 - x))),
+            system(
+                (-LD / g * V_c**2 / 2 / (1 - x) * d(x), d(s)),
+            ),
+        ),
+        Step(
+            "range-integral",
+            Integrate((x, x_1, x_2), (s, 0, R_f)),
+            system(
+                (LD / g * V_c**2 / 2 * sp.log((1 - x_2) / (1 - x_1)), R_f),
+            ),
+        ),
+        Step(
+            "range-velocities",
+            Substitute(
+                {x_1: V_E**2 / V_c**2, x_2: V_F**2 / V_c**2}, "x_1 = V_E^2/V_c^2, x_2 = V_F^2/V_c^2"
+            ),
+            system(
+                (LD / g * V_c**2 / 2 * sp.log((1 - V_F**2 / V_c**2) / (1 - V_E**2 / V_c**2)), R_f),
+            ),
+        ),
+        Step(
+            "range-at-rest",
+            Neglect({V_F: 0}, ENDS_AT_REST),
+            system(
+                (-LD / g * V_c**2 / 2 * sp.log(1 - V_E**2 / V_c**2), R_f),
+            ),
+        ),
+        Step(
+            "range-ratio",
+            Substitute({g: V_c**2 / R_e, R_f: R}, SURFACE_ORBIT.statement),
+            system(
+                (-LD * R_e / 2 * sp.log(1 - V_E**2 / V_c**2), R),
+            ),
+        ),
+        Step(
+            "range-ratio-divided",
+            Divide(R_e),
+            system(
+                (R / R_e, -LD / 2 * sp.log(1 - V_E**2 / V_c**2)),
+            ),
+        ),
+        Step(
+            "lift-to-drag-needed",
+            Solve(LD),
+            system(
+                (LD, -2 * R / R_e / sp.log(1 - V_E**2 / V_c**2)),
+            ),
+        ),
     ),
 )
 
@@ -109,17 +178,24 @@ FORMULAS = {
     "range_ratio": Formula("range_ratio", sp.Symbol("R/R_e"), R / R_e, "1", "gliding/range-ratio"),
     # Eq. (12) doubles the quoted R/R_e of eq. (11).
     "minus_two_range_ratio": Formula(
-        "minus_two_range_ratio", sp.Symbol("-2R/R_e"), -2 * sp.Symbol("R_over_R_e", positive=True),
-        "1", "gliding/lift-to-drag-needed",
+        "minus_two_range_ratio",
+        sp.Symbol("-2R/R_e"),
+        -2 * sp.Symbol("R_over_R_e", positive=True),
+        "1",
+        "gliding/lift-to-drag-needed",
     ),
     "velocity_ratio_squared": Formula(
         "velocity_ratio_squared", sp.Symbol("V_E^2/V_c^2"), v**2, "1", "gliding/range-velocities"
     ),
     # Eq. (12) substitutes -2R/R_e = k and V_E^2/V_c^2 = x into the solved range formula.
     "lift_to_drag_needed": Formula(
-        "lift_to_drag_needed", LD,
-        glide.step("lift-to-drag-needed").result[0].rhs.subs({R: -k * R_e / 2, V_E: sp.sqrt(x) * V_c}),
-        "1", "gliding/lift-to-drag-needed",
+        "lift_to_drag_needed",
+        LD,
+        glide.step("lift-to-drag-needed")
+        .result[0]
+        .rhs.subs({R: -k * R_e / 2, V_E: sp.sqrt(x) * V_c}),
+        "1",
+        "gliding/lift-to-drag-needed",
     ),
 }
 

@@ -44,33 +44,69 @@ chute = Derivation(
     title="Parachute radius for a given descent velocity",
     assumptions=(STEADY, CAPSULE_DRAG, CIRCULAR),
     steps=(
-        Step("equilibrium", Given("vertical equilibrium of a steady descent"), system(
-            (D_p + D_EV, m * g),
-        ), note="eq. (13)"),
-        Step("drag-law", Substitute({D_p: _drag(S_p, C_Dp), D_EV: _drag(S_EV, C_DEV)},
-                                    "D = 1/2 rho V^2 S C_D"), system(
-            (sp.Rational(1, 2) * rho * V**2 * (S_p * C_Dp + S_EV * C_DEV), m * g),
-        ), note="eq. (14)"),
-        Step("impact-velocity", Solve(V**2), system(
-            (V**2, 2 * m * g / rho / (S_p * C_Dp + S_EV * C_DEV)),
-        ), note="eq. (15)"),
-        Step("parachute-only", Neglect({S_EV * C_DEV: 0}, CAPSULE_DRAG), system(
-            (sp.Rational(1, 2) * rho * V**2 * S_p * C_Dp, m * g),
-        ), source="drag-law", note="eq. (16)"),
+        Step(
+            "equilibrium",
+            Given("vertical equilibrium of a steady descent"),
+            system(
+                (D_p + D_EV, m * g),
+            ),
+            note="eq. (13)",
+        ),
+        Step(
+            "drag-law",
+            Substitute({D_p: _drag(S_p, C_Dp), D_EV: _drag(S_EV, C_DEV)}, "D = 1/2 rho V^2 S C_D"),
+            system(
+                (sp.Rational(1, 2) * rho * V**2 * (S_p * C_Dp + S_EV * C_DEV), m * g),
+            ),
+            note="eq. (14)",
+        ),
+        Step(
+            "impact-velocity",
+            Solve(V**2),
+            system(
+                (V**2, 2 * m * g / rho / (S_p * C_Dp + S_EV * C_DEV)),
+            ),
+            note="eq. (15)",
+        ),
+        Step(
+            "parachute-only",
+            Neglect({S_EV * C_DEV: 0}, CAPSULE_DRAG),
+            system(
+                (sp.Rational(1, 2) * rho * V**2 * S_p * C_Dp, m * g),
+            ),
+            source="drag-law",
+            note="eq. (16)",
+        ),
         Step("area", Solve(S_p), system((S_p, 2 * m * g / (rho * V**2 * C_Dp))), note="eq. (17)"),
-        Step("circular", Substitute({S_p: sp.pi * R_p**2}, CIRCULAR.statement), system(
-            (sp.pi * R_p**2, 2 * m * g / (rho * V**2 * C_Dp)),
-        )),
-        Step("radius", Solve(R_p), system(
-            (R_p, sp.sqrt(2 * m * g / (rho * V**2 * C_Dp * sp.pi))),
-        ), note="eq. (18), first form"),
-        Step("radius-constant",
-             Given("definition of K, the velocity-independent factor of eq. (18)"),
-             system((K, sp.sqrt(_K_SQUARED)))),
-        Step("radius-over-velocity", Substitute({m: K**2 * rho * C_Dp * sp.pi / (2 * g)},
-                                                "K^2 = 2 m g/(rho C_Dp pi)"), system(
-            (R_p, K / V),
-        ), source="radius", note="eq. (18), second form; the document quotes K = 45.16 m^2/s"),
+        Step(
+            "circular",
+            Substitute({S_p: sp.pi * R_p**2}, CIRCULAR.statement),
+            system(
+                (sp.pi * R_p**2, 2 * m * g / (rho * V**2 * C_Dp)),
+            ),
+        ),
+        Step(
+            "radius",
+            Solve(R_p),
+            system(
+                (R_p, sp.sqrt(2 * m * g / (rho * V**2 * C_Dp * sp.pi))),
+            ),
+            note="eq. (18), first form",
+        ),
+        Step(
+            "radius-constant",
+            Given("definition of K, the velocity-independent factor of eq. (18)"),
+            system((K, sp.sqrt(_K_SQUARED))),
+        ),
+        Step(
+            "radius-over-velocity",
+            Substitute({m: K**2 * rho * C_Dp * sp.pi / (2 * g)}, "K^2 = 2 m g/(rho C_Dp pi)"),
+            system(
+                (R_p, K / V),
+            ),
+            source="radius",
+            note="eq. (18), second form; the document quotes K = 45.16 m^2/s",
+        ),
     ),
 )
 

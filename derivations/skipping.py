@@ -72,82 +72,189 @@ skip = Derivation(
     steps=(
         eom.start(),
         Step("skip", Neglect({g: 0}, NO_WEIGHT), _SKIP, note="eq. (20)"),
-        Step("ratio", DivideEquations(0, 1), system(
-            (d(V) / d(t) / (V * d(gamma) / d(t)), -D / L),
-        ), note="eq. (21)"),
+        Step(
+            "ratio",
+            DivideEquations(0, 1),
+            system(
+                (d(V) / d(t) / (V * d(gamma) / d(t)), -D / L),
+            ),
+            note="eq. (21)",
+        ),
         Step("slope", Multiply(V), system((d(V) / d(gamma), -V * D / L)), note="eq. (22)"),
-        Step("lift-over-drag", Substitute(DEFINITIONS, "LD = L/D"), system(
-            (d(V) / d(gamma), -V / LD),
-        )),
+        Step(
+            "lift-over-drag",
+            Substitute(DEFINITIONS, "LD = L/D"),
+            system(
+                (d(V) / d(gamma), -V / LD),
+            ),
+        ),
         Step("separated", Separate(V, gamma), system((d(V) / V, -d(gamma) / LD)), note="eq. (23)"),
-        Step("velocity-integral", Integrate((V, V_E, V), (gamma, gamma_E, gamma)), system(
-            (sp.log(V / V_E), -(gamma - gamma_E) / LD),
-        ), note="eq. (24), second line"),
-        Step("velocity-law", Solve(V), system(
-            (V / V_E, sp.exp(-(gamma - gamma_E) / LD)),
-        ), note="eq. (24), third line"),
-        Step("chain-rule", Given("chain rule"), system(
-            (d(gamma) / d(t), d(gamma) / d(p) * d(p) / d(h) * d(h) / d(t)),
-        ), note="eq. (25)"),
+        Step(
+            "velocity-integral",
+            Integrate((V, V_E, V), (gamma, gamma_E, gamma)),
+            system(
+                (sp.log(V / V_E), -(gamma - gamma_E) / LD),
+            ),
+            note="eq. (24), second line",
+        ),
+        Step(
+            "velocity-law",
+            Solve(V),
+            system(
+                (V / V_E, sp.exp(-(gamma - gamma_E) / LD)),
+            ),
+            note="eq. (24), third line",
+        ),
+        Step(
+            "chain-rule",
+            Given("chain rule"),
+            system(
+                (d(gamma) / d(t), d(gamma) / d(p) * d(p) / d(h) * d(h) / d(t)),
+            ),
+            note="eq. (25)",
+        ),
         Step("hydrostatic", Given("hydrostatic equilibrium"), system((d(p) / d(h), -rho * g))),
-        Step("pressure-rate", Multiply(d(p) / (m * V * d(gamma)), on=1), system(
-            (d(p) / d(t), L / (m * V) * d(p) / d(gamma)),
-        ), source="skip", note="eq. (26), first line, from the second equation of (20)"),
-        Step("per-altitude", Substitute({d(t): d(h) / (V * sp.sin(gamma))}, "dh/dt = V sin(gamma)"),
-             system((V * sp.sin(gamma) * d(p) / d(h), L / (m * V) * d(p) / d(gamma)))),
-        Step("per-pressure", Substitute({d(h): -d(p) / (rho * g)}, "dp/dh = -rho g"), system(
-            (-rho * g * V * sp.sin(gamma), L / (m * V) * d(p) / d(gamma)),
-        )),
-        Step("per-pressure-divided", Divide(-rho * g), system(
-            (-L / (rho * g * m * V) * d(p) / d(gamma), V * sp.sin(gamma)),
-        ), note="eq. (26), second line; the document's 'q' is g"),
-        Step("angle-separated", Separate(gamma, p), system(
-            (sp.sin(gamma) * d(gamma), -L / (rho * g * m) / V**2 * d(p)),
-        ), note="eq. (27), first line"),
-        Step("lift-law", Substitute({L: _LIFT_LAW}, "L = 1/2 rho C_L V^2 S"), system(
-            (sp.sin(gamma) * d(gamma), -_LIFT_LAW / (rho * g * m) / V**2 * d(p)),
-        ), note="eq. (27), second line"),
-        Step("weight", Substitute({m: W / g}, "W = m g"), system(
-            (sp.sin(gamma) * d(gamma), -C_L * S_ref / (2 * W) * d(p)),
-        ), note="eq. (27), third line; the document keeps a factor rho that cancels"),
-        Step("angle-integral", Integrate((gamma, gamma_E, gamma), (p, p_E, p)), system(
-            (sp.cos(gamma) - sp.cos(gamma_E), C_L * S_ref / (2 * W) * (p - p_E)),
-        ), note="eq. (28)"),
-        Step("density",
-             Substitute({p: g * rho / beta, p_E: g * rho_E / beta}, ISOTHERMAL.statement),
-             system((sp.cos(gamma) - sp.cos(gamma_E),
-                     C_L * S_ref / (2 * W) * g / beta * (rho - rho_E)))),
-        Step("angle-law", Neglect({rho_E: 0}, EMPTY_TOP), system(
-            (sp.cos(gamma) - sp.cos(gamma_E), g / (2 * beta) * rho / ((W / S_ref) / C_L)),
-        ), note="eq. (29)"),
-        Step("lowest-point", Substitute({gamma: 0}, "dh/dt = V sin(gamma) = 0 at the lowest point"),
-             system((1 - sp.cos(gamma_E), g / (2 * beta) * rho / ((W / S_ref) / C_L))),
-             note="eq. (32)"),
-        Step("pull-up-named", Substitute({rho: rho_p}, "rho_p is the density at the lowest point"),
-             system((1 - sp.cos(gamma_E), g / (2 * beta) * rho_p / ((W / S_ref) / C_L)))),
-        Step("pull-up-solved", Solve(rho_p), system(
-            (rho_p, (1 - sp.cos(gamma_E)) * 2 * beta / g * (W / S_ref) / C_L),
-        )),
-        Step("pull-up-density", Substitute({sp.cos(gamma_E): 1 - 2 * sp.sin(gamma_E / 2) ** 2},
-                                           "1 - cos(gamma_E) = 2 sin^2(gamma_E/2)"), system(
-            (rho_p, sp.sin(gamma_E / 2) ** 2 * 4 * beta / g * (W / S_ref) / C_L),
-        ), note="eq. (33): 2 sin^2(gamma_E/2) 2beta/g (W/S)/C_L "
-                "= sin^2(gamma_E/2) 4beta/g (W/S)/C_L"),
-        Step("exponential-atmosphere",
-             Given("isothermal exponential atmosphere, beta = 1/H"), system(
-            (rho, rho_0 * sp.exp(-beta * h)),
-            (beta, 1 / H),
-        ), note="eq. (34)"),
-        Step("scale-height", Substitute({beta: 1 / H}, "beta = 1/H", on=0), system(
-            (rho, rho_0 * sp.exp(-h / H)),
-        ), note="eq. (34), second form"),
-        Step("at-pull-up", Substitute({rho: rho_p, h: h_p}, "at the lowest point"), system(
-            (rho_p, rho_0 * sp.exp(-h_p / H)),
-        )),
-        Step("pull-up-altitude", Solve(h_p), system((h_p, -H * sp.log(rho_p / rho_0))),
-             note="eq. (35)"),
-        Step("horizontal-velocity", Given("kinematics: the horizontal velocity is V cos(gamma)"),
-             system((V_h, V * sp.cos(gamma)))),
+        Step(
+            "pressure-rate",
+            Multiply(d(p) / (m * V * d(gamma)), on=1),
+            system(
+                (d(p) / d(t), L / (m * V) * d(p) / d(gamma)),
+            ),
+            source="skip",
+            note="eq. (26), first line, from the second equation of (20)",
+        ),
+        Step(
+            "per-altitude",
+            Substitute({d(t): d(h) / (V * sp.sin(gamma))}, "dh/dt = V sin(gamma)"),
+            system((V * sp.sin(gamma) * d(p) / d(h), L / (m * V) * d(p) / d(gamma))),
+        ),
+        Step(
+            "per-pressure",
+            Substitute({d(h): -d(p) / (rho * g)}, "dp/dh = -rho g"),
+            system(
+                (-rho * g * V * sp.sin(gamma), L / (m * V) * d(p) / d(gamma)),
+            ),
+        ),
+        Step(
+            "per-pressure-divided",
+            Divide(-rho * g),
+            system(
+                (-L / (rho * g * m * V) * d(p) / d(gamma), V * sp.sin(gamma)),
+            ),
+            note="eq. (26), second line; the document's 'q' is g",
+        ),
+        Step(
+            "angle-separated",
+            Separate(gamma, p),
+            system(
+                (sp.sin(gamma) * d(gamma), -L / (rho * g * m) / V**2 * d(p)),
+            ),
+            note="eq. (27), first line",
+        ),
+        Step(
+            "lift-law",
+            Substitute({L: _LIFT_LAW}, "L = 1/2 rho C_L V^2 S"),
+            system(
+                (sp.sin(gamma) * d(gamma), -_LIFT_LAW / (rho * g * m) / V**2 * d(p)),
+            ),
+            note="eq. (27), second line",
+        ),
+        Step(
+            "weight",
+            Substitute({m: W / g}, "W = m g"),
+            system(
+                (sp.sin(gamma) * d(gamma), -C_L * S_ref / (2 * W) * d(p)),
+            ),
+            note="eq. (27), third line; the document keeps a factor rho that cancels",
+        ),
+        Step(
+            "angle-integral",
+            Integrate((gamma, gamma_E, gamma), (p, p_E, p)),
+            system(
+                (sp.cos(gamma) - sp.cos(gamma_E), C_L * S_ref / (2 * W) * (p - p_E)),
+            ),
+            note="eq. (28)",
+        ),
+        Step(
+            "density",
+            Substitute({p: g * rho / beta, p_E: g * rho_E / beta}, ISOTHERMAL.statement),
+            system(
+                (sp.cos(gamma) - sp.cos(gamma_E), C_L * S_ref / (2 * W) * g / beta * (rho - rho_E))
+            ),
+        ),
+        Step(
+            "angle-law",
+            Neglect({rho_E: 0}, EMPTY_TOP),
+            system(
+                (sp.cos(gamma) - sp.cos(gamma_E), g / (2 * beta) * rho / ((W / S_ref) / C_L)),
+            ),
+            note="eq. (29)",
+        ),
+        Step(
+            "lowest-point",
+            Substitute({gamma: 0}, "dh/dt = V sin(gamma) = 0 at the lowest point"),
+            system((1 - sp.cos(gamma_E), g / (2 * beta) * rho / ((W / S_ref) / C_L))),
+            note="eq. (32)",
+        ),
+        Step(
+            "pull-up-named",
+            Substitute({rho: rho_p}, "rho_p is the density at the lowest point"),
+            system((1 - sp.cos(gamma_E), g / (2 * beta) * rho_p / ((W / S_ref) / C_L))),
+        ),
+        Step(
+            "pull-up-solved",
+            Solve(rho_p),
+            system(
+                (rho_p, (1 - sp.cos(gamma_E)) * 2 * beta / g * (W / S_ref) / C_L),
+            ),
+        ),
+        Step(
+            "pull-up-density",
+            Substitute(
+                {sp.cos(gamma_E): 1 - 2 * sp.sin(gamma_E / 2) ** 2},
+                "1 - cos(gamma_E) = 2 sin^2(gamma_E/2)",
+            ),
+            system(
+                (rho_p, sp.sin(gamma_E / 2) ** 2 * 4 * beta / g * (W / S_ref) / C_L),
+            ),
+            note="eq. (33): 2 sin^2(gamma_E/2) 2beta/g (W/S)/C_L "
+            "= sin^2(gamma_E/2) 4beta/g (W/S)/C_L",
+        ),
+        Step(
+            "exponential-atmosphere",
+            Given("isothermal exponential atmosphere, beta = 1/H"),
+            system(
+                (rho, rho_0 * sp.exp(-beta * h)),
+                (beta, 1 / H),
+            ),
+            note="eq. (34)",
+        ),
+        Step(
+            "scale-height",
+            Substitute({beta: 1 / H}, "beta = 1/H", on=0),
+            system(
+                (rho, rho_0 * sp.exp(-h / H)),
+            ),
+            note="eq. (34), second form",
+        ),
+        Step(
+            "at-pull-up",
+            Substitute({rho: rho_p, h: h_p}, "at the lowest point"),
+            system(
+                (rho_p, rho_0 * sp.exp(-h_p / H)),
+            ),
+        ),
+        Step(
+            "pull-up-altitude",
+            Solve(h_p),
+            system((h_p, -H * sp.log(rho_p / rho_0))),
+            note="eq. (35)",
+        ),
+        Step(
+            "horizontal-velocity",
+            Given("kinematics: the horizontal velocity is V cos(gamma)"),
+            system((V_h, V * sp.cos(gamma))),
+        ),
     ),
 )
 
@@ -161,14 +268,19 @@ FORMULAS = {
         "horizontal_velocity", skip, "horizontal-velocity", "m/s"
     ),
     "cosine": Formula(
-        "cosine", sp.Symbol("cos(gamma)"), sp.simplify(_HORIZONTAL / V), "1",
+        "cosine",
+        sp.Symbol("cos(gamma)"),
+        sp.simplify(_HORIZONTAL / V),
+        "1",
         "skipping/horizontal-velocity",
     ),
     # The document multiplies by the rounded cosine it quotes (4737 * 0.966), so the
     # check takes that cosine, with its interval, as the argument.
     "horizontal_velocity_from_cosine": Formula(
-        "horizontal_velocity_from_cosine", V_h,
-        _HORIZONTAL.subs(sp.cos(gamma), sp.Symbol("cos_gamma", positive=True)), "m/s",
+        "horizontal_velocity_from_cosine",
+        V_h,
+        _HORIZONTAL.subs(sp.cos(gamma), sp.Symbol("cos_gamma", positive=True)),
+        "m/s",
         "skipping/horizontal-velocity",
     ),
     "pull_up_density": Formula.from_step("pull_up_density", skip, "pull-up-density", "kg/m^3"),

@@ -33,19 +33,26 @@ def test_number_without_unit(write_doc, registry) -> None:  # type: ignore[no-un
 
 
 def test_undeclared_input(write_doc, registry) -> None:  # type: ignore[no-untyped-def]
-    body = "It is 6157m/s.\n\n```{number} 6157m/s\n:id: v\n:formula: skipping.velocity\n:with: V_E=V_entry\n```\n"
+    body = (
+        "It is 6157m/s.\n\n```{number} 6157m/s\n:id: v\n"
+        ":formula: skipping.velocity\n:with: V_E=V_entry\n```\n"
+    )
     error = _error(write_doc, registry, body)
     assert "undeclared input 'V_entry'" in error.message
 
 
 def test_number_not_in_the_text(write_doc, registry) -> None:  # type: ignore[no-untyped-def]
-    error = _error(write_doc, registry, "It is 6157m/s.\n\n```{number} 6158m/s\n:id: v\n:unchecked: x\n```\n")
+    error = _error(
+        write_doc, registry, "It is 6157m/s.\n\n```{number} 6158m/s\n:id: v\n:unchecked: x\n```\n"
+    )
     assert "does not occur in the block before it" in error.message
 
 
 def test_parser_artefact_cannot_be_declared(tmp_path: Path, registry) -> None:  # type: ignore[no-untyped-def]
     path = tmp_path / "bad.md"
-    path.write_text(HEADER.replace("t | t | s | var | time", "d | t | s | var | time"), encoding="utf-8")
+    path.write_text(
+        HEADER.replace("t | t | s | var | time", "d | t | s | var | time"), encoding="utf-8"
+    )
     with pytest.raises(DocumentError, match="parser artefact"):
         read_document(path, registry.vocabulary)
 
@@ -64,7 +71,10 @@ def test_cli_exit_2_and_nothing_written(write_doc, tmp_path: Path, capsys) -> No
 
 
 def test_a_quoted_number_needs_a_directive(write_doc, registry) -> None:  # type: ignore[no-untyped-def]
-    body = "The speed is 6157 m/s,\nthen 4737 m/s.\n\n```{number} 6157 m/s\n:id: v\n:unchecked: x\n```\n"
+    body = (
+        "The speed is 6157 m/s,\nthen 4737 m/s.\n\n"
+        "```{number} 6157 m/s\n:id: v\n:unchecked: x\n```\n"
+    )
     error = _error(write_doc, registry, body)
     assert error.line == HEADER.count("\n") + 2
     assert error.message.startswith("4737 is quoted without a {number} directive after its block")
@@ -79,9 +89,9 @@ def test_a_number_in_an_equation_needs_a_directive(write_doc, registry) -> None:
 @pytest.mark.parametrize(
     "text",
     [
-        "See eq. (10.32[1]) and (28).",          # labels of equations
-        "1. first\n2. second",                  # list markers
-        "With $V^2$ and $2 g$ it follows.",     # single digits
+        "See eq. (10.32[1]) and (28).",  # labels of equations
+        "1. first\n2. second",  # list markers
+        "With $V^2$ and $2 g$ it follows.",  # single digits
         "Read https://example.org/2013/04/18.",  # addresses
     ],
 )
@@ -90,4 +100,7 @@ def test_what_is_not_a_quoted_number(write_doc, registry, text: str) -> None:  #
 
 
 def test_the_reference_list_quotes_no_numbers(write_doc, registry) -> None:  # type: ignore[no-untyped-def]
-    read_document(write_doc("# References {#references}\n\n[1] A. Author, page 15, 2019-04-27.\n"), registry.vocabulary)
+    read_document(
+        write_doc("# References {#references}\n\n[1] A. Author, page 15, 2019-04-27.\n"),
+        registry.vocabulary,
+    )

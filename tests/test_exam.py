@@ -47,10 +47,13 @@ def test_every_numbered_equation_line_by_line(result) -> None:  # type: ignore[n
     assert {("(8)", 1), ("(8)", 2), ("(8)", 3)} <= lines
 
 
-@pytest.mark.parametrize(("id", "corrected"), [
-    ("answer-range-ratio", "0.9407"),   # 6000/6378.137
-    ("answer-ld-needed", "1.841"),      # -(-1.881)/ln(0.36); the document multiplied
-])
+@pytest.mark.parametrize(
+    ("id", "corrected"),
+    [
+        ("answer-range-ratio", "0.9407"),  # 6000/6378.137
+        ("answer-ld-needed", "1.841"),  # -(-1.881)/ln(0.36); the document multiplied
+    ],
+)
 def test_errata_carry_the_recomputed_value(result, id: str, corrected: str) -> None:  # type: ignore[no-untyped-def]
     _, data = result
     check = next(c for c in data["checks"] if c["id"] == id)
@@ -58,7 +61,9 @@ def test_errata_carry_the_recomputed_value(result, id: str, corrected: str) -> N
     assert check["corrected"] == corrected
 
 
-@pytest.mark.parametrize("id", ["equation-2-2-1", "equation-10-1-1", "equation-11-1-1", "equation-12-1-1"])
+@pytest.mark.parametrize(
+    "id", ["equation-2-2-1", "equation-10-1-1", "equation-11-1-1", "equation-12-1-1"]
+)
 def test_equation_errata(result, id: str) -> None:  # type: ignore[no-untyped-def]
     _, data = result
     check = next(c for c in data["checks"] if c["id"] == id)

@@ -45,8 +45,13 @@ def test_undeclared_symbol_shows(table) -> None:  # type: ignore[no-untyped-def]
 
 
 def test_quantity_and_rounded_number(table) -> None:  # type: ignore[no-untyped-def]
-    reading = read_equation(r"V = 8000 \cdot \exp\left(-\frac{(0 - -0.262rad)}{1}\right) = 6157m/s", table)
-    assert [(q.number.text, q.unit.text) for q in reading.quantities] == [("0.262", "rad"), ("6157", "m/s")]
+    reading = read_equation(
+        r"V = 8000 \cdot \exp\left(-\frac{(0 - -0.262rad)}{1}\right) = 6157m/s", table
+    )
+    assert [(q.number.text, q.unit.text) for q in reading.quantities] == [
+        ("0.262", "rad"),
+        ("6157", "m/s"),
+    ]
     assert reading.pairs()[1][1] == 6157
     assert reading.dimension_error is None
 

@@ -54,7 +54,15 @@ def _run(task: tuple[int, str]) -> list[tuple[int, list[Check]]]:
 
 
 def default_jobs() -> int:
-    return max(1, min(4, len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1))
+    return max(
+        1,
+        min(
+            4,
+            len(os.sched_getaffinity(0))
+            if hasattr(os, "sched_getaffinity")
+            else os.cpu_count() or 1,
+        ),
+    )
 
 
 def check_all(
@@ -86,6 +94,8 @@ def check_all(
         merged[exam].extend(result)
     return Checked(
         steps=results[0][0][1],
-        exams={exams[i].id: [c for _, checks in sorted(parts, key=lambda p: p[0]) for c in checks]
-               for i, parts in merged.items()},
+        exams={
+            exams[i].id: [c for _, checks in sorted(parts, key=lambda p: p[0]) for c in checks]
+            for i, parts in merged.items()
+        },
     )

@@ -334,7 +334,11 @@ class Derivation:
             return True, f"given: {step.operation.source}"
         produced = step.operation.apply(self.input_of(index))
         if len(produced) != len(step.result):
-            return False, f"the operation gives {len(produced)} equations, the step states {len(step.result)}"
+            return (
+                False,
+                f"the operation gives {len(produced)} equations, "
+                f"the step states {len(step.result)}",
+            )
         for number, (got, stated) in enumerate(zip(produced, step.result, strict=True), 1):
             if not equivalent(got, stated, limit):
                 return False, (
@@ -365,7 +369,12 @@ class Formula:
 
     @classmethod
     def from_step(
-        cls, name: str, derivation: Derivation, step: str, unit: str, line: int = 0,
+        cls,
+        name: str,
+        derivation: Derivation,
+        step: str,
+        unit: str,
+        line: int = 0,
         solve_for: sp.Symbol | None = None,
     ) -> Formula:
         """The formula a step states: its line ``line``, solved for ``solve_for``."""
@@ -400,4 +409,3 @@ def system(*equations: sp.Eq | tuple[sp.Expr, sp.Expr]) -> Equations:
         lhs, rhs = (eq.lhs, eq.rhs) if isinstance(eq, sp.Eq) else eq
         out.append(_eq(lhs, rhs))
     return tuple(out)
-

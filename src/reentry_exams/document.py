@@ -14,7 +14,6 @@ from pathlib import Path
 from markdown_it import MarkdownIt
 
 from .errors import DocumentError
-from .quoted import unaccounted_numbers
 from .model import (
     Block,
     ClaimBlock,
@@ -30,6 +29,7 @@ from .model import (
     Prose,
 )
 from .numbers import Number, NumberError
+from .quoted import unaccounted_numbers
 from .reading import forbidden
 from .symbols import SymbolEntry, SymbolTable
 from .units import Unit, UnitError, parse_unit
@@ -44,10 +44,12 @@ _OPTIONS: dict[str, frozenset[str]] = {
     "exam": frozenset({"course", "source", "date", "title", "authors"}),
     "symbols": frozenset(),
     "inputs": frozenset(),
-    "number": frozenset({"id", "unit", "formula", "with", "input", "same-as", "unchecked", "erratum"}),
+    "number": frozenset(
+        {"id", "unit", "formula", "with", "input", "same-as", "unchecked", "erratum"}
+    ),
     "claim": frozenset({"answer", "test", "unchecked", "erratum"}),
     "missing": frozenset(),
-    "figure": frozenset({"missing", "caption"}),
+    "figure": frozenset({"missing", "caption", "plot", "with"}),
 }
 
 
@@ -72,22 +74,28 @@ class _Reader:
 
     # -- directives -----------------------------------------------------------------
 
-    def options(self, name: str, first: int, body: list[str]) -> tuple[dict[str, tuple[str, int]], list[tuple[str, int]]]:
+    def options(
+        self, name: str, first: int, body: list[str]
+    ) -> tuple[dict[str, tuple[str, int]], list[tuple[str, int]]]:
         options: dict[str, tuple[str, int]] = {}
         index = 0
         while index < len(body) and (match := _OPTION.match(body[index])):
             key = match["key"]
             allowed = _OPTIONS.get(name)
-            if allowed is not None and key not in allowed and not (name == "equation"):
+            if allowed is not None and key not in allowed and name != "equation":
                 expected = ", ".join(sorted(allowed)) or "no options"
-                raise self.error(first + index, f"unknown option :{key}: for {{{name}}} (expected {expected})")
+                raise self.error(
+                    first + index, f"unknown option :{key}: for {{{name}}} (expected {expected})"
+                )
             options[key] = (match["value"].strip(), first + index)
             index += 1
         rest = [(text, first + index + offset) for offset, text in enumerate(body[index:])]
         return options, rest
 
     def directive(self, name: str, argument: str, line: int, body: list[str]) -> None:
-        handlers: dict[str, Callable[[str, int, dict[str, tuple[str, int]], list[tuple[str, int]]], None]] = {
+        handlers: dict[
+            str, Callable[[str, int, dict[str, tuple[str, int]], list[tuple[str, int]]], None]
+        ] = {
             "exam": self.exam,
             "symbols": self.symbol_rows,
             "inputs": self.input_rows,
@@ -103,7 +111,13 @@ class _Reader:
         options, rest = self.options(name, line + 1, body)
         handlers[name](argument, line, options, rest)
 
-    def exam(self, argument: str, line: int, options: dict[str, tuple[str, int]], rest: list[tuple[str, int]]) -> None:
+    def exam(
+        self,
+        argument: str,
+        line: int,
+        options: dict[str, tuple[str, int]],
+        rest: list[tuple[str, int]],
+    ) -> None:
         for key in ("course", "date"):
             if key not in options:
                 raise self.error(line, f"{{exam}} needs :{key}:")
@@ -115,7 +129,13 @@ class _Reader:
         except UnitError as error:
             raise self.error(line, str(error)) from error
 
-    def symbol_rows(self, argument: str, line: int, options: dict[str, tuple[str, int]], rest: list[tuple[str, int]]) -> None:
+    def symbol_rows(
+        self,
+        argument: str,
+        line: int,
+        options: dict[str, tuple[str, int]],
+        rest: list[tuple[str, int]],
+    ) -> None:
         for text, row in rest:
             if not text.strip():
                 continue
@@ -126,11 +146,15 @@ class _Reader:
             if forbidden(latex):
                 raise self.error(row, f"{latex!r} is a parser artefact and cannot be declared")
             if name not in self.vocabulary:
-                raise self.error(row, f"unknown symbol name {name!r} (not in derivations/symbols.py)")
+                raise self.error(
+                    row, f"unknown symbol name {name!r} (not in derivations/symbols.py)"
+                )
             if not unit:
                 raise self.error(row, f"symbol {latex!r} has no unit (write 1 for a pure number)")
             vary = () if depends in ("-", "") else tuple(d.strip() for d in depends.split(","))
-            entry = SymbolEntry(latex, self.vocabulary[name], meaning, self.unit(unit, row), vary, row)  # type: ignore[arg-type]
+            entry = SymbolEntry(
+                latex, self.vocabulary[name], meaning, self.unit(unit, row), vary, row
+            )
             if any(e.latex == latex for e in self.symbols):
                 raise self.error(row, f"symbol {latex!r} is declared twice")
             self.symbols.append(entry)
@@ -145,7 +169,13 @@ class _Reader:
             raise self.error(line, str(error)) from error
         return number, self.unit(match["unit"] or "1", line)
 
-    def input_rows(self, argument: str, line: int, options: dict[str, tuple[str, int]], rest: list[tuple[str, int]]) -> None:
+    def input_rows(
+        self,
+        argument: str,
+        line: int,
+        options: dict[str, tuple[str, int]],
+        rest: list[tuple[str, int]],
+    ) -> None:
         for text, row in rest:
             if not text.strip():
                 continue
@@ -158,32 +188,59 @@ class _Reader:
             if match := re.fullmatch(r"rounded\((?P<of>.+)\)", kind):
                 rounds, kind = self.quantity(match["of"], row), "rounded"
             if kind not in ("exact", "rounded", "assumed"):
-                raise self.error(row, f"input kind {kind!r}: expected exact, rounded(<value unit>) or assumed")
+                raise self.error(
+                    row, f"input kind {kind!r}: expected exact, rounded(<value unit>) or assumed"
+                )
             if not provenance:
                 raise self.error(row, f"input {name!r} needs its provenance")
             self.inputs.append(Input(name, number, unit, kind, rounds, provenance, self.at(row)))
 
-    def equation(self, argument: str, line: int, options: dict[str, tuple[str, int]], rest: list[tuple[str, int]]) -> None:
+    def equation(
+        self,
+        argument: str,
+        line: int,
+        options: dict[str, tuple[str, int]],
+        rest: list[tuple[str, int]],
+    ) -> None:
         label = argument.strip()
         if not re.fullmatch(r"\(.+\)", label):
-            raise self.error(line, f"an equation needs its number in parentheses, e.g. (8), got {label!r}")
+            raise self.error(
+                line, f"an equation needs its number in parentheses, e.g. (8), got {label!r}"
+            )
         body = [(text, row) for text, row in rest if text.strip()]
         cite = options.pop("cite", (None, 0))[0]
         lines = []
         for number, (latex, row) in enumerate(body, 1):
             binding, _ = options.pop(str(number), ("", 0))
             if not binding:
-                raise self.error(row, f"line {number} of {label} has no :{number}: option saying what it is checked against")
+                raise self.error(
+                    row,
+                    f"line {number} of {label} has no :{number}: option "
+                    "saying what it is checked against",
+                )
             corrections: dict[int, str] = {}
             errata: dict[int, str] = {}
-            for key in [k for k in options if k.startswith((f"correct-{number}-", f"erratum-{number}-"))]:
+            for key in [
+                k for k in options if k.startswith((f"correct-{number}-", f"erratum-{number}-"))
+            ]:
                 value, option_line = options.pop(key)
                 kind, _, pair = key.split("-")
                 target = corrections if kind == "correct" else errata
                 target[int(pair) - 1] = value
             if set(corrections) != set(errata):
-                raise self.error(row, f"line {number} of {label}: every :correct-: needs its :erratum-: explanation")
-            lines.append(EquationLine(latex.strip(), self.at(row), tuple(b.strip() for b in binding.split("|")), corrections, errata))
+                raise self.error(
+                    row,
+                    f"line {number} of {label}: every :correct-: needs its :erratum-: explanation",
+                )
+            lines.append(
+                EquationLine(
+                    latex.strip(),
+                    self.at(row),
+                    tuple(b.strip() for b in binding.split("|")),
+                    corrections,
+                    errata,
+                )
+            )
         if not lines:
             raise self.error(line, f"equation {label} has no LaTeX lines")
         if options:
@@ -192,7 +249,13 @@ class _Reader:
         self.label = label
         self.blocks.append(EquationBlock(label, tuple(lines), cite, self.at(line)))
 
-    def number(self, argument: str, line: int, options: dict[str, tuple[str, int]], rest: list[tuple[str, int]]) -> None:
+    def number(
+        self,
+        argument: str,
+        line: int,
+        options: dict[str, tuple[str, int]],
+        rest: list[tuple[str, int]],
+    ) -> None:
         quoted = argument.strip()
         if not quoted:
             raise self.error(line, "{number} needs the number as written, e.g. ```{number} 6157m/s")
@@ -203,15 +266,40 @@ class _Reader:
         match = re.match(r"^[+-]?\d+(?:\.\d+)?", quoted)
         if match is None:
             raise self.error(line, f"{quoted!r} does not start with a number")
-        written_unit = quoted[match.end():].strip()
+        written_unit = quoted[match.end() :].strip()
         unit_text = options["unit"][0] if "unit" in options else written_unit
         if not unit_text:
-            raise self.error(line, f"{quoted!r} has no unit: write it, or add :unit: (1 for a pure number)")
+            raise self.error(
+                line, f"{quoted!r} has no unit: write it, or add :unit: (1 for a pure number)"
+            )
         if "id" not in options:
             raise self.error(line, "{number} needs an :id:")
         kinds = [k for k in ("formula", "input", "same-as", "unchecked") if k in options]
         if len(kinds) != 1:
-            raise self.error(line, "{number} needs exactly one of :formula:, :input:, :same-as:, :unchecked:")
+            raise self.error(
+                line, "{number} needs exactly one of :formula:, :input:, :same-as:, :unchecked:"
+            )
+        arguments = self.with_pairs(options)
+        ref = previous.label if isinstance(previous, EquationBlock) else self.part
+        self.blocks.append(
+            NumberBlock(
+                quoted=quoted,
+                number=Number(match.group()),
+                unit=self.unit(unit_text, line),
+                id=options["id"][0],
+                ref=ref,
+                formula=options.get("formula", (None, 0))[0],
+                arguments=arguments,
+                input=options.get("input", (None, 0))[0],
+                same_as=options.get("same-as", (None, 0))[0],
+                unchecked=options.get("unchecked", (None, 0))[0],
+                erratum=options.get("erratum", (None, 0))[0],
+                location=self.at(line),
+            )
+        )
+
+    def with_pairs(self, options: dict[str, tuple[str, int]]) -> tuple[tuple[str, str], ...]:
+        """The ``name=value`` pairs of ``:with:``."""
         arguments: list[tuple[str, str]] = []
         if "with" in options:
             value, with_line = options["with"]
@@ -220,33 +308,63 @@ class _Reader:
                 if not equals:
                     raise self.error(with_line, f"expected name=value in :with:, got {item!r}")
                 arguments.append((name.strip(), bound.strip()))
-        if isinstance(previous, EquationBlock):
-            ref = previous.label
-        else:
-            ref = self.part
-        self.blocks.append(NumberBlock(
-            quoted=quoted, number=Number(match.group()), unit=self.unit(unit_text, line),
-            id=options["id"][0], ref=ref,
-            formula=options.get("formula", (None, 0))[0], arguments=tuple(arguments),
-            input=options.get("input", (None, 0))[0], same_as=options.get("same-as", (None, 0))[0],
-            unchecked=options.get("unchecked", (None, 0))[0], erratum=options.get("erratum", (None, 0))[0],
-            location=self.at(line),
-        ))
+        return tuple(arguments)
 
-    def claim(self, argument: str, line: int, options: dict[str, tuple[str, int]], rest: list[tuple[str, int]]) -> None:
+    def claim(
+        self,
+        argument: str,
+        line: int,
+        options: dict[str, tuple[str, int]],
+        rest: list[tuple[str, int]],
+    ) -> None:
         if ("test" in options) == ("unchecked" in options):
             raise self.error(line, "{claim} needs exactly one of :test: and :unchecked:")
         reason = "\n".join(text for text, _ in rest).strip()
-        self.blocks.append(ClaimBlock(
-            argument.strip(), options.get("answer", ("", 0))[0], reason, options.get("test", (None, 0))[0],
-            options.get("unchecked", (None, 0))[0], options.get("erratum", (None, 0))[0], self.at(line),
-        ))
+        self.blocks.append(
+            ClaimBlock(
+                argument.strip(),
+                options.get("answer", ("", 0))[0],
+                reason,
+                options.get("test", (None, 0))[0],
+                options.get("unchecked", (None, 0))[0],
+                options.get("erratum", (None, 0))[0],
+                self.at(line),
+            )
+        )
 
-    def missing(self, argument: str, line: int, options: dict[str, tuple[str, int]], rest: list[tuple[str, int]]) -> None:
+    def missing(
+        self,
+        argument: str,
+        line: int,
+        options: dict[str, tuple[str, int]],
+        rest: list[tuple[str, int]],
+    ) -> None:
         self.blocks.append(MissingBlock("\n".join(t for t, _ in rest).strip(), self.at(line)))
 
-    def figure(self, argument: str, line: int, options: dict[str, tuple[str, int]], rest: list[tuple[str, int]]) -> None:
-        self.blocks.append(FigureBlock(argument.strip(), options.get("missing", (None, 0))[0], self.at(line)))
+    def figure(
+        self,
+        argument: str,
+        line: int,
+        options: dict[str, tuple[str, int]],
+        rest: list[tuple[str, int]],
+    ) -> None:
+        name = argument.strip()
+        if not re.fullmatch(r"[a-z0-9][a-z0-9-]*", name):
+            raise self.error(
+                line, f"{{figure}} needs a name of lowercase letters, digits and -, got {name!r}"
+            )
+        if "plot" not in options and "missing" not in options:
+            raise self.error(line, "{figure} needs :plot: module.name, or :missing: and the reason")
+        self.blocks.append(
+            FigureBlock(
+                name,
+                options.get("missing", (None, 0))[0],
+                self.at(line),
+                plot=options.get("plot", (None, 0))[0],
+                arguments=self.with_pairs(options),
+                caption=options.get("caption", ("", 0))[0],
+            )
+        )
 
     # -- the whole document ---------------------------------------------------------
 
@@ -276,7 +394,12 @@ class _Reader:
                 text = inline[: found.start()].strip()
                 self.part = found["id"]
                 self.blocks.append(Heading(int(token.tag[1]), text, found["id"], self.at(line)))
-            elif token.type.endswith("_open") or token.type in ("fence", "code_block", "hr", "html_block"):
+            elif token.type.endswith("_open") or token.type in (
+                "fence",
+                "code_block",
+                "hr",
+                "html_block",
+            ):
                 self.blocks.append(Prose("\n".join(self.lines[start:end]), self.at(line)))
             index += 1
 
@@ -300,13 +423,24 @@ def read_document(path: Path, vocabulary: dict[str, object]) -> Exam:
     reader = _Reader(path, source, vocabulary)
     reader.read()
     if not reader.metadata:
-        raise DocumentError(path, 1, "the document needs an {exam} directive with :course: and :date:")
-    exam = Exam(path.stem, path, reader.metadata, SymbolTable(tuple(reader.symbols)),
-                tuple(reader.inputs), tuple(reader.blocks))
+        raise DocumentError(
+            path, 1, "the document needs an {exam} directive with :course: and :date:"
+        )
+    exam = Exam(
+        path.stem,
+        path,
+        reader.metadata,
+        SymbolTable(tuple(reader.symbols)),
+        tuple(reader.inputs),
+        tuple(reader.blocks),
+    )
     _check_references(reader, exam)
     for quoted, line in unaccounted_numbers(exam.blocks):
-        raise reader.error(line, f"{quoted} is quoted without a {{number}} directive after its block "
-                                 f"(add ```{{number}} {quoted} with its check, or :unchecked: and the reason)")
+        raise reader.error(
+            line,
+            f"{quoted} is quoted without a {{number}} directive after its block "
+            f"(add ```{{number}} {quoted} with its check, or :unchecked: and the reason)",
+        )
     return exam
 
 
@@ -314,19 +448,35 @@ def _check_references(reader: _Reader, exam: Exam) -> None:
     """Every id unique, every :with:, :input: and :same-as: naming something declared."""
     seen: dict[str, int] = {}
     for block in exam.blocks:
+        if isinstance(block, FigureBlock):
+            _check_arguments(reader, exam, block.arguments, block.location.line, seen)
         if not isinstance(block, NumberBlock):
             continue
         line = block.location.line
         if block.id in seen:
-            raise reader.error(line, f"number id {block.id!r} is already used at line {seen[block.id]}")
+            raise reader.error(
+                line, f"number id {block.id!r} is already used at line {seen[block.id]}"
+            )
         seen[block.id] = line
         if block.input is not None and exam.input(block.input) is None:
             raise reader.error(line, f"undeclared input {block.input!r} (declare it in {{inputs}})")
         if block.same_as is not None and block.same_as not in seen:
             raise reader.error(line, f":same-as: {block.same_as!r} names no earlier number")
-        for name, bound in block.arguments:
-            if bound.startswith("@"):
-                if bound[1:] not in seen:
-                    raise reader.error(line, f"{name}={bound}: no earlier number has id {bound[1:]!r}")
-            elif not re.match(r"^[+-]?\d", bound) and exam.input(bound) is None:
-                raise reader.error(line, f"{name}={bound}: undeclared input {bound!r} (declare it in {{inputs}})")
+        _check_arguments(reader, exam, block.arguments, line, seen)
+
+
+def _check_arguments(
+    reader: _Reader,
+    exam: Exam,
+    arguments: tuple[tuple[str, str], ...],
+    line: int,
+    seen: dict[str, int],
+) -> None:
+    for name, bound in arguments:
+        if bound.startswith("@"):
+            if bound[1:] not in seen:
+                raise reader.error(line, f"{name}={bound}: no earlier number has id {bound[1:]!r}")
+        elif not re.match(r"^[+-]?\d", bound) and exam.input(bound) is None:
+            raise reader.error(
+                line, f"{name}={bound}: undeclared input {bound!r} (declare it in {{inputs}})"
+            )

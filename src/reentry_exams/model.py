@@ -119,9 +119,21 @@ class MissingBlock:
 
 @dataclass(frozen=True, slots=True)
 class FigureBlock:
+    """A figure: plotted by ``derivations/`` (``plot``), or one the seed lost (``missing``).
+
+    A lost figure may be redrawn: it then has both, and the report says it is a
+    reconstruction, not the original.
+    """
+
     name: str
     missing: str | None
     location: Location
+    plot: str | None = None
+    """``module.name`` of a plot in a module's ``PLOTS``."""
+    arguments: tuple[tuple[str, str], ...] = ()
+    """``(name, value)`` pairs of ``:with:``: an input's name, ``@id`` or a literal."""
+    caption: str = ""
+    """The document's caption, verbatim (the plot adds what it assumes)."""
 
 
 Block = Heading | Prose | EquationBlock | NumberBlock | ClaimBlock | MissingBlock | FigureBlock
@@ -129,7 +141,10 @@ Block = Heading | Prose | EquationBlock | NumberBlock | ClaimBlock | MissingBloc
 
 @dataclass(frozen=True, slots=True)
 class Input:
-    """A value a check starts from: exam data, a rounding of the solution, or an assumed constant."""
+    """A value a check starts from: exam data, a rounding of the solution, or an assumed constant.
+
+    Exam data is exact; a rounding carries its interval; an assumed constant its provenance.
+    """
 
     name: str
     number: Number

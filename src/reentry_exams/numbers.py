@@ -11,6 +11,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 from decimal import ROUND_HALF_UP, Decimal
+from typing import Any
 
 import mpmath
 import sympy as sp
@@ -73,11 +74,18 @@ def meets(a: iv.mpf, b: iv.mpf) -> bool:
 
 
 _FUNCTIONS_IV = {sp.exp: iv.exp, sp.log: iv.log, sp.sin: iv.sin, sp.cos: iv.cos, sp.tan: iv.tan}
-_FUNCTIONS_MP = {sp.exp: mpmath.exp, sp.log: mpmath.log, sp.sin: mpmath.sin,
-                 sp.cos: mpmath.cos, sp.tan: mpmath.tan}
+_FUNCTIONS_MP = {
+    sp.exp: mpmath.exp,
+    sp.log: mpmath.log,
+    sp.sin: mpmath.sin,
+    sp.cos: mpmath.cos,
+    sp.tan: mpmath.tan,
+}
 
 
-def _evaluate(expr: sp.Expr, env: dict[sp.Symbol, object], ctx: object, functions: dict) -> object:
+def _evaluate(
+    expr: sp.Expr, env: dict[sp.Symbol, object], ctx: object, functions: dict[Any, Any]
+) -> object:
     """Evaluate a SymPy tree with the arithmetic of ``ctx`` (mpmath.mp or mpmath.iv)."""
     if expr in env:
         return env[expr]

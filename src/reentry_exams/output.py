@@ -17,7 +17,11 @@ SCHEMA_VERSION = 1
 
 
 def verification_json(exam: str, checks: list[Check]) -> str:
-    document = {"schema_version": SCHEMA_VERSION, "exam": exam, "checks": [c.as_json() for c in checks]}
+    document = {
+        "schema_version": SCHEMA_VERSION,
+        "exam": exam,
+        "checks": [c.as_json() for c in checks],
+    }
     return json.dumps(document, indent=2, ensure_ascii=False) + "\n"
 
 
@@ -63,9 +67,20 @@ def table(checks: list[Check]) -> str:
     for check in checks:
         if check.kind == "step":
             continue
-        ref = check.ref + (f" l{check.line}" if check.line else "") + (f".{check.pair}" if check.pair and check.pair > 1 else "")
+        ref = (
+            check.ref
+            + (f" l{check.line}" if check.line else "")
+            + (f".{check.pair}" if check.pair and check.pair > 1 else "")
+        )
         says = check.claimed_text + f" {check.unit}" if check.claimed_text else check.latex
-        recomputed = check.corrected or (f"{check.computed:.6g}" if check.computed is not None else "")
-        rows.append((ref, _cut(says, 44), _cut(check.parsed, 44), _cut(recomputed, 16), str(check.status)))
+        recomputed = check.corrected or (
+            f"{check.computed:.6g}" if check.computed is not None else ""
+        )
+        rows.append(
+            (ref, _cut(says, 44), _cut(check.parsed, 44), _cut(recomputed, 16), str(check.status))
+        )
     widths = [max(len(r[i]) for r in rows) for i in range(5)]
-    return "\n".join("  ".join(cell.ljust(w) for cell, w in zip(row, widths, strict=True)).rstrip() for row in rows)
+    return "\n".join(
+        "  ".join(cell.ljust(w) for cell, w in zip(row, widths, strict=True)).rstrip()
+        for row in rows
+    )

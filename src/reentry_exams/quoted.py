@@ -32,15 +32,15 @@ def _blank(pattern: re.Pattern[str], text: str) -> str:
 def _lines(block: Block) -> Iterator[tuple[str, int]]:
     """The block's text, one (text, line number) per source line."""
     if isinstance(block, EquationBlock):
-        for line in block.lines:
-            yield line.latex, line.location.line
+        for equation_line in block.lines:
+            yield equation_line.latex, equation_line.location.line
     elif isinstance(block, Prose):
-        for offset, line in enumerate(block.text.splitlines()):
-            yield line, block.location.line + offset
+        for offset, text in enumerate(block.text.splitlines()):
+            yield text, block.location.line + offset
     elif isinstance(block, ClaimBlock):
         # The reason follows the directive's options: name the directive's line.
-        for line in block.reason.splitlines():
-            yield line, block.location.line
+        for text in block.reason.splitlines():
+            yield text, block.location.line
 
 
 def _digits(text: str) -> str:
@@ -57,7 +57,7 @@ def unaccounted_numbers(blocks: Sequence[Block]) -> Iterator[tuple[str, int]]:
         if isinstance(block, NumberBlock) or part == REFERENCES:
             continue
         named = []
-        for following in blocks[index + 1:]:
+        for following in blocks[index + 1 :]:
             if not isinstance(following, NumberBlock):
                 break
             named.append(_digits(following.number.text))

@@ -42,7 +42,46 @@ from .units import DIMENSIONLESS, Unit, UnitError, parse_unit, same_dimension
 __all__ = ("Quantity", "Reading", "read_equation", "read_expression", "split_chain")
 
 _GREEK = frozenset(
-    [r"\alpha", r"\beta", r"\gamma", r"\delta", r"\epsilon", r"\varepsilon", r"\zeta", r"\eta", r"\theta", r"\vartheta", r"\iota", r"\kappa", r"\lambda", r"\mu", r"\nu", r"\xi", r"\pi", r"\rho", r"\varrho", r"\sigma", r"\tau", r"\upsilon", r"\phi", r"\varphi", r"\chi", r"\psi", r"\omega", r"\Gamma", r"\Delta", r"\Theta", r"\Lambda", r"\Xi", r"\Pi", r"\Sigma", r"\Upsilon", r"\Phi", r"\Psi", r"\Omega"]
+    [
+        r"\alpha",
+        r"\beta",
+        r"\gamma",
+        r"\delta",
+        r"\epsilon",
+        r"\varepsilon",
+        r"\zeta",
+        r"\eta",
+        r"\theta",
+        r"\vartheta",
+        r"\iota",
+        r"\kappa",
+        r"\lambda",
+        r"\mu",
+        r"\nu",
+        r"\xi",
+        r"\pi",
+        r"\rho",
+        r"\varrho",
+        r"\sigma",
+        r"\tau",
+        r"\upsilon",
+        r"\phi",
+        r"\varphi",
+        r"\chi",
+        r"\psi",
+        r"\omega",
+        r"\Gamma",
+        r"\Delta",
+        r"\Theta",
+        r"\Lambda",
+        r"\Xi",
+        r"\Pi",
+        r"\Sigma",
+        r"\Upsilon",
+        r"\Phi",
+        r"\Psi",
+        r"\Omega",
+    ]
 )
 _UNIT_AFTER_NUMBER = re.compile(
     r"\s*(?:\\text\{\s*(?P<text>[A-Za-z/^0-9*]+)\s*\}"
@@ -84,7 +123,7 @@ class Reading:
     """The dimension of each side; None where the units are inconsistent."""
     dimension_error: str | None = None
     numbers: dict[sp.Symbol, sp.Expr] = field(default_factory=dict)
-    """Each decimal or quantity of the line, held as a symbol named by its text, and its SI value."""
+    """Each decimal or quantity of the line, held as a symbol named by its text: its SI value."""
 
     def pairs(self) -> list[tuple[sp.Expr, sp.Expr]]:
         """The equations of the chain: (a, b), (b, c), ..., numbers in place."""
@@ -175,7 +214,9 @@ class _Normaliser:
         if entry is None or end is None:
             raise ReadingError(f"'d' before {tokens[index][0]!r}, which is not a declared variable")
         if not entry.is_variable:
-            raise ReadingError(f"'d' before the constant {entry.latex!r} (declare what it varies with)")
+            raise ReadingError(
+                f"'d' before the constant {entry.latex!r} (declare what it varies with)"
+            )
         return entry, end
 
     @staticmethod
@@ -301,20 +342,20 @@ class _Normaliser:
                     out.append(self.holders.add(differential(entry.symbol), entry.unit.dimension))
                 index = end
                 continue
-            end = self._atom_end(tokens, index)
-            if end is not None:
-                entry = self._entry(self._text(tokens, index, end))
-                if entry is not None:
-                    out.append(self.holders.add(entry.symbol, entry.unit.dimension))
-                    index = end
+            atom_end = self._atom_end(tokens, index)
+            if atom_end is not None:
+                atom = self._entry(self._text(tokens, index, atom_end))
+                if atom is not None:
+                    out.append(self.holders.add(atom.symbol, atom.unit.dimension))
+                    index = atom_end
                     continue
-                if token == "e" and end == index + 1:
+                if token == "e" and atom_end == index + 1:
                     out.append(self.holders.add(sp.E, DIMENSIONLESS.dimension))
-                    index = end
+                    index = atom_end
                     continue
                 # Undeclared: left whole for the parser, so the reading shows it.
-                out.append(self._text(tokens, index, end))
-                index = end
+                out.append(self._text(tokens, index, atom_end))
+                index = atom_end
                 continue
             out.append(token)
             index += 1
@@ -323,10 +364,12 @@ class _Normaliser:
 
 def _agree(a: object, b: object) -> bool:
     """Whether two dimensions agree; None (zero, a bare number) agrees with any."""
-    return a is None or b is None or same_dimension(a, b)  # type: ignore[arg-type]
+    return a is None or b is None or same_dimension(a, b)
 
 
-def _dimension(expr: sp.Expr, dims: dict[sp.Symbol, object], show: Callable[[sp.Expr], object]) -> object:
+def _dimension(
+    expr: sp.Expr, dims: dict[sp.Symbol, object], show: Callable[[sp.Expr], object]
+) -> object:
     """Dimension of ``expr`` given the dimension of each symbol; raises ValueError on a clash.
 
     Zero has every dimension, so it is returned as None, which agrees with any.
@@ -354,18 +397,18 @@ def _dimension(expr: sp.Expr, dims: dict[sp.Symbol, object], show: Callable[[sp.
             dimension = _dimension(factor, dims, show)
             if dimension is None:
                 return None
-            total = total * dimension  # type: ignore[operator]
+            total = total * dimension
         return total
     if expr.is_Pow:
         base, exponent = expr.args
         if not _agree(_dimension(exponent, dims, show), one):
             raise ValueError(f"the exponent of {show(expr)} has a dimension")
         base_dim = _dimension(base, dims, show)
-        if base_dim is None or same_dimension(base_dim, one):  # type: ignore[arg-type]
+        if base_dim is None or same_dimension(base_dim, one):
             return base_dim
         if not exponent.is_Rational:
             raise ValueError(f"{show(expr)} raises a dimensioned base to a symbol")
-        return base_dim**exponent  # type: ignore[operator]
+        return base_dim**exponent
     if isinstance(expr, sp.Integral):
         total = _dimension(expr.function, dims, show)
         for limits in expr.limits:
@@ -449,7 +492,9 @@ def _dims(holders: _Placeholders, expr: sp.Expr) -> dict[sp.Symbol, object]:
     return dims
 
 
-def read_expression(latex: str, table: SymbolTable, holders: _Placeholders | None = None) -> sp.Expr:
+def read_expression(
+    latex: str, table: SymbolTable, holders: _Placeholders | None = None
+) -> sp.Expr:
     """Read one expression (no ``=``) over the declared symbols."""
     holders = holders if holders is not None else _Placeholders()
     return _read_side(latex, table, holders)[1]
@@ -468,9 +513,7 @@ def read_equation(latex: str, table: SymbolTable) -> Reading:
         raise ReadingError("not an equation: no '=' outside braces")
     declared = {e.symbol for e in table.entries} | {differential(e.symbol) for e in table.entries}
     declared |= set(holders.numbers)
-    undeclared = sorted(
-        {str(s) for expr in sides for s in expr.free_symbols if s not in declared}
-    )
+    undeclared = sorted({str(s) for expr in sides for s in expr.free_symbols if s not in declared})
     error = next((str(d) for d in dimensions if isinstance(d, ValueError)), None)
     known = [d for d in dimensions if d is not None and not isinstance(d, ValueError)]
     if error is None and any(not same_dimension(known[0], d) for d in known[1:]):
@@ -484,7 +527,7 @@ def read_equation(latex: str, table: SymbolTable) -> Reading:
         undeclared=tuple(undeclared),
         quantities=tuple(holders.quantities),
         numbers=dict(holders.numbers),
-        dimensions=tuple(None if isinstance(d, ValueError) else d for d in dimensions),  # type: ignore[misc]
+        dimensions=tuple(None if isinstance(d, ValueError) else d for d in dimensions),
         dimension_error=error,
     )
 

@@ -1,9 +1,9 @@
 """The derivations of a project: its ``derivations/`` modules, loaded by name.
 
 Each module may define ``DERIVATIONS`` (a tuple of :class:`Derivation`),
-``FORMULAS`` and ``CLAIMS`` (dicts by name) and ``DEFINITIONS`` (substitutions
+``FORMULAS``, ``CLAIMS`` and ``PLOTS`` (dicts by name) and ``DEFINITIONS`` (substitutions
 such as ``D -> L/LD`` applied before comparing a document's equation).
-Documents refer to them as ``module.name`` (formulas, claims) and
+Documents refer to them as ``module.name`` (formulas, claims, plots) and
 ``derivation/step[line]`` (equations); nothing in a document is imported or run.
 """
 
@@ -11,13 +11,14 @@ from __future__ import annotations
 
 import importlib
 import sys
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from types import ModuleType
 
 import sympy as sp
 
 from .derivation import Claim, Derivation, Formula
+from .figures import PlotFunction
 
 __all__ = ("Registry", "load_registry")
 
@@ -30,12 +31,16 @@ class Registry:
     """Per derivation name, the substitutions applied before comparing equations."""
     formulas: dict[str, Formula]
     claims: dict[str, Claim]
+    plots: dict[str, PlotFunction] = field(default_factory=dict)
+    """Functions of SI floats (by keyword) that draw a :class:`~reentry_exams.figures.Plot`."""
 
 
 def _modules(root: Path) -> list[ModuleType]:
     folder = root / "derivations"
     if not (folder / "symbols.py").is_file():
-        raise FileNotFoundError(f"{folder}/symbols.py not found: is {root} a reentry-exams project?")
+        raise FileNotFoundError(
+            f"{folder}/symbols.py not found: is {root} a reentry-exams project?"
+        )
     if str(root) not in sys.path:
         sys.path.insert(0, str(root))
     names = sorted(p.stem for p in folder.glob("*.py") if not p.stem.startswith("_"))
@@ -49,6 +54,7 @@ def load_registry(root: Path) -> Registry:
     definitions: dict[str, dict[sp.Expr, sp.Expr]] = {}
     formulas: dict[str, Formula] = {}
     claims: dict[str, Claim] = {}
+    plots: dict[str, PlotFunction] = {}
     for module in _modules(root):
         short = module.__name__.rsplit(".", 1)[-1]
         vocabulary.update(getattr(module, "SYMBOLS", {}) if short == "symbols" else {})
@@ -57,4 +63,5 @@ def load_registry(root: Path) -> Registry:
             definitions[derivation.name] = dict(getattr(module, "DEFINITIONS", {}))
         formulas.update({f"{short}.{k}": v for k, v in getattr(module, "FORMULAS", {}).items()})
         claims.update({f"{short}.{k}": v for k, v in getattr(module, "CLAIMS", {}).items()})
-    return Registry(vocabulary, derivations, definitions, formulas, claims)
+        plots.update({f"{short}.{k}": v for k, v in getattr(module, "PLOTS", {}).items()})
+    return Registry(vocabulary, derivations, definitions, formulas, claims, plots)

@@ -9,7 +9,9 @@ from __future__ import annotations
 
 import re
 from collections.abc import Iterator
+from functools import partial
 from pathlib import Path
+from typing import Any
 
 import mpmath
 import sympy as sp
@@ -36,7 +38,7 @@ def _slug(text: str) -> str:
 
 
 def _float(value: object) -> float:
-    return float(mpmath.mpf(value))  # type: ignore[arg-type]
+    return float(mpmath.mpf(value))
 
 
 def _range(value: iv.mpf) -> tuple[float, float]:
@@ -54,32 +56,19 @@ class _Verifier:
     # -- numbers --------------------------------------------------------------------
 
     def value_of(self, bound: str) -> tuple[iv.mpf, mpmath.mpf, str]:
-        """(interval, point, description) of a :with: value: an input, @number or literal."""
-        if bound.startswith("@"):
-            block = self.exam.number(bound[1:])
-            assert block is not None  # the reader checked it
-            si = block.unit.factor
-            return (block.number.interval() * _iv(si), _mp(block.number.rational() * si),
-                    f"{block.quoted} (quoted at {bound})")
-        inp = self.exam.input(bound)
-        if inp is not None:
-            si = inp.unit.factor
-            exact = _mp(inp.number.rational() * si)
-            if inp.kind == "rounded":
-                return inp.number.interval() * _iv(si), exact, f"{inp.name} = {inp.number.text} {inp.unit.text} (rounded)"
-            return _iv(inp.number.rational() * si), exact, f"{inp.name} = {inp.number.text} {inp.unit.text} ({inp.kind})"
-        match = re.match(r"^(?P<n>[+-]?\d+(?:\.\d+)?)\s*(?P<u>.*)$", bound)
-        assert match is not None  # the reader checked it
-        unit = parse_unit(match["u"] or "1")
-        value = Number(match["n"]).rational() * unit.factor
-        return _iv(value), _mp(value), f"{bound} (exact)"
+        return value_of(self.exam, bound)
 
-    def formula_env(self, block: NumberBlock, formula: Formula) -> tuple[dict[sp.Symbol, iv.mpf], dict[sp.Symbol, mpmath.mpf], list[str]]:
+    def formula_env(
+        self, block: NumberBlock, formula: Formula
+    ) -> tuple[dict[sp.Symbol, iv.mpf], dict[sp.Symbol, mpmath.mpf], list[str]]:
         by_name = {str(s): s for s in formula.arguments}
         ranges, points, used = {}, {}, []
         for name, bound in block.arguments:
             if name not in by_name:
-                raise KeyError(f"formula {block.formula} takes no argument {name!r} (it takes {', '.join(by_name)})")
+                raise KeyError(
+                    f"formula {block.formula} takes no argument {name!r} "
+                    f"(it takes {', '.join(by_name)})"
+                )
             interval, point, description = self.value_of(bound)
             ranges[by_name[name]], points[by_name[name]] = interval, point
             used.append(f"{name} = {description}")
@@ -89,78 +78,142 @@ class _Verifier:
         return ranges, points, used
 
     def check_number(self, block: NumberBlock) -> Check:
-        common = dict(
-            id=f"answer-{block.id}", kind="answer", ref=block.ref, where=block.location.where(self.root),
-            claimed=_float(block.number.rational()), claimed_text=block.number.text,
-            claimed_interval=_range(block.number.interval()), unit=block.unit.text or "1",
+        common: dict[str, Any] = dict(
+            id=f"answer-{block.id}",
+            kind="answer",
+            ref=block.ref,
+            where=block.location.where(self.root),
+            claimed=_float(block.number.rational()),
+            claimed_text=block.number.text,
+            claimed_interval=_range(block.number.interval()),
+            unit=block.unit.text or "1",
         )
         if block.unchecked is not None:
-            return Check(status=Status.UNCHECKED, detail=block.unchecked, **common)  # type: ignore[arg-type]
+            return Check(status=Status.UNCHECKED, detail=block.unchecked, **common)
         if block.input is not None:
             inp = self.exam.input(block.input)
             assert inp is not None
             if inp.kind == "rounded" and inp.rounds is not None:
                 return self.check_rounding(block, inp.rounds, common)
-            same = inp.number.rational() * inp.unit.factor == block.number.rational() * block.unit.factor
+            same = (
+                inp.number.rational() * inp.unit.factor
+                == block.number.rational() * block.unit.factor
+            )
             if not same:
-                return Check(status=Status.FAILED, detail=f"the input {inp.name} is {inp.number.text} {inp.unit.text}, "
-                             f"the document writes {block.quoted}", **common)  # type: ignore[arg-type]
-            return Check(status=Status.INPUT, detail=f"{inp.name}: {inp.provenance} ({inp.kind})", **common)  # type: ignore[arg-type]
+                return Check(
+                    status=Status.FAILED,
+                    detail=f"the input {inp.name} is {inp.number.text} {inp.unit.text}, "
+                    f"the document writes {block.quoted}",
+                    **common,
+                )
+            return Check(
+                status=Status.INPUT, detail=f"{inp.name}: {inp.provenance} ({inp.kind})", **common
+            )
         if block.same_as is not None:
             earlier = self.exam.number(block.same_as)
             assert earlier is not None
-            same = earlier.number.text.lstrip("+") == block.number.text.lstrip("+") and same_dimension(
-                earlier.unit.dimension, block.unit.dimension) and earlier.unit.factor == block.unit.factor
+            same = (
+                earlier.number.text.lstrip("+") == block.number.text.lstrip("+")
+                and same_dimension(earlier.unit.dimension, block.unit.dimension)
+                and earlier.unit.factor == block.unit.factor
+            )
             status = Status.VERIFIED if same else Status.FAILED
             earlier_status = self.numbers.get(earlier.id)
             note = f" (that number is {earlier_status.status})" if earlier_status else ""
-            return Check(status=status, detail=f"repeats {earlier.quoted} of {earlier.ref}{note}", **common)  # type: ignore[arg-type]
+            return Check(
+                status=status, detail=f"repeats {earlier.quoted} of {earlier.ref}{note}", **common
+            )
         formula = self.registry.formulas.get(block.formula or "")
         if formula is None:
-            return Check(status=Status.FAILED, detail=f"no formula {block.formula!r} in derivations/", **common)  # type: ignore[arg-type]
+            return Check(
+                status=Status.FAILED,
+                detail=f"no formula {block.formula!r} in derivations/",
+                **common,
+            )
         try:
             ranges, points, used = self.formula_env(block, formula)
-            computed_range = within(self.limit, lambda: evaluate_interval(formula.expression, ranges))
+            computed_range = within(
+                self.limit, lambda: evaluate_interval(formula.expression, ranges)
+            )
             computed = within(self.limit, lambda: evaluate_point(formula.expression, points))
         except (KeyError, ValueError, ZeroDivisionError, CheckTimeout) as error:
-            return Check(status=Status.FAILED, detail=str(error), **common)  # type: ignore[arg-type]
+            return Check(status=Status.FAILED, detail=str(error), **common)
         unit = parse_unit(formula.unit)
         if not same_dimension(unit.dimension, block.unit.dimension):
-            return Check(status=Status.FAILED, detail=f"{formula.name} gives {formula.unit}, the document quotes {block.unit.text}", **common)  # type: ignore[arg-type]
+            return Check(
+                status=Status.FAILED,
+                detail=f"{formula.name} gives {formula.unit}, "
+                f"the document quotes {block.unit.text}",
+                **common,
+            )
         scale = _iv(block.unit.factor)
         quoted = block.number.interval() * scale
         agrees = meets(quoted, computed_range)
         in_quoted_unit = computed / _mp(block.unit.factor)
         corrected = block.number.round_like(in_quoted_unit)
-        relative = abs(_float(in_quoted_unit) - _float(block.number.rational())) / abs(_float(in_quoted_unit)) if _float(in_quoted_unit) else 0.0
-        detail = f"{formula.result} = {sp.latex(formula.expression)} ({formula.source}) with " + "; ".join(used)
-        extra = dict(computed=_float(in_quoted_unit), computed_range=_range(computed_range / scale))
+        relative = (
+            abs(_float(in_quoted_unit) - _float(block.number.rational()))
+            / abs(_float(in_quoted_unit))
+            if _float(in_quoted_unit)
+            else 0.0
+        )
+        detail = (
+            f"{formula.result} = {sp.latex(formula.expression)} ({formula.source}) with "
+            + "; ".join(used)
+        )
+        extra: dict[str, Any] = dict(
+            computed=_float(in_quoted_unit), computed_range=_range(computed_range / scale)
+        )
         if agrees and block.erratum is None:
-            return Check(status=Status.VERIFIED, detail=detail, **common, **extra)  # type: ignore[arg-type]
+            return Check(status=Status.VERIFIED, detail=detail, **common, **extra)
         if agrees:
-            return Check(status=Status.FAILED, detail=f"an erratum is recorded, but the number verifies: {detail}", **common, **extra)  # type: ignore[arg-type]
+            return Check(
+                status=Status.FAILED,
+                detail=f"an erratum is recorded, but the number verifies: {detail}",
+                **common,
+                **extra,
+            )
         status = Status.ERRATUM if block.erratum else Status.FAILED
-        why = block.erratum or "the document and the recomputation disagree, and no erratum is recorded"
-        return Check(status=status, corrected=corrected,
-                     detail=f"{why}. Recomputed {corrected} (relative difference {relative:.2%}): {detail}", **common, **extra)  # type: ignore[arg-type]
+        why = (
+            block.erratum
+            or "the document and the recomputation disagree, and no erratum is recorded"
+        )
+        return Check(
+            status=status,
+            corrected=corrected,
+            detail=f"{why}. Recomputed {corrected} (relative difference {relative:.2%}): {detail}",
+            **common,
+            **extra,
+        )
 
-    def check_rounding(self, block: NumberBlock, rounds: tuple[Number, object], common: dict[str, object]) -> Check:
+    def check_rounding(
+        self, block: NumberBlock, rounds: tuple[Number, object], common: dict[str, Any]
+    ) -> Check:
         exact_number, exact_unit = rounds
         exact = exact_number.rational() * exact_unit.factor  # type: ignore[attr-defined]
         quoted = block.number.interval() * _iv(block.unit.factor)
         value = _iv(exact)
         status = Status.VERIFIED if meets(quoted, value) else Status.FAILED
         shown = _mp(exact / block.unit.factor)
-        return Check(status=status, computed=_float(shown), computed_range=(_float(shown), _float(shown)),
-                     detail=f"rounding of {exact_number.text} {exact_unit.text} = {mpmath.nstr(shown, 8)} {block.unit.text}",  # type: ignore[attr-defined]
-                     corrected=None if status is Status.VERIFIED else block.number.round_like(shown), **common)  # type: ignore[arg-type]
+        return Check(
+            status=status,
+            computed=_float(shown),
+            computed_range=(_float(shown), _float(shown)),
+            detail=f"rounding of {exact_number.text} {exact_unit.text} = "  # type: ignore[attr-defined]
+            f"{mpmath.nstr(shown, 8)} {block.unit.text}",
+            corrected=None if status is Status.VERIFIED else block.number.round_like(shown),
+            **common,
+        )
 
     # -- equations ------------------------------------------------------------------
 
     def target(self, binding: str) -> tuple[sp.Eq | None, dict[sp.Expr, sp.Expr]]:
         match = _BINDING.match(binding)
         if match is None:
-            raise KeyError(f"binding {binding!r}: expected derivation/step[line], identity, @number or unchecked <reason>")
+            raise KeyError(
+                f"binding {binding!r}: expected derivation/step[line], identity, "
+                "@number or unchecked <reason>"
+            )
         derivation = self.registry.derivations.get(match["derivation"])
         if derivation is None:
             raise KeyError(f"no derivation {match['derivation']!r} in derivations/")
@@ -211,13 +264,17 @@ class _Verifier:
         definitions = {k: v for d in self.registry.definitions.values() for k, v in d.items()}
         pair = reading.held_pairs()[index]
         # A side that is one symbol names the result: V_{F,1} = 8000 exp(...).
-        sides = [value if side.is_Symbol and side not in held else
-                 side.xreplace(held).subs(definitions).subs(mapping) for side in pair]
+        sides = [
+            value
+            if side.is_Symbol and side not in held
+            else side.xreplace(held).subs(definitions).subs(mapping)
+            for side in pair
+        ]
         difference = (sides[0] - sides[1]).doit()
         size = abs(complex(difference.evalf(30))) if not difference.free_symbols else None
-        holds = (size is not None and size < 1e-20 * max(1.0, abs(complex(value.evalf(30))))) or vanishes(
-            difference, self.limit
-        )
+        holds = (
+            size is not None and size < 1e-20 * max(1.0, abs(complex(value.evalf(30))))
+        ) or vanishes(difference, self.limit)
         if not holds:
             difference = within(self.limit, lambda: sp.simplify(difference))
         text = f"the substitution of {block.formula} at the values of {block.quoted}"
@@ -229,13 +286,33 @@ class _Verifier:
         reading, error = self.read(line.latex)
         pairs = reading.pairs() if reading else [None] * max(1, len(line.bindings))
         if reading and len(pairs) != len(line.bindings):
-            yield Check(id=f"{base}-1", kind="equation", ref=block.label, where=where, line=number, pair=1,
-                        latex=line.latex, status=Status.FAILED, parsed=_shown(reading),
-                        detail=f"the line has {len(pairs)} equations but {len(line.bindings)} bindings")
+            yield Check(
+                id=f"{base}-1",
+                kind="equation",
+                ref=block.label,
+                where=where,
+                line=number,
+                pair=1,
+                latex=line.latex,
+                status=Status.FAILED,
+                parsed=_shown(reading),
+                detail=f"the line has {len(pairs)} equations but {len(line.bindings)} bindings",
+            )
             return
         for index, binding in enumerate(line.bindings):
             pair = pairs[index] if index < len(pairs) else None
-            yield self.check_pair(block, number, line, index, binding, reading, pair, error, f"{base}-{index + 1}", where)
+            yield self.check_pair(
+                block,
+                number,
+                line,
+                index,
+                binding,
+                reading,
+                pair,
+                error,
+                f"{base}-{index + 1}",
+                where,
+            )
 
     def read(self, latex: str) -> tuple[Reading | None, str | None]:
         try:
@@ -243,11 +320,16 @@ class _Verifier:
         except (ReadingError, CheckTimeout) as error:
             return None, f"cannot read the LaTeX: {error}"
 
-    def verdict(self, reading: Reading | None, index: int, binding: str, error: str | None) -> tuple[bool, str]:
+    def verdict(
+        self, reading: Reading | None, index: int, binding: str, error: str | None
+    ) -> tuple[bool, str]:
         if error is not None or reading is None or index >= len(reading.pairs()):
             return False, error or "cannot read the LaTeX"
         if reading.undeclared:
-            return False, f"undeclared symbols {', '.join(reading.undeclared)} (a misreading or a typo)"
+            return (
+                False,
+                f"undeclared symbols {', '.join(reading.undeclared)} (a misreading or a typo)",
+            )
         if reading.dimension_error:
             return False, f"dimensionally inconsistent: {reading.dimension_error}"
         try:
@@ -257,55 +339,109 @@ class _Verifier:
         except KeyError as missing:
             return False, str(missing.args[0])
 
-    def check_pair(self, block: EquationBlock, number: int, line: EquationLine, index: int, binding: str,
-                   reading: Reading | None, pair: tuple[sp.Expr, sp.Expr] | None, error: str | None,
-                   id: str, where: str) -> Check:
-        common = dict(id=id, kind="equation", ref=block.label, where=where, line=number, pair=index + 1,
-                      latex=line.latex, parsed=_shown_pair(pair))
+    def check_pair(
+        self,
+        block: EquationBlock,
+        number: int,
+        line: EquationLine,
+        index: int,
+        binding: str,
+        reading: Reading | None,
+        pair: tuple[sp.Expr, sp.Expr] | None,
+        error: str | None,
+        id: str,
+        where: str,
+    ) -> Check:
+        common: dict[str, Any] = dict(
+            id=id,
+            kind="equation",
+            ref=block.label,
+            where=where,
+            line=number,
+            pair=index + 1,
+            latex=line.latex,
+            parsed=_shown_pair(pair),
+        )
         if binding.startswith("unchecked"):
-            return Check(status=Status.UNCHECKED, detail=binding.removeprefix("unchecked").strip() or "unchecked", **common)  # type: ignore[arg-type]
+            return Check(
+                status=Status.UNCHECKED,
+                detail=binding.removeprefix("unchecked").strip() or "unchecked",
+                **common,
+            )
         holds, detail = self.verdict(reading, index, binding, error)
         number_status = self.numbers.get(binding[1:]) if binding.startswith("@") else None
         correction = line.corrections.get(index)
         if correction is None:
             if holds and number_status is not None and number_status.status is Status.ERRATUM:
-                return Check(status=Status.ERRATUM, corrected=number_status.corrected,
-                             detail=f"{detail}; but the number {number_status.claimed_text} is an erratum: see {number_status.id}", **common)  # type: ignore[arg-type]
-            return Check(status=Status.VERIFIED if holds else Status.FAILED, detail=detail, **common)  # type: ignore[arg-type]
+                return Check(
+                    status=Status.ERRATUM,
+                    corrected=number_status.corrected,
+                    detail=f"{detail}; but the number {number_status.claimed_text} "
+                    f"is an erratum: see {number_status.id}",
+                    **common,
+                )
+            return Check(
+                status=Status.VERIFIED if holds else Status.FAILED, detail=detail, **common
+            )
         if holds:
-            return Check(status=Status.FAILED, detail=f"an erratum is recorded, but the document's equation verifies: {detail}", **common)  # type: ignore[arg-type]
+            return Check(
+                status=Status.FAILED,
+                detail=f"an erratum is recorded, but the document's equation verifies: {detail}",
+                **common,
+            )
         fixed, fixed_error = self.read(correction)
         if fixed is not None and len(fixed.pairs()) != 1:
             fixed, fixed_error = None, "a correction is one equation, lhs = rhs"
         fixed_holds, fixed_detail = self.verdict(fixed, 0, binding, fixed_error)
         if not fixed_holds:
-            return Check(status=Status.FAILED, corrected=correction,
-                         detail=f"{detail}; and the recorded correction does not verify either: {fixed_detail}", **common)  # type: ignore[arg-type]
-        return Check(status=Status.ERRATUM, corrected=correction,
-                     detail=f"{line.errata[index]} As written: {detail}. Corrected: {fixed_detail}", **common)  # type: ignore[arg-type]
+            return Check(
+                status=Status.FAILED,
+                corrected=correction,
+                detail=f"{detail}; and the recorded correction does not verify "
+                f"either: {fixed_detail}",
+                **common,
+            )
+        return Check(
+            status=Status.ERRATUM,
+            corrected=correction,
+            detail=f"{line.errata[index]} As written: {detail}. Corrected: {fixed_detail}",
+            **common,
+        )
 
     # -- claims ---------------------------------------------------------------------
 
     def check_claim(self, block: ClaimBlock) -> Check:
-        common = dict(id=f"claim-{_slug(block.part)}", kind="claim", ref=block.part,
-                      where=block.location.where(self.root), latex=block.reason)
+        common: dict[str, Any] = dict(
+            id=f"claim-{_slug(block.part)}",
+            kind="claim",
+            ref=block.part,
+            where=block.location.where(self.root),
+            latex=block.reason,
+        )
         if block.unchecked is not None:
-            return Check(status=Status.UNCHECKED, detail=block.unchecked, **common)  # type: ignore[arg-type]
+            return Check(status=Status.UNCHECKED, detail=block.unchecked, **common)
         claim = self.registry.claims.get(block.test or "")
         if claim is None:
-            return Check(status=Status.FAILED, detail=f"no claim {block.test!r} in derivations/", **common)  # type: ignore[arg-type]
+            return Check(
+                status=Status.FAILED, detail=f"no claim {block.test!r} in derivations/", **common
+            )
         try:
             result = within(self.limit, claim.test)
         except CheckTimeout as timeout:
-            return Check(status=Status.FAILED, detail=f"{claim.name} {timeout}", **common)  # type: ignore[arg-type]
+            return Check(status=Status.FAILED, detail=f"{claim.name} {timeout}", **common)
         assumptions = "; ".join(f"{a.name}: {a.statement}" for a in claim.assumptions)
-        detail = f"{claim.statement}: {'holds' if result.holds else 'does not hold'}. {result.detail} Assumptions: {assumptions}."
+        verdict = "holds" if result.holds else "does not hold"
+        detail = f"{claim.statement}: {verdict}. {result.detail} Assumptions: {assumptions}."
         if result.holds:
             status = Status.FAILED if block.erratum else Status.VERIFIED
-            return Check(status=status, detail=("an erratum is recorded, but " if block.erratum else "") + detail, **common)  # type: ignore[arg-type]
+            return Check(
+                status=status,
+                detail=("an erratum is recorded, but " if block.erratum else "") + detail,
+                **common,
+            )
         if block.erratum:
-            return Check(status=Status.ERRATUM, detail=f"{block.erratum} {detail}", **common)  # type: ignore[arg-type]
-        return Check(status=Status.FAILED, detail=detail, **common)  # type: ignore[arg-type]
+            return Check(status=Status.ERRATUM, detail=f"{block.erratum} {detail}", **common)
+        return Check(status=Status.FAILED, detail=detail, **common)
 
     def run(self, part: str | None = None) -> list[tuple[int, list[Check]]]:
         """The checks of each block (by index) of the kinds in ``part``, or of all blocks."""
@@ -319,7 +455,16 @@ class _Verifier:
             if part is not None and _PARTS.get(type(block)) != part:
                 continue
             if isinstance(block, EquationBlock):
-                done.append((index, [c for n, line in enumerate(block.lines, 1) for c in self.check_line(block, n, line)]))
+                done.append(
+                    (
+                        index,
+                        [
+                            c
+                            for n, line in enumerate(block.lines, 1)
+                            for c in self.check_line(block, n, line)
+                        ],
+                    )
+                )
             elif isinstance(block, NumberBlock):
                 done.append((index, [self.numbers[block.id]]))
             elif isinstance(block, ClaimBlock):
@@ -329,7 +474,52 @@ class _Verifier:
 
 #: How an exam's checks split into parts that can run in parallel.
 PARTS = ("equations", "claims")
-_PARTS: dict[type, str] = {EquationBlock: "equations", NumberBlock: "equations", ClaimBlock: "claims"}
+_PARTS: dict[type, str] = {
+    EquationBlock: "equations",
+    NumberBlock: "equations",
+    ClaimBlock: "claims",
+}
+
+
+def value_of(exam: Exam, bound: str) -> tuple[iv.mpf, mpmath.mpf, str]:
+    """(interval, point, description) of a :with: value: an input, @number or literal.
+
+    The point of a rounded input is its exact value; of a quoted number, the number as written.
+    """
+    if bound.startswith("@"):
+        block = exam.number(bound[1:])
+        assert block is not None  # the reader checked it
+        si = block.unit.factor
+        return (
+            block.number.interval() * _iv(si),
+            _mp(block.number.rational() * si),
+            f"{block.quoted} (quoted at {bound})",
+        )
+    inp = exam.input(bound)
+    if inp is not None:
+        si = inp.unit.factor
+        exact = _mp(inp.number.rational() * si)
+        if inp.kind == "rounded":
+            return (
+                inp.number.interval() * _iv(si),
+                exact,
+                f"{inp.name} = {inp.number.text} {inp.unit.text} (rounded)",
+            )
+        return (
+            _iv(inp.number.rational() * si),
+            exact,
+            f"{inp.name} = {inp.number.text} {inp.unit.text} ({inp.kind})",
+        )
+    match = re.match(r"^(?P<n>[+-]?\d+(?:\.\d+)?)\s*(?P<u>.*)$", bound)
+    assert match is not None  # the reader checked it
+    unit = parse_unit(match["u"] or "1")
+    value = Number(match["n"]).rational() * unit.factor
+    return _iv(value), _mp(value), f"{bound} (exact)"
+
+
+def plot_values(exam: Exam, arguments: tuple[tuple[str, str], ...]) -> dict[str, float]:
+    """A figure's ``:with:`` values as SI floats, the points the checks use."""
+    return {name: float(value_of(exam, bound)[1]) for name, bound in arguments}
 
 
 def _iv(value: sp.Expr) -> iv.mpf:
@@ -348,7 +538,9 @@ def _shown_pair(pair: tuple[sp.Expr, sp.Expr] | None) -> str | None:
     return None if pair is None else f"{sp.latex(pair[0])} = {sp.latex(pair[1])}"
 
 
-def verify_exam(exam: Exam, registry: Registry, root: Path, limit: float = DEFAULT_LIMIT) -> list[Check]:
+def verify_exam(
+    exam: Exam, registry: Registry, root: Path, limit: float = DEFAULT_LIMIT
+) -> list[Check]:
     """Every equation line, quoted number and claim of ``exam``, in document order."""
     return [check for _, checks in _Verifier(exam, registry, root, limit).run() for check in checks]
 
@@ -356,7 +548,7 @@ def verify_exam(exam: Exam, registry: Registry, root: Path, limit: float = DEFAU
 def verify_part(
     exam: Exam, registry: Registry, root: Path, part: str, limit: float = DEFAULT_LIMIT
 ) -> list[tuple[int, list[Check]]]:
-    """The checks of one of :data:`PARTS` of ``exam``, keyed by block index so parts merge in order."""
+    """The checks of one of :data:`PARTS` of ``exam``, by block index, so parts merge in order."""
     return _Verifier(exam, registry, root, limit).run(part)
 
 
@@ -366,14 +558,20 @@ def verify_steps(registry: Registry, limit: float = DEFAULT_LIMIT) -> list[Check
     for derivation in registry.derivations.values():
         for index, step in enumerate(derivation.steps):
             try:
-                holds, detail = within(limit, lambda: derivation.check_step(index, limit))
+                holds, detail = within(limit, partial(derivation.check_step, index, limit))
             except CheckTimeout as timeout:
                 holds, detail = False, f"the step {timeout}"
             except (ValueError, TypeError, KeyError) as error:
                 holds, detail = False, f"the operation fails: {error}"
-            checks.append(Check(
-                id=f"step-{derivation.name}-{step.name}", kind="step", ref=f"{derivation.name}/{step.name}",
-                where=f"derivations/{derivation.name}", status=Status.VERIFIED if holds else Status.FAILED,
-                detail=detail, latex=" ; ".join(sp.latex(eq) for eq in step.result),
-            ))
+            checks.append(
+                Check(
+                    id=f"step-{derivation.name}-{step.name}",
+                    kind="step",
+                    ref=f"{derivation.name}/{step.name}",
+                    where=f"derivations/{derivation.name}",
+                    status=Status.VERIFIED if holds else Status.FAILED,
+                    detail=detail,
+                    latex=" ; ".join(sp.latex(eq) for eq in step.result),
+                )
+            )
     return checks

@@ -1,0 +1,55 @@
+"""Figures: what a plot function of ``derivations/`` returns, and its reproducible files.
+
+A plot function takes SI floats by keyword (the figure's ``:with:`` values,
+resolved like a formula's) and returns a :class:`Plot`: the matplotlib figure,
+a caption naming what it assumes, and the key values it drew, so a test can
+hold them against the verification. The same figure is written as SVG (for
+the HTML) and PDF (for LaTeX), byte-identical from one build to the next.
+"""
+
+from __future__ import annotations
+
+import io
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+__all__ = ("Plot", "PlotFunction", "render")
+
+
+@dataclass(frozen=True)
+class Plot:
+    figure: Any
+    """A ``matplotlib.figure.Figure`` made with ``Figure()``, not pyplot (no global state)."""
+    caption: str
+    """Plain text with inline ``$math$``; names every assumed value the plot uses."""
+    data: Mapping[str, float] = field(default_factory=dict)
+    """Key values drawn, in SI units, by name (e.g. ``skip-1-lowest-altitude``)."""
+    alt: str = ""
+    """A one-sentence description for readers who cannot see the figure."""
+
+
+PlotFunction = Callable[..., Plot]
+
+#: Fixed metadata: no dates, no version strings, so two builds give the same bytes.
+_SVG_METADATA = {"Date": None, "Creator": None}
+_PDF_METADATA = {"CreationDate": None, "ModDate": None, "Producer": None, "Creator": None}
+
+
+def render(plot: Plot) -> dict[str, bytes]:
+    """``{"svg": ..., "pdf": ...}``: the figure in both formats, reproducibly.
+
+    ``svg.hashsalt`` fixes the ids matplotlib would otherwise draw at random;
+    the metadata above drops the dates.
+    """
+    import matplotlib
+
+    files: dict[str, bytes] = {}
+    with matplotlib.rc_context(
+        {"svg.hashsalt": "reentry-exams", "svg.fonttype": "path", "pdf.fonttype": 42}
+    ):
+        for kind, metadata in (("svg", _SVG_METADATA), ("pdf", _PDF_METADATA)):
+            buffer = io.BytesIO()
+            plot.figure.savefig(buffer, format=kind, metadata=metadata, bbox_inches="tight")
+            files[kind] = buffer.getvalue()
+    return files
