@@ -1,4 +1,4 @@
-"""The command line: ``reentry-exams verify`` (and ``build``, which for now verifies and writes)."""
+"""The command line: ``reentry-exams verify``, ``build`` and ``serve``."""
 
 from __future__ import annotations
 
@@ -8,28 +8,42 @@ import time
 from collections.abc import Sequence
 from pathlib import Path
 
+from .build import build, load
 from .checking import check_all, default_jobs
-from .document import read_document
 from .errors import DocumentError
 from .output import summary, table, verification_json, write_build
-from .registry import load_registry
 from .timelimit import DEFAULT_LIMIT
 from .verdicts import Status
 
 __all__ = ("main",)
+
+_COMMANDS = (
+    (
+        "verify",
+        "check the exams, print a table of verdicts and write build/<exam>/verification.json",
+    ),
+    (
+        "build",
+        "check the exams and write the report: build/<exam>/ (HTML page, figures, "
+        "report.tex, report.pdf when TeX is installed, verification.json) and build/index.html",
+    ),
+    (
+        "serve",
+        "build, serve the site on localhost and rebuild on every change to solutions/, "
+        "derivations/ or templates/",
+    ),
+)
 
 
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="reentry-exams",
         description="Check a worked exam solution: every equation against a SymPy derivation, "
-        "every quoted number against a recomputation at the precision it is quoted.",
+        "every quoted number against a recomputation at the precision it is quoted. "
+        "Exit status: 0 nothing failed, 1 a check failed, 2 a malformed document.",
     )
     sub = parser.add_subparsers(dest="command", required=True)
-    for name, text in (
-        ("verify", "check the exams and print a table of verdicts"),
-        ("build", "check the exams and write build/<exam>/"),
-    ):
+    for name, text in _COMMANDS:
         command = sub.add_parser(name, help=text, description=text)
         command.add_argument(
             "documents",
@@ -41,7 +55,7 @@ def _parser() -> argparse.ArgumentParser:
             "--root",
             type=Path,
             default=Path.cwd(),
-            help="project folder holding solutions/ and derivations/ (default: .)",
+            help="project folder holding solutions/, derivations/ and templates/ (default: .)",
         )
         command.add_argument(
             "--build-dir", type=Path, default=None, help="output folder (default: ROOT/build)"
@@ -60,33 +74,24 @@ def _parser() -> argparse.ArgumentParser:
             help=f"processes checking in parallel (default {default_jobs()}: the cores, at most 4)",
         )
         command.add_argument("--quiet", action="store_true", help="print only the summary lines")
+        if name in ("build", "serve"):
+            command.add_argument(
+                "--no-pdf", action="store_true", help="skip report.pdf even when TeX is installed"
+            )
+        if name == "serve":
+            command.add_argument("--port", type=int, default=8000, help="port (default 8000)")
     return parser
 
 
-def main(argv: Sequence[str] | None = None) -> int:
-    """Exit 0 when nothing failed, 1 when a check failed, 2 on a malformed document."""
-    args = _parser().parse_args(argv)
-    root = args.root.resolve()
-    documents = args.documents or sorted((root / "solutions").glob("*.md"))
-    if not documents:
-        print(f"reentry-exams: no solution documents in {root / 'solutions'}", file=sys.stderr)
-        return 2
-    try:
-        registry = load_registry(root)
-        exams = [read_document(path.resolve(), registry.vocabulary) for path in documents]
-    except (DocumentError, FileNotFoundError) as error:
-        print(f"reentry-exams: {error}", file=sys.stderr)
-        return 2
+def _say(message: str) -> None:
+    print(message, file=sys.stderr, flush=True)
+
+
+def _verify(args: argparse.Namespace, root: Path, documents: list[Path]) -> int:
+    registry, exams = load(root, documents)
     started = time.perf_counter()
-    checked = check_all(
-        exams,
-        registry,
-        root,
-        args.time_limit,
-        args.jobs,
-        progress=lambda message: print(message, file=sys.stderr, flush=True),
-    )
-    failed = any(c.status is Status.FAILED for c in checked.steps)
+    checked = check_all(exams, registry, root, args.time_limit, args.jobs, progress=_say)
+    failed = False
     for exam in exams:
         checks = checked.exams[exam.id] + checked.steps
         failed = failed or any(c.status is Status.FAILED for c in checks)
@@ -98,5 +103,57 @@ def main(argv: Sequence[str] | None = None) -> int:
             {"verification.json": verification_json(exam.id, checks)},
         )
         print(f"{exam.id}: {summary(checks)} -> {target / 'verification.json'}")
-    print(f"checked in {time.perf_counter() - started:.1f} s", file=sys.stderr)
+    _say(f"checked in {time.perf_counter() - started:.1f} s")
     return 1 if failed else 0
+
+
+def run_build(args: argparse.Namespace, root: Path, documents: list[Path]) -> int:
+    """One build; prints a summary line per exam. Raises DocumentError on a malformed document."""
+    started = time.perf_counter()
+    build_dir = args.build_dir or root / "build"
+    built = build(
+        root,
+        build_dir,
+        documents,
+        limit=args.time_limit,
+        jobs=args.jobs,
+        pdf=not args.no_pdf,
+        progress=_say,
+    )
+    failed = False
+    for result in built:
+        report = result.report
+        failed = failed or report.failed
+        print(f"{report.exam.id}: {report.summary} -> {result.folder / 'index.html'}")
+        if result.pdf is not None:
+            if result.pdf.status == "built":
+                print(f"{report.exam.id}: report.pdf -> {result.folder / 'report.pdf'}")
+            else:
+                print(f"{report.exam.id}: {result.pdf.message}")
+                failed = failed or result.pdf.status == "failed"
+        elif args.no_pdf:
+            print(f"{report.exam.id}: PDF skipped (--no-pdf)")
+    print(f"site: {build_dir / 'index.html'}")
+    _say(f"built in {time.perf_counter() - started:.1f} s")
+    return 1 if failed else 0
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Exit 0 when nothing failed, 1 when a check failed, 2 on a malformed document."""
+    args = _parser().parse_args(argv)
+    root = args.root.resolve()
+    documents = args.documents or sorted((root / "solutions").glob("*.md"))
+    if not documents:
+        print(f"reentry-exams: no solution documents in {root / 'solutions'}", file=sys.stderr)
+        return 2
+    try:
+        if args.command == "verify":
+            return _verify(args, root, documents)
+        if args.command == "build":
+            return run_build(args, root, documents)
+        from .serve import serve
+
+        return serve(args, root, documents)
+    except (DocumentError, FileNotFoundError) as error:
+        print(f"reentry-exams: {error}", file=sys.stderr)
+        return 2

@@ -7,11 +7,12 @@ import os
 import shutil
 import tempfile
 from collections import Counter
+from collections.abc import Callable, Mapping
 from pathlib import Path
 
 from .verdicts import Check, Status
 
-__all__ = ("SCHEMA_VERSION", "summary", "table", "write_build")
+__all__ = ("SCHEMA_VERSION", "summary", "table", "verification_json", "write_build", "write_file")
 
 SCHEMA_VERSION = 1
 
@@ -25,18 +26,37 @@ def verification_json(exam: str, checks: list[Check]) -> str:
     return json.dumps(document, indent=2, ensure_ascii=False) + "\n"
 
 
-def write_build(build: Path, exam: str, files: dict[str, str]) -> Path:
+def write_build(
+    build: Path,
+    exam: str,
+    files: Mapping[str, str | bytes],
+    finish: Callable[[Path], None] | None = None,
+) -> Path:
     """Write ``files`` into ``build/<exam>/`` at once: a full new folder swapped in for the old.
 
     Nothing is half-written: the files go to a temporary folder beside the
-    target, which replaces the target only when all are written.
+    target (``finish`` may then add to it, e.g. compile the PDF), which
+    replaces the target only when all is done.
     """
     build.mkdir(parents=True, exist_ok=True)
     target = build / exam
     staging = Path(tempfile.mkdtemp(prefix=f".{exam}-", dir=build))
     try:
-        for name, text in files.items():
-            (staging / name).write_text(text, encoding="utf-8")
+        for name, content in files.items():
+            path = staging / name
+            if (
+                path.resolve().parent != staging.resolve()
+                and staging.resolve() not in path.resolve().parents
+            ):
+                raise ValueError(f"refusing to write {name!r} outside {target}")
+            path.parent.mkdir(parents=True, exist_ok=True)
+            if isinstance(content, bytes):
+                path.write_bytes(content)
+            else:
+                path.write_text(content, encoding="utf-8")
+        if finish is not None:
+            finish(staging)
+        staging.chmod(0o755)
         old = build / f".{exam}-old"
         if old.exists():
             shutil.rmtree(old)
@@ -49,6 +69,14 @@ def write_build(build: Path, exam: str, files: dict[str, str]) -> Path:
         shutil.rmtree(staging, ignore_errors=True)
         raise
     return target
+
+
+def write_file(path: Path, content: str) -> None:
+    """Write one file whole: to a temporary name first, then renamed over the old one."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    temporary = path.with_name(f".{path.name}.tmp")
+    temporary.write_text(content, encoding="utf-8")
+    os.replace(temporary, path)
 
 
 def summary(checks: list[Check]) -> str:

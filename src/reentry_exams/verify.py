@@ -158,8 +158,8 @@ class _Verifier:
             else 0.0
         )
         detail = (
-            f"{formula.result} = {sp.latex(formula.expression)} ({formula.source}) with "
-            + "; ".join(used)
+            f"${sp.latex(formula.result)} = {sp.latex(formula.expression)}$ "
+            f"({formula.source}) with " + "; ".join(used)
         )
         extra: dict[str, Any] = dict(
             computed=_float(in_quoted_unit), computed_range=_range(computed_range / scale)
@@ -278,7 +278,9 @@ class _Verifier:
         if not holds:
             difference = within(self.limit, lambda: sp.simplify(difference))
         text = f"the substitution of {block.formula} at the values of {block.quoted}"
-        return holds, text + (" as written" if holds else f" differs by ${sp.latex(difference)}$")
+        return holds, text + (
+            " as written" if holds else f" differs by ${sp.latex(sp.N(difference, 6))}$"
+        )
 
     def check_line(self, block: EquationBlock, number: int, line: EquationLine) -> Iterator[Check]:
         where = line.location.where(self.root)
@@ -484,7 +486,8 @@ _PARTS: dict[type, str] = {
 def value_of(exam: Exam, bound: str) -> tuple[iv.mpf, mpmath.mpf, str]:
     """(interval, point, description) of a :with: value: an input, @number or literal.
 
-    The point of a rounded input is its exact value; of a quoted number, the number as written.
+    The point is the value as written (a rounded input or a quoted number as the document has
+    it); the interval covers its rounding.
     """
     if bound.startswith("@"):
         block = exam.number(bound[1:])

@@ -1,0 +1,355 @@
+"""Figures of the 2013-04-18 solution, drawn from the same SymPy objects the checks evaluate.
+
+Every curve is a ``sympy.lambdify`` of a formula or step result of ``skipping``,
+``parachute`` or ``gliding``, so a figure cannot drift from the verification. What
+the derivations do not give (the atmosphere's edge, the arc between two skips) is
+a stated model whose values come in through ``:with:`` and are named in the caption.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from functools import cache
+from typing import Any
+
+import numpy as np
+import sympy as sp
+
+from derivations import gliding, parachute, skipping
+from derivations.symbols import SYMBOLS as S
+from reentry_exams.figures import Plot
+from reentry_exams.symbols import differential as d
+
+V, V_E, V_c, gamma, gamma_E, LD = (S[n] for n in ["V", "V_E", "V_c", "gamma", "gamma_E", "LD"])
+rho, rho_0, rho_p, H, h, W, t = (S[n] for n in ["rho", "rho_0", "rho_p", "H", "h", "W", "t"])
+
+#: Sample points per curve: enough for smooth lines, few enough for small SVGs.
+_SAMPLES = 300
+
+Array = Any  # numpy arrays; numpy's own typing would add nothing a reader needs here
+
+
+# -- the dual skip (4b) -------------------------------------------------------------
+
+
+@cache
+def _skip_laws() -> dict[str, Callable[..., Any]]:
+    """The laws of one skip as numpy functions, derived from the ``skipping`` steps.
+
+    Built on first use, not on import: ``verify`` imports every derivation module.
+    """
+    skip = skipping.skip
+    # Path curvature d(gamma)/ds = L/(m V^2), from m V d(gamma)/dt = L with ds = V dt.
+    turn = skip.step("skip").result[1]
+    curvature = sp.solve(turn, d(gamma))[0] / (V * d(t))
+    curvature = curvature.subs(skip.step("lift-law").operation.mapping)
+    curvature = curvature.subs(skip.step("weight").operation.mapping)
+    # rho(gamma) from the angle law, with W/S C_L eliminated by the pull-up density.
+    angle_law = sp.solve(skip.step("angle-law").result[0], rho)[0]
+    weight = sp.solve(skip.step("pull-up-solved").result[0], W)[0]
+    density = sp.simplify(angle_law.subs(W, weight))
+    # W/S and C_L cancel: d(gamma)/ds = beta (cos(gamma) - cos(gamma_E)), beta = 1/H.
+    curvature = sp.simplify(curvature.subs(rho, angle_law)).subs(skipping.DEFINITIONS)
+    cosine = sp.Symbol("c")
+    angle = sp.acos(sp.solve(sp.Eq(rho, density.subs(sp.cos(gamma), cosine)), cosine)[0])
+    altitude = skipping.FORMULAS["pull_up_altitude"].expression
+    velocity = skipping.FORMULAS["velocity"].expression
+    scale = skip.step("scale-height").result[0].rhs
+    return {
+        "velocity": sp.lambdify((V_E, gamma, gamma_E, LD), velocity, "numpy"),
+        "density": sp.lambdify((rho_p, gamma, gamma_E), density, "numpy"),
+        "altitude": sp.lambdify((H, rho_0, rho), altitude.subs(rho_p, rho), "numpy"),
+        "pull-up-altitude": sp.lambdify((H, rho_0, rho_p), altitude, "numpy"),
+        "angle": sp.lambdify((rho_p, rho, gamma_E), angle, "numpy"),
+        "interface-density": sp.lambdify((rho_0, h, H), scale, "numpy"),
+        "downrange": sp.lambdify((H, gamma, gamma_E), downrange_antiderivative(), "numpy"),
+        "downrange-slope": sp.lambdify((H, gamma, gamma_E), sp.cos(gamma) / curvature, "numpy"),
+    }
+
+
+def downrange_antiderivative() -> sp.Expr:
+    """x(gamma): an antiderivative of dx/d(gamma) = cos(gamma)/(beta (cos(gamma) - cos(gamma_E))).
+
+    Flat Earth, dx = cos(gamma) ds; valid for gamma_E < gamma < -gamma_E. SymPy's own
+    integral takes logarithms of negative numbers there, so this closed form is written
+    out and the tests differentiate it against the derived slope.
+    """
+    a = -gamma_E
+    log_ratio = sp.log(sp.sin((a + gamma) / 2)) - sp.log(sp.sin((a - gamma) / 2))
+    return H * (gamma + sp.cos(a) / sp.sin(a) * log_ratio)
+
+
+def _skip(
+    laws: dict[str, Callable[..., Any]],
+    entry_velocity: float,
+    gamma_E: float,
+    LD: float,
+    rho_p: float,
+    atmosphere: tuple[float, float, float],
+) -> dict[str, Array]:
+    """One skip, from the interface down to the lowest point and back up to the interface.
+
+    ``atmosphere`` is (rho_0, H, h_i). The angle law puts the ends at rho = 0, infinitely
+    far away in an exponential atmosphere, so the skip is cut where rho = rho(h_i).
+    """
+    rho_0, H, h_i = atmosphere
+    rho_i = float(laws["interface-density"](rho_0, h_i, H))
+    gamma_in = -float(laws["angle"](rho_p, rho_i, gamma_E))
+    # Geometric spacing from either end: near the interface x grows like log(gamma - gamma_E).
+    offsets = np.geomspace(gamma_in - gamma_E, -gamma_E, _SAMPLES // 2)
+    angles = np.concatenate([gamma_E + offsets, (-gamma_E - offsets)[-2::-1]])
+    x = laws["downrange"](H, angles, gamma_E)
+    return {
+        "x": x - x[0],
+        "h": laws["altitude"](H, rho_0, laws["density"](rho_p, angles, gamma_E)),
+        "V": laws["velocity"](entry_velocity, angles, gamma_E, LD),
+        "gamma": angles,
+    }
+
+
+def _ballistic_arc(speed: float, angle: float, h_i: float, g_0: float) -> dict[str, Array]:
+    """The arc above the atmosphere: flat Earth, constant g_0, no drag (a stated model).
+
+    It is conservative, as the document assumes: it lands at h_i with the same speed
+    and the angle mirrored, so the next skip enters at -angle.
+    """
+    vx, vy = speed * math.cos(angle), speed * math.sin(angle)
+    time = np.linspace(0.0, 2 * vy / g_0, _SAMPLES)
+    return {
+        "x": vx * time,
+        "h": h_i + vy * time - g_0 * time**2 / 2,
+        "V": np.hypot(vx, vy - g_0 * time),
+    }
+
+
+def _mark(axes: Any, x: float, y: float, label: str, offset: tuple[float, float] = (0, 8)) -> None:
+    """A dot with its label, offset (in points) so it does not sit on the curve."""
+    axes.plot([x], [y], "o", color="black", markersize=4)
+    axes.annotate(
+        label,
+        (x, y),
+        xytext=offset,
+        textcoords="offset points",
+        ha="center" if offset[0] == 0 else ("left" if offset[0] > 0 else "right"),
+        fontsize=8,
+    )
+
+
+def dual_skip(
+    *,
+    V_E: float,
+    gamma_E: float,
+    LD: float,
+    V_E2: float,
+    rho_p: float,
+    H: float,
+    rho_0: float,
+    h_i: float,
+    g_0: float,
+) -> Plot:
+    """The dual-skip trajectory of 4b: altitude and velocity against downrange distance.
+
+    ``V_E2`` is skip 2's entry speed, bound to the quoted exit speed of skip 1 as the
+    document substitutes it; both skips share ``gamma_E``, ``LD`` and ``rho_p``.
+    """
+    from matplotlib.figure import Figure
+
+    laws = _skip_laws()
+    atmosphere = (rho_0, H, h_i)
+    first = _skip(laws, V_E, gamma_E, LD, rho_p, atmosphere)
+    arc = _ballistic_arc(float(first["V"][-1]), float(first["gamma"][-1]), h_i, g_0)
+    arc["x"] = arc["x"] + first["x"][-1]
+    second = _skip(laws, V_E2, gamma_E, LD, rho_p, atmosphere)
+    second["x"] = second["x"] + arc["x"][-1]
+    # The angle law's own ends (rho -> 0) are at gamma = +-gamma_E, by the exit-angle claim.
+    lowest = float(laws["pull-up-altitude"](H, rho_0, rho_p))
+    data = {
+        "skip-1-lowest-velocity": float(laws["velocity"](V_E, 0.0, gamma_E, LD)),
+        "skip-1-exit-velocity": float(laws["velocity"](V_E, -gamma_E, gamma_E, LD)),
+        "skip-2-lowest-velocity": float(laws["velocity"](V_E2, 0.0, gamma_E, LD)),
+        "skip-2-exit-velocity": float(laws["velocity"](V_E2, -gamma_E, gamma_E, LD)),
+        "skip-1-lowest-altitude": lowest,
+        "skip-2-lowest-altitude": lowest,
+        "ballistic-arc-range": float(arc["x"][-1] - arc["x"][0]),
+        "ballistic-arc-apex-altitude": float(arc["h"].max()),
+    }
+
+    figure = Figure(figsize=(7.0, 5.5))
+    top, bottom = figure.subplots(2, 1, sharex=True)
+    for part, style in ((first, "-"), (arc, "--"), (second, "-")):
+        top.plot(part["x"] / 1e3, part["h"] / 1e3, style, color="tab:blue")
+        bottom.plot(part["x"] / 1e3, part["V"] / 1e3, style, color="tab:red")
+    for n, part in ((1, first), (2, second)):
+        middle = len(part["x"]) // 2  # the sample at gamma = 0
+        x_low, x_exit = part["x"][middle] / 1e3, part["x"][-1] / 1e3
+        low_v, exit_v = data[f"skip-{n}-lowest-velocity"], data[f"skip-{n}-exit-velocity"]
+        _mark(top, x_low, lowest / 1e3, f"lowest point {n}: {lowest / 1e3:.1f} km", (0, -14))
+        _mark(top, x_exit, h_i / 1e3, f"exit {n}")
+        _mark(bottom, x_low, low_v / 1e3, f"lowest {n}: {low_v:.0f} m/s", (-6, -10))
+        _mark(bottom, x_exit, exit_v / 1e3, f"exit {n}: {exit_v:.0f} m/s", (0, -14))
+    apex = int(np.argmax(arc["h"]))
+    top.annotate(
+        "ballistic arc (flat Earth, constant $g_0$)",
+        (arc["x"][apex] / 1e3, arc["h"][apex] / 1e3),
+        xytext=(0, 6),
+        textcoords="offset points",
+        ha="center",
+        fontsize=8,
+    )
+    top.axhline(h_i / 1e3, color="grey", linewidth=0.6, linestyle=":")
+    top.set_ylabel("altitude $h$ [km]")
+    top.set_ylim(0, arc["h"].max() / 1e3 * 1.15)
+    bottom.set_ylabel("velocity $V$ [km/s]")
+    bottom.set_xlabel("downrange distance [km]")
+    bottom.set_xlim(-0.03 * second["x"][-1] / 1e3, 1.06 * second["x"][-1] / 1e3)
+    bottom.set_ylim(0, V_E / 1e3 * 1.1)
+    for axes in (top, bottom):
+        axes.grid(True, linewidth=0.3)
+    figure.align_ylabels()
+
+    caption = (
+        "Dual-skip trajectory of 4b, reconstructed from the velocity law (24) and the angle "
+        f"law (29) with $L/D = {LD:g}$, $\\gamma_E = {gamma_E:g}$ rad and "
+        f"$\\rho_p = {rho_p:g}$ kg/m$^3$ for both skips; skip 2 enters with the quoted "
+        f"{V_E2:g} m/s. Assumed: an isothermal exponential atmosphere with "
+        f"$\\rho_0 = {rho_0:g}$ kg/m$^3$ and $H = {H / 1e3:g}$ km; each skip starts and ends "
+        f"at the interface altitude $h_i = {h_i / 1e3:g}$ km, and between the skips the "
+        f"vehicle flies a drag-free ballistic arc over a flat Earth with constant "
+        f"$g_0 = {g_0:g}$ m/s$^2$ (dashed)."
+    )
+    alt = (
+        "Two panels against downrange distance: altitude dips twice to the same lowest point "
+        "with a ballistic arc between, and velocity falls in two steps from entry to the exit "
+        "of the second skip."
+    )
+    return Plot(figure, caption, data, alt)
+
+
+# -- the parachute radius (3f) ------------------------------------------------------
+
+
+def parachute_radius(*, K: float, V_1: float, V_2: float, V_3: float) -> Plot:
+    """R_p = K/V against the impact speed, with the three speeds of 3f marked."""
+    from matplotlib.figure import Figure
+
+    radius = sp.lambdify((S["K"], V), parachute.FORMULAS["radius"].expression, "numpy")
+    cases = (V_1, V_2, V_3)
+    speeds = np.linspace(0.5 * min(cases), 1.5 * max(cases), _SAMPLES)
+    data = {f"radius-at-{speed:g}": float(radius(K, speed)) for speed in cases}
+
+    figure = Figure(figsize=(6.0, 4.0))
+    axes = figure.subplots()
+    axes.plot(speeds, radius(K, speeds), color="tab:blue")
+    for speed in cases:
+        value = data[f"radius-at-{speed:g}"]
+        axes.plot([speed], [value], "o", color="black", markersize=4)
+        axes.annotate(
+            f"{speed:g} m/s: {value:.2f} m",
+            (speed, value),
+            xytext=(6, 6),
+            textcoords="offset points",
+            fontsize=8,
+        )
+    axes.set_xlabel("impact speed $V$ [m/s]")
+    axes.set_ylabel("parachute radius $R_p$ [m]")
+    axes.set_ylim(bottom=0)
+    axes.grid(True, linewidth=0.3)
+    caption = (
+        f"Parachute radius $R_p = K/V$ of eq. (18) with the solution's $K = {K:g}$ m$^2$/s, "
+        "against the impact speed; the three speeds of 3f are marked."
+    )
+    alt = "A falling hyperbola of parachute radius against impact speed, three points marked."
+    return Plot(figure, caption, data, alt)
+
+
+# -- the gliding range (2d) ---------------------------------------------------------
+
+#: The V_E/V_c of the family of curves; the document's case is drawn on top of them.
+_VELOCITY_RATIOS = (0.6, 0.7, 0.8, 0.9)
+
+
+def gliding_range(*, R_e: float, R: float, k: float, x: float, quoted: float) -> Plot:
+    """Range against L/D for several V_E/V_c, with the L/D that 2d needs for range R.
+
+    ``k`` and ``x`` are the -2R/R_e and V_E^2/V_c^2 the document substitutes in (12);
+    ``quoted`` is its (erroneous) answer, marked apart from the recomputed one.
+    """
+    from matplotlib.figure import Figure
+
+    ratio = gliding.glide.step("range-ratio-divided").result[0].rhs
+    ratio = ratio.subs(V_E, sp.sqrt(S["x"]) * V_c)  # as lift_to_drag_needed substitutes
+    range_of = sp.lambdify((S["R_e"], LD, S["x"]), S["R_e"] * ratio, "numpy")
+    needed_formula = gliding.FORMULAS["lift_to_drag_needed"].expression
+    needed = float(sp.lambdify((gliding.k, S["x"]), needed_formula)(k, x))
+    data = {
+        "needed-lift-to-drag": needed,
+        "range-at-needed": float(range_of(R_e, needed, x)),
+        "range-at-quoted": float(range_of(R_e, quoted, x)),
+    }
+
+    figure = Figure(figsize=(6.5, 4.5))
+    axes = figure.subplots()
+    ratios = np.linspace(0.0, 3.0, _SAMPLES)
+    case = math.sqrt(x)
+    for velocity_ratio in _VELOCITY_RATIOS:
+        width = 2.0 if math.isclose(velocity_ratio, case) else 1.0
+        axes.plot(
+            ratios,
+            range_of(R_e, ratios, velocity_ratio**2) / 1e3,
+            linewidth=width,
+            label=f"$V_E/V_c = {velocity_ratio:g}$",
+        )
+    axes.axhline(R / 1e3, color="grey", linestyle="--", linewidth=0.8)
+    axes.annotate(
+        f"required range {R / 1e3:g} km",
+        (0.05, R / 1e3),
+        xytext=(0, 4),
+        textcoords="offset points",
+        fontsize=8,
+    )
+    axes.plot([needed], [data["range-at-needed"] / 1e3], "o", color="black", markersize=5)
+    axes.annotate(
+        f"needed $L/D = {needed:.3f}$",
+        (needed, data["range-at-needed"] / 1e3),
+        xytext=(8, -14),
+        textcoords="offset points",
+        fontsize=8,
+    )
+    axes.plot([quoted], [data["range-at-quoted"] / 1e3], "x", color="tab:red", markersize=7)
+    axes.annotate(
+        f"the document's {quoted:g} (erratum)",
+        (quoted, data["range-at-quoted"] / 1e3),
+        xytext=(-8, 8),
+        textcoords="offset points",
+        ha="right",
+        fontsize=8,
+        color="tab:red",
+    )
+    axes.set_xlabel("lift-to-drag ratio $L/D$")
+    axes.set_ylabel("range $R$ [km]")
+    axes.set_xlim(0, ratios[-1])
+    axes.set_ylim(bottom=0)
+    axes.grid(True, linewidth=0.3)
+    axes.legend(fontsize=8, loc="upper left", bbox_to_anchor=(0.0, 0.93))
+    caption = (
+        "Range of an equilibrium glide, $R = -R_e \\frac{L}{D} \\frac{1}{2} "
+        "\\ln(1 - V_E^2/V_c^2)$, against $L/D$ for several $V_E/V_c$, with the assumed "
+        f"$R_e = {R_e / 1e3:.10g}$ km. For the case of 2d ($V_E/V_c = {case:g}$) the dot marks "
+        f"the $L/D = {needed:.4g}$ that eq. (12) gives from the document's $-2R/R_e = {k:g}$ "
+        f"(a range of {data['range-at-needed'] / 1e3:.5g} km, the rounded ratio falling just "
+        f"short of {R / 1e3:g} km); the cross marks the document's {quoted:g}, which multiplies "
+        "by the logarithm where it should divide."
+    )
+    alt = (
+        "Straight lines of range against lift-to-drag ratio, steeper for higher entry "
+        "velocity, with the needed ratio and the document's larger one marked on the 0.8 line."
+    )
+    return Plot(figure, caption, data, alt)
+
+
+PLOTS = {
+    "dual_skip": dual_skip,
+    "parachute_radius": parachute_radius,
+    "gliding_range": gliding_range,
+}
