@@ -5,17 +5,18 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: report test verify bench clean
+.PHONY: report test verify lint serve bench clean
 
 $(STAMP): pyproject.toml constraints.txt
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -c constraints.txt -e '.[test]'
+	$(BIN)/python -m pip install --quiet -c constraints.txt -e '.[test,dev]'
 	touch $(STAMP)
 
-# Verify every exam in solutions/ and write build/<exam>/verification.json.
+# Verify and render every exam in solutions/: build/index.html and build/<exam>/
+# (HTML page, figures, report.tex, report.pdf when TeX is installed, verification.json).
 report: $(STAMP)
-	$(BIN)/reentry-exams build
+	$(BIN)/reentry-exams build --quiet
 
 verify: $(STAMP)
 	$(BIN)/reentry-exams verify
@@ -23,8 +24,17 @@ verify: $(STAMP)
 test: $(STAMP)
 	$(BIN)/python -m pytest
 
+lint: $(STAMP)
+	$(BIN)/ruff check src tests derivations benchmarks
+	$(BIN)/ruff format --check src tests derivations benchmarks
+	$(BIN)/mypy
+
+serve: $(STAMP)
+	$(BIN)/reentry-exams serve
+
 bench: $(STAMP)
 	$(BIN)/python benchmarks/verify_cold.py
+	$(BIN)/python benchmarks/build_times.py
 
 clean:
 	rm -rf build $(VENV)

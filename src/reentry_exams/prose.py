@@ -108,8 +108,10 @@ def prose_html(text: str, location: Location, inline: bool = False) -> str:
     for token in tokens:
         line = token.map[0] if token.map else 0
         token.meta["line"] = line
+        # Within a paragraph, each line break moves the math that follows one line down.
         for child in token.children or []:
             child.meta["line"] = line
+            line += child.type in ("softbreak", "hardbreak")
     return str(_HTML.renderer.render(tokens, _HTML.options, {"location": location}))
 
 

@@ -1,0 +1,205 @@
+"""`reentry-exams build` on small hand-made documents: what the report promises."""
+
+from __future__ import annotations
+
+import argparse
+import threading
+import urllib.request
+from pathlib import Path
+
+import pytest
+
+from reentry_exams import pdf
+from reentry_exams.cli import main
+from reentry_exams.prose import latex_escape, prose_latex
+
+from .conftest import ROOT
+
+GOOD = (
+    "## a. {#1a}\n\nThe velocity law *of the skip*:\n\n"
+    "```{equation} (1)\n:1: gliding/eom[0]\n"
+    "m\\frac{dV}{dt} = -D - mg\\sin(\\gamma)\n```\n"
+)
+
+
+def _build(path: Path, build: Path, *extra: str) -> int:
+    return main(
+        [
+            "build",
+            "--root",
+            str(ROOT),
+            "--build-dir",
+            str(build),
+            "--no-pdf",
+            "-j",
+            "1",
+            *extra,
+            str(path),
+        ]
+    )
+
+
+def _files(folder: Path) -> dict[str, bytes]:
+    return {
+        p.relative_to(folder).as_posix(): p.read_bytes() for p in folder.rglob("*") if p.is_file()
+    }
+
+
+def test_a_good_document_builds_its_page_and_report(write_doc, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    build = tmp_path / "build"
+    assert _build(write_doc(GOOD), build) == 0
+    page = (build / "test-exam" / "index.html").read_text()
+    assert 'id="part-1a"' in page and 'id="eq-1"' in page
+    assert "<math" in page and "\\frac" not in page.split("<main>")[1].split('id="derivations"')[0]
+    assert (build / "index.html").is_file() and (build / "test-exam" / "report.tex").is_file()
+    assert "\\begin{equation*}" in (build / "test-exam" / "report.tex").read_text()
+
+
+def test_untranslated_tex_is_refused_and_the_old_build_stays(
+    write_doc, tmp_path: Path, capsys
+) -> None:  # type: ignore[no-untyped-def]
+    build = tmp_path / "build"
+    path = write_doc(GOOD)
+    assert _build(path, build) == 0
+    before = _files(build / "test-exam")
+    from .conftest import HEADER
+
+    line = HEADER.count("\n") + GOOD.count("\n") + 2  # the line after the blank one
+    path = write_doc(GOOD + "\nThe rate is $\\foo{V}$ here.\n")
+    assert _build(path, build) == 2
+    error = capsys.readouterr().err
+    assert f"{path}:{line}: " in error
+    assert "\\foo" in error and "untranslated" in error
+    assert _files(build / "test-exam") == before
+
+
+def test_the_error_names_the_line_of_the_math(write_doc, tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    from .conftest import HEADER
+
+    body = GOOD + "\nfirst line\nsecond line with $\\foo$\n"
+    path = write_doc(body)
+    assert _build(path, tmp_path / "build") == 2
+    line = HEADER.count("\n") + body.count("\n")
+    assert (
+        f"{path}:{line}: $\\foo$: latex2mathml left the TeX command \\foo untranslated"
+        in capsys.readouterr().err
+    )
+
+
+def test_prose_cannot_inject_markup(write_doc, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    hostile = (
+        GOOD + "\n<script>alert(1)</script> and [x](javascript:alert(1)) "
+        "and <img src=x onerror=alert(1)>\n"
+    )
+    build = tmp_path / "build"
+    assert _build(write_doc(hostile), build) == 0
+    page = (build / "test-exam" / "index.html").read_text()
+    assert "<script" not in page and "javascript:" not in page.replace("[x](javascript:", "")
+    assert "&lt;script&gt;" in page and "<img src=x" not in page
+
+
+def test_tex_specials_in_prose_are_escaped() -> None:
+    assert latex_escape("50% & $5 #1 a_b {c} ~ ^ \\") == (
+        r"50\% \& \$5 \#1 a\_b \{c\} \textasciitilde{} \textasciicircum{} \textbackslash{}"
+    )
+    # math stays TeX, the text around it is escaped
+    assert prose_latex("cost: 5% of $\\frac{a}{b}$ & more", inline=True) == (
+        r"cost: 5\% of $\frac{a}{b}$ \& more"
+    )
+
+
+def test_failed_checks_are_shown_and_exit_1(write_doc, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    wrong = GOOD.replace("-D - mg", "-D + mg")
+    build = tmp_path / "build"
+    assert _build(write_doc(wrong), build) == 1
+    page = (build / "test-exam" / "index.html").read_text()
+    errata = page.split('id="errata"')[1].split("</section>")[0]
+    assert 'href="#check-equation-1-1-1"' in errata and "failed" in errata
+    assert 'id="check-equation-1-1-1"' in page
+
+
+def test_without_tex_the_pdf_is_skipped_with_the_way_to_install_it(
+    write_doc,
+    tmp_path: Path,
+    monkeypatch,
+    capsys,  # type: ignore[no-untyped-def]
+) -> None:
+    monkeypatch.setattr(pdf.shutil, "which", lambda name: None)
+    path = write_doc(GOOD)
+    code = main(["build", "--root", str(ROOT), "--build-dir", str(tmp_path), "-j", "1", str(path)])
+    out = capsys.readouterr().out
+    assert code == 0
+    assert "PDF skipped" in out and "texlive-latex-recommended" in out and "latexmk" in out
+    assert not (tmp_path / "test-exam" / "report.pdf").exists()
+
+
+def test_two_builds_are_byte_identical(write_doc, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    path = write_doc(GOOD)
+    first, second = tmp_path / "one", tmp_path / "two"
+    extra = () if pdf.tex_available() else ()
+    main(["build", "--root", str(ROOT), "--build-dir", str(first), "-j", "1", *extra, str(path)])
+    main(["build", "--root", str(ROOT), "--build-dir", str(second), "-j", "1", *extra, str(path)])
+    one, two = _files(first), _files(second)
+    assert one.keys() == two.keys()
+    assert [name for name in one if one[name] != two[name]] == []
+    if pdf.tex_available():
+        assert "test-exam/report.pdf" in one
+
+
+def test_serve_rebuilds_and_keeps_the_last_good_build(write_doc, tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    from reentry_exams.serve import Preview
+
+    path = write_doc(GOOD)
+    args = argparse.Namespace(
+        build_dir=tmp_path / "build", time_limit=20.0, jobs=1, no_pdf=True, quiet=True
+    )
+    preview = Preview(args, ROOT, [path])
+    assert preview.rebuild() == 0
+    httpd = preview.server(0)
+    thread = threading.Thread(target=httpd.serve_forever, daemon=True)
+    thread.start()
+    url = f"http://127.0.0.1:{httpd.server_address[1]}/test-exam/index.html"
+    try:
+        good = urllib.request.urlopen(url).read()
+        assert b'id="eq-1"' in good
+        path.write_text(path.read_text() + "\n```{equashun}\n```\n")
+        assert preview.rebuild() is None
+        err = capsys.readouterr().err
+        assert "unknown directive {equashun}" in err and "still serving the last good build" in err
+        assert urllib.request.urlopen(url).read() == good
+    finally:
+        httpd.shutdown()
+
+
+def test_serve_watches_the_documents(write_doc, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    from reentry_exams.serve import Preview
+
+    path = write_doc(GOOD)
+    args = argparse.Namespace(
+        build_dir=tmp_path / "build", time_limit=20.0, jobs=1, no_pdf=True, quiet=True
+    )
+    preview = Preview(args, ROOT, [path])
+    rebuilt = threading.Event()
+    preview.rebuild = lambda: rebuilt.set()  # type: ignore[method-assign]
+    preview.root = path.parent  # watch the temporary folder, not the project's
+    (path.parent / "solutions").mkdir()
+    stop = threading.Event()
+    watcher = threading.Thread(target=preview.watch, args=(stop,), daemon=True)
+    watcher.start()
+    try:
+        for _ in range(50):
+            (path.parent / "solutions" / "x.md").write_text("changed")
+            if rebuilt.wait(0.2):
+                break
+        assert rebuilt.is_set()
+    finally:
+        stop.set()
+        watcher.join(5)
+
+
+@pytest.mark.parametrize("option", ["--help"])
+def test_help_names_every_command(option: str, capsys) -> None:  # type: ignore[no-untyped-def]
+    with pytest.raises(SystemExit):
+        main([option])
+    out = capsys.readouterr().out
+    assert all(command in out for command in ("verify", "build", "serve"))
