@@ -175,7 +175,7 @@ def dual_skip(
         "ballistic-arc-apex-altitude": float(arc["h"].max()),
     }
 
-    figure = Figure(figsize=(7.0, 5.5))
+    figure = Figure(figsize=(7.0, 5.5), layout="constrained")
     top, bottom = figure.subplots(2, 1, sharex=True)
     for part, style in ((first, "-"), (arc, "--"), (second, "-")):
         top.plot(part["x"] / 1e3, part["h"] / 1e3, style, color="tab:blue")
@@ -238,7 +238,7 @@ def parachute_radius(*, K: float, V_1: float, V_2: float, V_3: float) -> Plot:
     speeds = np.linspace(0.5 * min(cases), 1.5 * max(cases), _SAMPLES)
     data = {f"radius-at-{speed:g}": float(radius(K, speed)) for speed in cases}
 
-    figure = Figure(figsize=(6.0, 4.0))
+    figure = Figure(figsize=(6.0, 4.0), layout="constrained")
     axes = figure.subplots()
     axes.plot(speeds, radius(K, speeds), color="tab:blue")
     for speed in cases:
@@ -288,7 +288,7 @@ def gliding_range(*, R_e: float, R: float, k: float, x: float, quoted: float) ->
         "range-at-quoted": float(range_of(R_e, quoted, x)),
     }
 
-    figure = Figure(figsize=(6.5, 4.5))
+    figure = Figure(figsize=(6.5, 4.5), layout="constrained")
     axes = figure.subplots()
     ratios = np.linspace(0.0, 3.0, _SAMPLES)
     case = math.sqrt(x)

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from .bibliography import references
+from .cache import CheckCache
 from .checking import check_all
 from .document import read_document
 from .figures import render as render_figure
@@ -89,11 +90,12 @@ def build(
     limit: float,
     jobs: int,
     pdf: bool = True,
+    cache: CheckCache | None = None,
     progress: Callable[[str], None] = lambda message: None,
 ) -> list[Built]:
     """Check and render every document into ``build_dir/<exam>/``, and the index of all."""
     registry, exams = load(root, documents)
-    checked = check_all(exams, registry, root, limit, jobs, progress)
+    checked = check_all(exams, registry, root, limit, jobs, progress, cache)
     reports = []
     for exam in exams:
         checks = checked.exams[exam.id] + checked.steps

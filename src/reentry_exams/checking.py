@@ -15,6 +15,7 @@ from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 
+from .cache import CheckCache
 from .model import Exam
 from .registry import Registry
 from .verdicts import Check
@@ -72,30 +73,54 @@ def check_all(
     limit: float,
     jobs: int = 1,
     progress: Callable[[str], None] = lambda message: None,
+    cache: CheckCache | None = None,
 ) -> Checked:
-    """Every derivation step and every check of every exam."""
+    """Every derivation step and every check of every exam; cached verdicts are reused."""
+    keys = {-1: cache.key(None)} if cache else {}
+    if cache:
+        keys.update({i: cache.key(exam.path) for i, exam in enumerate(exams)})
+    found = {i: cache.get(key) for i, key in keys.items()} if cache else {}
+    done = {i: checks for i, checks in found.items() if checks is not None}
+    tasks = [
+        (i, part)
+        for i in (-1, *range(len(exams)))
+        if i not in done
+        for part in (("",) if i < 0 else PARTS)
+    ]
+    names = [("derivations" if i < 0 else exams[i].id) for i in dict.fromkeys(t[0] for t in tasks)]
+    if done:
+        cached = [("derivations" if i < 0 else exams[i].id) for i in done]
+        progress(f"unchanged, verdicts from the cache: {', '.join(cached)}")
+    results = _run_all(tasks, names, _Work(exams, registry, root, limit), jobs, progress)
+    merged: dict[int, list[tuple[int, list[Check]]]] = {}
+    for (index, _), result in zip(tasks, results, strict=True):
+        merged.setdefault(index, []).extend(result)
+    for index, parts in merged.items():
+        done[index] = [c for _, checks in sorted(parts, key=lambda p: p[0]) for c in checks]
+        if cache:
+            cache.put(keys[index], done[index])
+    return Checked(steps=done[-1], exams={exam.id: done[i] for i, exam in enumerate(exams)})
+
+
+def _run_all(
+    tasks: list[tuple[int, str]],
+    names: list[str],
+    work: _Work,
+    jobs: int,
+    progress: Callable[[str], None],
+) -> list[list[tuple[int, list[Check]]]]:
     global _WORK
-    _WORK = _Work(exams, registry, root, limit)
-    tasks = [(-1, ""), *((i, part) for i in range(len(exams)) for part in PARTS)]
-    names = ["derivations", *(exam.id for exam in exams)]
+    if not tasks:
+        return []
+    _WORK = work
     try:
         if jobs <= 1 or "fork" not in multiprocessing.get_all_start_methods():
             progress(f"checking {', '.join(names)} ...")
-            results = [_run(task) for task in tasks]
-        else:
-            progress(f"checking {', '.join(names)} on {min(jobs, len(tasks))} processes ...")
-            context = multiprocessing.get_context("fork")
-            with ProcessPoolExecutor(max_workers=min(jobs, len(tasks)), mp_context=context) as pool:
-                results = list(pool.map(_run, tasks))
+            return [_run(task) for task in tasks]
+        processes = min(jobs, len(tasks))
+        progress(f"checking {', '.join(names)} on {processes} processes ...")
+        context = multiprocessing.get_context("fork")
+        with ProcessPoolExecutor(max_workers=processes, mp_context=context) as pool:
+            return list(pool.map(_run, tasks))
     finally:
         _WORK = None
-    merged: dict[int, list[tuple[int, list[Check]]]] = {i: [] for i in range(len(exams))}
-    for (exam, _), result in zip(tasks[1:], results[1:], strict=True):
-        merged[exam].extend(result)
-    return Checked(
-        steps=results[0][0][1],
-        exams={
-            exams[i].id: [c for _, checks in sorted(parts, key=lambda p: p[0]) for c in checks]
-            for i, parts in merged.items()
-        },
-    )

@@ -9,6 +9,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from .build import build, load
+from .cache import CheckCache
 from .checking import check_all, default_jobs
 from .errors import DocumentError
 from .output import summary, table, verification_json, write_build
@@ -74,6 +75,12 @@ def _parser() -> argparse.ArgumentParser:
             help=f"processes checking in parallel (default {default_jobs()}: the cores, at most 4)",
         )
         command.add_argument("--quiet", action="store_true", help="print only the summary lines")
+        command.add_argument(
+            "--no-cache",
+            action="store_true",
+            help="check everything again; by default a verdict is reused while the engine, "
+            "derivations/ and the document are unchanged (BUILD_DIR/.cache)",
+        )
         if name in ("build", "serve"):
             command.add_argument(
                 "--no-pdf", action="store_true", help="skip report.pdf even when TeX is installed"
@@ -87,10 +94,18 @@ def _say(message: str) -> None:
     print(message, file=sys.stderr, flush=True)
 
 
+def _cache(args: argparse.Namespace, root: Path) -> CheckCache | None:
+    if getattr(args, "no_cache", False):
+        return None
+    return CheckCache((args.build_dir or root / "build") / ".cache", root, args.time_limit)
+
+
 def _verify(args: argparse.Namespace, root: Path, documents: list[Path]) -> int:
     registry, exams = load(root, documents)
     started = time.perf_counter()
-    checked = check_all(exams, registry, root, args.time_limit, args.jobs, progress=_say)
+    checked = check_all(
+        exams, registry, root, args.time_limit, args.jobs, progress=_say, cache=_cache(args, root)
+    )
     failed = False
     for exam in exams:
         checks = checked.exams[exam.id] + checked.steps
@@ -118,6 +133,7 @@ def run_build(args: argparse.Namespace, root: Path, documents: list[Path]) -> in
         limit=args.time_limit,
         jobs=args.jobs,
         pdf=not args.no_pdf,
+        cache=_cache(args, root),
         progress=_say,
     )
     failed = False

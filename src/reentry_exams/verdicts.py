@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from dataclasses import asdict, dataclass
 from enum import StrEnum
+from typing import Any
 
 __all__ = ("Check", "Status")
 
@@ -53,3 +54,13 @@ class Check:
         data = asdict(self)
         data["status"] = str(self.status)
         return data
+
+    @classmethod
+    def from_json(cls, data: dict[str, Any]) -> Check:
+        """The inverse of :meth:`as_json`."""
+        fields = dict(data)
+        fields["status"] = Status(fields["status"])
+        for name in ("claimed_interval", "computed_range"):
+            if fields.get(name) is not None:
+                fields[name] = tuple(fields[name])
+        return cls(**fields)

@@ -1,0 +1,72 @@
+"""A content-hash cache of verdicts: a check reruns only when what it depends on changed.
+
+The key of the derivation steps hashes the engine's own source, every file of
+``derivations/``, SymPy's version and the time limit; an exam's key adds its
+document. Any edit to any of these makes a new key, so a cached verdict is
+never stale; old entries are simply never read again.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+from collections.abc import Iterable
+from pathlib import Path
+
+import sympy
+
+from .verdicts import Check
+
+__all__ = ("CheckCache",)
+
+_ENGINE = Path(__file__).resolve().parent
+
+
+def _digest(parts: Iterable[bytes]) -> str:
+    sha = hashlib.sha256()
+    for part in parts:
+        sha.update(len(part).to_bytes(8, "little"))
+        sha.update(part)
+    return sha.hexdigest()[:32]
+
+
+def _files(folder: Path) -> list[bytes]:
+    paths = sorted(p for p in folder.rglob("*.py") if "__pycache__" not in p.parts)
+    return [p.relative_to(folder).as_posix().encode() + b"\0" + p.read_bytes() for p in paths]
+
+
+class CheckCache:
+    """Verdicts stored as JSON under ``folder``, by content hash."""
+
+    def __init__(self, folder: Path, root: Path, limit: float) -> None:
+        self.folder = folder
+        self.base = _digest(
+            [
+                *_files(_ENGINE),
+                *_files(root / "derivations"),
+                sympy.__version__.encode(),
+                repr(limit).encode(),
+            ]
+        )
+
+    def key(self, document: Path | None) -> str:
+        """The key of the steps (``None``) or of one document's checks."""
+        return (
+            self.base if document is None else _digest([self.base.encode(), document.read_bytes()])
+        )
+
+    def get(self, key: str) -> list[Check] | None:
+        path = self.folder / f"checks-{key}.json"
+        try:
+            data = json.loads(path.read_text(encoding="utf-8"))
+        except (FileNotFoundError, json.JSONDecodeError):
+            return None
+        return [Check.from_json(item) for item in data]
+
+    def put(self, key: str, checks: list[Check]) -> None:
+        self.folder.mkdir(parents=True, exist_ok=True)
+        path = self.folder / f"checks-{key}.json"
+        temporary = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+        temporary.write_text(json.dumps([c.as_json() for c in checks]), encoding="utf-8")
+        os.replace(temporary, path)
