@@ -146,7 +146,8 @@ def test_report_tex_compiles_cleanly(site: Path, tmp_path: Path) -> None:
     shutil.copytree(built, folder)
     for stale in ("report.pdf", "report.aux", "report.log", "report.toc", "report.out"):
         (folder / stale).unlink(missing_ok=True)
-    env = {**os.environ, "openin_any": "p", "openout_any": "p"}
+    # max_print_line: keep each log message on one line, so the searches below see it whole
+    env = {**os.environ, "openin_any": "p", "openout_any": "p", "max_print_line": "10000"}
     result = subprocess.run(
         [
             latexmk,
@@ -178,25 +179,32 @@ def test_report_tex_compiles_cleanly(site: Path, tmp_path: Path) -> None:
         and re.search(r"reference|citation|label|cite", line, re.I)
     ]
     assert not undefined, "undefined references or citations:\n" + "\n".join(undefined)
+    dangling = [
+        line for line in log.splitlines() if "has been referenced but does not exist" in line
+    ]
+    assert not dangling, "PDF links to missing destinations:\n" + "\n".join(dangling)
     rerun = [line for line in log.splitlines() if "Rerun to get" in line]
     assert not rerun, "labels still changing after latexmk:\n" + "\n".join(rerun)
 
+
+def test_report_pdf_has_the_exam_sections(site: Path) -> None:
+    if shutil.which("latexmk") is None:
+        pytest.skip("latexmk is not installed: the build writes no report.pdf")
     pdftotext = shutil.which("pdftotext")
     if pdftotext is None:
-        pytest.skip(
-            "pdftotext is not installed: the PDF's text is not checked (the TeX part passed)"
-        )
-    for pdf in (built / "report.pdf", folder / "report.pdf"):
-        text = subprocess.run(
-            [pdftotext, "-enc", "UTF-8", str(pdf), "-"],
-            capture_output=True,
-            text=True,
-            timeout=120,
-            check=True,
-        ).stdout
-        flat = _squash(text)
-        for title in [*_exam_titles(), "Errata"]:
-            assert _squash(title) in flat, f"{pdf}: the PDF text lacks the heading {title!r}"
+        pytest.skip("pdftotext is not installed: cannot read the PDF's text")
+    pdf = site / EXAM_ID / "report.pdf"
+    assert pdf.is_file(), "the build wrote no report.pdf although TeX is installed"
+    text = subprocess.run(
+        [pdftotext, "-enc", "UTF-8", str(pdf), "-"],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=True,
+    ).stdout
+    flat = _squash(text)
+    for title in [*_exam_titles(), "Errata"]:
+        assert _squash(title) in flat, f"the PDF text lacks the heading {title!r}"
 
 
 # --- 3. Browser -----------------------------------------------------------------------------

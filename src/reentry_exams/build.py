@@ -15,17 +15,18 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+from . import parallel
 from .bibliography import references
 from .cache import CheckCache
-from .checking import check_all
+from .checking import on_processes, plan
 from .document import read_document
-from .figures import render as render_figure
+from .figures import Drawn
 from .model import EquationBlock, Exam
 from .output import verification_json, write_build, write_file
 from .pdf import PdfResult, compile_pdf
 from .registry import Registry, load_registry
 from .render import render_html, render_index, render_tex
-from .report import Report, make_report
+from .report import Report, figure_tasks, make_report
 from .verdicts import Check
 
 __all__ = ("Built", "build", "load")
@@ -63,10 +64,9 @@ def _render(report: Report, root: Path, checks: list[Check]) -> dict[str, str | 
     svg, pdf = {}, {}
     for entry in report.entries:
         if entry.plot is not None:
-            drawn = render_figure(entry.plot)
-            name = entry.block.name  # type: ignore[union-attr]
+            name = entry.plot.name
             svg[name], pdf[name] = f"figures/{name}.svg", f"figures/{name}.pdf"
-            files[svg[name]], files[pdf[name]] = drawn["svg"], drawn["pdf"]
+            files[svg[name]], files[pdf[name]] = entry.plot.files["svg"], entry.plot.files["pdf"]
     templates = root / "templates"
     files["index.html"] = render_html(report, refs, templates, svg)
     files["style.css"] = (templates / "html" / "style.css").read_text(encoding="utf-8")
@@ -95,18 +95,36 @@ def build(
 ) -> list[Built]:
     """Check and render every document into ``build_dir/<exam>/``, and the index of all."""
     registry, exams = load(root, documents)
-    checked = check_all(exams, registry, root, limit, jobs, progress, cache)
+    # Figures do not depend on the verdicts: they are drawn beside the checks.
+    figures = [
+        (exam.id, name, task)
+        for exam in exams
+        for name, task in figure_tasks(exam, registry).items()
+    ]
+    work = plan(exams, registry, root, limit, cache)
+    if work.cached:
+        progress(f"unchanged, verdicts from the cache: {', '.join(work.cached)}")
+    tasks = [*work.tasks, *(task for _, _, task in figures)]
+    progress(
+        f"checking {', '.join(work.names) or 'nothing'} and drawing {len(figures)} figures"
+        f"{on_processes(jobs, len(tasks))} ..."
+    )
+    results = parallel.run(tasks, jobs)
+    checked = work.collect(results[: len(work.tasks)])
+    drawn: dict[str, dict[str, Drawn]] = {exam.id: {} for exam in exams}
+    for (exam_id, name, _), figure in zip(figures, results[len(work.tasks) :], strict=True):
+        drawn[exam_id][name] = figure
     reports = []
     for exam in exams:
         checks = checked.exams[exam.id] + checked.steps
-        report = make_report(exam, checks, registry)
+        report = make_report(exam, checks, registry, drawn[exam.id])
         reports.append((report, _render(report, root, checks), checks))
     built = []
     for report, files, _ in reports:
-        results: list[PdfResult] = []
-        finish = functools.partial(_finish, report.exam, results, progress) if pdf else None
+        compiled: list[PdfResult] = []
+        finish = functools.partial(_finish, report.exam, compiled, progress) if pdf else None
         folder = write_build(build_dir, report.exam.id, files, finish)
-        built.append(Built(report, folder, results[0] if results else None))
+        built.append(Built(report, folder, compiled[0] if compiled else None))
     write_file(
         build_dir / "index.html", render_index([r for r, _, _ in reports], root / "templates")
     )

@@ -1,27 +1,29 @@
-"""Run every check of a build, on several processes when there are cores for it.
+"""Every check of a build as independent tasks, with verdicts reused from the cache.
 
-The derivation steps and each exam are independent tasks. Workers are forked
-after the registry and the documents are loaded, so they inherit them instead
-of receiving them pickled (a registry holds functions); only the verdicts,
-plain dataclasses, travel back.
+The derivation steps, and each exam's equations and claims, are separate tasks
+(:mod:`.parallel` runs them side by side). :func:`plan` says what must be
+computed; its :meth:`CheckPlan.collect` merges the results back in document
+order and stores them in the cache.
 """
 
 from __future__ import annotations
 
-import multiprocessing
-import os
+import functools
 from collections.abc import Callable, Sequence
-from concurrent.futures import ProcessPoolExecutor
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
+from . import parallel
 from .cache import CheckCache
 from .model import Exam
 from .registry import Registry
 from .verdicts import Check
 from .verify import PARTS, verify_part, verify_steps
 
-__all__ = ("Checked", "check_all", "default_jobs")
+__all__ = ("CheckPlan", "Checked", "check_all", "on_processes", "plan")
+
+default_jobs = parallel.default_jobs
 
 
 @dataclass(frozen=True)
@@ -32,38 +34,75 @@ class Checked:
     exams: dict[str, list[Check]]
 
 
-@dataclass(frozen=True)
-class _Work:
+def _steps(registry: Registry, limit: float) -> list[tuple[int, list[Check]]]:
+    return [(0, verify_steps(registry, limit))]
+
+
+@dataclass
+class CheckPlan:
+    """What is left to compute (``tasks``) and what the cache already knew."""
+
     exams: Sequence[Exam]
-    registry: Registry
-    root: Path
-    limit: float
+    keys: dict[int, str]
+    done: dict[int, list[Check]]
+    owners: list[int]
+    """For each task, the exam it belongs to (-1: the derivation steps)."""
+    tasks: list[Callable[[], list[tuple[int, list[Check]]]]] = field(default_factory=list)
+    cache: CheckCache | None = None
+
+    @property
+    def names(self) -> list[str]:
+        return [self._name(i) for i in dict.fromkeys(self.owners)]
+
+    @property
+    def cached(self) -> list[str]:
+        return [self._name(i) for i in self.done]
+
+    def _name(self, index: int) -> str:
+        return "derivations" if index < 0 else self.exams[index].id
+
+    def collect(self, results: Sequence[Any]) -> Checked:
+        """Merge the tasks' results (in task order) with the cached verdicts."""
+        merged: dict[int, list[tuple[int, list[Check]]]] = {}
+        for owner, result in zip(self.owners, results, strict=True):
+            merged.setdefault(owner, []).extend(result)
+        done = dict(self.done)
+        for owner, parts in merged.items():
+            done[owner] = [c for _, checks in sorted(parts, key=lambda p: p[0]) for c in checks]
+            if self.cache is not None:
+                self.cache.put(self.keys[owner], done[owner])
+        return Checked(steps=done[-1], exams={e.id: done[i] for i, e in enumerate(self.exams)})
 
 
-#: Set in the parent just before the workers fork; read by them.
-_WORK: _Work | None = None
+def plan(
+    exams: Sequence[Exam],
+    registry: Registry,
+    root: Path,
+    limit: float,
+    cache: CheckCache | None = None,
+) -> CheckPlan:
+    """The tasks of every check not in the cache."""
+    keys: dict[int, str] = {}
+    done: dict[int, list[Check]] = {}
+    if cache is not None:
+        keys = {-1: cache.key(None), **{i: cache.key(e.path) for i, e in enumerate(exams)}}
+        done = {i: c for i, key in keys.items() if (c := cache.get(key)) is not None}
+    result = CheckPlan(exams, keys, done, [], cache=cache)
+    if -1 not in done:
+        result.owners.append(-1)
+        result.tasks.append(functools.partial(_steps, registry, limit))
+    for index, exam in enumerate(exams):
+        if index in done:
+            continue
+        for part in PARTS:
+            result.owners.append(index)
+            result.tasks.append(functools.partial(verify_part, exam, registry, root, part, limit))
+    return result
 
 
-def _run(task: tuple[int, str]) -> list[tuple[int, list[Check]]]:
-    """Task (-1, "") checks the derivation steps, task (i, part) that part of the i-th exam."""
-    if _WORK is None:
-        raise RuntimeError("no work was set before the workers started")
-    exam, part = task
-    if exam < 0:
-        return [(0, verify_steps(_WORK.registry, _WORK.limit))]
-    return verify_part(_WORK.exams[exam], _WORK.registry, _WORK.root, part, _WORK.limit)
-
-
-def default_jobs() -> int:
-    return max(
-        1,
-        min(
-            4,
-            len(os.sched_getaffinity(0))
-            if hasattr(os, "sched_getaffinity")
-            else os.cpu_count() or 1,
-        ),
-    )
+def on_processes(jobs: int, tasks: int) -> str:
+    processes = min(jobs, tasks)
+    return f" on {processes} processes" if processes > 1 else ""
 
 
 def check_all(
@@ -76,51 +115,9 @@ def check_all(
     cache: CheckCache | None = None,
 ) -> Checked:
     """Every derivation step and every check of every exam; cached verdicts are reused."""
-    keys = {-1: cache.key(None)} if cache else {}
-    if cache:
-        keys.update({i: cache.key(exam.path) for i, exam in enumerate(exams)})
-    found = {i: cache.get(key) for i, key in keys.items()} if cache else {}
-    done = {i: checks for i, checks in found.items() if checks is not None}
-    tasks = [
-        (i, part)
-        for i in (-1, *range(len(exams)))
-        if i not in done
-        for part in (("",) if i < 0 else PARTS)
-    ]
-    names = [("derivations" if i < 0 else exams[i].id) for i in dict.fromkeys(t[0] for t in tasks)]
-    if done:
-        cached = [("derivations" if i < 0 else exams[i].id) for i in done]
-        progress(f"unchanged, verdicts from the cache: {', '.join(cached)}")
-    results = _run_all(tasks, names, _Work(exams, registry, root, limit), jobs, progress)
-    merged: dict[int, list[tuple[int, list[Check]]]] = {}
-    for (index, _), result in zip(tasks, results, strict=True):
-        merged.setdefault(index, []).extend(result)
-    for index, parts in merged.items():
-        done[index] = [c for _, checks in sorted(parts, key=lambda p: p[0]) for c in checks]
-        if cache:
-            cache.put(keys[index], done[index])
-    return Checked(steps=done[-1], exams={exam.id: done[i] for i, exam in enumerate(exams)})
-
-
-def _run_all(
-    tasks: list[tuple[int, str]],
-    names: list[str],
-    work: _Work,
-    jobs: int,
-    progress: Callable[[str], None],
-) -> list[list[tuple[int, list[Check]]]]:
-    global _WORK
-    if not tasks:
-        return []
-    _WORK = work
-    try:
-        if jobs <= 1 or "fork" not in multiprocessing.get_all_start_methods():
-            progress(f"checking {', '.join(names)} ...")
-            return [_run(task) for task in tasks]
-        processes = min(jobs, len(tasks))
-        progress(f"checking {', '.join(names)} on {processes} processes ...")
-        context = multiprocessing.get_context("fork")
-        with ProcessPoolExecutor(max_workers=processes, mp_context=context) as pool:
-            return list(pool.map(_run, tasks))
-    finally:
-        _WORK = None
+    work = plan(exams, registry, root, limit, cache)
+    if work.cached:
+        progress(f"unchanged, verdicts from the cache: {', '.join(work.cached)}")
+    if work.tasks:
+        progress(f"checking {', '.join(work.names)}{on_processes(jobs, len(work.tasks))} ...")
+    return work.collect(parallel.run(work.tasks, jobs))

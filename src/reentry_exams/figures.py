@@ -14,7 +14,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
-__all__ = ("Plot", "PlotFunction", "render")
+__all__ = ("Drawn", "Plot", "PlotFunction", "draw", "render")
 
 
 @dataclass(frozen=True)
@@ -55,3 +55,21 @@ def render(plot: Plot) -> dict[str, bytes]:
             plot.figure.savefig(buffer, format=kind, metadata=metadata)
             files[kind] = buffer.getvalue()
     return files
+
+
+@dataclass(frozen=True)
+class Drawn:
+    """A plot as the report uses it: its files and words, no matplotlib object."""
+
+    name: str
+    caption: str
+    alt: str
+    data: Mapping[str, float]
+    files: Mapping[str, bytes]
+    """``{"svg": ..., "pdf": ...}``."""
+
+
+def draw(name: str, function: PlotFunction, values: Mapping[str, float]) -> Drawn:
+    """Call a plot function with its SI values and render it; a plain, picklable result."""
+    plot = function(**values)
+    return Drawn(name, plot.caption, plot.alt, dict(plot.data), render(plot))

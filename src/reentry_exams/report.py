@@ -7,15 +7,17 @@ bibliography, the figures) so the HTML and LaTeX renderers only lay it out.
 
 from __future__ import annotations
 
+import functools
+import inspect
 import re
 from collections import Counter
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from .derivation import Derivation
 from .errors import DocumentError
-from .figures import Plot
+from .figures import Drawn, draw
 from .model import (
     Block,
     ClaimBlock,
@@ -32,7 +34,7 @@ from .registry import Registry
 from .verdicts import Check, Status
 from .verify import plot_values
 
-__all__ = ("Entry", "Report", "StepView", "make_report", "slug")
+__all__ = ("Entry", "Report", "StepView", "figure_tasks", "make_report", "slug")
 
 
 def slug(text: str) -> str:
@@ -56,7 +58,7 @@ class Entry:
     anchor: str
     checks: tuple[Check, ...] = ()
     lines: tuple[LineView, ...] = ()
-    plot: Plot | None = None
+    plot: Drawn | None = None
 
 
 @dataclass(frozen=True)
@@ -153,25 +155,41 @@ def _derivation_view(derivation: Derivation, steps: Mapping[str, Check]) -> Deri
     )
 
 
-def _plot(exam: Exam, registry: Registry, block: FigureBlock) -> Plot | None:
-    if block.plot is None:
-        return None
-    function = registry.plots.get(block.plot)
-    if function is None:
-        known = ", ".join(sorted(registry.plots)) or "none"
-        raise DocumentError(
-            exam.path,
-            block.location.line,
-            f"no plot {block.plot!r} in derivations/ (known: {known})",
+def figure_tasks(exam: Exam, registry: Registry) -> dict[str, Callable[[], Drawn]]:
+    """By figure name, a task that draws it; an unknown plot is a :class:`DocumentError`."""
+    tasks: dict[str, Callable[[], Drawn]] = {}
+    for block in exam.blocks:
+        if not isinstance(block, FigureBlock) or block.plot is None:
+            continue
+        function = registry.plots.get(block.plot)
+        if function is None:
+            known = ", ".join(sorted(registry.plots)) or "none"
+            raise DocumentError(
+                exam.path,
+                block.location.line,
+                f"no plot {block.plot!r} in derivations/ (known: {known})",
+            )
+        parameters = inspect.signature(function).parameters
+        names = [name for name, _ in block.arguments]
+        unknown = [n for n in names if n not in parameters]
+        missing = [n for n, p in parameters.items() if p.default is p.empty and n not in names]
+        if unknown or missing:
+            raise DocumentError(
+                exam.path,
+                block.location.line,
+                f"plot {block.plot} takes "
+                f"{', '.join(parameters)}; :with: gives {', '.join(names) or 'none'}",
+            )
+        tasks[block.name] = functools.partial(
+            draw, block.name, function, plot_values(exam, block.arguments)
         )
-    try:
-        return function(**plot_values(exam, block.arguments))
-    except TypeError as error:
-        raise DocumentError(exam.path, block.location.line, f"plot {block.plot}: {error}") from None
+    return tasks
 
 
-def make_report(exam: Exam, checks: list[Check], registry: Registry) -> Report:
-    """Attach ``checks`` to the blocks of ``exam``; resolve derivations, figures and references."""
+def make_report(
+    exam: Exam, checks: list[Check], registry: Registry, drawn: Mapping[str, Drawn]
+) -> Report:
+    """Attach ``checks`` and the ``drawn`` figures to the blocks of ``exam``."""
     by_line: dict[int, list[Check]] = {}
     for check in checks:
         line = _where_line(check)
@@ -179,7 +197,7 @@ def make_report(exam: Exam, checks: list[Check], registry: Registry) -> Report:
             by_line.setdefault(line, []).append(check)
     entries: list[Entry] = []
     for block in exam.blocks:
-        entries.append(_entry(exam, registry, block, by_line))
+        entries.append(_entry(block, by_line, drawn))
     steps = {c.ref: c for c in checks if c.kind == "step"}
     derivations = tuple(_derivation_view(d, steps) for d in _derivations_used(exam, registry))
     counts: dict[str, Counter[str]] = {}
@@ -209,7 +227,7 @@ def make_report(exam: Exam, checks: list[Check], registry: Registry) -> Report:
     )
 
 
-def _entry(exam: Exam, registry: Registry, block: Block, by_line: dict[int, list[Check]]) -> Entry:
+def _entry(block: Block, by_line: dict[int, list[Check]], drawn: Mapping[str, Drawn]) -> Entry:
     at = block.location.line
     if isinstance(block, Heading):
         return Entry("heading", block, f"part-{slug(block.anchor)}")
@@ -234,5 +252,5 @@ def _entry(exam: Exam, registry: Registry, block: Block, by_line: dict[int, list
     if isinstance(block, MissingBlock):
         return Entry("missing", block, f"missing-{at}")
     if isinstance(block, FigureBlock):
-        return Entry("figure", block, f"figure-{block.name}", plot=_plot(exam, registry, block))
+        return Entry("figure", block, f"figure-{block.name}", plot=drawn.get(block.name))
     raise TypeError(f"unknown block {type(block).__name__}")

@@ -71,7 +71,10 @@ class _Verifier:
                 )
             interval, point, description = self.value_of(bound)
             ranges[by_name[name]], points[by_name[name]] = interval, point
-            used.append(f"{name} = {description}")
+            # "V_E = 8000 m/s (exact)" names itself; "gamma_E = gamma_E_rad = ..." says more.
+            used.append(
+                description if description.startswith(f"{name} = ") else f"{name} = {description}"
+            )
         missing = sorted(set(by_name) - {n for n, _ in block.arguments})
         if missing:
             raise KeyError(f"formula {block.formula} also needs {', '.join(missing)}")
@@ -506,18 +509,22 @@ def value_of(exam: Exam, bound: str) -> tuple[iv.mpf, mpmath.mpf, str]:
             return (
                 inp.number.interval() * _iv(si),
                 exact,
-                f"{inp.name} = {inp.number.text} {inp.unit.text} (rounded)",
+                f"{inp.name} = {_quantity(inp.number.text, inp.unit.text)} (rounded)",
             )
         return (
             _iv(inp.number.rational() * si),
             exact,
-            f"{inp.name} = {inp.number.text} {inp.unit.text} ({inp.kind})",
+            f"{inp.name} = {_quantity(inp.number.text, inp.unit.text)} ({inp.kind})",
         )
     match = re.match(r"^(?P<n>[+-]?\d+(?:\.\d+)?)\s*(?P<u>.*)$", bound)
     assert match is not None  # the reader checked it
     unit = parse_unit(match["u"] or "1")
     value = Number(match["n"]).rational() * unit.factor
     return _iv(value), _mp(value), f"{bound} (exact)"
+
+
+def _quantity(number: str, unit: str) -> str:
+    return number if unit in ("", "1") else f"{number} {unit}"
 
 
 def plot_values(exam: Exam, arguments: tuple[tuple[str, str], ...]) -> dict[str, float]:
