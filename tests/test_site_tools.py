@@ -118,6 +118,14 @@ def test_stylesheets_pass_the_nu_css_checker(site: Path) -> None:
     assert not problems, f"the Nu CSS checker reports:\n{_show(problems)}"
 
 
+def test_figures_pass_the_nu_svg_checker(site: Path) -> None:
+    figures = sorted(site.glob("*/figures/*.svg"))
+    assert len(figures) >= 3
+    messages = _vnu(figures, "--svg")
+    problems = [m for m in messages if m.get("type") != "info" or m.get("subType") == "warning"]
+    assert not problems, f"the Nu checker reports on the figures:\n{_show(problems)}"
+
+
 # --- 2. LaTeX report ------------------------------------------------------------------------
 
 

@@ -32,7 +32,7 @@ class Plot:
 PlotFunction = Callable[..., Plot]
 
 #: Fixed metadata: no dates, no version strings, so two builds give the same bytes.
-_SVG_METADATA = {"Date": None, "Creator": None}
+_SVG_METADATA = {"Date": None, "Creator": None, "Format": None, "Type": None}
 _PDF_METADATA = {"CreationDate": None, "ModDate": None, "Producer": None, "Creator": None}
 
 
