@@ -203,3 +203,19 @@ def test_help_names_every_command(option: str, capsys) -> None:  # type: ignore[
         main([option])
     out = capsys.readouterr().out
     assert all(command in out for command in ("verify", "build", "serve"))
+
+
+def test_a_correction_that_is_not_clean_tex_is_refused(write_doc, tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    from .conftest import HEADER
+
+    wrong = GOOD.replace("-D - mg", "-D + mg").replace(
+        ":1: gliding/eom[0]\n",
+        ":1: gliding/eom[0]\n:correct-1-1: \\input{secret} m\\frac{dV}{dt} = -D - mg\\sin(\\gamma)\n"
+        ":erratum-1-1: the sign\n",
+    )
+    path = write_doc(wrong)
+    assert _build(path, tmp_path / "build") == 2
+    line = (
+        HEADER.count("\n") + wrong.splitlines().index("m\\frac{dV}{dt} = -D + mg\\sin(\\gamma)") + 1
+    )
+    assert f":{line}: " in capsys.readouterr().err

@@ -37,6 +37,12 @@ def _math(latex: str, location: Location | None = None, display: bool = False) -
         return Markup("<code>") + escape(latex) + Markup("</code>")
 
 
+def _math_at(latex: str, where: str, display: bool = False) -> Markup:
+    """A document's TeX known only by its ``file:line``; refused like any other."""
+    path, _, line = where.rpartition(":")
+    return _math(latex, Location(Path(path), int(line) if line.isdigit() else 1), display)
+
+
 def _prose(text: str, location: Location, inline: bool = False) -> Markup:
     return Markup(prose_html(text, location, inline=inline))
 
@@ -64,7 +70,7 @@ def _environment(templates: Path, kind: str) -> jinja2.Environment:
             undefined=jinja2.StrictUndefined,
             keep_trailing_newline=True,
         )
-        env.filters.update(math=_math, prose=_prose, detail=_detail)
+        env.filters.update(math=_math, math_at=_math_at, prose=_prose, detail=_detail)
     else:
         env = jinja2.Environment(
             loader=loader,
