@@ -210,7 +210,8 @@ def test_a_correction_that_is_not_clean_tex_is_refused(write_doc, tmp_path: Path
 
     wrong = GOOD.replace("-D - mg", "-D + mg").replace(
         ":1: gliding/eom[0]\n",
-        ":1: gliding/eom[0]\n:correct-1-1: \\input{secret} m\\frac{dV}{dt} = -D - mg\\sin(\\gamma)\n"
+        ":1: gliding/eom[0]\n"
+        ":correct-1-1: \\input{secret} m\\frac{dV}{dt} = -D - mg\\sin(\\gamma)\n"
         ":erratum-1-1: the sign\n",
     )
     path = write_doc(wrong)
