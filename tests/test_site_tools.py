@@ -56,6 +56,25 @@ def _pages(site: Path) -> list[Path]:
     return [site / "index.html", *sorted(site.glob("*/index.html"))]
 
 
+def test_a_second_build_is_byte_identical(site: Path, tmp_path: Path) -> None:
+    """Figures, page, report.tex and (with TeX) report.pdf: the same bytes every time."""
+    again = tmp_path / "again"
+    main(["build", "--quiet", "--no-cache", "--root", str(ROOT), "--build-dir", str(again)])
+
+    def files(folder: Path) -> dict[str, bytes]:
+        return {
+            p.relative_to(folder).as_posix(): p.read_bytes()
+            for p in folder.rglob("*")
+            if p.is_file() and ".cache" not in p.parts
+        }
+
+    first, second = files(site), files(again)
+    assert first.keys() == second.keys()
+    assert [name for name in first if first[name] != second[name]] == []
+    if shutil.which("latexmk"):
+        assert f"{EXAM_ID}/report.pdf" in first
+
+
 # --- 1. W3C Nu HTML Checker ----------------------------------------------------------------
 
 
