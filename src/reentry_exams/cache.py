@@ -1,8 +1,9 @@
 """A content-hash cache of verdicts: a check reruns only when what it depends on changed.
 
 The key of the derivation steps hashes the engine's own source, every file of
-``derivations/``, SymPy's version and the time limit; an exam's key adds its
-document. Any edit to any of these makes a new key, so a cached verdict is
+``derivations/``, the versions of the libraries that compute verdicts (SymPy,
+mpmath, the ANTLR runtime of SymPy's LaTeX parser) and the time limit; an
+exam's key adds its document. Any edit to any of these makes a new key, so a cached verdict is
 never stale; old entries are simply never read again.
 """
 
@@ -12,15 +13,22 @@ import hashlib
 import json
 import os
 from collections.abc import Iterable
+from importlib import metadata
 from pathlib import Path
-
-import sympy
 
 from .verdicts import Check
 
 __all__ = ("CheckCache",)
 
 _ENGINE = Path(__file__).resolve().parent
+_LIBRARIES = ("sympy", "mpmath", "antlr4-python3-runtime")
+
+
+def _version(name: str) -> str:
+    try:
+        return metadata.version(name)
+    except metadata.PackageNotFoundError:
+        return "absent"
 
 
 def _digest(parts: Iterable[bytes]) -> str:
@@ -45,7 +53,7 @@ class CheckCache:
             [
                 *_files(_ENGINE),
                 *_files(root / "derivations"),
-                sympy.__version__.encode(),
+                *(f"{name}=={_version(name)}".encode() for name in _LIBRARIES),
                 repr(limit).encode(),
             ]
         )
