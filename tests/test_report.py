@@ -220,3 +220,17 @@ def test_a_correction_that_is_not_clean_tex_is_refused(write_doc, tmp_path: Path
         HEADER.count("\n") + wrong.splitlines().index("m\\frac{dV}{dt} = -D + mg\\sin(\\gamma)") + 1
     )
     assert f":{line}: " in capsys.readouterr().err
+
+
+def test_serve_on_a_busy_port_says_so(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    import socket
+
+    with socket.socket() as busy:
+        busy.bind(("127.0.0.1", 0))
+        busy.listen()
+        port = busy.getsockname()[1]
+        code = main(
+            ["serve", "--port", str(port), "--root", str(ROOT), "--build-dir", str(tmp_path)]
+        )
+    assert code == 2
+    assert f"cannot serve on 127.0.0.1:{port}" in capsys.readouterr().err

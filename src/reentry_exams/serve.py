@@ -68,8 +68,16 @@ class Preview:
 
 def serve(args: argparse.Namespace, root: Path, documents: Sequence[Path]) -> int:
     preview = Preview(args, root, documents)
+    try:
+        httpd = preview.server(args.port)
+    except OSError as error:
+        print(
+            f"reentry-exams: cannot serve on 127.0.0.1:{args.port}: {error.strerror} "
+            "(choose another with --port)",
+            file=sys.stderr,
+        )
+        return 2
     preview.rebuild()
-    httpd = preview.server(args.port)
     thread = threading.Thread(target=httpd.serve_forever, daemon=True)
     thread.start()
     print(f"serving http://127.0.0.1:{httpd.server_address[1]}/ (Ctrl-C stops)", flush=True)
