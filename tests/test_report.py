@@ -234,3 +234,55 @@ def test_serve_on_a_busy_port_says_so(tmp_path: Path, capsys) -> None:  # type: 
         )
     assert code == 2
     assert f"cannot serve on 127.0.0.1:{port}" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize(
+    ("math", "refusal"),
+    [
+        ("x^^5cinput{secret}", "'^^' means something else to TeX"),  # ^^5c is a backslash to TeX
+        ("a % b", "'%' means something else to TeX"),
+        ("\\style{position:fixed;inset:0}{x}", "has a style attribute"),
+    ],
+)
+def test_math_that_tex_or_the_page_would_read_otherwise_is_refused(
+    write_doc,
+    tmp_path: Path,
+    capsys,
+    math: str,
+    refusal: str,  # type: ignore[no-untyped-def]
+) -> None:
+    assert _build(write_doc(GOOD + f"\nSee ${math}$.\n"), tmp_path / "build") == 2
+    assert refusal in capsys.readouterr().err
+
+
+@pytest.mark.skipif(not pdf.tex_available(), reason="needs latexmk and pdflatex")
+def test_tex_cannot_touch_the_site(write_doc, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    # A code block that tries to close the verbatim and write over the page.
+    hostile = (
+        GOOD + "\n```\n\\end{verbatim}\\immediate\\openout15=index.html"
+        "\\immediate\\write15{pwned}\\immediate\\closeout15\n```\n"
+    )
+    build = tmp_path / "build"
+    main(
+        [
+            "build",
+            "--root",
+            str(ROOT),
+            "--build-dir",
+            str(build),
+            "-j",
+            "1",
+            str(write_doc(hostile)),
+        ]
+    )
+    page = (build / "test-exam" / "index.html").read_text()
+    assert page.startswith("<!DOCTYPE html>") and "pwned" not in page.split("<main>")[0]
+    assert (build / "test-exam" / "report.pdf").is_file()
+    # nothing TeX wrote came back: only the PDF
+    assert sorted(p.name for p in (build / "test-exam").iterdir()) == [
+        "index.html",
+        "report.pdf",
+        "report.tex",
+        "style.css",
+        "verification.json",
+    ]

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -40,6 +41,11 @@ def references(path: Path | None, cited: tuple[str, ...], where: dict[str, int])
             )
     if not data.entries:
         return []
+    for key in data.entries:
+        if not re.fullmatch(r"[A-Za-z0-9][\w.:-]*", key):
+            raise DocumentError(
+                Path(str(path)), 1, f"bibliography key {key!r}: letters, digits, - _ . : only"
+            )
     style = find_plugin("pybtex.style.formatting", "plain")(
         label_style="number", sorting_style="none"
     )

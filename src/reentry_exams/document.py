@@ -38,6 +38,8 @@ __all__ = ("read_document",)
 
 _OPTION = re.compile(r"^:(?P<key>[\w.-]+):\s?(?P<value>.*)$")
 _HEADING_ID = re.compile(r"\s*\{#(?P<id>[\w.-]+)\}\s*$")
+#: Ids and citation keys end up in anchors, file names and TeX labels: a safe alphabet only.
+_NAME = re.compile(r"[A-Za-z0-9][\w.-]*")
 _QUANTITY = re.compile(r"^(?P<number>[+-]?\d+(?:\.\d+)?)\s*(?P<unit>.*)$")
 _LATEX_UNIT = {r"^o": "deg", r"^{\circ}": "deg", r"^\circ": "deg", r"\text{ m/s}": "m/s"}
 _OPTIONS: dict[str, frozenset[str]] = {
@@ -208,7 +210,9 @@ class _Reader:
                 line, f"an equation needs its number in parentheses, e.g. (8), got {label!r}"
             )
         body = [(text, row) for text, row in rest if text.strip()]
-        cite = options.pop("cite", (None, 0))[0]
+        cite, cite_line = options.pop("cite", (None, 0))
+        if cite is not None and not _NAME.fullmatch(cite):
+            raise self.error(cite_line, f":cite: {cite!r}: a key of letters, digits, - _ .")
         lines = []
         for number, (latex, row) in enumerate(body, 1):
             binding, _ = options.pop(str(number), ("", 0))
@@ -274,6 +278,10 @@ class _Reader:
             )
         if "id" not in options:
             raise self.error(line, "{number} needs an :id:")
+        if not _NAME.fullmatch(options["id"][0]):
+            raise self.error(
+                options["id"][1], f":id: {options['id'][0]!r}: use letters, digits, - _ ."
+            )
         kinds = [k for k in ("formula", "input", "same-as", "unchecked") if k in options]
         if len(kinds) != 1:
             raise self.error(

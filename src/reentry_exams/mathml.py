@@ -56,6 +56,8 @@ _ELEMENTS = frozenset(
     ]
 )
 _COMMAND = re.compile(r"\\[A-Za-z]+")
+#: Attributes that run script, load resources, restyle or clobber the page's own anchors.
+_UNSAFE_ATTRIBUTE = re.compile(r"^(on|style$|class$|id$|src$|.*href)", re.IGNORECASE)
 
 ET.register_namespace("", _NS[1:-1])
 
@@ -64,8 +66,19 @@ class MathMLError(ValueError):
     """TeX that does not become clean MathML; the message says what is left."""
 
 
+#: What TeX reads differently from latex2mathml: ^^5c is a backslash to TeX, % starts a
+#: comment, # a macro parameter. Refused, since the same text goes into report.tex.
+_TEX_ONLY = re.compile(r"\^\^|(?<!\\)[%#]")
+
+
 def to_mathml(latex: str, display: bool = False) -> str:
-    """``latex`` as a MathML ``<math>`` element, or :class:`MathMLError`."""
+    """``latex`` as a MathML ``<math>`` element, or :class:`MathMLError`.
+
+    Passing here is also what lets a document's math into report.tex verbatim.
+    """
+    tex_only = _TEX_ONLY.search(latex)
+    if tex_only:
+        raise MathMLError(f"{tex_only.group()!r} means something else to TeX; write it otherwise")
     try:
         markup = convert(latex, display="block" if display else "inline")
     except Exception as error:  # latex2mathml raises bare exceptions of many kinds
@@ -80,8 +93,9 @@ def to_mathml(latex: str, display: bool = False) -> str:
         name = element.tag.removeprefix(_NS)
         if name not in _ELEMENTS:
             raise MathMLError(f"it converts to a <{name}> element, which is not MathML")
-        if any(key.lower().startswith("on") or "href" in key.lower() for key in element.attrib):
-            raise MathMLError(f"<{name}> has an attribute that could run script")
+        for key in element.attrib:
+            if _UNSAFE_ATTRIBUTE.search(key.rsplit("}", 1)[-1]):
+                raise MathMLError(f"<{name}> has a {key} attribute, which could restyle the page")
         for text in (element.text, element.tail):
             left = _COMMAND.search(text or "")
             if left:

@@ -12,6 +12,7 @@ import os
 import re
 import shutil
 import subprocess
+import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -22,7 +23,6 @@ INSTALL_HINT = (
     "texlive-fonts-recommended latexmk)"
 )
 _UNDEFINED = re.compile(r"LaTeX Warning: (Reference|Citation) .* undefined|There were undefined")
-_KEEP = {"report.tex", "report.pdf"}
 
 
 @dataclass(frozen=True)
@@ -37,9 +37,30 @@ def tex_available() -> bool:
 
 
 def compile_pdf(folder: Path, epoch: int, timeout: float = 300) -> PdfResult:
-    """Compile ``folder/report.tex``; leave report.pdf, or report.log when it fails."""
+    """Compile ``folder/report.tex`` into ``folder/report.pdf`` (or ``report.log`` on failure).
+
+    TeX runs in a scratch folder holding only report.tex and the figures'
+    PDFs: what it may write (``openout_any=p`` still allows the current folder)
+    can never reach the site's own files, and only report.pdf comes back.
+    """
     if not tex_available():
         return PdfResult("skipped", f"PDF skipped: latexmk/pdflatex not found; {INSTALL_HINT}")
+    with tempfile.TemporaryDirectory(prefix="reentry-exams-tex-") as scratch:
+        work = Path(scratch)
+        shutil.copyfile(folder / "report.tex", work / "report.tex")
+        if (folder / "figures").is_dir():
+            (work / "figures").mkdir()
+            for figure in sorted((folder / "figures").glob("*.pdf")):
+                shutil.copyfile(figure, work / "figures" / figure.name)
+        result = _latexmk(work, epoch, timeout)
+        if result.status == "built":
+            shutil.copyfile(work / "report.pdf", folder / "report.pdf")
+        elif (work / "report.log").is_file():
+            shutil.copyfile(work / "report.log", folder / "report.log")
+        return result
+
+
+def _latexmk(work: Path, epoch: int, timeout: float) -> PdfResult:
     env = {
         **os.environ,
         "openin_any": "p",
@@ -59,41 +80,20 @@ def compile_pdf(folder: Path, epoch: int, timeout: float = 300) -> PdfResult:
     ]
     try:
         done = subprocess.run(
-            command,
-            cwd=folder,
-            env=env,
-            capture_output=True,
-            text=True,
-            timeout=timeout,
-            check=False,
+            command, cwd=work, env=env, capture_output=True, text=True, timeout=timeout, check=False
         )
     except subprocess.TimeoutExpired:
         return PdfResult("failed", f"PDF failed: latexmk ran past {timeout:g} s")
-    log = folder / "report.log"
+    log = work / "report.log"
     log_text = log.read_text(encoding="latin-1") if log.is_file() else done.stdout
-    if done.returncode != 0 or not (folder / "report.pdf").is_file():
-        first_error = next(
-            (
-                line
-                for line in log_text.splitlines()
-                if line.startswith("./report.tex:") or line.startswith("!")
-            ),
-            "see report.log",
+    if done.returncode != 0 or not (work / "report.pdf").is_file():
+        errors = (
+            line
+            for line in log_text.splitlines()
+            if line.startswith("./report.tex:") or line.startswith("!")
         )
-        _clean(folder, keep_log=True)
-        return PdfResult("failed", f"PDF failed: {first_error.strip()}")
+        return PdfResult("failed", f"PDF failed: {next(errors, 'see report.log').strip()}")
     undefined = _UNDEFINED.search(log_text)
     if undefined:
-        _clean(folder, keep_log=True)
         return PdfResult("failed", f"PDF has undefined references: {undefined.group()}")
-    _clean(folder, keep_log=False)
     return PdfResult("built", "report.pdf")
-
-
-def _clean(folder: Path, keep_log: bool) -> None:
-    """Drop latexmk's intermediate files, which hold dates and paths."""
-    for path in folder.iterdir():
-        if path.is_file() and path.name.startswith("report.") and path.name not in _KEEP:
-            if keep_log and path.name == "report.log":
-                continue
-            path.unlink()

@@ -8,7 +8,6 @@ math is escaped for each format.
 
 from __future__ import annotations
 
-import html
 from collections.abc import Sequence
 from typing import Any
 
@@ -20,7 +19,7 @@ from .errors import DocumentError
 from .mathml import MathMLError, to_mathml
 from .model import Location
 
-__all__ = ("latex_escape", "plain", "prose_html", "prose_latex")
+__all__ = ("latex_escape", "prose_html", "prose_latex")
 
 _MD = MarkdownIt("commonmark", {"html": False}).use(
     dollarmath_plugin, allow_space=True, allow_digits=True
@@ -151,39 +150,46 @@ def prose_latex(text: str, inline: bool = False) -> str:
         elif token.type in _BLOCK_TEX:
             out.append(_BLOCK_TEX[token.type])
         elif token.type == "math_block":
-            out.append(f"\\[\n{token.content.strip()}\n\\]\n\n")
+            out.append(_math_latex(token.content.strip(), display=True) + "\n\n")
         elif token.type in ("fence", "code_block"):
-            out.append("\\begin{verbatim}\n" + token.content + "\\end{verbatim}\n\n")
+            # Escaped line by line: a verbatim block would end at a "\end{verbatim}" inside it.
+            lines = (latex_escape(line) or "~" for line in token.content.rstrip("\n").split("\n"))
+            out.append("{\\ttfamily\\raggedright " + "\\\\\n".join(lines) + "\\par}\n\n")
         elif token.type == "heading_open":
             out.append("\\paragraph{")
         elif token.type == "heading_close":
             out.append("}\n")
-        elif token.type == "html_block":
-            out.append(latex_escape(token.content))
     return "".join(out).strip() + ("" if inline else "\n")
+
+
+def _math_latex(latex: str, display: bool = False) -> str:
+    """Math that passes the MathML gate goes to TeX as written; other math as plain text.
+
+    Document math that fails the gate has already stopped the build (the HTML
+    is rendered first); this keeps engine-written details from carrying TeX
+    the gate would refuse.
+    """
+    try:
+        to_mathml(latex)
+    except MathMLError:
+        return "\\texttt{" + latex_escape(f"${latex}$") + "}"
+    return f"\\[\n{latex}\n\\]" if display else f"${latex}$"
 
 
 def _inline_latex(children: Sequence[Token]) -> str:
     out = []
     for child in children:
-        if child.type in ("text", "html_inline"):
+        if child.type == "text":
             out.append(latex_escape(child.content))
         elif child.type == "code_inline":
             out.append("\\texttt{" + latex_escape(child.content) + "}")
         elif child.type in ("math_inline", "math_single"):
-            out.append(f"${child.content}$")
+            out.append(_math_latex(child.content))
         elif child.type == "link_open":
             href = str(child.attrs.get("href", ""))
-            out.append("\\href{" + latex_escape(href).replace(r"\#", r"\#") + "}{")
+            out.append("\\href{" + latex_escape(href) + "}{")
         elif child.type in _INLINE_TEX:
             out.append(_INLINE_TEX[child.type])
-        elif child.type == "image":
-            out.append(latex_escape(child.content))
         else:
             out.append(latex_escape(child.content))
     return "".join(out)
-
-
-def plain(text: str) -> str:
-    """Markdown inline ``text`` with its markup dropped, for titles and alt texts."""
-    return html.unescape("".join(c.content for c in (_MD.parseInline(text)[0].children or [])))
