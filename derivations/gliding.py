@@ -43,6 +43,10 @@ GROUND_SPEED = Assumption("ground speed", "ds/dt = V cos(gamma) ~ V in a shallow
 CONSTANT_LD = Assumption("constant L/D", "the lift-to-drag ratio is constant along the glide")
 CONSTANT_G = Assumption("constant g", "g is constant, h << R_e")
 ENDS_AT_REST = Assumption("ends at rest", "the final velocity V_F ~ 0")
+BELOW_CIRCULAR = Assumption(
+    "below circular velocity",
+    "V < V_c along the glide: x = V^2/V_c^2 < 1, so 1 - x > 0 and V_c^2 - V^2 > 0",
+)
 SURFACE_ORBIT = Assumption("circular velocity at the surface", "V_c^2 = g R_e (h << R_e)")
 
 #: The document writes L/D as a ratio of two symbols; the derivation names it LD.
@@ -51,7 +55,26 @@ DEFINITIONS = {D: L / LD}
 glide = Derivation(
     name="gliding",
     title="Range of an equilibrium glide",
-    assumptions=(SHALLOW, GROUND_SPEED, CONSTANT_LD, CONSTANT_G, ENDS_AT_REST, SURFACE_ORBIT),
+    assumptions=(
+        SHALLOW,
+        GROUND_SPEED,
+        CONSTANT_LD,
+        CONSTANT_G,
+        ENDS_AT_REST,
+        BELOW_CIRCULAR,
+        SURFACE_ORBIT,
+    ),
+    # BELOW_CIRCULAR: what lets log((1 - x_2)/(1 - x_1)) split into two logarithms.
+    positive=(
+        1 - x,
+        1 - x_1,
+        1 - x_2,
+        V_c**2 - V**2,
+        V_c**2 - V_E**2,
+        V_c**2 - V_F**2,
+        1 - V_E**2 / V_c**2,
+        1 - V_F**2 / V_c**2,
+    ),
     steps=(
         eom.start(),
         Step(

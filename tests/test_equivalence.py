@@ -7,7 +7,7 @@ import time
 import pytest
 import sympy as sp
 
-from reentry_exams.equivalence import equivalent, vanishes
+from reentry_exams.equivalence import _witness, equivalent, vanishes
 from reentry_exams.errors import CheckTimeout
 from reentry_exams.timelimit import within
 
@@ -56,3 +56,37 @@ def test_an_inner_limit_does_not_cancel_the_outer_one() -> None:
     with pytest.raises(CheckTimeout):
         within(0.5, hang_after_inner_check)
     assert time.perf_counter() - started < 3
+
+
+gamma_E = sp.Symbol("gamma_E", real=True)
+u, w = sp.symbols("u w", real=True)
+
+
+@pytest.mark.parametrize(
+    "expr",
+    [
+        sp.log(gamma * gamma_E) - sp.log(gamma) - sp.log(gamma_E),  # false for two negative angles
+        sp.log(gamma**2) - 2 * sp.log(gamma),  # false for gamma < 0
+    ],
+)
+def test_logarithms_of_real_symbols_are_not_split(expr: sp.Expr) -> None:
+    assert not vanishes(expr)
+
+
+def test_an_equation_is_not_its_square_in_disguise() -> None:
+    assert not equivalent((sp.log(gamma**2), 0), (sp.log(gamma), 0))
+
+
+def test_declared_positive_expressions_let_logarithms_split() -> None:
+    # 1 - x > 0 below circular velocity: a derivation declares it, with the assumption's name.
+    expr = sp.log((1 - u) / (1 - w)) - sp.log(1 - u) + sp.log(1 - w)
+    assert vanishes(expr, positive=(1 - u, 1 - w))
+    assert not vanishes(expr)
+
+
+def test_no_witness_for_assumptions_the_sample_cannot_honour() -> None:
+    # |z|^2 + z^2 is 0 for imaginary z; a real sample point would "prove" it nonzero.
+    z = sp.Symbol("z", imaginary=True)
+    assert not _witness(sp.Abs(z) ** 2 + z**2)
+    n = sp.Symbol("n", even=True)
+    assert not _witness(sp.cos(sp.pi * n) - 1)

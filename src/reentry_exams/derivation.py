@@ -313,6 +313,9 @@ class Derivation:
     title: str
     assumptions: tuple[Assumption, ...]
     steps: tuple[Step, ...]
+    positive: tuple[sp.Expr, ...] = ()
+    """Expressions positive on the physical domain (``1 - x`` below circular velocity), which
+    lets ``log(a/b)`` split; one of :attr:`assumptions` must say why."""
 
     def step(self, name: str) -> Step:
         for step in self.steps:
@@ -340,7 +343,7 @@ class Derivation:
                 f"the step states {len(step.result)}",
             )
         for number, (got, stated) in enumerate(zip(produced, step.result, strict=True), 1):
-            if not equivalent(got, stated, limit):
+            if not equivalent(got, stated, limit, self.positive):
                 return False, (
                     f"line {number}: the operation gives ${sp.latex(got)}$, "
                     f"the step states ${sp.latex(stated)}$"

@@ -8,13 +8,15 @@ that satisfies every symbol's assumptions and found clearly nonzero there.
 
 from __future__ import annotations
 
+import cmath
 import random
+from collections.abc import Sequence
 
 import sympy as sp
 
 from .timelimit import DEFAULT_LIMIT, within
 
-__all__ = ("equivalent", "residual", "vanishes")
+__all__ = ("Positive", "equivalent", "residual", "vanishes")
 
 #: Digits of the numeric witness; a zero expression evaluates to ~1e-40 there.
 _DIGITS = 40
@@ -40,50 +42,140 @@ def residual(equation: sp.Eq | tuple[sp.Expr, sp.Expr]) -> sp.Expr:
     return carry_out(lhs - rhs)
 
 
-def _cheap(expr: sp.Expr) -> sp.Expr:
-    """A normal form that costs little: logs split, then a rational function."""
-    return sp.cancel(sp.expand_log(expr, force=True))
+Positive = Sequence[sp.Expr]
+"""Expressions a derivation declares positive on its physical domain, such as ``1 - x``
+for a glide below circular velocity (x = V^2/V_c^2), named by one of its assumptions."""
 
 
-def _sample(symbol: sp.Symbol, chooser: random.Random) -> sp.Float:
+def _split_logs(expr: sp.Expr, positive: Positive) -> sp.Expr:
+    """``log(a b / c)`` as ``log a + log b - log c`` where every factor is known positive.
+
+    Known positive: by the symbols' assumptions, or one of the ``positive``
+    expressions. ``expand_log(force=True)`` alone would also split ``log(g^2)``
+    into ``2 log g`` for a negative angle g, which is false.
+    """
+
+    def known(factor: sp.Expr) -> bool:
+        base = factor.base if factor.is_Pow and factor.exp.is_real else factor
+        return bool(base.is_positive) or any(sp.expand(base - p) == 0 for p in positive)
+
+    def split(logarithm: sp.log) -> sp.Expr:
+        numerator, denominator = sp.fraction(sp.together(logarithm.args[0]))
+        factors = [*sp.Mul.make_args(numerator), *sp.Mul.make_args(denominator)]
+        if all(known(f) for f in factors):
+            return sp.expand_log(logarithm, force=True)
+        return logarithm
+
+    return expr.replace(lambda e: isinstance(e, sp.log), split)
+
+
+def _cheap(expr: sp.Expr, positive: Positive = ()) -> sp.Expr:
+    """A normal form that costs little: logs split where that is true, then a rational function."""
+    return sp.cancel(_split_logs(sp.expand_log(expr), positive))
+
+
+#: Assumptions the witness's sample point honours; a symbol with any other true
+#: assumption (imaginary, even, prime, ...) gets no witness: it would prove nothing.
+_SAMPLED = frozenset(
+    {
+        "real",
+        "complex",
+        "finite",
+        "infinite",
+        "extended_real",
+        "hermitian",
+        "commutative",
+        "positive",
+        "negative",
+        "nonnegative",
+        "nonpositive",
+        "nonzero",
+        "zero",
+        "extended_positive",
+        "extended_negative",
+        "extended_nonnegative",
+        "extended_nonpositive",
+        "extended_nonzero",
+        "imaginary",
+        "antihermitian",
+        "algebraic",
+        "transcendental",
+        "irrational",
+        "rational",
+        "integer",
+        "noninteger",
+        "even",
+        "odd",
+        "prime",
+        "composite",
+    }
+)
+_HONOURED = frozenset(
+    {
+        "real",
+        "complex",
+        "finite",
+        "extended_real",
+        "hermitian",
+        "commutative",
+        "positive",
+        "negative",
+        "nonnegative",
+        "nonpositive",
+        "nonzero",
+        "extended_positive",
+        "extended_negative",
+        "extended_nonnegative",
+        "extended_nonpositive",
+        "extended_nonzero",
+    }
+)
+
+
+def _sample(symbol: sp.Symbol, chooser: random.Random) -> sp.Float | None:
+    """A value satisfying ``symbol``'s assumptions, or None if they ask for more than a sign."""
+    claimed = {k for k, v in symbol.assumptions0.items() if v and k in _SAMPLED}
+    if claimed - _HONOURED or symbol.is_real is not True:
+        return None
     value = sp.Float(chooser.uniform(0.3, 0.9), _DIGITS)
-    if symbol.is_integer:
-        value = sp.Integer(chooser.randint(1, 5))
-    return -value if symbol.is_negative or symbol.is_nonpositive else value
+    return -value if symbol.is_nonpositive else value
 
 
 def _witness(expr: sp.Expr, seed: int = 0) -> bool:
     """Whether ``expr`` is provably nonzero at some admissible point.
 
     The point is a fixed pseudo-random one (seeded, so runs agree); values lie
-    in (0.3, 0.9) so that ``1 - x`` and ``cos(x)`` stay positive.
+    in (0.3, 0.9) so that ``1 - x`` and ``cos(x)`` stay positive. The value is
+    compared with the size of the terms, so cancellation at 40 digits is not
+    mistaken for a nonzero result.
     """
     chooser = random.Random(seed)
-    point = {s: _sample(s, chooser) for s in sorted(expr.free_symbols, key=str)}
-    terms = sp.Add.make_args(sp.expand(expr)) if len(sp.Add.make_args(expr)) < 64 else (expr,)
+    point = {}
+    for symbol in sorted(expr.free_symbols, key=sp.default_sort_key):
+        value = _sample(symbol, chooser)
+        if value is None:
+            return False
+        point[symbol] = value
+    terms = sp.Add.make_args(expr)
     try:
         value = complex(expr.evalf(_DIGITS, subs=point))
         scale = max(abs(complex(t.evalf(_DIGITS, subs=point))) for t in terms)
-    except (TypeError, ValueError, ZeroDivisionError):
+    except (TypeError, ValueError, ZeroDivisionError, OverflowError):
         return False
-    if not all(map(_finite, (value, scale))):
+    if not (cmath.isfinite(value) and cmath.isfinite(scale)):
         return False
     return abs(value) > 1e-25 * max(scale, 1.0)
 
 
-def _finite(number: complex) -> bool:
-    return all(abs(part) < float("inf") and part == part for part in (number.real, number.imag))
-
-
-def vanishes(expr: sp.Expr, limit: float = DEFAULT_LIMIT) -> bool:
+def vanishes(expr: sp.Expr, limit: float = DEFAULT_LIMIT, positive: Positive = ()) -> bool:
     """Whether ``expr`` is identically zero: cheap form, then witness, then simplify."""
 
     def compute() -> bool:
-        if _cheap(expr) == 0:
+        if _cheap(expr, positive) == 0:
             return True
         if _witness(expr):
             return False
-        return bool(sp.simplify(expr) == 0)
+        return bool(sp.simplify(_split_logs(expr, positive)) == 0)
 
     return within(limit, compute)
 
@@ -96,6 +188,7 @@ def equivalent(
     a: sp.Eq | tuple[sp.Expr, sp.Expr],
     b: sp.Eq | tuple[sp.Expr, sp.Expr],
     limit: float = DEFAULT_LIMIT,
+    positive: Positive = (),
 ) -> bool:
     """Whether equation ``a`` is equation ``b`` times a factor that is never zero.
 
@@ -106,12 +199,13 @@ def equivalent(
 
     def compute() -> bool:
         first, second = residual(a), residual(b)
-        first_zero, second_zero = vanishes(first, limit), vanishes(second, limit)
+        first_zero = vanishes(first, limit, positive)
+        second_zero = vanishes(second, limit, positive)
         if first_zero or second_zero:
             return first_zero and second_zero
-        if _never_zero(_cheap(first / second)):
+        if _never_zero(_cheap(first / second, positive)):
             return True
-        ratio = sp.simplify(sp.logcombine(sp.expand_log(first / second, force=True)))
+        ratio = sp.simplify(_split_logs(sp.expand_log(first / second), positive))
         return _never_zero(ratio)
 
     return within(limit, compute)

@@ -210,6 +210,11 @@ class _Verifier:
 
     # -- equations ------------------------------------------------------------------
 
+    @property
+    def positive(self) -> tuple[sp.Expr, ...]:
+        """What any derivation declares positive, for checks bound to no single one."""
+        return tuple(p for d in self.registry.derivations.values() for p in d.positive)
+
     def target(self, binding: str) -> tuple[sp.Eq | None, dict[sp.Expr, sp.Expr]]:
         match = _BINDING.match(binding)
         if match is None:
@@ -233,7 +238,7 @@ class _Verifier:
         if binding == "identity":
             definitions = {k: v for d in self.registry.definitions.values() for k, v in d.items()}
             difference = (pair[0] - pair[1]).subs(definitions).doit()
-            if vanishes(difference, self.limit):
+            if vanishes(difference, self.limit, self.positive):
                 return True, "an identity"
             residual = within(self.limit, lambda: sp.simplify(difference))
             return False, f"not an identity: the difference is ${sp.latex(residual)}$"
@@ -241,7 +246,8 @@ class _Verifier:
         assert target is not None
         mine = (pair[0].subs(definitions), pair[1].subs(definitions))
         goal = (target.lhs.subs(definitions), target.rhs.subs(definitions))
-        if equivalent(mine, goal, self.limit):
+        positive = self.registry.derivations[binding.split("/")[0]].positive
+        if equivalent(mine, goal, self.limit, positive):
             return True, f"equivalent to {binding}: ${sp.latex(target)}$"
         return False, f"not equivalent to {binding}: ${sp.latex(target)}$"
 
@@ -277,7 +283,7 @@ class _Verifier:
         size = abs(complex(difference.evalf(30))) if not difference.free_symbols else None
         holds = (
             size is not None and size < 1e-20 * max(1.0, abs(complex(value.evalf(30))))
-        ) or vanishes(difference, self.limit)
+        ) or vanishes(difference, self.limit, self.positive)
         if not holds:
             difference = within(self.limit, lambda: sp.simplify(difference))
         text = f"the substitution of {block.formula} at the values of {block.quoted}"
