@@ -49,6 +49,20 @@ def test_an_edit_is_checked_again(write_doc, tmp_path: Path, capsys) -> None:  #
     assert "verdicts from the cache: derivations\n" in err  # the steps did not change
     data = json.loads((build / "test-exam" / "verification.json").read_text())
     assert [c["status"] for c in data["checks"] if c["kind"] == "equation"] == ["failed"]
+    # A failure is not stored (it may be a time limit on a busy machine): checked again.
+    assert _verify(path, build) == 1
+    assert "test-exam" not in capsys.readouterr().err.split("from the cache:")[-1].split("\n")[0]
+
+
+def test_a_moved_document_is_checked_again(write_doc, tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    path, build = write_doc(DOC), tmp_path / "build"
+    assert _verify(path, build) == 0
+    moved = tmp_path / "elsewhere" / path.name
+    moved.parent.mkdir()
+    moved.write_bytes(path.read_bytes())
+    capsys.readouterr()
+    assert _verify(moved, build) == 0
+    assert "test-exam" not in capsys.readouterr().err.split("from the cache:")[-1].split("\n")[0]
 
 
 def test_no_cache_checks_everything(write_doc, tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]

@@ -286,3 +286,14 @@ def test_tex_cannot_touch_the_site(write_doc, tmp_path: Path) -> None:  # type: 
         "style.css",
         "verification.json",
     ]
+
+
+def test_verify_leaves_the_report_in_place(write_doc, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    path, build = write_doc(GOOD), tmp_path / "build"
+    assert _build(path, build) == 0
+    page = (build / "test-exam" / "index.html").read_bytes()
+    assert (
+        main(["verify", "--quiet", "--root", str(ROOT), "--build-dir", str(build), str(path)]) == 0
+    )
+    assert (build / "test-exam" / "index.html").read_bytes() == page
+    assert (build / "test-exam" / "verification.json").is_file()

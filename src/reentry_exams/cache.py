@@ -11,12 +11,12 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
 from collections.abc import Iterable
 from importlib import metadata
 from pathlib import Path
 
-from .verdicts import Check
+from .output import write_file
+from .verdicts import Check, Status
 
 __all__ = ("CheckCache",)
 
@@ -49,6 +49,7 @@ class CheckCache:
 
     def __init__(self, folder: Path, root: Path, limit: float) -> None:
         self.folder = folder
+        self.root = root.resolve()
         self.base = _digest(
             [
                 *_files(_ENGINE),
@@ -59,10 +60,19 @@ class CheckCache:
         )
 
     def key(self, document: Path | None) -> str:
-        """The key of the steps (``None``) or of one document's checks."""
-        return (
-            self.base if document is None else _digest([self.base.encode(), document.read_bytes()])
+        """The key of the steps (``None``) or of one document's checks.
+
+        A document's path is part of it: its checks say where they stand
+        (``solutions/<file>:<line>``) and its exam id is the file's name.
+        """
+        if document is None:
+            return self.base
+        where = (
+            document.resolve().relative_to(self.root).as_posix()
+            if document.resolve().is_relative_to(self.root)
+            else str(document.resolve())
         )
+        return _digest([self.base.encode(), where.encode(), document.read_bytes()])
 
     def get(self, key: str) -> list[Check] | None:
         path = self.folder / f"checks-{key}.json"
@@ -73,8 +83,8 @@ class CheckCache:
         return [Check.from_json(item) for item in data]
 
     def put(self, key: str, checks: list[Check]) -> None:
-        self.folder.mkdir(parents=True, exist_ok=True)
-        path = self.folder / f"checks-{key}.json"
-        temporary = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-        temporary.write_text(json.dumps([c.as_json() for c in checks]), encoding="utf-8")
-        os.replace(temporary, path)
+        """Store ``checks``, unless one failed: a failure may be a time limit on a busy
+        machine, which the next run should try again rather than inherit."""
+        if any(check.status is Status.FAILED for check in checks):
+            return
+        write_file(self.folder / f"checks-{key}.json", json.dumps([c.as_json() for c in checks]))

@@ -12,7 +12,7 @@ from .build import build, load
 from .cache import CheckCache
 from .checking import check_all, default_jobs
 from .errors import DocumentError
-from .output import summary, table, verification_json, write_build
+from .output import summary, table, verification_json, write_file
 from .timelimit import DEFAULT_LIMIT
 from .verdicts import Status
 
@@ -112,12 +112,10 @@ def _verify(args: argparse.Namespace, root: Path, documents: list[Path]) -> int:
         failed = failed or any(c.status is Status.FAILED for c in checks)
         if not args.quiet:
             print(table(checks))
-        target = write_build(
-            args.build_dir or root / "build",
-            exam.id,
-            {"verification.json": verification_json(exam.id, checks)},
-        )
-        print(f"{exam.id}: {summary(checks)} -> {target / 'verification.json'}")
+        # Only this file: the rest of build/<exam>/ (the report) stays as the last build left it.
+        target = (args.build_dir or root / "build") / exam.id / "verification.json"
+        write_file(target, verification_json(exam.id, checks))
+        print(f"{exam.id}: {summary(checks)} -> {target}")
     _say(f"checked in {time.perf_counter() - started:.1f} s")
     return 1 if failed else 0
 

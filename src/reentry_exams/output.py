@@ -36,18 +36,16 @@ def write_build(
 
     Nothing is half-written: the files go to a temporary folder beside the
     target (``finish`` may then add to it, e.g. compile the PDF), which
-    replaces the target only when all is done.
+    replaces the target only when all is done. If the swap fails, the old
+    folder is put back.
     """
     build.mkdir(parents=True, exist_ok=True)
     target = build / exam
-    staging = Path(tempfile.mkdtemp(prefix=f".{exam}-", dir=build))
+    staging = Path(tempfile.mkdtemp(prefix=f".{exam}-new-", dir=build))
     try:
         for name, content in files.items():
             path = staging / name
-            if (
-                path.resolve().parent != staging.resolve()
-                and staging.resolve() not in path.resolve().parents
-            ):
+            if not path.resolve().is_relative_to(staging.resolve()):
                 raise ValueError(f"refusing to write {name!r} outside {target}")
             path.parent.mkdir(parents=True, exist_ok=True)
             if isinstance(content, bytes):
@@ -57,26 +55,42 @@ def write_build(
         if finish is not None:
             finish(staging)
         staging.chmod(0o755)
-        old = build / f".{exam}-old"
-        if old.exists():
-            shutil.rmtree(old)
-        if target.exists():
-            os.replace(target, old)
-        os.replace(staging, target)
-        if old.exists():
-            shutil.rmtree(old)
+        _swap(staging, target)
     except BaseException:
         shutil.rmtree(staging, ignore_errors=True)
         raise
     return target
 
 
+def _swap(new: Path, target: Path) -> None:
+    """Put ``new`` where ``target`` is; the old one is removed only once ``new`` is in place."""
+    if not target.exists():
+        os.replace(new, target)
+        return
+    # A name of this run's own: two builds at once do not share it.
+    old = Path(tempfile.mkdtemp(prefix=f".{target.name}-old-", dir=target.parent))
+    os.replace(target, old / target.name)
+    try:
+        os.replace(new, target)
+    except BaseException:
+        os.replace(old / target.name, target)
+        raise
+    finally:
+        shutil.rmtree(old, ignore_errors=True)
+
+
 def write_file(path: Path, content: str) -> None:
-    """Write one file whole: to a temporary name first, then renamed over the old one."""
+    """Write one file whole: to a temporary name of its own first, then renamed over the old."""
     path.parent.mkdir(parents=True, exist_ok=True)
-    temporary = path.with_name(f".{path.name}.tmp")
-    temporary.write_text(content, encoding="utf-8")
-    os.replace(temporary, path)
+    descriptor, temporary = tempfile.mkstemp(prefix=f".{path.name}-", dir=path.parent)
+    try:
+        with os.fdopen(descriptor, "w", encoding="utf-8") as stream:
+            stream.write(content)
+        os.chmod(temporary, 0o644)
+        os.replace(temporary, path)
+    except BaseException:
+        Path(temporary).unlink(missing_ok=True)
+        raise
 
 
 def summary(checks: list[Check]) -> str:
