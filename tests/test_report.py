@@ -297,3 +297,20 @@ def test_verify_leaves_the_report_in_place(write_doc, tmp_path: Path) -> None:  
     )
     assert (build / "test-exam" / "index.html").read_bytes() == page
     assert (build / "test-exam" / "verification.json").is_file()
+
+
+def test_serve_survives_a_half_edited_derivation(
+    write_doc, tmp_path: Path, monkeypatch, capsys
+) -> None:  # type: ignore[no-untyped-def]
+    from reentry_exams import cli
+    from reentry_exams.serve import Preview
+
+    def broken(*args: object) -> int:
+        raise NameError("name 'gamm' is not defined")
+
+    monkeypatch.setattr(cli, "run_build", broken)
+    args = argparse.Namespace(build_dir=tmp_path, time_limit=20.0, jobs=1, no_pdf=True, quiet=True)
+    assert Preview(args, ROOT, [write_doc(GOOD)]).rebuild() is None
+    err = capsys.readouterr().err
+    assert "NameError while building: name 'gamm' is not defined" in err
+    assert "still serving the last good build" in err

@@ -105,10 +105,10 @@ def build(
     if work.cached:
         progress(f"unchanged, verdicts from the cache: {', '.join(work.cached)}")
     tasks = [*work.tasks, *(task for _, _, task in figures)]
-    progress(
-        f"checking {', '.join(work.names) or 'nothing'} and drawing {len(figures)} figures"
-        f"{on_processes(jobs, len(tasks))} ..."
-    )
+    doing = [f"checking {', '.join(work.names)}"] if work.names else []
+    doing += [f"drawing {len(figures)} figure{'s' * (len(figures) != 1)}"] if figures else []
+    if doing:
+        progress(f"{' and '.join(doing)}{on_processes(jobs, len(tasks))} ...")
     results = parallel.run(tasks, jobs)
     checked = work.collect(results[: len(work.tasks)])
     drawn: dict[str, dict[str, Drawn]] = {exam.id: {} for exam in exams}

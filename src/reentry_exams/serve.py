@@ -10,6 +10,7 @@ from __future__ import annotations
 import argparse
 import functools
 import http.server
+import multiprocessing
 import sys
 import threading
 from collections.abc import Sequence
@@ -45,10 +46,13 @@ class Preview:
         documents = self.documents or sorted((self.root / "solutions").glob("*.md"))
         try:
             return run_build(self.args, self.root, documents)
-        except (DocumentError, FileNotFoundError, SyntaxError, ImportError) as error:
-            print(f"reentry-exams: {error}", file=sys.stderr)
-            print("reentry-exams: still serving the last good build", file=sys.stderr, flush=True)
-            return None
+        except (DocumentError, FileNotFoundError) as error:
+            message = str(error)
+        except Exception as error:  # noqa: BLE001 - a half-edited derivation may raise anything
+            message = f"{type(error).__name__} while building: {error}"
+        print(f"reentry-exams: {message}", file=sys.stderr)
+        print("reentry-exams: still serving the last good build", file=sys.stderr, flush=True)
+        return None
 
     def server(self, port: int) -> http.server.ThreadingHTTPServer:
         self.build_dir.mkdir(parents=True, exist_ok=True)
@@ -67,6 +71,9 @@ class Preview:
 
 
 def serve(args: argparse.Namespace, root: Path, documents: Sequence[Path]) -> int:
+    # Derivations are re-imported on every rebuild; a .pyc written in the same second as
+    # an edit of the same size would be taken for current.
+    sys.dont_write_bytecode = True
     preview = Preview(args, root, documents)
     try:
         httpd = preview.server(args.port)
@@ -78,11 +85,14 @@ def serve(args: argparse.Namespace, root: Path, documents: Sequence[Path]) -> in
         )
         return 2
     preview.rebuild()
-    thread = threading.Thread(target=httpd.serve_forever, daemon=True)
-    thread.start()
+    # The server runs in a process of its own: rebuilds fork workers, and forking a
+    # process with a server thread could copy a lock that thread holds.
+    server = multiprocessing.get_context("fork").Process(target=httpd.serve_forever, daemon=True)
+    server.start()
     print(f"serving http://127.0.0.1:{httpd.server_address[1]}/ (Ctrl-C stops)", flush=True)
     try:
         preview.watch()
     finally:
-        httpd.shutdown()
+        server.terminate()
+        server.join(5)
     return 0
