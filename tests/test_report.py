@@ -136,9 +136,8 @@ def test_without_tex_the_pdf_is_skipped_with_the_way_to_install_it(
 def test_two_builds_are_byte_identical(write_doc, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
     path = write_doc(GOOD)
     first, second = tmp_path / "one", tmp_path / "two"
-    extra = () if pdf.tex_available() else ()
-    main(["build", "--root", str(ROOT), "--build-dir", str(first), "-j", "1", *extra, str(path)])
-    main(["build", "--root", str(ROOT), "--build-dir", str(second), "-j", "1", *extra, str(path)])
+    main(["build", "--root", str(ROOT), "--build-dir", str(first), "-j", "1", str(path)])
+    main(["build", "--root", str(ROOT), "--build-dir", str(second), "-j", "1", str(path)])
     one, two = _files(first), _files(second)
     assert one.keys() == two.keys()
     assert [name for name in one if one[name] != two[name]] == []

@@ -15,10 +15,9 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from . import parallel
 from .bibliography import references
 from .cache import CheckCache
-from .checking import on_processes, plan
+from .checking import check_all
 from .document import read_document
 from .figures import Drawn
 from .model import EquationBlock, Exam
@@ -101,18 +100,20 @@ def build(
         for exam in exams
         for name, task in figure_tasks(exam, registry).items()
     ]
-    work = plan(exams, registry, root, limit, cache)
-    if work.cached:
-        progress(f"unchanged, verdicts from the cache: {', '.join(work.cached)}")
-    tasks = [*work.tasks, *(task for _, _, task in figures)]
-    doing = [f"checking {', '.join(work.names)}"] if work.names else []
-    doing += [f"drawing {len(figures)} figure{'s' * (len(figures) != 1)}"] if figures else []
-    if doing:
-        progress(f"{' and '.join(doing)}{on_processes(jobs, len(tasks))} ...")
-    results = parallel.run(tasks, jobs)
-    checked = work.collect(results[: len(work.tasks)])
+    count = len(figures)
+    checked, pictures = check_all(
+        exams,
+        registry,
+        root,
+        limit,
+        jobs,
+        progress,
+        cache,
+        also=[task for _, _, task in figures],
+        also_doing=f"drawing {count} figure{'s' * (count != 1)}",
+    )
     drawn: dict[str, dict[str, Drawn]] = {exam.id: {} for exam in exams}
-    for (exam_id, name, _), figure in zip(figures, results[len(work.tasks) :], strict=True):
+    for (exam_id, name, _), figure in zip(figures, pictures, strict=True):
         drawn[exam_id][name] = figure
     reports = []
     for exam in exams:

@@ -23,8 +23,6 @@ from .verify import PARTS, verify_part, verify_steps
 
 __all__ = ("CheckPlan", "Checked", "check_all", "on_processes", "plan")
 
-default_jobs = parallel.default_jobs
-
 
 @dataclass(frozen=True)
 class Checked:
@@ -113,11 +111,21 @@ def check_all(
     jobs: int = 1,
     progress: Callable[[str], None] = lambda message: None,
     cache: CheckCache | None = None,
-) -> Checked:
-    """Every derivation step and every check of every exam; cached verdicts are reused."""
+    also: Sequence[Callable[[], Any]] = (),
+    also_doing: str = "",
+) -> tuple[Checked, list[Any]]:
+    """Every derivation step and every check of every exam; cached verdicts are reused.
+
+    ``also`` are tasks that need no verdict (drawing the figures, said by
+    ``also_doing``): they run on the same processes, and their results come second.
+    """
     work = plan(exams, registry, root, limit, cache)
     if work.cached:
         progress(f"unchanged, verdicts from the cache: {', '.join(work.cached)}")
-    if work.tasks:
-        progress(f"checking {', '.join(work.names)}{on_processes(jobs, len(work.tasks))} ...")
-    return work.collect(parallel.run(work.tasks, jobs))
+    doing = [f"checking {', '.join(work.names)}"] if work.names else []
+    doing += [also_doing] if also and also_doing else []
+    tasks = [*work.tasks, *also]
+    if doing:
+        progress(f"{' and '.join(doing)}{on_processes(jobs, len(tasks))} ...")
+    results = parallel.run(tasks, jobs)
+    return work.collect(results[: len(work.tasks)]), results[len(work.tasks) :]

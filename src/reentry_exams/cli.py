@@ -10,9 +10,10 @@ from pathlib import Path
 
 from .build import build, load
 from .cache import CheckCache
-from .checking import check_all, default_jobs
+from .checking import check_all
 from .errors import DocumentError
 from .output import summary, table, verification_json, write_file
+from .parallel import default_jobs
 from .timelimit import DEFAULT_LIMIT
 from .verdicts import Status
 
@@ -103,7 +104,7 @@ def _cache(args: argparse.Namespace, root: Path) -> CheckCache | None:
 def _verify(args: argparse.Namespace, root: Path, documents: list[Path]) -> int:
     registry, exams = load(root, documents)
     started = time.perf_counter()
-    checked = check_all(
+    checked, _ = check_all(
         exams, registry, root, args.time_limit, args.jobs, progress=_say, cache=_cache(args, root)
     )
     failed = False

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from pathlib import Path
-from typing import Any
 
 import jinja2
 from markupsafe import Markup, escape
@@ -119,7 +118,6 @@ def render_tex(
     references: list[Reference],
     templates: Path,
     figures: Mapping[str, str],
-    extra: Mapping[str, Any] | None = None,
 ) -> str:
     """The exam's ``report.tex``; ``figures`` maps a figure name to its PDF file."""
     return (
@@ -130,6 +128,5 @@ def render_tex(
             exam=report.exam,
             references=references,
             figures=figures,
-            **(extra or {}),
         )
     )

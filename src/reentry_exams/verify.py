@@ -457,7 +457,8 @@ class _Verifier:
     def run(self, part: str | None = None) -> list[tuple[int, list[Check]]]:
         """The checks of each block (by index) of the kinds in ``part``, or of all blocks."""
         # Numbers first: a line that substitutes a number reports the number's verdict too.
-        for block in self.exam.blocks:
+        # Claims use no number, so their part does not compute them again.
+        for block in self.exam.blocks if part in (None, "equations") else ():
             if isinstance(block, NumberBlock):
                 check = self.check_number(block)
                 self.numbers[block.id] = check
