@@ -104,3 +104,9 @@ def test_the_reference_list_quotes_no_numbers(write_doc, registry) -> None:  # t
         write_doc("# References {#references}\n\n[1] A. Author, page 15, 2019-04-27.\n"),
         registry.vocabulary,
     )
+
+
+def test_an_equation_number_is_used_once(write_doc, registry) -> None:  # type: ignore[no-untyped-def]
+    equation = "```{equation} (1)\n:1: identity\nV = V\n```\n"
+    error = _error(write_doc, registry, equation + "\n" + equation)
+    assert error.message == f"equation (1) is already used at line {HEADER.count(chr(10)) + 1}"

@@ -452,8 +452,30 @@ def read_document(path: Path, vocabulary: dict[str, object]) -> Exam:
     return exam
 
 
+def _check_anchors(reader: _Reader, exam: Exam) -> None:
+    """Each heading id, equation number, figure name and claim part at most once: the report
+    gives each its own anchor."""
+    first: dict[tuple[str, str], int] = {}
+    for block in exam.blocks:
+        if isinstance(block, Heading):
+            key = ("heading id", block.anchor)
+        elif isinstance(block, EquationBlock):
+            key = ("equation", block.label)
+        elif isinstance(block, FigureBlock):
+            key = ("figure", block.name)
+        elif isinstance(block, ClaimBlock):
+            key = ("claim", block.part)
+        else:
+            continue
+        line = block.location.line
+        if key in first:
+            raise reader.error(line, f"{key[0]} {key[1]} is already used at line {first[key]}")
+        first[key] = line
+
+
 def _check_references(reader: _Reader, exam: Exam) -> None:
     """Every id unique, every :with:, :input: and :same-as: naming something declared."""
+    _check_anchors(reader, exam)
     seen: dict[str, int] = {}
     for block in exam.blocks:
         if isinstance(block, FigureBlock):

@@ -210,10 +210,9 @@ def make_report(
     errata = tuple(
         c for c in checks if c.status in (Status.ERRATUM, Status.FAILED) and c.kind != "step"
     ) + tuple(c for c in checks if c.status is Status.FAILED and c.kind == "step")
-    title = (
-        exam.metadata.get("title")
-        or f"{exam.metadata.get('course', '')} exam of {exam.metadata.get('date', '')}"
-    )
+    # Every exam's document may be called "Exam Solution": the title names the exam, the
+    # document's own title stays beside it (metadata "title").
+    title = f"{exam.metadata.get('course', exam.id)}: exam of {exam.metadata.get('date', '?')}"
     return Report(
         exam=exam,
         title=title,
