@@ -186,7 +186,7 @@ def dual_skip(
         low_v, exit_v = data[f"skip-{n}-lowest-velocity"], data[f"skip-{n}-exit-velocity"]
         _mark(top, x_low, lowest / 1e3, f"lowest point {n}: {lowest / 1e3:.1f} km", (0, -14))
         _mark(top, x_exit, h_i / 1e3, f"exit {n}")
-        _mark(bottom, x_low, low_v / 1e3, f"lowest {n}: {low_v:.0f} m/s", (-6, -10))
+        _mark(bottom, x_low, low_v / 1e3, f"lowest {n}: {low_v:.0f} m/s", (8, 6))
         _mark(bottom, x_exit, exit_v / 1e3, f"exit {n}: {exit_v:.0f} m/s", (0, -14))
     apex = int(np.argmax(arc["h"]))
     top.annotate(
