@@ -29,7 +29,7 @@ from .model import (
     Prose,
 )
 from .numbers import Number, NumberError
-from .quoted import unaccounted_numbers
+from .quoted import block_lines, unaccounted_numbers
 from .reading import forbidden
 from .symbols import SymbolEntry, SymbolTable
 from .units import Unit, UnitError, parse_unit
@@ -413,13 +413,7 @@ class _Reader:
 
 
 def _text_of(block: Block | None) -> str:
-    if isinstance(block, Prose):
-        return block.text
-    if isinstance(block, EquationBlock):
-        return "\n".join(line.latex for line in block.lines)
-    if isinstance(block, ClaimBlock):
-        return block.reason
-    return ""
+    return "" if block is None else "\n".join(text for text, _ in block_lines(block))
 
 
 def read_document(path: Path, vocabulary: dict[str, object]) -> Exam:

@@ -15,7 +15,7 @@ from collections.abc import Iterator, Sequence
 
 from .model import Block, ClaimBlock, EquationBlock, Heading, NumberBlock, Prose
 
-__all__ = ("unaccounted_numbers",)
+__all__ = ("block_lines", "unaccounted_numbers")
 
 _NUMBER = re.compile(r"(?<![\w.\\{])[+-]?\d+(?:\.\d+)?(?![\w.]*\})")
 _LABEL = re.compile(r"\(\d+(?:\.\d+)?(?:\[\d+\])?\)")
@@ -29,8 +29,9 @@ def _blank(pattern: re.Pattern[str], text: str) -> str:
     return pattern.sub(lambda m: " " * len(m.group()), text)
 
 
-def _lines(block: Block) -> Iterator[tuple[str, int]]:
-    """The block's text, one (text, line number) per source line."""
+def block_lines(block: Block) -> Iterator[tuple[str, int]]:
+    """The text a block quotes numbers in, one (text, line number) per source line:
+    prose, equation lines, a claim's reason; nothing for other blocks."""
     if isinstance(block, EquationBlock):
         for equation_line in block.lines:
             yield equation_line.latex, equation_line.location.line
@@ -61,7 +62,7 @@ def unaccounted_numbers(blocks: Sequence[Block]) -> Iterator[tuple[str, int]]:
             if not isinstance(following, NumberBlock):
                 break
             named.append(_digits(following.number.text))
-        for text, line in _lines(block):
+        for text, line in block_lines(block):
             cleaned = _blank(_URL, _blank(_LIST_MARKER, _blank(_LABEL, text)))
             for match in _NUMBER.finditer(cleaned):
                 digits = _digits(match.group())
