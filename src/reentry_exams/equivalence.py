@@ -74,68 +74,29 @@ def _cheap(expr: sp.Expr, positive: Positive = ()) -> sp.Expr:
     return sp.cancel(_split_logs(sp.expand_log(expr), positive))
 
 
-#: Assumptions the witness's sample point honours; a symbol with any other true
-#: assumption (imaginary, even, prime, ...) gets no witness: it would prove nothing.
-_SAMPLED = frozenset(
-    {
-        "real",
-        "complex",
-        "finite",
-        "infinite",
-        "extended_real",
-        "hermitian",
-        "commutative",
-        "positive",
-        "negative",
-        "nonnegative",
-        "nonpositive",
-        "nonzero",
-        "zero",
-        "extended_positive",
-        "extended_negative",
-        "extended_nonnegative",
-        "extended_nonpositive",
-        "extended_nonzero",
-        "imaginary",
-        "antihermitian",
-        "algebraic",
-        "transcendental",
-        "irrational",
-        "rational",
-        "integer",
-        "noninteger",
-        "even",
-        "odd",
-        "prime",
-        "composite",
-    }
-)
-_HONOURED = frozenset(
-    {
-        "real",
-        "complex",
-        "finite",
-        "extended_real",
-        "hermitian",
-        "commutative",
-        "positive",
-        "negative",
-        "nonnegative",
-        "nonpositive",
-        "nonzero",
-        "extended_positive",
-        "extended_negative",
-        "extended_nonnegative",
-        "extended_nonpositive",
-        "extended_nonzero",
-    }
-)
+#: Assumptions a sample point in (0.3, 0.9), or its negative, cannot honour: a symbol that
+#: has any of them gets no witness, since a value at such a point would prove nothing.
+_UNHONOURED = [
+    "zero",
+    "infinite",
+    "imaginary",
+    "antihermitian",
+    "algebraic",
+    "transcendental",
+    "rational",
+    "irrational",
+    "integer",
+    "noninteger",
+    "even",
+    "odd",
+    "prime",
+    "composite",
+]
 
 
 def _sample(symbol: sp.Symbol, chooser: random.Random) -> sp.Float | None:
     """A value satisfying ``symbol``'s assumptions, or None if they ask for more than a sign."""
-    claimed = {k for k, v in symbol.assumptions0.items() if v and k in _SAMPLED}
-    if claimed - _HONOURED or symbol.is_real is not True:
+    if symbol.is_real is not True or any(symbol.assumptions0.get(k) for k in _UNHONOURED):
         return None
     value = sp.Float(chooser.uniform(0.3, 0.9), _DIGITS)
     return -value if symbol.is_nonpositive else value
