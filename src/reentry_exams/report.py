@@ -98,13 +98,13 @@ class Report:
         names = {
             "equation": "equations",
             "answer": "numbers",
-            "claim": "true/false answers",
+            "claim": "claims (true/false answers and the limits argued)",
             "step": "derivation steps",
         }
         parts = []
         for kind, name in names.items():
             counts = self.counts.get(kind, {})
-            shown = ", ".join(f"{counts[s]} {s}" for s in Status if counts.get(s))
+            shown = ", ".join(s.count(counts[s]) for s in Status if counts.get(s))
             if shown:
                 parts.append(f"{name}: {shown}")
         return "; ".join(parts)
