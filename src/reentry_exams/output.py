@@ -95,7 +95,7 @@ def write_file(path: Path, content: str) -> None:
 
 def summary(checks: list[Check]) -> str:
     counts = Counter(c.status for c in checks)
-    return ", ".join(s.count(counts.get(s, 0)) for s in Status)
+    return ", ".join(s.counted(counts.get(s, 0)) for s in Status)
 
 
 def _cut(text: str | None, width: int) -> str:

@@ -104,7 +104,7 @@ class Report:
         parts = []
         for kind, name in names.items():
             counts = self.counts.get(kind, {})
-            shown = ", ".join(s.count(counts[s]) for s in Status if counts.get(s))
+            shown = ", ".join(s.counted(counts[s]) for s in Status if counts.get(s))
             if shown:
                 parts.append(f"{name}: {shown}")
         return "; ".join(parts)

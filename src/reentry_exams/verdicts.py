@@ -21,7 +21,7 @@ class Status(StrEnum):
     FAILED = "failed"
     """A broken step, an unrecorded disagreement, a misreading, or a check that timed out."""
 
-    def count(self, number: int) -> str:
+    def counted(self, number: int) -> str:
         """``"13 errata"``, ``"1 erratum"``, ``"11 inputs"``, ``"0 failed"``."""
         plural = {"erratum": "errata", "input": "inputs"}.get(self.value, self.value)
         return f"{number} {self.value if number == 1 else plural}"
