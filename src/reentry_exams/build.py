@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import calendar
 import functools
-import shutil
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -52,7 +51,9 @@ def _epoch(exam: Exam) -> int:
         return 0
 
 
-def _render(report: Report, root: Path, checks: list[Check]) -> dict[str, str | bytes]:
+def _render(
+    report: Report, root: Path, checks: list[Check], stylesheet: str
+) -> dict[str, str | bytes]:
     """Every file of ``build/<exam>/``: verification.json, the page, report.tex, figures."""
     exam = report.exam
     cited_at = {
@@ -68,7 +69,7 @@ def _render(report: Report, root: Path, checks: list[Check]) -> dict[str, str | 
             files[svg[name]], files[pdf[name]] = entry.plot.files["svg"], entry.plot.files["pdf"]
     templates = root / "templates"
     files["index.html"] = render_html(report, refs, templates, svg)
-    files["style.css"] = (templates / "html" / "style.css").read_text(encoding="utf-8")
+    files["style.css"] = stylesheet
     files["report.tex"] = render_tex(report, refs, templates, pdf)
     return files
 
@@ -115,19 +116,18 @@ def build(
     drawn: dict[str, dict[str, Drawn]] = {exam.id: {} for exam in exams}
     for (exam_id, name, _), figure in zip(figures, pictures, strict=True):
         drawn[exam_id][name] = figure
+    stylesheet = (root / "templates" / "html" / "style.css").read_text(encoding="utf-8")
     reports = []
     for exam in exams:
         checks = checked.exams[exam.id] + checked.steps
         report = make_report(exam, checks, registry, drawn[exam.id])
-        reports.append((report, _render(report, root, checks), checks))
+        reports.append((report, _render(report, root, checks, stylesheet)))
     built = []
-    for report, files, _ in reports:
+    for report, files in reports:
         compiled: list[PdfResult] = []
         finish = functools.partial(_finish, report.exam, compiled, progress) if pdf else None
         folder = write_build(build_dir, report.exam.id, files, finish)
         built.append(Built(report, folder, compiled[0] if compiled else None))
-    write_file(
-        build_dir / "index.html", render_index([r for r, _, _ in reports], root / "templates")
-    )
-    shutil.copyfile(root / "templates" / "html" / "style.css", build_dir / "style.css")
+    write_file(build_dir / "index.html", render_index([r for r, _ in reports], root / "templates"))
+    write_file(build_dir / "style.css", stylesheet)
     return built
