@@ -5,7 +5,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: report test verify lint serve bench clean
+.PHONY: report test verify lint serve bench golden clean
 
 $(STAMP): pyproject.toml constraints.txt
 	$(PYTHON) -m venv $(VENV)
@@ -38,3 +38,7 @@ bench: $(STAMP)
 
 clean:
 	rm -rf build $(VENV)
+
+# Rewrite tests/golden/ from the current engine; review the diff before committing it.
+golden: $(STAMP)
+	REENTRY_EXAMS_UPDATE_GOLDEN=1 $(BIN)/python -m pytest -q tests/test_golden.py

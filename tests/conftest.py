@@ -15,6 +15,21 @@ def registry() -> Registry:
     return load_registry(ROOT)
 
 
+@pytest.fixture(scope="session")
+def real_build(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The real exam built once for the whole session (PDF included where TeX is installed):
+    every test that reads the real exam's output reads this one."""
+    from reentry_exams.cli import main
+
+    build = tmp_path_factory.mktemp("real-build")
+    status = main(
+        ["build", "--quiet", "--no-cache", "--root", str(ROOT), "--build-dir", str(build)]
+    )
+    assert status != 2, "the build found a malformed document"
+    assert (build / EXAM.stem / "index.html").is_file(), f"no exam page (exit status {status})"
+    return build
+
+
 HEADER = """```{exam}
 :course: AE4870B Re-Entry Systems
 :date: 2013-04-18
