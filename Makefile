@@ -28,6 +28,7 @@ lint: $(STAMP)
 	$(BIN)/ruff check src tests derivations benchmarks
 	$(BIN)/ruff format --check src tests derivations benchmarks
 	$(BIN)/mypy
+	$(BIN)/lint-imports
 
 serve: $(STAMP)
 	$(BIN)/reentry-exams serve

@@ -19,7 +19,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "src"))
 
 from verify_cold import RUNS, _time, report  # noqa: E402
 
-from reentry_exams.pdf import compile_pdf, tex_available  # noqa: E402
+from reentry_exams.render.pdf import compile_pdf, tex_available  # noqa: E402
 
 
 def main() -> int:

@@ -9,7 +9,7 @@ from __future__ import annotations
 import sympy as sp
 
 from derivations.symbols import SYMBOLS as S
-from reentry_exams.derivation import Assumption, Claim, ClaimResult
+from reentry_exams.derive import Assumption, Claim, ClaimResult
 
 g, g_0, h, rho_0, T, R_gas, R_e, H = (
     S[n] for n in ["g", "g_0", "h", "rho_0", "T", "R_gas", "R_e", "H"]

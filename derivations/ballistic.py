@@ -12,7 +12,7 @@ import sympy as sp
 
 from derivations import eom
 from derivations.symbols import SYMBOLS as S
-from reentry_exams.derivation import (
+from reentry_exams.derive import (
     Assumption,
     ChangeVariable,
     Claim,
@@ -27,7 +27,7 @@ from reentry_exams.derivation import (
     Substitute,
     system,
 )
-from reentry_exams.symbols import differential as d
+from reentry_exams.derive import differential as d
 
 m, g, V, V_c, V_E, gamma, gamma_E, L, D = (
     S[n] for n in ["m", "g", "V", "V_c", "V_E", "gamma", "gamma_E", "L", "D"]

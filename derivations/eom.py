@@ -14,8 +14,8 @@ from __future__ import annotations
 import sympy as sp
 
 from derivations.symbols import SYMBOLS as S
-from reentry_exams.derivation import Given, Step, system
-from reentry_exams.symbols import differential as d
+from reentry_exams.derive import Given, Step, system
+from reentry_exams.derive import differential as d
 
 m, g, V, V_c, gamma, L, D, h, r, t = (
     S[n] for n in ["m", "g", "V", "V_c", "gamma", "L", "D", "h", "r", "t"]

@@ -9,8 +9,9 @@ from __future__ import annotations
 import sympy as sp
 
 from derivations.symbols import SYMBOLS as S
-from reentry_exams.derivation import (
+from reentry_exams.derive import (
     Assumption,
+    Claim,
     Derivation,
     Formula,
     Given,
@@ -117,4 +118,4 @@ FORMULAS = {
     "radius_constant": Formula.from_step("radius_constant", chute, "radius-constant", "m^2/s"),
 }
 
-CLAIMS: dict = {}
+CLAIMS: dict[str, Claim] = {}

@@ -12,7 +12,7 @@ import sympy as sp
 
 from derivations import eom
 from derivations.symbols import SYMBOLS as S
-from reentry_exams.derivation import (
+from reentry_exams.derive import (
     Assumption,
     Claim,
     ClaimResult,
@@ -30,7 +30,7 @@ from reentry_exams.derivation import (
     Substitute,
     system,
 )
-from reentry_exams.symbols import differential as d
+from reentry_exams.derive import differential as d
 
 m, g, V, V_c, V_E, V_h, gamma, gamma_E, L, D, LD = (
     S[n] for n in ["m", "g", "V", "V_c", "V_E", "V_h", "gamma", "gamma_E", "L", "D", "LD"]
@@ -75,51 +75,39 @@ skip = Derivation(
         Step(
             "ratio",
             DivideEquations(0, 1),
-            system(
-                (d(V) / d(t) / (V * d(gamma) / d(t)), -D / L),
-            ),
+            system((d(V) / d(t) / (V * d(gamma) / d(t)), -D / L)),
             note="eq. (21)",
         ),
         Step("slope", Multiply(V), system((d(V) / d(gamma), -V * D / L)), note="eq. (22)"),
         Step(
             "lift-over-drag",
             Substitute(DEFINITIONS, "LD = L/D"),
-            system(
-                (d(V) / d(gamma), -V / LD),
-            ),
+            system((d(V) / d(gamma), -V / LD)),
         ),
         Step("separated", Separate(V, gamma), system((d(V) / V, -d(gamma) / LD)), note="eq. (23)"),
         Step(
             "velocity-integral",
             Integrate((V, V_E, V), (gamma, gamma_E, gamma)),
-            system(
-                (sp.log(V / V_E), -(gamma - gamma_E) / LD),
-            ),
+            system((sp.log(V / V_E), -(gamma - gamma_E) / LD)),
             note="eq. (24), second line",
         ),
         Step(
             "velocity-law",
             Solve(V),
-            system(
-                (V / V_E, sp.exp(-(gamma - gamma_E) / LD)),
-            ),
+            system((V / V_E, sp.exp(-(gamma - gamma_E) / LD))),
             note="eq. (24), third line",
         ),
         Step(
             "chain-rule",
             Given("chain rule"),
-            system(
-                (d(gamma) / d(t), d(gamma) / d(p) * d(p) / d(h) * d(h) / d(t)),
-            ),
+            system((d(gamma) / d(t), d(gamma) / d(p) * d(p) / d(h) * d(h) / d(t))),
             note="eq. (25)",
         ),
         Step("hydrostatic", Given("hydrostatic equilibrium"), system((d(p) / d(h), -rho * g))),
         Step(
             "pressure-rate",
             Multiply(d(p) / (m * V * d(gamma)), on=1),
-            system(
-                (d(p) / d(t), L / (m * V) * d(p) / d(gamma)),
-            ),
+            system((d(p) / d(t), L / (m * V) * d(p) / d(gamma))),
             source="skip",
             note="eq. (26), first line, from the second equation of (20)",
         ),
@@ -131,48 +119,36 @@ skip = Derivation(
         Step(
             "per-pressure",
             Substitute({d(h): -d(p) / (rho * g)}, "dp/dh = -rho g"),
-            system(
-                (-rho * g * V * sp.sin(gamma), L / (m * V) * d(p) / d(gamma)),
-            ),
+            system((-rho * g * V * sp.sin(gamma), L / (m * V) * d(p) / d(gamma))),
         ),
         Step(
             "per-pressure-divided",
             Divide(-rho * g),
-            system(
-                (-L / (rho * g * m * V) * d(p) / d(gamma), V * sp.sin(gamma)),
-            ),
+            system((-L / (rho * g * m * V) * d(p) / d(gamma), V * sp.sin(gamma))),
             note="eq. (26), second line; the document's 'q' is g",
         ),
         Step(
             "angle-separated",
             Separate(gamma, p),
-            system(
-                (sp.sin(gamma) * d(gamma), -L / (rho * g * m) / V**2 * d(p)),
-            ),
+            system((sp.sin(gamma) * d(gamma), -L / (rho * g * m) / V**2 * d(p))),
             note="eq. (27), first line",
         ),
         Step(
             "lift-law",
             Substitute({L: _LIFT_LAW}, "L = 1/2 rho C_L V^2 S"),
-            system(
-                (sp.sin(gamma) * d(gamma), -_LIFT_LAW / (rho * g * m) / V**2 * d(p)),
-            ),
+            system((sp.sin(gamma) * d(gamma), -_LIFT_LAW / (rho * g * m) / V**2 * d(p))),
             note="eq. (27), second line",
         ),
         Step(
             "weight",
             Substitute({m: W / g}, "W = m g"),
-            system(
-                (sp.sin(gamma) * d(gamma), -C_L * S_ref / (2 * W) * d(p)),
-            ),
+            system((sp.sin(gamma) * d(gamma), -C_L * S_ref / (2 * W) * d(p))),
             note="eq. (27), third line; the document keeps a factor rho that cancels",
         ),
         Step(
             "angle-integral",
             Integrate((gamma, gamma_E, gamma), (p, p_E, p)),
-            system(
-                (sp.cos(gamma) - sp.cos(gamma_E), C_L * S_ref / (2 * W) * (p - p_E)),
-            ),
+            system((sp.cos(gamma) - sp.cos(gamma_E), C_L * S_ref / (2 * W) * (p - p_E))),
             note="eq. (28)",
         ),
         Step(
@@ -185,9 +161,7 @@ skip = Derivation(
         Step(
             "angle-law",
             Neglect({rho_E: 0}, EMPTY_TOP),
-            system(
-                (sp.cos(gamma) - sp.cos(gamma_E), g / (2 * beta) * rho / ((W / S_ref) / C_L)),
-            ),
+            system((sp.cos(gamma) - sp.cos(gamma_E), g / (2 * beta) * rho / ((W / S_ref) / C_L))),
             note="eq. (29)",
         ),
         Step(
@@ -204,9 +178,7 @@ skip = Derivation(
         Step(
             "pull-up-solved",
             Solve(rho_p),
-            system(
-                (rho_p, (1 - sp.cos(gamma_E)) * 2 * beta / g * (W / S_ref) / C_L),
-            ),
+            system((rho_p, (1 - sp.cos(gamma_E)) * 2 * beta / g * (W / S_ref) / C_L)),
         ),
         Step(
             "pull-up-density",
@@ -214,9 +186,7 @@ skip = Derivation(
                 {sp.cos(gamma_E): 1 - 2 * sp.sin(gamma_E / 2) ** 2},
                 "1 - cos(gamma_E) = 2 sin^2(gamma_E/2)",
             ),
-            system(
-                (rho_p, sp.sin(gamma_E / 2) ** 2 * 4 * beta / g * (W / S_ref) / C_L),
-            ),
+            system((rho_p, sp.sin(gamma_E / 2) ** 2 * 4 * beta / g * (W / S_ref) / C_L)),
             note="eq. (33): 2 sin^2(gamma_E/2) 2beta/g (W/S)/C_L "
             "= sin^2(gamma_E/2) 4beta/g (W/S)/C_L",
         ),
@@ -232,17 +202,13 @@ skip = Derivation(
         Step(
             "scale-height",
             Substitute({beta: 1 / H}, "beta = 1/H", on=0),
-            system(
-                (rho, rho_0 * sp.exp(-h / H)),
-            ),
+            system((rho, rho_0 * sp.exp(-h / H))),
             note="eq. (34), second form",
         ),
         Step(
             "at-pull-up",
             Substitute({rho: rho_p, h: h_p}, "at the lowest point"),
-            system(
-                (rho_p, rho_0 * sp.exp(-h_p / H)),
-            ),
+            system((rho_p, rho_0 * sp.exp(-h_p / H))),
         ),
         Step(
             "pull-up-altitude",
@@ -302,8 +268,7 @@ def _pull_up_density_free_of_entry_velocity() -> ClaimResult:
 def _exit_angle_is_minus_entry_angle() -> ClaimResult:
     law = skip.step("angle-law").result[0]
     outside = law.lhs.subs(rho, 0) - law.rhs.subs(rho, 0)
-    # cos(a) - cos(b) = -2 sin((a+b)/2) sin((a-b)/2): sp.solve then gives the angles themselves
-    # rather than acos(cos(gamma_E)).
+    # cos a - cos b = -2 sin((a+b)/2) sin((a-b)/2): solve gives the angles, not acos(cos).
     product = -2 * sp.sin((gamma + gamma_E) / 2) * sp.sin((gamma - gamma_E) / 2)
     identity = sp.simplify(sp.expand_trig(product - outside)) == 0
     solutions = sp.solve(product, gamma)

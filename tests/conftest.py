@@ -1,10 +1,17 @@
 from __future__ import annotations
 
+import fcntl
+import os
+import shlex
+import subprocess
+import sys
+import tempfile
+import time
 from pathlib import Path
 
 import pytest
 
-from reentry_exams.registry import Registry, load_registry
+from reentry_exams.derive.registry import Registry, load_registry
 
 ROOT = Path(__file__).resolve().parent.parent
 EXAM = ROOT / "solutions" / "ae4870b-2013-04-18.md"
@@ -15,19 +22,64 @@ def registry() -> Registry:
     return load_registry(ROOT)
 
 
+class SharedBuild:
+    """A whole build of the real exam, run as a user runs it, in a process of its own.
+
+    The builds a session needs start as soon as its tests are collected, so that they
+    run beside the unit tests; a test that reads one waits for it. Under pytest-xdist
+    every worker collects every test: the first to take the lock starts the build,
+    and all of them read the same folder.
+    """
+
+    def __init__(self, name: str, arguments: tuple[str, ...], command: str = "build") -> None:
+        run = os.environ.get("PYTEST_XDIST_TESTRUNUID") or f"pid{os.getpid()}"
+        self.home = Path(tempfile.gettempdir()) / f"reentry-exams-tests-{run}" / name
+        self.folder = self.home / "build"
+        self.arguments = arguments
+        self.command = command
+
+    def start(self) -> None:
+        self.home.mkdir(parents=True, exist_ok=True)
+        with open(self.home / "lock", "w") as lock:
+            fcntl.flock(lock, fcntl.LOCK_EX)
+            if (self.home / "started").exists():
+                return
+            command = [sys.executable, "-m", "reentry_exams", self.command, "--quiet", "--no-cache"]
+            command += ["--root", str(ROOT), "--build-dir", str(self.folder), *self.arguments]
+            script = f"{shlex.join(command)} >out 2>err; echo $? >status.new; mv status.new status"
+            subprocess.Popen(["sh", "-c", script], cwd=self.home, start_new_session=True)
+            (self.home / "started").touch()
+
+    def wait(self) -> Path:
+        self.start()
+        deadline = time.monotonic() + 900
+        while not (self.home / "status").exists():
+            assert time.monotonic() < deadline, "the build of the real exam did not finish"
+            time.sleep(0.1)
+        code = int((self.home / "status").read_text())
+        out, err = ((self.home / n).read_text() for n in ("out", "err"))
+        assert code != 2, f"the build found a malformed document:\n{err}"
+        made = "index.html" if self.command == "build" else "verification.json"
+        assert (self.folder / EXAM.stem / made).is_file(), f"exit {code}:\n{out}\n{err}"
+        return self.folder
+
+
+#: The session's runs on the real exam, by the fixture that reads them.
+BUILDS = {"real_build": SharedBuild("real_build", ())}
+
+
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    wanted = {name for item in items for name in getattr(item, "fixturenames", ())}
+    for name, build in BUILDS.items():
+        if name in wanted:
+            build.start()
+
+
 @pytest.fixture(scope="session")
-def real_build(tmp_path_factory: pytest.TempPathFactory) -> Path:
+def real_build() -> Path:
     """The real exam built once for the whole session (PDF included where TeX is installed):
     every test that reads the real exam's output reads this one."""
-    from reentry_exams.cli import main
-
-    build = tmp_path_factory.mktemp("real-build")
-    status = main(
-        ["build", "--quiet", "--no-cache", "--root", str(ROOT), "--build-dir", str(build)]
-    )
-    assert status != 2, "the build found a malformed document"
-    assert (build / EXAM.stem / "index.html").is_file(), f"no exam page (exit status {status})"
-    return build
+    return BUILDS["real_build"].wait()
 
 
 HEADER = """```{exam}

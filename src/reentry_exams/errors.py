@@ -1,10 +1,24 @@
-"""The errors reentry-exams raises: one base class, each also a built-in."""
+"""The errors reentry-exams raises: one base class, each also a built-in, each pickling.
+
+Checks run on worker processes, so every error may travel back through a pipe:
+an error whose constructor takes other arguments than its message defines
+``__reduce__`` (as pint's errors do).
+"""
 
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
-__all__ = ("CheckTimeout", "DocumentError", "ReentryExamsError", "ReadingError")
+__all__ = (
+    "CheckTimeout",
+    "DocumentError",
+    "MathMLError",
+    "NumberError",
+    "ReadingError",
+    "ReentryExamsError",
+    "UnitError",
+)
 
 
 class ReentryExamsError(Exception):
@@ -33,9 +47,24 @@ class DocumentError(ValueError, ReentryExamsError):
             text += f"\n    {self.source.strip()}"
         return text
 
+    def __reduce__(self) -> tuple[Any, ...]:
+        return (type(self), (self.path, self.line, self.message, self.source))
+
 
 class ReadingError(ValueError, ReentryExamsError):
     """The LaTeX of an equation could not be read safely (parse error or dropped input)."""
+
+
+class UnitError(ValueError, ReentryExamsError):
+    """A unit is not in the grammar or names an unknown unit."""
+
+
+class NumberError(ValueError, ReentryExamsError):
+    """A text is not a plain decimal number, or an expression cannot be evaluated."""
+
+
+class MathMLError(ValueError, ReentryExamsError):
+    """TeX that does not become clean MathML; the message says what is left."""
 
 
 class CheckTimeout(TimeoutError, ReentryExamsError):
@@ -47,3 +76,6 @@ class CheckTimeout(TimeoutError, ReentryExamsError):
 
     def __str__(self) -> str:
         return f"timed out after {self.seconds:g} s"
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        return (type(self), (self.seconds,))

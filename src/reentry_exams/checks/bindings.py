@@ -1,0 +1,70 @@
+"""What a ``:with:`` value stands for: an input, an earlier quoted number, or a literal.
+
+Each resolves to its interval (the rounding it carries), its point (the value as
+written) and how the verdict names it. The reader has already checked that every
+name resolves.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+import mpmath
+from mpmath import iv
+
+from ..document.model import Exam
+from ..quantities.evaluate import to_interval, to_point
+from ..quantities.numbers import Number
+from ..quantities.units import parse_unit
+from . import wording
+
+__all__ = ("Value", "plot_values", "value_of")
+
+_LITERAL = re.compile(r"^(?P<n>[+-]?\d+(?:\.\d+)?)\s*(?P<u>.*)$")
+
+
+@dataclass(frozen=True)
+class Value:
+    interval: iv.mpf
+    point: mpmath.mpf
+    description: str
+
+
+def value_of(exam: Exam, bound: str) -> Value:
+    """The :class:`Value` of a ``:with:`` value: ``@id``, an input's name or a literal.
+
+    The point is the value as written (a rounded input or a quoted number as the document has
+    it); the interval covers its rounding.
+    """
+    if bound.startswith("@"):
+        block = exam.number(bound[1:])
+        if block is None:
+            raise KeyError(bound)
+        si = block.unit.factor
+        return Value(
+            block.number.interval() * to_interval(si),
+            to_point(block.number.rational() * si),
+            wording.quoted_value(block.quoted, bound),
+        )
+    inp = exam.input(bound)
+    if inp is not None:
+        si = inp.unit.factor
+        exact = to_point(inp.number.rational() * si)
+        interval = (
+            inp.number.interval() * to_interval(si)
+            if inp.kind == "rounded"
+            else to_interval(inp.number.rational() * si)
+        )
+        return Value(interval, exact, wording.input_value(inp))
+    match = _LITERAL.match(bound)
+    if match is None:
+        raise KeyError(bound)
+    unit = parse_unit(match["u"] or "1")
+    value = Number(match["n"]).rational() * unit.factor
+    return Value(to_interval(value), to_point(value), wording.literal_value(bound))
+
+
+def plot_values(exam: Exam, arguments: tuple[tuple[str, str], ...]) -> dict[str, float]:
+    """A figure's ``:with:`` values as SI floats, the points the checks use."""
+    return {name: float(value_of(exam, bound).point) for name, bound in arguments}

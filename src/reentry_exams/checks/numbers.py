@@ -1,0 +1,155 @@
+"""Quoted numbers: the interval of the last written digit against the range of the recomputation.
+
+A quoted number is verified when the interval of its last digit meets the range
+of the recomputation over the intervals of the rounded values it was computed
+from. There is no tolerance of any other kind.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import mpmath
+from mpmath import iv
+
+from ..derive.library import Formula
+from ..derive.timelimit import within
+from ..document.model import NumberBlock
+from ..errors import CheckTimeout, NumberError
+from ..quantities.evaluate import evaluate_interval, evaluate_point, to_interval, to_point
+from ..quantities.numbers import Number, meets
+from ..quantities.units import Unit, parse_unit, same_dimension
+from . import wording
+from .bindings import value_of
+from .context import Checker
+from .verdict import Check, Status
+
+__all__ = ("check_number",)
+
+
+def _float(value: object) -> float:
+    return float(mpmath.mpf(value))
+
+
+def _range(value: iv.mpf) -> tuple[float, float]:
+    return (_float(value.a), _float(value.b))
+
+
+def _environment(
+    checker: Checker, block: NumberBlock, formula: Formula
+) -> tuple[dict[Any, iv.mpf], dict[Any, mpmath.mpf], list[str]]:
+    """The formula's arguments over their intervals, at their points, and how they are named."""
+    by_name = {str(s): s for s in formula.arguments}
+    ranges, points, used = {}, {}, []
+    for name, bound in block.arguments:
+        value = value_of(checker.exam, bound)
+        ranges[by_name[name]], points[by_name[name]] = value.interval, value.point
+        used.append(wording.argument(name, value.description))
+    return ranges, points, used
+
+
+def check_number(checker: Checker, block: NumberBlock) -> Check:
+    common: dict[str, Any] = dict(
+        id=f"answer-{block.id}",
+        kind="answer",
+        ref=block.ref,
+        where=block.location.where(checker.root),
+        block=block.anchor,
+        claimed=_float(block.number.rational()),
+        claimed_text=block.number.text,
+        claimed_interval=_range(block.number.interval()),
+        unit=block.unit.text or "1",
+    )
+    if block.unchecked is not None:
+        return Check(status=Status.UNCHECKED, detail=(block.unchecked,), **common)
+    if block.input is not None:
+        return _check_input(checker, block, common)
+    if block.same_as is not None:
+        return _check_repeat(checker, block, common)
+    return _check_formula(checker, block, common)
+
+
+def _check_input(checker: Checker, block: NumberBlock, common: dict[str, Any]) -> Check:
+    inp = checker.exam.input(block.input or "")
+    if inp is None:
+        raise KeyError(block.input)
+    if inp.kind == "rounded" and inp.rounds is not None:
+        return _check_rounding(block, inp.rounds, common)
+    same = inp.number.rational() * inp.unit.factor == block.number.rational() * block.unit.factor
+    if not same:
+        return Check(status=Status.FAILED, detail=wording.input_differs(inp, block), **common)
+    return Check(status=Status.INPUT, detail=wording.input_provenance(inp), **common)
+
+
+def _check_repeat(checker: Checker, block: NumberBlock, common: dict[str, Any]) -> Check:
+    earlier = checker.exam.number(block.same_as or "")
+    if earlier is None:
+        raise KeyError(block.same_as)
+    same = (
+        earlier.number.text.lstrip("+") == block.number.text.lstrip("+")
+        and same_dimension(earlier.unit.dimension, block.unit.dimension)
+        and earlier.unit.factor == block.unit.factor
+    )
+    earlier_check = checker.numbers.get(earlier.id)
+    status = earlier_check.status if earlier_check else None
+    return Check(
+        status=Status.VERIFIED if same else Status.FAILED,
+        detail=wording.repeats(earlier, status),
+        **common,
+    )
+
+
+def _check_formula(checker: Checker, block: NumberBlock, common: dict[str, Any]) -> Check:
+    formula = checker.registry.formulas[block.formula or ""]
+    try:
+        ranges, points, used = _environment(checker, block, formula)
+        computed_range = within(
+            checker.limit, lambda: evaluate_interval(formula.expression, ranges)
+        )
+        computed = within(checker.limit, lambda: evaluate_point(formula.expression, points))
+    except (ValueError, ZeroDivisionError, NumberError, CheckTimeout) as error:
+        return Check(status=Status.FAILED, detail=(str(error),), **common)
+    unit = parse_unit(formula.unit)
+    if not same_dimension(unit.dimension, block.unit.dimension):
+        return Check(
+            status=Status.FAILED, detail=wording.formula_gives(formula, block.unit), **common
+        )
+    scale = to_interval(block.unit.factor)
+    agrees = meets(block.number.interval() * scale, computed_range)
+    in_quoted_unit = computed / to_point(block.unit.factor)
+    corrected = block.number.round_like(in_quoted_unit)
+    shown = _float(in_quoted_unit)
+    relative = abs(shown - _float(block.number.rational())) / abs(shown) if shown else 0.0
+    detail = wording.recomputed(formula, used)
+    extra: dict[str, Any] = dict(computed=shown, computed_range=_range(computed_range / scale))
+    if agrees and block.erratum is None:
+        return Check(status=Status.VERIFIED, detail=detail, **common, **extra)
+    if agrees:
+        return Check(
+            status=Status.FAILED, detail=wording.erratum_but_verifies(detail), **common, **extra
+        )
+    return Check(
+        status=Status.ERRATUM if block.erratum else Status.FAILED,
+        corrected=corrected,
+        detail=wording.disagrees(block.erratum, corrected, relative, detail),
+        **common,
+        **extra,
+    )
+
+
+def _check_rounding(
+    block: NumberBlock, rounds: tuple[Number, Unit], common: dict[str, Any]
+) -> Check:
+    exact_number, exact_unit = rounds
+    exact = exact_number.rational() * exact_unit.factor
+    quoted = block.number.interval() * to_interval(block.unit.factor)
+    status = Status.VERIFIED if meets(quoted, to_interval(exact)) else Status.FAILED
+    shown = to_point(exact / block.unit.factor)
+    return Check(
+        status=status,
+        computed=_float(shown),
+        computed_range=(_float(shown), _float(shown)),
+        detail=wording.rounding(rounds, shown, block.unit),
+        corrected=None if status is Status.VERIFIED else block.number.round_like(shown),
+        **common,
+    )

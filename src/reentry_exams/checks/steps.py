@@ -1,0 +1,51 @@
+"""Derivation steps: each operation applied by the engine and compared with the step as written."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from functools import partial
+
+import sympy as sp
+
+from ..derive.derivation import Derivation
+from ..derive.operations import Given
+from ..derive.timelimit import DEFAULT_LIMIT, within
+from ..errors import CheckTimeout
+from ..latex.text import Text
+from . import wording
+from .verdict import Check, Status
+
+__all__ = ("check_derivation",)
+
+
+def _detail(derivation: Derivation, index: int, limit: float) -> tuple[bool, Text]:
+    step = derivation.steps[index]
+    if isinstance(step.operation, Given):
+        return True, wording.step_given(step.operation.source)
+    outcome = within(limit, partial(derivation.check_step, index, limit))
+    if outcome.holds:
+        return True, wording.step_holds(step.operation)
+    if outcome.line is None:
+        return False, wording.step_count(outcome.produced, step.result)
+    line = outcome.line
+    return False, wording.step_differs(line, outcome.produced[line - 1], step.result[line - 1])
+
+
+def check_derivation(derivation: Derivation, limit: float = DEFAULT_LIMIT) -> Iterator[Check]:
+    """Every step of ``derivation``: its operation applied and compared with what it states."""
+    for index, step in enumerate(derivation.steps):
+        try:
+            holds, detail = _detail(derivation, index, limit)
+        except CheckTimeout as timeout:
+            holds, detail = False, wording.step_timed_out(timeout)
+        except (ValueError, TypeError, KeyError) as error:
+            holds, detail = False, wording.step_fails(error)
+        yield Check(
+            id=f"step-{derivation.name}-{step.name}",
+            kind="step",
+            ref=f"{derivation.name}/{step.name}",
+            where=f"derivations/{derivation.name}",
+            status=Status.VERIFIED if holds else Status.FAILED,
+            detail=detail,
+            latex=" ; ".join(sp.latex(eq) for eq in step.result),
+        )

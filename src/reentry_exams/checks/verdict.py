@@ -1,0 +1,91 @@
+"""Verdicts: one :class:`Check` per equation, step, quoted number and claim."""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, fields
+from enum import StrEnum
+from typing import Any
+
+from ..latex.text import Math, Text, dollars
+
+__all__ = ("Check", "Status")
+
+
+class Status(StrEnum):
+    VERIFIED = "verified"
+    """The document agrees with the recomputation or the derivation."""
+    ERRATUM = "erratum"
+    """The document is wrong, and the correction verifies."""
+    INPUT = "input"
+    """A value the solution takes from data: shown with its provenance, not counted as verified."""
+    UNCHECKED = "unchecked"
+    """Nothing to check, with the reason."""
+    FAILED = "failed"
+    """A broken step, an unrecorded disagreement, a misreading, or a check that timed out."""
+
+    def counted(self, number: int) -> str:
+        """``"13 errata"``, ``"1 erratum"``, ``"11 inputs"``, ``"0 failed"``."""
+        plural = {"erratum": "errata", "input": "inputs"}.get(self.value, self.value)
+        return f"{number} {self.value if number == 1 else plural}"
+
+
+@dataclass(frozen=True, slots=True)
+class Check:
+    """One verdict, as it goes into verification.json."""
+
+    id: str
+    """Stable across runs: built from the kind, the document's label and the position."""
+    kind: str
+    """``equation``, ``step``, ``answer`` or ``claim``."""
+    ref: str
+    """The document's label: ``(28)``, ``2d``, or ``derivation/step`` for a step."""
+    where: str
+    """``solutions/<file>:<line>``, or ``derivations/<module>`` for a step."""
+    status: Status
+    detail: Text
+    """Why, in a sentence, its math as :class:`Math` segments."""
+    block: str | None = None
+    """The anchor of the document block it checks (None for a derivation step)."""
+    line: int | None = None
+    """Index (1-based) of the line within a multi-line equation."""
+    pair: int | None = None
+    """Index (1-based) of the equation within a chain ``a = b = c`` on one line."""
+    latex: str | None = None
+    parsed: str | None = None
+    corrected: str | None = None
+    claimed: float | None = None
+    claimed_text: str | None = None
+    claimed_interval: tuple[float, float] | None = None
+    computed: float | None = None
+    computed_range: tuple[float, float] | None = None
+    unit: str | None = None
+
+    def as_json(self) -> dict[str, object]:
+        """The check as verification.json has it: the detail one string, math between ``$``."""
+        data = {f.name: getattr(self, f.name) for f in fields(self) if f.name != "block"}
+        data["status"] = str(self.status)
+        data["detail"] = dollars(self.detail)
+        for name in ("claimed_interval", "computed_range"):
+            if data[name] is not None:
+                data[name] = list(data[name])
+        return data
+
+    def as_record(self) -> dict[str, object]:
+        """Everything, the detail's segments included (the cache's form)."""
+        data = asdict(self)
+        data["status"] = str(self.status)
+        data["detail"] = [s if isinstance(s, str) else {"math": s.latex} for s in self.detail]
+        return data
+
+    @classmethod
+    def from_record(cls, data: dict[str, Any]) -> Check:
+        """The inverse of :meth:`as_record`."""
+        values = dict(data)
+        values["status"] = Status(values["status"])
+        values["detail"] = tuple(
+            s if isinstance(s, str) else Math(s["math"]) for s in values["detail"]
+        )
+        for name in ("claimed_interval", "computed_range"):
+            if values.get(name) is not None:
+                values[name] = tuple(values[name])
+        return cls(**values)

@@ -1,0 +1,206 @@
+"""Every sentence a verdict says, in one place, so that wording is reviewed in one diff.
+
+Each function returns a :data:`~..latex.text.Text`: plain strings with the math as
+:class:`~..latex.text.Math` segments. The checkers decide; this module only words.
+"""
+
+from __future__ import annotations
+
+import mpmath
+import sympy as sp
+
+from ..derive.library import Claim, ClaimResult, Formula
+from ..derive.operations import Equations, Operation
+from ..document.model import Input, NumberBlock
+from ..latex.text import Math, Text, authored, text
+
+__all__ = ("Text",)
+from ..quantities.numbers import Number
+from ..quantities.units import Unit
+
+# -- the values a formula is evaluated at ----------------------------------------------------
+
+
+def _quantity(number: str, unit: str) -> str:
+    return number if unit in ("", "1") else f"{number} {unit}"
+
+
+def quoted_value(quoted: str, bound: str) -> str:
+    return f"{quoted} (quoted at {bound})"
+
+
+def input_value(inp: Input) -> str:
+    return f"{inp.name} = {_quantity(inp.number.text, inp.unit.text)} ({inp.kind})"
+
+
+def literal_value(bound: str) -> str:
+    return f"{bound} (exact)"
+
+
+def argument(name: str, description: str) -> str:
+    """``V_E = 8000 m/s (exact)`` names itself; ``gamma_E = gamma_E_rad = ...`` says more."""
+    return description if description.startswith(f"{name} = ") else f"{name} = {description}"
+
+
+# -- numbers ----------------------------------------------------------------------------------
+
+
+def input_differs(inp: Input, block: NumberBlock) -> Text:
+    return (
+        f"the input {inp.name} is {inp.number.text} {inp.unit.text}, "
+        f"the document writes {block.quoted}",
+    )
+
+
+def input_provenance(inp: Input) -> Text:
+    return (f"{inp.name}: {inp.provenance} ({inp.kind})",)
+
+
+def repeats(earlier: NumberBlock, status: str | None) -> Text:
+    note = f" (that number is {status})" if status else ""
+    return (f"repeats {earlier.quoted} of {earlier.ref}{note}",)
+
+
+def formula_gives(formula: Formula, quoted: Unit) -> Text:
+    return (f"{formula.name} gives {formula.unit}, the document quotes {quoted.text}",)
+
+
+def recomputed(formula: Formula, used: list[str]) -> Text:
+    latex = f"{sp.latex(formula.result)} = {sp.latex(formula.expression)}"
+    return text(Math(latex), f" ({formula.source}) with " + "; ".join(used))
+
+
+def erratum_but_verifies(detail: Text) -> Text:
+    return text("an erratum is recorded, but the number verifies: ", detail)
+
+
+def disagrees(why: str | None, corrected: str, relative: float, detail: Text) -> Text:
+    reason = why or "the document and the recomputation disagree, and no erratum is recorded"
+    return text(f"{reason}. Recomputed {corrected} (relative difference {relative:.2%}): ", detail)
+
+
+def rounding(exact: tuple[Number, Unit], shown: mpmath.mpf, unit: Unit) -> Text:
+    number, exact_unit = exact
+    return (f"rounding of {number.text} {exact_unit.text} = {mpmath.nstr(shown, 8)} {unit.text}",)
+
+
+# -- equations --------------------------------------------------------------------------------
+
+
+def count_mismatch(pairs: int, bindings: int) -> Text:
+    return (f"the line has {pairs} equations but {bindings} bindings",)
+
+
+def unchecked(reason: str) -> Text:
+    return (reason or "unchecked",)
+
+
+def unreadable(error: object | None = None) -> str:
+    return "cannot read the LaTeX" if error is None else f"cannot read the LaTeX: {error}"
+
+
+def undeclared(symbols: tuple[str, ...]) -> Text:
+    return (f"undeclared symbols {', '.join(symbols)} (a misreading or a typo)",)
+
+
+def inconsistent(error: str) -> Text:
+    return (f"dimensionally inconsistent: {error}",)
+
+
+def equivalence_timed_out(timeout: object) -> Text:
+    return (f"the equivalence check {timeout}",)
+
+
+def identity(holds: bool, residual: sp.Expr | None = None) -> Text:
+    if holds:
+        return ("an identity",)
+    return text("not an identity: the difference is ", Math(sp.latex(residual)))
+
+
+def equivalent_to(binding: str, target: sp.Eq, holds: bool) -> Text:
+    head = "equivalent to" if holds else "not equivalent to"
+    return text(f"{head} {binding}: ", Math(sp.latex(target)))
+
+
+def substitution(block: NumberBlock, difference: sp.Expr | None) -> Text:
+    head = f"the substitution of {block.formula} at the values of {block.quoted}"
+    if difference is None:
+        return (head + " as written",)
+    return text(head + " differs by ", Math(sp.latex(sp.N(difference, 6))))
+
+
+def number_is_erratum(detail: Text, claimed: str | None, check_id: str) -> Text:
+    return text(detail, f"; but the number {claimed} is an erratum: see {check_id}")
+
+
+def equation_erratum_but_verifies(detail: Text) -> Text:
+    return text("an erratum is recorded, but the document's equation verifies: ", detail)
+
+
+def correction_not_one_equation() -> str:
+    return "a correction is one equation, lhs = rhs"
+
+
+def correction_fails(detail: Text, fixed: Text) -> Text:
+    return text(detail, "; and the recorded correction does not verify either: ", fixed)
+
+
+def equation_erratum(why: str, detail: Text, fixed: Text) -> Text:
+    return text(f"{why} As written: ", detail, ". Corrected: ", fixed)
+
+
+# -- claims -----------------------------------------------------------------------------------
+
+
+def claim_timed_out(claim: Claim, timeout: object) -> Text:
+    return (f"{claim.name} {timeout}",)
+
+
+def claim_outcome(claim: Claim, result: ClaimResult) -> Text:
+    assumptions = "; ".join(f"{a.name}: {a.statement}" for a in claim.assumptions)
+    verdict = "holds" if result.holds else "does not hold"
+    return text(
+        f"{claim.statement}: {verdict}. ",
+        authored(result.detail),
+        f" Assumptions: {assumptions}.",
+    )
+
+
+def claim_erratum_but_holds(detail: Text) -> Text:
+    return text("an erratum is recorded, but ", detail)
+
+
+def claim_erratum(why: str, detail: Text) -> Text:
+    return text(f"{why} ", detail)
+
+
+# -- derivation steps -------------------------------------------------------------------------
+
+
+def step_given(source: str) -> Text:
+    return (f"given: {source}",)
+
+
+def step_holds(operation: Operation) -> Text:
+    return operation.describe()
+
+
+def step_count(produced: Equations, stated: Equations) -> Text:
+    return (f"the operation gives {len(produced)} equations, the step states {len(stated)}",)
+
+
+def step_differs(line: int, got: sp.Eq, stated: sp.Eq) -> Text:
+    return text(
+        f"line {line}: the operation gives ",
+        Math(sp.latex(got)),
+        ", the step states ",
+        Math(sp.latex(stated)),
+    )
+
+
+def step_timed_out(timeout: object) -> Text:
+    return (f"the step {timeout}",)
+
+
+def step_fails(error: object) -> Text:
+    return (f"the operation fails: {error}",)

@@ -1,0 +1,103 @@
+"""The command line's arguments and its one entry point, :func:`main`."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from ..checks.pool import default_jobs
+from ..derive.timelimit import DEFAULT_LIMIT
+from ..errors import DocumentError
+from .commands import run_build, run_verify
+from .serve import serve
+
+__all__ = ("main",)
+
+_COMMANDS = (
+    (
+        "verify",
+        "check the exams, print a table of verdicts and write build/<exam>/verification.json",
+    ),
+    (
+        "build",
+        "check the exams and write the report: build/<exam>/ (HTML page, figures, "
+        "report.tex, report.pdf when TeX is installed, verification.json) and build/index.html",
+    ),
+    (
+        "serve",
+        "build, serve the site on localhost and rebuild on every change to solutions/, "
+        "derivations/ or templates/",
+    ),
+)
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="reentry-exams",
+        description="Check a worked exam solution: every equation against a SymPy derivation, "
+        "every quoted number against a recomputation at the precision it is quoted. "
+        "Exit status: 0 nothing failed, 1 a check failed, 2 a malformed document.",
+    )
+    sub = parser.add_subparsers(dest="command", required=True)
+    for name, text in _COMMANDS:
+        command = sub.add_parser(name, help=text, description=text)
+        command.add_argument(
+            "documents",
+            nargs="*",
+            type=Path,
+            help="solution documents (default: every solutions/*.md)",
+        )
+        command.add_argument(
+            "--root",
+            type=Path,
+            default=Path.cwd(),
+            help="project folder holding solutions/, derivations/ and templates/ (default: .)",
+        )
+        command.add_argument(
+            "--build-dir", type=Path, default=None, help="output folder (default: ROOT/build)"
+        )
+        command.add_argument(
+            "--time-limit",
+            type=float,
+            default=DEFAULT_LIMIT,
+            help=f"seconds allowed for one SymPy operation (default {DEFAULT_LIMIT:g})",
+        )
+        command.add_argument(
+            "-j",
+            "--jobs",
+            type=int,
+            default=default_jobs(),
+            help=f"processes checking in parallel (default {default_jobs()}: the cores, at most 4)",
+        )
+        command.add_argument("--quiet", action="store_true", help="print only the summary lines")
+        command.add_argument(
+            "--no-cache",
+            action="store_true",
+            help="check everything again; by default a verdict is reused while the engine, "
+            "derivations/ and the document are unchanged (BUILD_DIR/.cache)",
+        )
+        if name in ("build", "serve"):
+            command.add_argument(
+                "--no-pdf", action="store_true", help="skip report.pdf even when TeX is installed"
+            )
+        if name == "serve":
+            command.add_argument("--port", type=int, default=8000, help="port (default 8000)")
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Exit 0 when nothing failed, 1 when a check failed, 2 on a malformed document."""
+    args = _parser().parse_args(argv)
+    root = args.root.resolve()
+    documents = args.documents or sorted((root / "solutions").glob("*.md"))
+    if not documents:
+        print(f"reentry-exams: no solution documents in {root / 'solutions'}", file=sys.stderr)
+        return 2
+    commands = {"verify": run_verify, "build": run_build, "serve": serve}
+    try:
+        return commands[args.command](args, root, documents)
+    except (DocumentError, FileNotFoundError) as error:
+        print(f"reentry-exams: {error}", file=sys.stderr)
+        return 2

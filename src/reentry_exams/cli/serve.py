@@ -1,0 +1,97 @@
+"""``reentry-exams serve``: build, serve build/ on localhost, rebuild on every change.
+
+A rebuild re-imports ``derivations/`` so edits to a derivation count. When an
+edit breaks a document the error is printed and the last good build stays
+served (a failed build writes nothing).
+"""
+
+from __future__ import annotations
+
+import argparse
+import functools
+import http.server
+import multiprocessing
+import sys
+import threading
+from collections.abc import Sequence
+from pathlib import Path
+
+import watchfiles
+
+from ..errors import DocumentError
+from .commands import run_build
+
+__all__ = ("Preview", "serve")
+
+WATCHED = ("solutions", "derivations", "templates")
+
+
+class _Quiet(http.server.SimpleHTTPRequestHandler):
+    def log_message(self, format: str, *args: object) -> None:
+        """Requests are not news; rebuilds are."""
+
+
+class Preview:
+    """The site of one project: its server and its rebuilds."""
+
+    def __init__(self, args: argparse.Namespace, root: Path, documents: Sequence[Path]) -> None:
+        self.args, self.root, self.documents = args, root, list(documents)
+        self.build_dir: Path = args.build_dir or root / "build"
+
+    def rebuild(self) -> int | None:
+        """Build once; the exit status, or None when a document is malformed."""
+        for name in [n for n in sys.modules if n == "derivations" or n.startswith("derivations.")]:
+            del sys.modules[name]
+        documents = self.documents or sorted((self.root / "solutions").glob("*.md"))
+        try:
+            return run_build(self.args, self.root, documents)
+        except (DocumentError, FileNotFoundError) as error:
+            message = str(error)
+        except Exception as error:  # noqa: BLE001 - a half-edited derivation may raise anything
+            message = f"{type(error).__name__} while building: {error}"
+        print(f"reentry-exams: {message}", file=sys.stderr)
+        print("reentry-exams: still serving the last good build", file=sys.stderr, flush=True)
+        return None
+
+    def server(self, port: int) -> http.server.ThreadingHTTPServer:
+        self.build_dir.mkdir(parents=True, exist_ok=True)
+        handler = functools.partial(_Quiet, directory=str(self.build_dir))
+        return http.server.ThreadingHTTPServer(("127.0.0.1", port), handler)
+
+    def watch(self, stop: threading.Event | None = None) -> None:
+        """Rebuild after every change, until ``stop`` is set or Ctrl-C."""
+        paths = [self.root / name for name in WATCHED if (self.root / name).is_dir()]
+        for changes in watchfiles.watch(
+            *paths, stop_event=stop, raise_interrupt=False, watch_filter=watchfiles.DefaultFilter()
+        ):
+            changed = sorted({Path(p).relative_to(self.root).as_posix() for _, p in changes})
+            print(f"changed: {', '.join(changed)}; rebuilding ...", file=sys.stderr, flush=True)
+            self.rebuild()
+
+
+def serve(args: argparse.Namespace, root: Path, documents: Sequence[Path]) -> int:
+    # Derivations are re-imported on every rebuild; a .pyc written in the same second as
+    # an edit of the same size would be taken for current.
+    sys.dont_write_bytecode = True
+    preview = Preview(args, root, documents)
+    try:
+        httpd = preview.server(args.port)
+    except OSError as error:
+        print(
+            f"reentry-exams: cannot serve on 127.0.0.1:{args.port}: {error.strerror} "
+            "(choose another with --port)",
+            file=sys.stderr,
+        )
+        return 2
+    preview.rebuild()
+    # The server runs in a process of its own: rebuilds fork workers, and forking a
+    # process with a server thread could copy a lock that thread holds.
+    server = multiprocessing.get_context("fork").Process(target=httpd.serve_forever, daemon=True)
+    server.start()
+    print(f"serving http://127.0.0.1:{httpd.server_address[1]}/ (Ctrl-C stops)", flush=True)
+    try:
+        preview.watch()
+    finally:
+        server.terminate()
+        server.join(5)
+    return 0

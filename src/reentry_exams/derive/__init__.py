@@ -1,0 +1,56 @@
+"""The authoring API of ``derivations/``, and behind it the proof engine.
+
+A derivation module imports what it needs from here::
+
+    from reentry_exams.derive import Derivation, Step, Given, Substitute, system, differential
+
+Everything else in this package (the equivalence proofs, the time limit, the registry)
+is the engine's own.
+"""
+
+from __future__ import annotations
+
+from ..latex.symbols import differential
+from .derivation import Derivation, Step, system
+from .library import Claim, ClaimResult, Formula
+from .operations import (
+    Assumption,
+    ChangeVariable,
+    Divide,
+    DivideEquations,
+    Given,
+    Integrate,
+    Limit,
+    Multiply,
+    Neglect,
+    Operation,
+    Separate,
+    Solve,
+    Substitute,
+)
+from .plots import Plot, PlotFunction
+
+__all__ = (
+    "Assumption",
+    "ChangeVariable",
+    "Claim",
+    "ClaimResult",
+    "Derivation",
+    "Divide",
+    "DivideEquations",
+    "Formula",
+    "Given",
+    "Integrate",
+    "Limit",
+    "Multiply",
+    "Neglect",
+    "Operation",
+    "Plot",
+    "PlotFunction",
+    "Separate",
+    "Solve",
+    "Step",
+    "Substitute",
+    "differential",
+    "system",
+)

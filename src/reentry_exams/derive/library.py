@@ -1,0 +1,79 @@
+"""What a derivation module offers a document beside its steps: formulas and claims.
+
+A document names them as ``module.name``: a :class:`Formula` recomputes a quoted
+number, a :class:`Claim` tests a statement the document argues.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+from .derivation import Derivation
+from .operations import Assumption
+
+__all__ = ("Claim", "ClaimResult", "Formula")
+
+
+@dataclass(frozen=True)
+class Formula:
+    """An expression the derivations produced, evaluated to check quoted numbers.
+
+    ``result`` is what it computes; ``arguments`` the symbols it takes, each
+    bound by a document to an input, a quoted number or a literal value.
+    """
+
+    name: str
+    result: sp.Symbol
+    expression: sp.Expr
+    unit: str
+    source: str
+    """The derivation step this expression comes from, e.g. ``skipping/velocity-law``."""
+
+    @property
+    def arguments(self) -> tuple[sp.Symbol, ...]:
+        return tuple(sorted(self.expression.free_symbols, key=str))
+
+    @property
+    def derivation(self) -> str:
+        """The name of the derivation it comes from."""
+        return self.source.split("/")[0]
+
+    @classmethod
+    def from_step(
+        cls,
+        name: str,
+        derivation: Derivation,
+        step: str,
+        unit: str,
+        line: int = 0,
+        solve_for: sp.Symbol | None = None,
+    ) -> Formula:
+        """The formula a step states: its line ``line``, solved for ``solve_for``."""
+        equation = derivation.step(step).result[line]
+        target = solve_for if solve_for is not None else equation.lhs
+        solutions = sp.solve(equation, target) if solve_for is not None else [equation.rhs]
+        return cls(name, target, solutions[0], unit, f"{derivation.name}/{step}")
+
+
+@dataclass(frozen=True, slots=True)
+class ClaimResult:
+    """What a derivation says about a claim: whether it holds, and why.
+
+    ``detail`` is a sentence with its math between ``$``.
+    """
+
+    holds: bool
+    detail: str
+
+
+@dataclass(frozen=True)
+class Claim:
+    """A statement (a true/false reason, a limit the text argues) tested by a computation."""
+
+    name: str
+    statement: str
+    assumptions: tuple[Assumption, ...]
+    test: Callable[[], ClaimResult] = field(repr=False)

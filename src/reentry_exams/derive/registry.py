@@ -1,0 +1,81 @@
+"""The derivations of a project: its ``derivations/`` modules, loaded by name.
+
+Each module may define ``DERIVATIONS`` (a tuple of :class:`Derivation`),
+``FORMULAS``, ``CLAIMS`` and ``PLOTS`` (dicts by name) and ``DEFINITIONS`` (substitutions
+such as ``D -> L/LD`` applied before comparing a document's equation).
+Documents refer to them as ``module.name`` (formulas, claims, plots) and
+``derivation/step[line]`` (equations); nothing in a document is imported or run.
+"""
+
+from __future__ import annotations
+
+import importlib
+import sys
+from dataclasses import dataclass, field
+from pathlib import Path
+from types import ModuleType
+
+import sympy as sp
+
+from .derivation import Derivation
+from .library import Claim, Formula
+from .plots import PlotFunction
+
+__all__ = ("Registry", "load_registry")
+
+
+@dataclass(frozen=True)
+class Registry:
+    vocabulary: dict[str, sp.Symbol]
+    derivations: dict[str, Derivation]
+    definitions: dict[str, dict[sp.Expr, sp.Expr]]
+    """Per derivation name, the substitutions applied before comparing equations."""
+    formulas: dict[str, Formula]
+    claims: dict[str, Claim]
+    plots: dict[str, PlotFunction] = field(default_factory=dict)
+    """Functions of SI floats (by keyword) that draw a :class:`~.plots.Plot`."""
+    owners: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    """Per claim and plot (``module.name``), the derivations its module defines: what it
+    rests on."""
+
+    @property
+    def all_definitions(self) -> dict[sp.Expr, sp.Expr]:
+        """Every module's definitions, for checks bound to no single derivation."""
+        return {k: v for d in self.definitions.values() for k, v in d.items()}
+
+    @property
+    def all_positive(self) -> tuple[sp.Expr, ...]:
+        """What any derivation declares positive, for checks bound to no single one."""
+        return tuple(p for d in self.derivations.values() for p in d.positive)
+
+
+def _modules(root: Path) -> list[ModuleType]:
+    folder = root / "derivations"
+    if not (folder / "symbols.py").is_file():
+        raise FileNotFoundError(
+            f"{folder}/symbols.py not found: is {root} a reentry-exams project?"
+        )
+    if str(root) not in sys.path:
+        sys.path.insert(0, str(root))
+    names = sorted(p.stem for p in folder.glob("*.py") if not p.stem.startswith("_"))
+    return [importlib.import_module(f"derivations.{name}") for name in names]
+
+
+def load_registry(root: Path) -> Registry:
+    """Import every module of ``root/derivations`` and index what they define."""
+    registry = Registry({}, {}, {}, {}, {}, {}, {})
+    for module in _modules(root):
+        short = module.__name__.rsplit(".", 1)[-1]
+        if short == "symbols":
+            registry.vocabulary.update(getattr(module, "SYMBOLS", {}))
+        own = tuple(d.name for d in getattr(module, "DERIVATIONS", ()))
+        for derivation in getattr(module, "DERIVATIONS", ()):
+            registry.derivations[derivation.name] = derivation
+            registry.definitions[derivation.name] = dict(getattr(module, "DEFINITIONS", {}))
+        for attribute, table in (("FORMULAS", registry.formulas), ("CLAIMS", registry.claims)):
+            table.update({f"{short}.{k}": v for k, v in getattr(module, attribute, {}).items()})
+        for name, plot in getattr(module, "PLOTS", {}).items():
+            registry.plots[f"{short}.{name}"] = plot
+        for name in [*getattr(module, "CLAIMS", {}), *getattr(module, "PLOTS", {})]:
+            registry.owners[f"{short}.{name}"] = own
+    return registry

@@ -1,0 +1,55 @@
+"""The first stage: a solution document read into the frozen document model.
+
+:func:`read_document` is the only place that raises a :class:`~..errors.DocumentError`:
+every structural problem is found here, before any check runs.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from ..derive.registry import Registry
+from ..errors import DocumentError
+from ..latex.symbols import SymbolTable
+from .bibliography import check_citations
+from .context import Context
+from .math import check_math
+from .model import Exam
+from .quoted import unaccounted_numbers
+from .reader import read_blocks
+from .references import check_references, derivations_used
+
+__all__ = ("read_document",)
+
+
+def read_document(path: Path, registry: Registry) -> Exam:
+    """Read ``path`` into an :class:`Exam`; raise :class:`DocumentError` if it is malformed."""
+    try:
+        source = path.read_text(encoding="utf-8")
+    except UnicodeDecodeError as error:
+        raise DocumentError(path, 1, f"not UTF-8 text ({error.reason})") from error
+    context = Context(path, source.splitlines(), registry)
+    read_blocks(context)
+    if not context.metadata:
+        raise DocumentError(
+            path, 1, "the document needs an {exam} directive with :course: and :date:"
+        )
+    check_references(context)
+    for quoted, line in unaccounted_numbers(context.blocks):
+        raise context.error(
+            line,
+            f"{quoted} is quoted without a {{number}} directive after its block "
+            f"(add ```{{number}} {quoted} with its check, or :unchecked: and the reason)",
+        )
+    check_math(context)
+    bibliography = check_citations(context, path.with_suffix(".bib"))
+    return Exam(
+        path.stem,
+        path,
+        context.metadata,
+        SymbolTable(tuple(context.symbols)),
+        tuple(context.inputs),
+        tuple(context.blocks),
+        derivations=derivations_used(context),
+        bibliography=bibliography,
+    )

@@ -1,0 +1,58 @@
+"""Converters of directive options: text in, a value out, or ValueError saying what was expected."""
+
+from __future__ import annotations
+
+import re
+
+from ..quantities.numbers import Number
+from ..quantities.units import Unit, parse_unit
+
+__all__ = ("bindings", "dotted", "name", "quantity", "text", "unit")
+
+#: Ids and citation keys end up in anchors, file names and TeX labels: a safe alphabet only.
+_NAME = re.compile(r"[A-Za-z0-9][\w.-]*")
+_DOTTED = re.compile(r"[A-Za-z_]\w*\.[A-Za-z_]\w*")
+_QUANTITY = re.compile(r"^(?P<number>[+-]?\d+(?:\.\d+)?)\s*(?P<unit>.*)$")
+
+
+def text(value: str) -> str:
+    """Any text, stripped."""
+    return value.strip()
+
+
+def name(value: str) -> str:
+    """An id or key: letters, digits, ``-``, ``_`` and ``.``, starting with a letter or digit."""
+    if not _NAME.fullmatch(value):
+        raise ValueError(f"{value!r}: use letters, digits, - _ .")
+    return value
+
+
+def dotted(value: str) -> str:
+    """``module.name`` of something a ``derivations/`` module defines."""
+    if not _DOTTED.fullmatch(value):
+        raise ValueError(f"{value!r}: expected module.name")
+    return value
+
+
+def unit(value: str) -> Unit:
+    """A unit in the one vocabulary of :mod:`..quantities.units`."""
+    return parse_unit(value)
+
+
+def quantity(value: str) -> tuple[Number, Unit]:
+    """A number with its unit: ``6378.137 km``, ``-15 deg``, ``0.8``."""
+    match = _QUANTITY.match(value.strip())
+    if match is None:
+        raise ValueError(f"expected a number with its unit, got {value!r}")
+    return Number(match["number"]), parse_unit(match["unit"] or "1")
+
+
+def bindings(value: str) -> tuple[tuple[str, str], ...]:
+    """The ``name=value`` pairs of ``:with:``."""
+    pairs: list[tuple[str, str]] = []
+    for item in filter(None, (p.strip() for p in value.split(","))):
+        key, equals, bound = item.partition("=")
+        if not equals:
+            raise ValueError(f"expected name=value, got {item!r}")
+        pairs.append((key.strip(), bound.strip()))
+    return tuple(pairs)

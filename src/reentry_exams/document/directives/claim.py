@@ -1,0 +1,32 @@
+"""``{claim} 1a``: a true/false answer or a limit the text argues; the body is its reason."""
+
+from __future__ import annotations
+
+from ..context import Context
+from ..converters import dotted, text
+from ..model import ClaimBlock
+from ..options import Directive, Spec
+
+
+def read(directive: Directive, context: Context) -> None:
+    if ("test" in directive.options) == ("unchecked" in directive.options):
+        raise context.error(directive.line, "{claim} needs exactly one of :test: and :unchecked:")
+    reason = "\n".join(line for line, _ in directive.body).strip()
+    context.blocks.append(
+        ClaimBlock(
+            directive.argument.strip(),
+            directive.get("answer", ""),
+            reason,
+            directive.get("test"),
+            directive.get("unchecked"),
+            directive.get("erratum"),
+            context.at(directive.line),
+        )
+    )
+
+
+SPEC = Spec(
+    "claim",
+    read,
+    options={"answer": text, "test": dotted, "unchecked": text, "erratum": text},
+)

@@ -1,0 +1,68 @@
+"""``{equation} (N)``: a numbered display equation, one LaTeX line per body line.
+
+``:1:`` ... say what each line is checked against, one binding per ``=``, separated
+by ``|``; an erratum is ``:correct-L-P:`` with ``:erratum-L-P:`` (line L, pair P).
+"""
+
+from __future__ import annotations
+
+import re
+
+from ..context import Context
+from ..converters import name, text
+from ..model import EquationBlock, EquationLine
+from ..options import Directive, Spec
+
+
+def read(directive: Directive, context: Context) -> None:
+    label = directive.argument.strip()
+    if not re.fullmatch(r"\(.+\)", label):
+        raise context.error(
+            directive.line, f"an equation needs its number in parentheses, e.g. (8), got {label!r}"
+        )
+    body = [(latex, row) for latex, row in directive.body if latex.strip()]
+    if not body:
+        raise context.error(directive.line, f"equation {label} has no LaTeX lines")
+    used = {"cite"}
+    lines = []
+    for number, (latex, row) in enumerate(body, 1):
+        binding = directive.options.get(str(number))
+        if binding is None or not binding.value:
+            raise context.error(
+                row,
+                f"line {number} of {label} has no :{number}: option "
+                "saying what it is checked against",
+            )
+        used.add(str(number))
+        bindings = tuple(b.strip() for b in binding.value.split("|"))
+        corrections: dict[int, str] = {}
+        errata: dict[int, str] = {}
+        for match, option in directive.matching(rf"(correct|erratum)-{number}-(\d+)"):
+            pair = int(match[2])
+            if not 1 <= pair <= len(bindings):
+                raise context.error(
+                    option.line,
+                    f":{match[0]}: names equation {pair} of line {number}, "
+                    f"which has {len(bindings)} (one per '=')",
+                )
+            (corrections if match[1] == "correct" else errata)[pair - 1] = option.value
+            used.add(match[0])
+        if set(corrections) != set(errata):
+            raise context.error(
+                row, f"line {number} of {label}: every :correct-: needs its :erratum-: explanation"
+            )
+        lines.append(EquationLine(latex.strip(), context.at(row), bindings, corrections, errata))
+    for key, option in directive.options.items():
+        if key not in used:
+            raise context.error(option.line, f"option :{key}: of {label} matches no line")
+    context.blocks.append(
+        EquationBlock(label, tuple(lines), directive.get("cite"), context.at(directive.line))
+    )
+
+
+SPEC = Spec(
+    "equation",
+    read,
+    options={"cite": name},
+    patterns={r"\d+": text, r"correct-\d+-\d+": text, r"erratum-\d+-\d+": text},
+)

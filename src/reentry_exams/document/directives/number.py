@@ -1,0 +1,78 @@
+"""``{number} <as written>``: a number the block before it quotes, and how it is checked."""
+
+from __future__ import annotations
+
+import re
+
+from ...errors import UnitError
+from ...quantities.numbers import Number
+from ...quantities.units import parse_unit
+from ..context import Context
+from ..converters import bindings, dotted, name, text, unit
+from ..model import EquationBlock, NumberBlock
+from ..options import Directive, Spec
+from ..quoted import block_lines
+
+_KINDS = ("formula", "input", "same-as", "unchecked")
+_LEADING = re.compile(r"^[+-]?\d+(?:\.\d+)?")
+
+
+def read(directive: Directive, context: Context) -> None:
+    quoted = directive.argument.strip()
+    line = directive.line
+    if not quoted:
+        raise context.error(line, "{number} needs the number as written, e.g. ```{number} 6157m/s")
+    previous = next((b for b in reversed(context.blocks) if not isinstance(b, NumberBlock)), None)
+    around = "" if previous is None else "\n".join(t for t, _ in block_lines(previous))
+    if quoted.replace(" ", "") not in around.replace(" ", ""):
+        raise context.error(line, f"{quoted!r} does not occur in the block before it")
+    match = _LEADING.match(quoted)
+    if match is None:
+        raise context.error(line, f"{quoted!r} does not start with a number")
+    written = quoted[match.end() :].strip()
+    if "unit" not in directive.options and not written:
+        raise context.error(
+            line, f"{quoted!r} has no unit: write it, or add :unit: (1 for a pure number)"
+        )
+    if "id" not in directive.options:
+        raise context.error(line, "{number} needs an :id:")
+    if sum(kind in directive.options for kind in _KINDS) != 1:
+        raise context.error(
+            line, "{number} needs exactly one of :formula:, :input:, :same-as:, :unchecked:"
+        )
+    try:
+        quoted_unit = directive.get("unit") or parse_unit(written)
+    except UnitError as error:
+        raise context.error(line, str(error)) from None
+    context.blocks.append(
+        NumberBlock(
+            quoted=quoted,
+            number=Number(match.group()),
+            unit=quoted_unit,
+            id=directive.get("id"),
+            ref=previous.label if isinstance(previous, EquationBlock) else context.part,
+            formula=directive.get("formula"),
+            arguments=directive.get("with", ()),
+            input=directive.get("input"),
+            same_as=directive.get("same-as"),
+            unchecked=directive.get("unchecked"),
+            erratum=directive.get("erratum"),
+            location=context.at(line),
+        )
+    )
+
+
+SPEC = Spec(
+    "number",
+    read,
+    options={
+        "id": name,
+        "unit": unit,
+        "formula": dotted,
+        "with": bindings,
+        "input": text,
+        "same-as": text,
+        "unchecked": text,
+        "erratum": text,
+    },
+)

@@ -1,0 +1,43 @@
+"""Every piece of TeX a document writes passes the MathML gate while the document is read.
+
+The same TeX goes to the page (as MathML) and into report.tex (verbatim), so a
+formula the gate refuses (an untranslated command, a ``%``, ``^^``, a ``\\style``)
+makes the document malformed for ``verify`` and ``build`` alike.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+from ..errors import MathMLError
+from ..latex.mathml import to_mathml
+from .context import Context
+from .model import Block
+from .prose import math_of
+
+__all__ = ("check_math",)
+
+
+def _math(block: Block) -> Iterator[tuple[str, int, str]]:
+    """(TeX, line, how it is shown in an error) of every math span of a block."""
+    for latex, line in block.displayed():
+        yield latex, line, latex
+    for text, inline in block.markdown():
+        for latex, offset in math_of(text, inline):
+            yield latex, block.location.line + offset, f"${latex}$"
+
+
+def check_math(context: Context) -> None:
+    """Raise a :class:`DocumentError` at the first TeX that does not become clean MathML."""
+    for entry in context.symbols:
+        _check(context, entry.latex, entry.line, entry.latex)
+    for block in context.blocks:
+        for latex, line, shown in _math(block):
+            _check(context, latex, line, shown)
+
+
+def _check(context: Context, latex: str, line: int, shown: str) -> None:
+    try:
+        to_mathml(latex)
+    except MathMLError as error:
+        raise context.error(line, f"{shown}: {error}") from None

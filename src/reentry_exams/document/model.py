@@ -1,0 +1,299 @@
+"""The document model: what a solution document says, frozen, each piece with its file and line.
+
+Every block has a ``kind`` (what stages dispatch on) and an ``anchor`` (its id on the page,
+in report.tex and in its verdicts). What a block writes is asked of the block itself (its
+text lines, its Markdown, its display TeX): no stage tells the kinds apart to find them.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import ClassVar, TypeVar
+
+from ..latex.symbols import SymbolTable
+from ..quantities.numbers import Number
+from ..quantities.units import Unit
+from .location import Location, slug
+
+__all__ = (
+    "Block",
+    "ClaimBlock",
+    "EquationBlock",
+    "EquationLine",
+    "Exam",
+    "FigureBlock",
+    "Heading",
+    "Input",
+    "Location",
+    "MissingBlock",
+    "NumberBlock",
+    "Prose",
+    "of_kind",
+    "slug",
+)
+
+Lines = Iterator[tuple[str, int]]
+
+
+class _Writes:
+    """What any block writes; each kind overrides what it has."""
+
+    __slots__ = ()
+    noun: ClassVar[str | None] = None
+    """What a document calls it in an error about its anchor (``equation``), if it has one."""
+    location: Location
+
+    @property
+    def called(self) -> str:
+        """``equation (1)``: how an error names it."""
+        return f"{self.noun}"
+
+    def quoting(self) -> Lines:
+        """Each (text, line) this block may quote numbers in."""
+        return iter(())
+
+    def markdown(self) -> Iterator[tuple[str, bool]]:
+        """Each (Markdown, inline) part of its prose."""
+        return iter(())
+
+    def displayed(self) -> Lines:
+        """Each (TeX, line) it displays as an equation, corrections included."""
+        return iter(())
+
+
+@dataclass(frozen=True, slots=True)
+class Heading(_Writes):
+    kind: ClassVar[str] = "heading"
+    noun: ClassVar[str | None] = "heading id"
+    level: int
+    text: str
+    id: str
+    """The document's own id, ``{#2d}``."""
+    location: Location
+
+    @property
+    def anchor(self) -> str:
+        return f"part-{slug(self.id)}"
+
+    @property
+    def called(self) -> str:
+        return f"heading id {self.id}"
+
+    def markdown(self) -> Iterator[tuple[str, bool]]:
+        yield self.text, True
+
+
+@dataclass(frozen=True, slots=True)
+class Prose(_Writes):
+    """Markdown prose (paragraphs, lists) exactly as written."""
+
+    kind: ClassVar[str] = "prose"
+    text: str
+    location: Location
+
+    @property
+    def anchor(self) -> str:
+        return f"line-{self.location.line}"
+
+    def quoting(self) -> Lines:
+        for offset, text in enumerate(self.text.splitlines()):
+            yield text, self.location.line + offset
+
+    def markdown(self) -> Iterator[tuple[str, bool]]:
+        yield self.text, False
+
+
+@dataclass(frozen=True, slots=True)
+class EquationLine:
+    """One line of a numbered display equation."""
+
+    latex: str
+    location: Location
+    bindings: tuple[str, ...]
+    """What each equation of the line's chain is checked against, one per ``=``."""
+    corrections: dict[int, str] = field(default_factory=dict)
+    """Corrected LaTeX of a pair (0-based pair index), recorded by the document."""
+    errata: dict[int, str] = field(default_factory=dict)
+    """The document's explanation of each recorded correction."""
+
+
+@dataclass(frozen=True, slots=True)
+class EquationBlock(_Writes):
+    kind: ClassVar[str] = "equation"
+    noun: ClassVar[str | None] = "equation"
+    label: str
+    """The document's number, e.g. ``(28)`` or ``(10.32[1])``."""
+    lines: tuple[EquationLine, ...]
+    cite: str | None
+    location: Location
+
+    @property
+    def anchor(self) -> str:
+        return f"eq-{slug(self.label)}"
+
+    @property
+    def called(self) -> str:
+        return f"equation {self.label}"
+
+    def quoting(self) -> Lines:
+        for line in self.lines:
+            yield line.latex, line.location.line
+
+    def displayed(self) -> Lines:
+        for line in self.lines:
+            yield line.latex, line.location.line
+            for correction in line.corrections.values():
+                yield correction, line.location.line
+
+
+@dataclass(frozen=True, slots=True)
+class NumberBlock(_Writes):
+    """A number quoted by the document, and how it is checked."""
+
+    kind: ClassVar[str] = "number"
+    quoted: str
+    """Exactly as written, e.g. ``6157m/s``."""
+    number: Number
+    unit: Unit
+    id: str
+    ref: str
+    """The label of the equation or part it belongs to, e.g. ``(30)`` or ``4b``."""
+    formula: str | None
+    arguments: tuple[tuple[str, str], ...]
+    input: str | None
+    same_as: str | None
+    unchecked: str | None
+    erratum: str | None
+    location: Location
+
+    @property
+    def anchor(self) -> str:
+        return f"check-answer-{self.id}"
+
+
+@dataclass(frozen=True, slots=True)
+class ClaimBlock(_Writes):
+    kind: ClassVar[str] = "claim"
+    noun: ClassVar[str | None] = "claim"
+    part: str
+    answer: str
+    reason: str
+    test: str | None
+    unchecked: str | None
+    erratum: str | None
+    location: Location
+
+    @property
+    def anchor(self) -> str:
+        return f"claim-{slug(self.part)}"
+
+    @property
+    def called(self) -> str:
+        return f"claim {self.part}"
+
+    def quoting(self) -> Lines:
+        # The reason follows the directive's options: name the directive's line.
+        for text in self.reason.splitlines():
+            yield text, self.location.line
+
+    def markdown(self) -> Iterator[tuple[str, bool]]:
+        if self.reason:
+            yield self.reason, False
+
+
+@dataclass(frozen=True, slots=True)
+class MissingBlock(_Writes):
+    kind: ClassVar[str] = "missing"
+    text: str
+    location: Location
+
+    @property
+    def anchor(self) -> str:
+        return f"missing-{self.location.line}"
+
+    def markdown(self) -> Iterator[tuple[str, bool]]:
+        yield self.text, True
+
+
+@dataclass(frozen=True, slots=True)
+class FigureBlock(_Writes):
+    """A figure: plotted by ``derivations/`` (``plot``), or one the seed lost (``missing``).
+
+    A lost figure may be redrawn: it then has both, and the report says it is a
+    reconstruction, not the original.
+    """
+
+    kind: ClassVar[str] = "figure"
+    noun: ClassVar[str | None] = "figure"
+    name: str
+    missing: str | None
+    location: Location
+    plot: str | None = None
+    """``module.name`` of a plot in a module's ``PLOTS``."""
+    arguments: tuple[tuple[str, str], ...] = ()
+    """``(name, value)`` pairs of ``:with:``: an input's name, ``@id`` or a literal."""
+    caption: str = ""
+    """The document's caption, verbatim (the plot adds what it assumes)."""
+
+    @property
+    def anchor(self) -> str:
+        return f"figure-{self.name}"
+
+    @property
+    def called(self) -> str:
+        return f"figure {self.name}"
+
+    def markdown(self) -> Iterator[tuple[str, bool]]:
+        if self.caption:
+            yield self.caption, True
+
+
+Block = Heading | Prose | EquationBlock | NumberBlock | ClaimBlock | MissingBlock | FigureBlock
+B = TypeVar("B", Heading, Prose, EquationBlock, NumberBlock, ClaimBlock, MissingBlock, FigureBlock)
+
+
+def of_kind(blocks: Iterable[Block], kind: type[B]) -> list[B]:
+    """The blocks of one kind, in document order."""
+    return [block for block in blocks if isinstance(block, kind)]
+
+
+@dataclass(frozen=True, slots=True)
+class Input:
+    """A value a check starts from: exam data, a rounding of the solution, or an assumed constant.
+
+    Exam data is exact; a rounding carries its interval; an assumed constant its provenance.
+    """
+
+    name: str
+    number: Number
+    unit: Unit
+    kind: str
+    """``exact``, ``rounded`` or ``assumed``."""
+    rounds: tuple[Number, Unit] | None
+    """For ``rounded``: the exact value it stands for."""
+    provenance: str
+    location: Location
+
+
+@dataclass(frozen=True, slots=True)
+class Exam:
+    """One solution document, read whole, every name in it resolved."""
+
+    id: str
+    path: Path
+    metadata: dict[str, str]
+    symbols: SymbolTable
+    inputs: tuple[Input, ...]
+    blocks: tuple[Block, ...]
+    derivations: tuple[str, ...] = ()
+    """The derivations its checks rest on, in the order the document first uses them."""
+    bibliography: Path | None = None
+    """Its ``.bib`` file, when it has one."""
+
+    def input(self, name: str) -> Input | None:
+        return next((i for i in self.inputs if i.name == name), None)
+
+    def number(self, id: str) -> NumberBlock | None:
+        return next((b for b in of_kind(self.blocks, NumberBlock) if b.id == id), None)

@@ -1,0 +1,1 @@
+"""A document's LaTeX: tokens, the symbol table, the normalised reading, dimensions, MathML."""

@@ -1,0 +1,93 @@
+"""The dimension of an expression, from the dimension of each of its symbols.
+
+Zero has every dimension, so it is returned as None, which agrees with any; a
+clash (a length added to a speed, a dimensioned exponent) raises ValueError
+naming the offending part.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import sympy as sp
+from sympy.physics.units import Dimension
+
+from ..quantities.units import same_dimension
+
+__all__ = ("agree", "dimension_of", "name_of")
+
+Dimensions = dict[sp.Symbol, object]
+
+
+def agree(a: object, b: object) -> bool:
+    """Whether two dimensions agree; None (zero, a bare number) agrees with any."""
+    return a is None or b is None or same_dimension(a, b)
+
+
+def name_of(dimension: object) -> str:
+    return "a pure number" if dimension is None else str(dimension).removeprefix("Dimension")
+
+
+def dimension_of(expr: sp.Expr, dims: Dimensions, show: Callable[[sp.Expr], object]) -> object:
+    """Dimension of ``expr`` given the dimension of each symbol; raises ValueError on a clash."""
+    one = Dimension(1)
+    if expr.is_zero:
+        return None
+    if expr.is_Symbol:
+        if expr not in dims or dims[expr] is None:
+            return one
+        return dims[expr]
+    if expr.is_Number or expr in (sp.pi, sp.E):
+        return one
+    if expr.is_Add:
+        first = dimension_of(expr.args[0], dims, show)
+        for term in expr.args[1:]:
+            other = dimension_of(term, dims, show)
+            if not agree(first, other):
+                raise ValueError(f"adds {name_of(first)} to {name_of(other)} in {show(expr)}")
+            first = other if first is None else first
+        return first
+    if expr.is_Mul:
+        total = one
+        for factor in expr.args:
+            dimension = dimension_of(factor, dims, show)
+            if dimension is None:
+                return None
+            total = total * dimension
+        return total
+    if expr.is_Pow:
+        return _power(expr, dims, show)
+    if isinstance(expr, sp.Integral):
+        return _integral(expr, dims, show)
+    if isinstance(expr, sp.Function):
+        for argument in expr.args:
+            if not agree(dimension_of(argument, dims, show), one):
+                raise ValueError(f"{expr.func} of {show(argument)}, which has a dimension")
+        return one
+    raise ValueError(f"cannot tell the dimension of {show(expr)}")
+
+
+def _power(expr: sp.Pow, dims: Dimensions, show: Callable[[sp.Expr], object]) -> object:
+    one = Dimension(1)
+    base, exponent = expr.args
+    if not agree(dimension_of(exponent, dims, show), one):
+        raise ValueError(f"the exponent of {show(expr)} has a dimension")
+    base_dim = dimension_of(base, dims, show)
+    if base_dim is None or same_dimension(base_dim, one):
+        return base_dim
+    if not exponent.is_Rational:
+        raise ValueError(f"{show(expr)} raises a dimensioned base to a symbol")
+    return base_dim**exponent
+
+
+def _integral(expr: sp.Integral, dims: Dimensions, show: Callable[[sp.Expr], object]) -> object:
+    total = dimension_of(expr.function, dims, show)
+    for limits in expr.limits:
+        variable_dim = dimension_of(limits[0], dims, show)
+        for bound in limits[1:]:
+            if not agree(dimension_of(bound, dims, show), variable_dim):
+                raise ValueError(f"a limit of {show(limits[0])} has another dimension")
+        if total is None or variable_dim is None:
+            return None
+        total = total * variable_dim  # type: ignore[operator]
+    return total

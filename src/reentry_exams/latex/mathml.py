@@ -1,0 +1,101 @@
+"""TeX to MathML for the HTML site, with what latex2mathml lets through refused.
+
+latex2mathml passes an unknown command on as text (``\\foo`` becomes
+``<mi>\\foo</mi>``) and copies ``\\text{...}`` verbatim, markup included. So
+every result is parsed as XML and accepted only when it is MathML elements
+alone, with no attribute that runs script and no TeX command left in its text;
+it is then serialised again from the parsed tree, which escapes all text.
+"""
+
+from __future__ import annotations
+
+import re
+import xml.etree.ElementTree as ET
+
+from latex2mathml.converter import convert
+
+from ..errors import MathMLError
+
+__all__ = ("MathMLError", "to_mathml")
+
+_NS = "{http://www.w3.org/1998/Math/MathML}"
+_ELEMENTS = frozenset(
+    [
+        "math",
+        "mrow",
+        "mi",
+        "mn",
+        "mo",
+        "mtext",
+        "mspace",
+        "ms",
+        "mfrac",
+        "msqrt",
+        "mroot",
+        "mstyle",
+        "merror",
+        "mpadded",
+        "mphantom",
+        "mfenced",
+        "menclose",
+        "msub",
+        "msup",
+        "msubsup",
+        "munder",
+        "mover",
+        "munderover",
+        "mmultiscripts",
+        "mprescripts",
+        "none",
+        "mtable",
+        "mtr",
+        "mtd",
+        "mlabeledtr",
+        "maligngroup",
+        "malignmark",
+        "semantics",
+        "annotation",
+    ]
+)
+_COMMAND = re.compile(r"\\[A-Za-z]+")
+#: Attributes that run script, load resources, restyle or clobber the page's own anchors.
+_UNSAFE_ATTRIBUTE = re.compile(r"^(on|style$|class$|id$|src$|.*href)", re.IGNORECASE)
+
+ET.register_namespace("", _NS[1:-1])
+
+
+#: What TeX reads differently from latex2mathml: ^^5c is a backslash to TeX, % starts a
+#: comment, # a macro parameter. Refused, since the same text goes into report.tex.
+_TEX_ONLY = re.compile(r"\^\^|(?<!\\)[%#]")
+
+
+def to_mathml(latex: str, display: bool = False) -> str:
+    """``latex`` as a MathML ``<math>`` element, or :class:`MathMLError`.
+
+    Passing here is also what lets a document's math into report.tex verbatim.
+    """
+    tex_only = _TEX_ONLY.search(latex)
+    if tex_only:
+        raise MathMLError(f"{tex_only.group()!r} means something else to TeX; write it otherwise")
+    try:
+        markup = convert(latex, display="block" if display else "inline")
+    except Exception as error:  # latex2mathml raises bare exceptions of many kinds
+        raise MathMLError(f"latex2mathml cannot convert it: {error}") from error
+    try:
+        root = ET.fromstring(markup)
+    except ET.ParseError as error:
+        raise MathMLError(
+            "it converts to markup that is not MathML (a '<' or '&' inside \\text{}?)"
+        ) from error
+    for element in root.iter():
+        name = element.tag.removeprefix(_NS)
+        if name not in _ELEMENTS:
+            raise MathMLError(f"it converts to a <{name}> element, which is not MathML")
+        for key in element.attrib:
+            if _UNSAFE_ATTRIBUTE.search(key.rsplit("}", 1)[-1]):
+                raise MathMLError(f"<{name}> has a {key} attribute, which could restyle the page")
+        for text in (element.text, element.tail):
+            left = _COMMAND.search(text or "")
+            if left:
+                raise MathMLError(f"latex2mathml left the TeX command {left.group()} untranslated")
+    return ET.tostring(root, encoding="unicode", short_empty_elements=True)

@@ -1,0 +1,73 @@
+"""The symbol table of a document (its nomenclature) and the differentials built from it."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cache
+
+import sympy as sp
+
+from ..quantities.units import Unit
+from .tokens import canonical
+
+__all__ = ("FORBIDDEN", "SymbolEntry", "SymbolTable", "differential", "forbidden")
+
+#: Tokens the LaTeX parser gives a meaning of its own; a document cannot declare them.
+FORBIDDEN = frozenset({"tag", "d", "rad", "circ", "text", "e", "pi", "partial", "mathit"})
+
+
+def forbidden(latex: str) -> bool:
+    """Whether ``latex`` names a parser artefact that a table may not declare."""
+    return latex.strip().lstrip("\\") in FORBIDDEN
+
+
+@cache
+def differential(symbol: sp.Symbol) -> sp.Symbol:
+    """The differential ``dX`` of a variable, a nonzero real symbol of its own.
+
+    Derivatives are read as ratios of differentials (Leibniz): along one
+    trajectory every variable is a function of one parameter, so
+    ``dV/dt = (dV/ds)(ds/dt)`` holds as algebra.
+    """
+    return sp.Symbol("d" + sp.latex(symbol), real=True, nonzero=True)
+
+
+@dataclass(frozen=True, slots=True)
+class SymbolEntry:
+    """One row of the nomenclature."""
+
+    latex: str
+    """The symbol as the document writes it, e.g. ``C_{D_p}``."""
+    symbol: sp.Symbol
+    """The SymPy symbol the derivations use for it."""
+    meaning: str
+    unit: Unit
+    depends: tuple[str, ...]
+    """What it varies with (``("t",)``, ``("t", "s")``); ``()`` for a constant."""
+    line: int
+    """Line of the row in the document."""
+
+    @property
+    def is_variable(self) -> bool:
+        """Whether ``d`` of it is a differential (it depends on something, or is ``t``/``s``)."""
+        return bool(self.depends)
+
+
+@dataclass(frozen=True, slots=True)
+class SymbolTable:
+    """The declared symbols of a document, looked up by their canonical LaTeX."""
+
+    entries: tuple[SymbolEntry, ...]
+
+    def lookup(self, latex: str) -> SymbolEntry | None:
+        key = canonical(latex)
+        for entry in self.entries:
+            if canonical(entry.latex) == key:
+                return entry
+        return None
+
+    def by_symbol(self, symbol: sp.Symbol) -> SymbolEntry | None:
+        for entry in self.entries:
+            if entry.symbol == symbol:
+                return entry
+        return None

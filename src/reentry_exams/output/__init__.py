@@ -1,0 +1,1 @@
+"""The fifth stage: what a build writes (whole folders, verification.json) and prints."""

@@ -1,0 +1,147 @@
+"""The stages chained: read → check → report → render → write. Nothing else happens here.
+
+Every stage takes typed data and returns typed data. A malformed document stops
+the build in the first stage, before anything is written, so the previous build
+stays as it was.
+"""
+
+from __future__ import annotations
+
+import calendar
+import functools
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+from .atomic import write_file
+from .checks import pool
+from .checks.cache import CheckCache
+from .checks.plan import Checked, plan
+from .derive.registry import Registry, load_registry
+from .document import read_document
+from .document.model import Exam
+from .output.folder import write_build
+from .output.verification import verification_json
+from .render.pages import render_index
+from .render.pdf import PdfResult, compile_pdf
+from .render.site import site_files
+from .report.assemble import make_report
+from .report.figures import Drawn, figure_tasks
+from .report.model import Report
+
+__all__ = ("Built", "Verified", "build", "load", "verify")
+
+Progress = Callable[[str], None]
+
+
+def _quiet(message: str) -> None:
+    """Progress nobody asked to see."""
+
+
+def load(root: Path, documents: Sequence[Path]) -> tuple[Registry, list[Exam]]:
+    """The registry of ``root/derivations`` and every document, read whole (or DocumentError)."""
+    registry = load_registry(root)
+    return registry, [read_document(path.resolve(), registry) for path in documents]
+
+
+@dataclass(frozen=True)
+class Verified:
+    """The verdicts of every exam, and (for a build) the figures drawn beside them."""
+
+    checked: Checked
+    drawn: dict[str, dict[str, Drawn]]
+
+
+def _processes(jobs: int, tasks: int) -> str:
+    processes = min(jobs, tasks)
+    return f" on {processes} processes" if processes > 1 else ""
+
+
+def verify(
+    exams: Sequence[Exam],
+    registry: Registry,
+    root: Path,
+    *,
+    limit: float,
+    jobs: int,
+    cache: CheckCache | None = None,
+    draw: bool = False,
+    progress: Progress = _quiet,
+) -> Verified:
+    """Every check of every exam (cached verdicts reused) and, with ``draw``, every figure.
+
+    Figures need no verdict: they are drawn on the same processes as the checks.
+    """
+    work = plan(exams, registry, root, limit, cache)
+    figures = [task for exam in exams for task in figure_tasks(exam, registry)] if draw else []
+    if work.cached:
+        progress(f"unchanged, verdicts from the cache: {', '.join(work.cached)}")
+    doing = [f"checking {', '.join(work.names)}"] if work.names else []
+    if figures:
+        doing.append(f"drawing {len(figures)} figure{'s' * (len(figures) != 1)}")
+    tasks = [*work.tasks, *(task.draw for task in figures)]
+    if doing:
+        progress(f"{' and '.join(doing)}{_processes(jobs, len(tasks))} ...")
+    results = pool.run(tasks, jobs)
+    drawn: dict[str, dict[str, Drawn]] = {exam.id: {} for exam in exams}
+    for task, figure in zip(figures, results[len(work.tasks) :], strict=True):
+        drawn[task.exam][task.name] = figure
+    return Verified(work.collect(results[: len(work.tasks)]), drawn)
+
+
+@dataclass(frozen=True)
+class Built:
+    report: Report
+    folder: Path
+    pdf: PdfResult | None
+
+
+def _epoch(exam: Exam) -> int:
+    """SOURCE_DATE_EPOCH for the PDF: the exam's date, so builds agree byte for byte."""
+    try:
+        return calendar.timegm(time.strptime(exam.metadata.get("date", ""), "%Y-%m-%d"))
+    except ValueError:
+        return 0
+
+
+def _compile(exam: Exam, results: list[PdfResult], progress: Progress, folder: Path) -> None:
+    """Compile the PDF in the staging folder, before it replaces the old build."""
+    progress(f"{exam.id}: compiling report.pdf ...")
+    results.append(compile_pdf(folder, _epoch(exam)))
+
+
+def build(
+    root: Path,
+    build_dir: Path,
+    documents: Sequence[Path],
+    *,
+    limit: float,
+    jobs: int,
+    pdf: bool = True,
+    cache: CheckCache | None = None,
+    progress: Progress = _quiet,
+) -> list[Built]:
+    """Check and render every document into ``build_dir/<exam>/``, and the index of all."""
+    registry, exams = load(root, documents)
+    verified = verify(
+        exams, registry, root, limit=limit, jobs=jobs, cache=cache, draw=True, progress=progress
+    )
+    templates = root / "templates"
+    stylesheet = (templates / "html" / "style.css").read_text(encoding="utf-8")
+    rendered = []
+    for exam in exams:
+        checks = verified.checked.of(exam)
+        report = make_report(exam, checks, registry, verified.drawn[exam.id])
+        files = site_files(report, templates, stylesheet)
+        files["verification.json"] = verification_json(exam.id, checks)
+        rendered.append((report, files))
+    built = []
+    for report, files in rendered:
+        compiled: list[PdfResult] = []
+        finish = functools.partial(_compile, report.exam, compiled, progress) if pdf else None
+        folder = write_build(build_dir, report.exam.id, files, finish)
+        built.append(Built(report, folder, compiled[0] if compiled else None))
+    write_file(build_dir / "index.html", render_index([r for r, _ in rendered], templates))
+    write_file(build_dir / "style.css", stylesheet)
+    return built

@@ -1,0 +1,1 @@
+"""Quoted numbers, their intervals, interval arithmetic and the one unit vocabulary."""

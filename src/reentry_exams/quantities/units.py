@@ -1,0 +1,136 @@
+"""Units: one vocabulary for number directives, inputs and equations alike.
+
+A unit is written as factors ``name[^int]`` joined by ``*`` or ``/`` (``kg/m^3``,
+``m^2/s``), ``1`` for a pure number, in plain text or in TeX's spellings
+(``\\text{m/s}``, ``\\mathrm{km}``, ``^\\circ``, ``^o``, ``^{2}``). The numeric core
+works in SI: a unit is only its SI factor and its dimension.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import sympy as sp
+from sympy.physics import units as u
+from sympy.physics.units.systems.si import dimsys_SI
+
+from ..errors import UnitError
+
+__all__ = (
+    "DIMENSIONLESS",
+    "UNITS",
+    "Unit",
+    "parse_unit",
+    "same_dimension",
+    "unit_after_number",
+)
+
+#: Every unit a document may write, with its SymPy quantity.
+UNITS: dict[str, sp.Expr] = {
+    "m": u.meter,
+    "km": u.kilometer,
+    "cm": u.centimeter,
+    "s": u.second,
+    "min": u.minute,
+    "kg": u.kilogram,
+    "g": u.gram,
+    "N": u.newton,
+    "kN": u.kilo * u.newton,
+    "Pa": u.pascal,
+    "kPa": u.kilo * u.pascal,
+    "J": u.joule,
+    "W": u.watt,
+    "K": u.kelvin,
+    "rad": u.radian,
+    "deg": u.degree,
+}
+_SI_BASE = [u.meter, u.kilogram, u.second, u.kelvin, u.radian]
+_FACTOR = re.compile(r"^(?P<name>[A-Za-z]+)(?:\^(?P<power>-?\d+))?$")
+_NAMES = "|".join(sorted(UNITS, key=len, reverse=True))
+_POWER = r"(?:\^\{?-?\d\}?)?"
+#: A unit written after a number in an equation: TeX's spellings, or factors of the vocabulary
+#: joined by ``/`` that no letter follows (``6157m/s``, ``0.262rad``, ``5000 N``).
+_AFTER_NUMBER = re.compile(
+    r"\s*(?:\\(?:text|mathrm)\{\s*(?P<text>[A-Za-z/^0-9*]+)\s*\}"
+    r"|(?P<deg>\^\s*o(?![A-Za-z])|\^\s*\{\s*\\circ\s*\}|\^\s*\\circ(?![A-Za-z]))"
+    rf"|(?P<plain>(?:{_NAMES}){_POWER}(?:/(?:{_NAMES}){_POWER})*)(?![A-Za-z\\]))"
+)
+#: TeX's spellings of a whole unit, as a number directive or an input may write them.
+_SPELLED = re.compile(r"^\s*\\(?:text|mathrm)\{\s*(?P<unit>[^{}]*?)\s*\}\s*$")
+_DEGREE = re.compile(r"^\s*\^\s*(?:o|\\circ|\{\s*\\circ\s*\})\s*$")
+
+
+@dataclass(frozen=True, slots=True)
+class Unit:
+    """A unit of measurement, as the document wrote it."""
+
+    text: str
+    """The unit in the plain grammar, e.g. ``"m/s"``; ``""`` for a pure number."""
+    factor: sp.Rational | sp.Expr
+    """Multiply a value in this unit by ``factor`` to get SI (exact, e.g. pi/180 for deg)."""
+    dimension: u.Dimension
+    """Its physical dimension (angles are dimensionless)."""
+
+
+def _plain(text: str) -> str:
+    """A unit's TeX spellings in the plain grammar: ``^\\circ`` -> ``deg``, ``^{2}`` -> ``^2``."""
+    if _DEGREE.match(text):
+        return "deg"
+    spelled = _SPELLED.match(text)
+    inner = spelled["unit"] if spelled else text
+    return re.sub(r"\^\{(-?\d+)\}", r"^\1", inner)
+
+
+def parse_unit(text: str) -> Unit:
+    """Parse ``"kg/m^3"``, ``"m^2/s"``, ``"km"``, ``"^\\circ"``, ``"1"`` ... into a :class:`Unit`.
+
+    Grammar: factors ``name[^int]`` joined by ``*`` or ``/`` (left to right),
+    ``1`` or ``""`` for a pure number.
+    """
+    cleaned = _plain(text).strip()
+    if cleaned in ("", "1", "-"):  # a pure number
+        return Unit(cleaned if cleaned != "-" else "", sp.Integer(1), u.Dimension(1))
+    expr: sp.Expr = sp.Integer(1)
+    pieces = re.split(r"([*/])", cleaned.replace(" ", "*"))
+    for operator, part in zip(["*", *pieces[1::2]], pieces[0::2], strict=True):
+        if part == "1":  # "1/m"
+            continue
+        match = _FACTOR.match(part)
+        if match is None or match["name"] not in UNITS:
+            known = ", ".join(sorted(UNITS))
+            raise UnitError(f"unknown unit {part!r} in {text!r} (known: {known})")
+        factor = UNITS[match["name"]] ** int(match["power"] or 1)
+        expr = expr / factor if operator == "/" else expr * factor
+    factor = u.convert_to(expr, _SI_BASE).subs({q: 1 for q in _SI_BASE})
+    return Unit(cleaned, factor, u.Dimension(u.si.SI.get_dimensional_expr(expr)))
+
+
+def unit_after_number(
+    latex: str, offset: int, is_symbol: Callable[[str], bool]
+) -> tuple[str, int] | None:
+    """The unit written at ``offset`` of an equation, right after a number, and where it ends.
+
+    A lone factor that names a declared symbol (``2 g``, ``2m``) is the symbol, not the
+    unit: write ``\\text{g}`` for grams.
+    """
+    match = _AFTER_NUMBER.match(latex, offset)
+    if match is None:
+        return None
+    if match["deg"]:
+        return "deg", match.end()
+    if match["text"]:
+        return _plain(match["text"]), match.end()
+    plain = match["plain"]
+    if "/" not in plain and is_symbol(re.sub(r"\^.*", "", plain)):
+        return None
+    return _plain(plain), match.end()
+
+
+def same_dimension(a: u.Dimension, b: u.Dimension) -> bool:
+    """Whether two dimensions are the same in the SI (angle counts as dimensionless)."""
+    return bool(dimsys_SI.equivalent_dims(a, b))
+
+
+DIMENSIONLESS = parse_unit("1")

@@ -1,0 +1,1 @@
+"""The fourth stage: the report laid out as the HTML page, the LaTeX report and its PDF."""

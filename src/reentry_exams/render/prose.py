@@ -1,0 +1,134 @@
+"""A document's Markdown prose, and the engine's sentences, for the HTML site and for LaTeX.
+
+Prose is read as the document stage read it (markdown-it-py with dollarmath):
+raw HTML is shown as text, math becomes MathML in HTML and stays TeX in LaTeX,
+text outside math is escaped for each format. The engine's sentences are
+:data:`~..latex.text.Text` segments and are never read as Markdown.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+from markdown_it.token import Token
+
+from ..document.prose import markdown
+from ..errors import MathMLError
+from ..latex.mathml import to_mathml
+from ..latex.text import Text
+from .escape import html_escape, latex_escape
+
+__all__ = ("math_html", "math_latex", "prose_html", "prose_latex", "text_html", "text_latex")
+
+
+def math_html(latex: str, display: bool = False) -> str:
+    """TeX as MathML; TeX the gate refuses (never a document's: the reader refused it) as code."""
+    try:
+        return to_mathml(latex, display=display)
+    except MathMLError:
+        return "<code>" + html_escape(latex) + "</code>"
+
+
+def math_latex(latex: str, display: bool = False) -> str:
+    """TeX that passes the MathML gate as math, other TeX as plain text."""
+    try:
+        to_mathml(latex)
+    except MathMLError:
+        return "\\texttt{" + latex_escape(f"${latex}$") + "}"
+    return f"\\[\n{latex}\n\\]" if display else f"${latex}$"
+
+
+def _math_rule(display: bool) -> Any:
+    def render(self: Any, tokens: Sequence[Token], idx: int, options: Any, env: Any) -> str:
+        return math_html(tokens[idx].content, display=display) + ("\n" if display else "")
+
+    return render
+
+
+_HTML = markdown()
+for _name, _display in (("math_inline", False), ("math_single", False), ("math_block", True)):
+    _HTML.add_render_rule(_name, _math_rule(_display))
+_LATEX = markdown()
+
+
+def prose_html(text: str, inline: bool = False) -> str:
+    """Markdown ``text`` as HTML, its math as MathML."""
+    tokens = _HTML.parseInline(text) if inline else _HTML.parse(text)
+    return str(_HTML.renderer.render(tokens, _HTML.options, {}))
+
+
+def text_html(value: Text) -> str:
+    """An engine sentence as HTML: its text escaped, its math as MathML."""
+    return "".join(html_escape(s) if isinstance(s, str) else math_html(s.latex) for s in value)
+
+
+def text_latex(value: Text) -> str:
+    """An engine sentence as LaTeX: its text escaped, its math as math."""
+    out = (latex_escape(s) if isinstance(s, str) else math_latex(s.latex) for s in value)
+    return "".join(out).strip()
+
+
+_BLOCK_TEX = {
+    "paragraph_open": "",
+    "paragraph_close": "\n\n",
+    "bullet_list_open": "\\begin{itemize}\n",
+    "bullet_list_close": "\\end{itemize}\n\n",
+    "ordered_list_open": "\\begin{enumerate}\n",
+    "ordered_list_close": "\\end{enumerate}\n\n",
+    "list_item_open": "\\item ",
+    "list_item_close": "\n",
+    "blockquote_open": "\\begin{quote}\n",
+    "blockquote_close": "\\end{quote}\n\n",
+    "hr": "\\medskip\\hrule\\medskip\n\n",
+}
+_INLINE_TEX = {
+    "softbreak": "\n",
+    "hardbreak": "\\\\\n",
+    "em_open": "\\emph{",
+    "em_close": "}",
+    "strong_open": "\\textbf{",
+    "strong_close": "}",
+    "link_close": "}",
+}
+
+
+def prose_latex(text: str, inline: bool = False) -> str:
+    """Markdown ``text`` as LaTeX: text escaped, math verbatim."""
+    tokens = _LATEX.parseInline(text) if inline else _LATEX.parse(text)
+    out = []
+    for token in tokens:
+        if token.type == "inline":
+            out.append(_inline_latex(token.children or []))
+        elif token.type in _BLOCK_TEX:
+            out.append(_BLOCK_TEX[token.type])
+        elif token.type == "math_block":
+            out.append(math_latex(token.content.strip(), display=True) + "\n\n")
+        elif token.type in ("fence", "code_block"):
+            # Escaped line by line: a verbatim block would end at a "\end{verbatim}" inside it.
+            lines = (latex_escape(line) or "~" for line in token.content.rstrip("\n").split("\n"))
+            out.append("{\\ttfamily\\raggedright " + "\\\\\n".join(lines) + "\\par}\n\n")
+        elif token.type == "heading_open":
+            out.append("\\paragraph{")
+        elif token.type == "heading_close":
+            out.append("}\n")
+    return "".join(out).strip() + ("" if inline else "\n")
+
+
+def _inline_latex(children: Sequence[Token]) -> str:
+    out = []
+    for child in children:
+        if child.type == "text":
+            out.append(latex_escape(child.content))
+        elif child.type == "code_inline":
+            out.append("\\texttt{" + latex_escape(child.content) + "}")
+        elif child.type in ("math_inline", "math_single"):
+            out.append(math_latex(child.content))
+        elif child.type == "link_open":
+            href = str(child.attrs.get("href", ""))
+            out.append("\\href{" + latex_escape(href) + "}{")
+        elif child.type in _INLINE_TEX:
+            out.append(_INLINE_TEX[child.type])
+        else:
+            out.append(latex_escape(child.content))
+    return "".join(out)

@@ -1,0 +1,27 @@
+"""Every file of an exam's page: the HTML, its stylesheet, report.tex and the figures."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from ..report.model import Report
+from .bibliography import references
+from .pages import render_html, render_tex
+
+__all__ = ("site_files",)
+
+
+def site_files(report: Report, templates: Path, stylesheet: str) -> dict[str, str | bytes]:
+    """``{name: content}`` of ``build/<exam>/``, verification.json aside."""
+    refs = references(report.exam)
+    files: dict[str, str | bytes] = {}
+    svg, pdf = {}, {}
+    for entry in report.entries:
+        if entry.plot is not None:
+            name = entry.plot.name
+            svg[name], pdf[name] = f"figures/{name}.svg", f"figures/{name}.pdf"
+            files[svg[name]], files[pdf[name]] = entry.plot.files["svg"], entry.plot.files["pdf"]
+    files["index.html"] = render_html(report, refs, templates, svg)
+    files["style.css"] = stylesheet
+    files["report.tex"] = render_tex(report, refs, templates, pdf)
+    return files

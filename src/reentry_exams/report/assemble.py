@@ -1,0 +1,86 @@
+"""Assemble the report of one exam: each block with its checks, the errata, the derivations.
+
+:func:`make_report` resolves everything a renderer needs, so that the HTML and
+LaTeX renderers only lay it out. A check names the block it checks; nothing is
+found again by parsing strings.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import sympy as sp
+
+from ..checks.summary import counts
+from ..checks.verdict import Check, Status
+from ..derive.derivation import Derivation
+from ..derive.registry import Registry
+from ..document.model import Block, EquationBlock, Exam, FigureBlock
+from .figures import Drawn
+from .model import DerivationView, Entry, LineView, Report, StepView
+
+__all__ = ("make_report",)
+
+
+def _derivation_view(derivation: Derivation, steps: Mapping[str, Check]) -> DerivationView:
+    views = []
+    for step in derivation.steps:
+        assumption = getattr(step.operation, "assumption", None)
+        views.append(
+            StepView(
+                name=step.name,
+                operation=step.operation.describe(),
+                assumption=f"{assumption.name}: {assumption.statement}" if assumption else None,
+                note=step.note or "",
+                equations=tuple(sp.latex(eq) for eq in step.result),
+                check=steps.get(f"{derivation.name}/{step.name}"),
+            )
+        )
+    return DerivationView(
+        derivation.name,
+        derivation.title,
+        tuple((a.name, a.statement) for a in derivation.assumptions),
+        tuple(views),
+    )
+
+
+def _entry(block: Block, checks: tuple[Check, ...], drawn: Mapping[str, Drawn]) -> Entry:
+    if isinstance(block, EquationBlock):
+        lines = tuple(
+            LineView(line, tuple(c for c in checks if c.line == number))
+            for number, line in enumerate(block.lines, 1)
+        )
+        return Entry(block, checks, lines)
+    if isinstance(block, FigureBlock):
+        return Entry(block, plot=drawn.get(block.name))
+    return Entry(block, checks)
+
+
+def make_report(
+    exam: Exam, checks: list[Check], registry: Registry, drawn: Mapping[str, Drawn]
+) -> Report:
+    """Attach ``checks`` and the ``drawn`` figures to the blocks of ``exam``."""
+    by_block: dict[str, list[Check]] = {}
+    for check in checks:
+        if check.block is not None:
+            by_block.setdefault(check.block, []).append(check)
+    entries = tuple(_entry(b, tuple(by_block.get(b.anchor, ())), drawn) for b in exam.blocks)
+    steps = {c.ref: c for c in checks if c.kind == "step"}
+    derivations = tuple(
+        _derivation_view(registry.derivations[name], steps) for name in exam.derivations
+    )
+    errata = tuple(
+        c for c in checks if c.status in (Status.ERRATUM, Status.FAILED) and c.kind != "step"
+    ) + tuple(c for c in checks if c.status is Status.FAILED and c.kind == "step")
+    # Every exam's document may be called "Exam Solution": the title names the exam, the
+    # document's own title stays beside it (metadata "title").
+    title = f"{exam.metadata.get('course', exam.id)}: exam of {exam.metadata.get('date', '?')}"
+    return Report(
+        exam=exam,
+        title=title,
+        entries=entries,
+        errata=errata,
+        derivations=derivations,
+        counts=counts(checks),
+        checks=tuple(checks),
+    )

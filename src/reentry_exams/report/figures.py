@@ -1,0 +1,91 @@
+"""Figures: which plots an exam asks for, drawn with their ``:with:`` values, and their files.
+
+The same figure is written as SVG (for the HTML) and PDF (for LaTeX),
+byte-identical from one build to the next. Drawing needs no verdict, so the
+pipeline draws figures beside the checks.
+"""
+
+from __future__ import annotations
+
+import functools
+import io
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+
+from ..checks.bindings import plot_values
+from ..derive.plots import Plot, PlotFunction
+from ..derive.registry import Registry
+from ..document.model import Exam, FigureBlock
+from ..latex.text import Text, authored, plain
+
+__all__ = ("Drawn", "FigureTask", "draw", "figure_tasks", "render")
+
+#: Fixed metadata: no dates, no version strings, so two builds give the same bytes.
+_SVG_METADATA = {"Date": None, "Creator": None, "Format": None, "Type": None}
+_PDF_METADATA = {"CreationDate": None, "ModDate": None, "Producer": None, "Creator": None}
+
+
+def render(plot: Plot) -> dict[str, bytes]:
+    """``{"svg": ..., "pdf": ...}``: the figure in both formats, reproducibly.
+
+    ``svg.hashsalt`` fixes the ids matplotlib would otherwise draw at random;
+    the metadata above drops the dates. SVG text stays text (selectable, and
+    three times faster to write than glyph paths); a plot lays itself out
+    (``layout="constrained"``), so no second drawing pass is needed to trim it.
+    """
+    import matplotlib
+
+    files: dict[str, bytes] = {}
+    with matplotlib.rc_context(
+        {"svg.hashsalt": "reentry-exams", "svg.fonttype": "none", "pdf.fonttype": 3}
+    ):
+        for kind, metadata in (("svg", _SVG_METADATA), ("pdf", _PDF_METADATA)):
+            buffer = io.BytesIO()
+            plot.figure.savefig(buffer, format=kind, metadata=metadata)
+            files[kind] = buffer.getvalue()
+    return files
+
+
+@dataclass(frozen=True)
+class Drawn:
+    """A plot as the report uses it: its files and words, no matplotlib object."""
+
+    name: str
+    caption: Text
+    """What the plot assumes, its math split out of the author's ``$...$``."""
+    alt: str
+    """A one-sentence description for readers who cannot see it (the caption if none)."""
+    data: Mapping[str, float]
+    files: Mapping[str, bytes]
+    """``{"svg": ..., "pdf": ...}``."""
+
+
+def draw(name: str, function: PlotFunction, values: Mapping[str, float]) -> Drawn:
+    """Call a plot function with its SI values and render it; a plain, picklable result."""
+    plot = function(**values)
+    caption = authored(plot.caption)
+    return Drawn(name, caption, plot.alt or plain(caption), dict(plot.data), render(plot))
+
+
+@dataclass(frozen=True)
+class FigureTask:
+    """One figure to draw: which exam it belongs to, its name, and the drawing."""
+
+    exam: str
+    name: str
+    draw: Callable[[], Drawn]
+
+
+def figure_tasks(exam: Exam, registry: Registry) -> list[FigureTask]:
+    """Every plotted figure of ``exam`` (the reader has resolved each plot and its values)."""
+    return [
+        FigureTask(
+            exam.id,
+            block.name,
+            functools.partial(
+                draw, block.name, registry.plots[block.plot], plot_values(exam, block.arguments)
+            ),
+        )
+        for block in exam.blocks
+        if isinstance(block, FigureBlock) and block.plot is not None
+    ]

@@ -1,0 +1,56 @@
+"""The checkers on small hand-made documents: each case's verdicts and their wording, pinned.
+
+The cases are in ``fixtures/verdicts.md``: a document body, then one line per check
+(``id status [-> correction]: detail``). ``make golden`` rewrites the expected lines.
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import pytest
+
+from reentry_exams.checks.exam import check_exam
+from reentry_exams.checks.verdict import Check
+from reentry_exams.derive.timelimit import within
+from reentry_exams.document import read_document
+from reentry_exams.errors import CheckTimeout
+from reentry_exams.latex.text import dollars
+
+from ..conftest import ROOT
+from ..fixtures import Case, cases, expect
+
+CASES = cases(Path(__file__).with_name("fixtures") / "verdicts.md")
+
+
+def shown(check: Check) -> str:
+    corrected = f" -> {check.corrected}" if check.corrected else ""
+    return f"{check.id} {check.status}{corrected}: {dollars(check.detail)}"
+
+
+@pytest.mark.parametrize("case", CASES, ids=str)
+def test_verdicts(case: Case, write_doc, registry) -> None:  # type: ignore[no-untyped-def]
+    exam = read_document(write_doc(case.input), registry)
+    checks = [c for _, block in check_exam(exam, registry, ROOT) for c in block]
+    expect(case, "\n".join(shown(c) for c in checks))
+
+
+def test_the_interval_of_a_verified_number_is_recorded(write_doc, registry) -> None:  # type: ignore[no-untyped-def]
+    case = next(c for c in CASES if c.title.startswith("a right number"))
+    exam = read_document(write_doc(case.input), registry)
+    (check,) = [c for _, block in check_exam(exam, registry, ROOT) for c in block]
+    assert check.claimed_interval == (6156.5, 6157.5)
+    assert check.computed_range is not None
+    assert check.computed_range[0] < 6156.5 < 6157.5 < check.computed_range[1]
+
+
+def test_a_check_that_hangs_times_out() -> None:
+    def hang() -> None:
+        while True:
+            time.sleep(0.01)
+
+    started = time.perf_counter()
+    with pytest.raises(CheckTimeout, match="timed out after 0.5 s"):
+        within(0.5, hang)
+    assert time.perf_counter() - started < 5

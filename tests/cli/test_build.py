@@ -1,0 +1,292 @@
+"""`reentry-exams build` on small hand-made documents: what the report promises."""
+
+from __future__ import annotations
+
+import argparse
+import threading
+import urllib.request
+from pathlib import Path
+
+import pytest
+
+from reentry_exams.cli import main
+from reentry_exams.render import pdf
+from reentry_exams.render.escape import latex_escape
+from reentry_exams.render.prose import prose_latex
+
+from ..conftest import ROOT
+
+GOOD = (
+    "## a. {#1a}\n\nThe velocity law *of the skip*:\n\n"
+    "```{equation} (1)\n:1: gliding/eom[0]\n"
+    "m\\frac{dV}{dt} = -D - mg\\sin(\\gamma)\n```\n"
+)
+
+
+def _build(path: Path, build: Path, *extra: str) -> int:
+    arguments = ["build", "--root", str(ROOT), "--build-dir", str(build), "--no-pdf", "-j", "1"]
+    return main([*arguments, *extra, str(path)])
+
+
+def _files(folder: Path) -> dict[str, bytes]:
+    return {
+        p.relative_to(folder).as_posix(): p.read_bytes() for p in folder.rglob("*") if p.is_file()
+    }
+
+
+def test_a_good_document_builds_its_page_and_report(write_doc, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    build = tmp_path / "build"
+    assert _build(write_doc(GOOD), build) == 0
+    page = (build / "test-exam" / "index.html").read_text()
+    assert 'id="part-1a"' in page and 'id="eq-1"' in page
+    assert "<math" in page and "\\frac" not in page.split("<main>")[1].split('id="derivations"')[0]
+    assert (build / "index.html").is_file() and (build / "test-exam" / "report.tex").is_file()
+    assert "\\begin{equation*}" in (build / "test-exam" / "report.tex").read_text()
+
+
+def test_untranslated_tex_is_refused_and_the_old_build_stays(
+    write_doc, tmp_path: Path, capsys
+) -> None:  # type: ignore[no-untyped-def]
+    build = tmp_path / "build"
+    path = write_doc(GOOD)
+    assert _build(path, build) == 0
+    before = _files(build / "test-exam")
+    from ..conftest import HEADER
+
+    line = HEADER.count("\n") + GOOD.count("\n") + 2  # the line after the blank one
+    path = write_doc(GOOD + "\nThe rate is $\\foo{V}$ here.\n")
+    assert _build(path, build) == 2
+    error = capsys.readouterr().err
+    assert f"{path}:{line}: " in error
+    assert "\\foo" in error and "untranslated" in error
+    assert _files(build / "test-exam") == before
+
+
+def test_the_error_names_the_line_of_the_math(write_doc, tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    from ..conftest import HEADER
+
+    body = GOOD + "\nfirst line\nsecond line with $\\foo$\n"
+    path = write_doc(body)
+    assert _build(path, tmp_path / "build") == 2
+    line = HEADER.count("\n") + body.count("\n")
+    assert (
+        f"{path}:{line}: $\\foo$: latex2mathml left the TeX command \\foo untranslated"
+        in capsys.readouterr().err
+    )
+
+
+def test_prose_cannot_inject_markup(write_doc, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    hostile = (
+        GOOD + "\n<script>alert(1)</script> and [x](javascript:alert(1)) "
+        "and <img src=x onerror=alert(1)>\n"
+    )
+    build = tmp_path / "build"
+    assert _build(write_doc(hostile), build) == 0
+    page = (build / "test-exam" / "index.html").read_text()
+    assert "<script" not in page and "javascript:" not in page.replace("[x](javascript:", "")
+    assert "&lt;script&gt;" in page and "<img src=x" not in page
+
+
+def test_tex_specials_in_prose_are_escaped() -> None:
+    assert latex_escape("50% & $5 #1 a_b {c} ~ ^ \\") == (
+        r"50\% \& \$5 \#1 a\_b \{c\} \textasciitilde{} \textasciicircum{} \textbackslash{}"
+    )
+    # math stays TeX, the text around it is escaped
+    assert prose_latex("cost: 5% of $\\frac{a}{b}$ & more", inline=True) == (
+        r"cost: 5\% of $\frac{a}{b}$ \& more"
+    )
+
+
+def test_failed_checks_are_shown_and_exit_1(write_doc, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    wrong = GOOD.replace("-D - mg", "-D + mg")
+    build = tmp_path / "build"
+    assert _build(write_doc(wrong), build) == 1
+    page = (build / "test-exam" / "index.html").read_text()
+    errata = page.split('id="errata"')[1].split("</section>")[0]
+    assert 'href="#check-equation-1-1-1"' in errata and "failed" in errata
+    assert 'id="check-equation-1-1-1"' in page
+
+
+def test_without_tex_the_pdf_is_skipped_with_the_way_to_install_it(
+    write_doc,
+    tmp_path: Path,
+    monkeypatch,
+    capsys,  # type: ignore[no-untyped-def]
+) -> None:
+    monkeypatch.setattr(pdf.shutil, "which", lambda name: None)
+    path = write_doc(GOOD)
+    code = main(["build", "--root", str(ROOT), "--build-dir", str(tmp_path), "-j", "1", str(path)])
+    out = capsys.readouterr().out
+    assert code == 0
+    assert "PDF skipped" in out and "texlive-latex-recommended" in out and "latexmk" in out
+    assert not (tmp_path / "test-exam" / "report.pdf").exists()
+
+
+def test_serve_rebuilds_and_keeps_the_last_good_build(write_doc, tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    from reentry_exams.cli.serve import Preview
+
+    path = write_doc(GOOD)
+    args = argparse.Namespace(
+        build_dir=tmp_path / "build", time_limit=20.0, jobs=1, no_pdf=True, quiet=True
+    )
+    preview = Preview(args, ROOT, [path])
+    assert preview.rebuild() == 0
+    httpd = preview.server(0)
+    thread = threading.Thread(target=httpd.serve_forever, daemon=True)
+    thread.start()
+    url = f"http://127.0.0.1:{httpd.server_address[1]}/test-exam/index.html"
+    try:
+        good = urllib.request.urlopen(url).read()
+        assert b'id="eq-1"' in good
+        path.write_text(path.read_text() + "\n```{equashun}\n```\n")
+        assert preview.rebuild() is None
+        err = capsys.readouterr().err
+        assert "unknown directive {equashun}" in err and "still serving the last good build" in err
+        assert urllib.request.urlopen(url).read() == good
+    finally:
+        httpd.shutdown()
+
+
+def test_serve_watches_the_documents(write_doc, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    from reentry_exams.cli.serve import Preview
+
+    path = write_doc(GOOD)
+    args = argparse.Namespace(
+        build_dir=tmp_path / "build", time_limit=20.0, jobs=1, no_pdf=True, quiet=True
+    )
+    preview = Preview(args, ROOT, [path])
+    rebuilt = threading.Event()
+    preview.rebuild = lambda: rebuilt.set()  # type: ignore[method-assign]
+    preview.root = path.parent  # watch the temporary folder, not the project's
+    (path.parent / "solutions").mkdir()
+    stop = threading.Event()
+    watcher = threading.Thread(target=preview.watch, args=(stop,), daemon=True)
+    watcher.start()
+    try:
+        for _ in range(50):
+            (path.parent / "solutions" / "x.md").write_text("changed")
+            if rebuilt.wait(0.2):
+                break
+        assert rebuilt.is_set()
+    finally:
+        stop.set()
+        watcher.join(5)
+
+
+@pytest.mark.parametrize("option", ["--help"])
+def test_help_names_every_command(option: str, capsys) -> None:  # type: ignore[no-untyped-def]
+    with pytest.raises(SystemExit):
+        main([option])
+    out = capsys.readouterr().out
+    assert all(command in out for command in ("verify", "build", "serve"))
+
+
+def test_a_correction_that_is_not_clean_tex_is_refused(write_doc, tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    from ..conftest import HEADER
+
+    wrong = GOOD.replace("-D - mg", "-D + mg").replace(
+        ":1: gliding/eom[0]\n",
+        ":1: gliding/eom[0]\n"
+        ":correct-1-1: \\input{secret} m\\frac{dV}{dt} = -D - mg\\sin(\\gamma)\n"
+        ":erratum-1-1: the sign\n",
+    )
+    path = write_doc(wrong)
+    assert _build(path, tmp_path / "build") == 2
+    line = (
+        HEADER.count("\n") + wrong.splitlines().index("m\\frac{dV}{dt} = -D + mg\\sin(\\gamma)") + 1
+    )
+    assert f":{line}: " in capsys.readouterr().err
+
+
+def test_serve_on_a_busy_port_says_so(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    import socket
+
+    with socket.socket() as busy:
+        busy.bind(("127.0.0.1", 0))
+        busy.listen()
+        port = busy.getsockname()[1]
+        code = main(
+            ["serve", "--port", str(port), "--root", str(ROOT), "--build-dir", str(tmp_path)]
+        )
+    assert code == 2
+    assert f"cannot serve on 127.0.0.1:{port}" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize(
+    ("math", "refusal"),
+    [
+        ("x^^5cinput{secret}", "'^^' means something else to TeX"),  # ^^5c is a backslash to TeX
+        ("a % b", "'%' means something else to TeX"),
+        ("\\style{position:fixed;inset:0}{x}", "has a style attribute"),
+    ],
+)
+def test_math_that_tex_or_the_page_would_read_otherwise_is_refused(
+    write_doc,
+    tmp_path: Path,
+    capsys,
+    math: str,
+    refusal: str,  # type: ignore[no-untyped-def]
+) -> None:
+    assert _build(write_doc(GOOD + f"\nSee ${math}$.\n"), tmp_path / "build") == 2
+    assert refusal in capsys.readouterr().err
+
+
+@pytest.mark.skipif(not pdf.tex_available(), reason="needs latexmk and pdflatex")
+def test_tex_cannot_touch_the_site(write_doc, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    # A code block that tries to close the verbatim and write over the page.
+    hostile = (
+        GOOD + "\n```\n\\end{verbatim}\\immediate\\openout15=index.html"
+        "\\immediate\\write15{pwned}\\immediate\\closeout15\n```\n"
+    )
+    build = tmp_path / "build"
+    main(
+        [
+            "build",
+            "--root",
+            str(ROOT),
+            "--build-dir",
+            str(build),
+            "-j",
+            "1",
+            str(write_doc(hostile)),
+        ]
+    )
+    page = (build / "test-exam" / "index.html").read_text()
+    assert page.startswith("<!DOCTYPE html>") and "pwned" not in page.split("<main>")[0]
+    assert (build / "test-exam" / "report.pdf").is_file()
+    # nothing TeX wrote came back: only the PDF
+    assert sorted(p.name for p in (build / "test-exam").iterdir()) == [
+        "index.html",
+        "report.pdf",
+        "report.tex",
+        "style.css",
+        "verification.json",
+    ]
+
+
+def test_verify_leaves_the_report_in_place(write_doc, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    path, build = write_doc(GOOD), tmp_path / "build"
+    assert _build(path, build) == 0
+    page = (build / "test-exam" / "index.html").read_bytes()
+    assert (
+        main(["verify", "--quiet", "--root", str(ROOT), "--build-dir", str(build), str(path)]) == 0
+    )
+    assert (build / "test-exam" / "index.html").read_bytes() == page
+    assert (build / "test-exam" / "verification.json").is_file()
+
+
+def test_serve_survives_a_half_edited_derivation(
+    write_doc, tmp_path: Path, monkeypatch, capsys
+) -> None:  # type: ignore[no-untyped-def]
+    from reentry_exams.cli import serve
+    from reentry_exams.cli.serve import Preview
+
+    def broken(*args: object) -> int:
+        raise NameError("name 'gamm' is not defined")
+
+    monkeypatch.setattr(serve, "run_build", broken)
+    args = argparse.Namespace(build_dir=tmp_path, time_limit=20.0, jobs=1, no_pdf=True, quiet=True)
+    assert Preview(args, ROOT, [write_doc(GOOD)]).rebuild() is None
+    err = capsys.readouterr().err
+    assert "NameError while building: name 'gamm' is not defined" in err
+    assert "still serving the last good build" in err

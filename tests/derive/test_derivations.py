@@ -1,0 +1,70 @@
+"""Every step of every derivation: its operation gives what it states, and not a mutant of it.
+
+Each operation is applied once (it is the costly part: integrals, simplifications);
+the stated result and a mutated one are then compared with what it gave.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from functools import cache
+
+import pytest
+import sympy as sp
+
+from reentry_exams.derive import Given
+from reentry_exams.derive.equivalence import equivalent
+from reentry_exams.derive.operations import Equations
+from reentry_exams.derive.registry import load_registry
+
+from ..conftest import ROOT
+
+REGISTRY = load_registry(ROOT)
+DERIVED = [
+    (d.name, i)
+    for d in REGISTRY.derivations.values()
+    for i, step in enumerate(d.steps)
+    if not isinstance(step.operation, Given)
+]
+IDS = [f"{name}/{REGISTRY.derivations[name].steps[i].name}" for name, i in DERIVED]
+
+
+@cache
+def produced(name: str, index: int) -> Equations:
+    derivation = REGISTRY.derivations[name]
+    return derivation.steps[index].operation.apply(derivation.input_of(index))
+
+
+@pytest.mark.parametrize(("name", "index"), DERIVED, ids=IDS)
+def test_the_operation_gives_the_stated_result(name: str, index: int) -> None:
+    derivation = REGISTRY.derivations[name]
+    stated = derivation.steps[index].result
+    got = produced(name, index)
+    assert len(got) == len(stated)
+    for line, (mine, theirs) in enumerate(zip(got, stated, strict=True), 1):
+        assert equivalent(mine, theirs, 20, derivation.positive), f"line {line}: {mine} vs {theirs}"
+
+
+@pytest.mark.parametrize(("name", "index"), DERIVED, ids=IDS)
+def test_a_mutated_result_is_not_what_the_operation_gives(name: str, index: int) -> None:
+    derivation = REGISTRY.derivations[name]
+    first = derivation.steps[index].result[0]
+    mutant = sp.Eq(first.lhs, first.rhs + 1, evaluate=False)
+    assert not equivalent(produced(name, index)[0], mutant, 20, derivation.positive)
+
+
+def test_check_step_reports_the_line_that_differs() -> None:
+    derivation = REGISTRY.derivations["gliding"]
+    index = next(i for i, s in enumerate(derivation.steps) if s.name == "glide")
+    step = derivation.steps[index]
+    broken = (step.result[0], sp.Eq(step.result[1].lhs, step.result[1].rhs + 1, evaluate=False))
+    steps = list(derivation.steps)
+    steps[index] = dataclasses.replace(step, result=(*broken, *step.result[2:]))
+    outcome = dataclasses.replace(derivation, steps=tuple(steps)).check_step(index, 20)
+    assert not outcome.holds and outcome.line == 2
+
+
+@pytest.mark.parametrize("name", sorted(REGISTRY.claims))
+def test_claims_compute(name: str) -> None:
+    result = REGISTRY.claims[name].test()
+    assert isinstance(result.holds, bool) and result.detail

@@ -1,0 +1,92 @@
+"""The equivalence engine: cheap proofs, numeric witnesses, simplify last."""
+
+from __future__ import annotations
+
+import time
+
+import pytest
+import sympy as sp
+
+from reentry_exams.derive.equivalence import _witness, equivalent, vanishes
+from reentry_exams.derive.timelimit import within
+from reentry_exams.errors import CheckTimeout
+
+x, y = sp.symbols("x y", positive=True)
+gamma = sp.Symbol("gamma", real=True)
+
+
+@pytest.mark.parametrize(
+    "expr",
+    [
+        (x + y) ** 2 - x**2 - 2 * x * y - y**2,
+        sp.log(x * y) - sp.log(x) - sp.log(y),
+        sp.sin(gamma) ** 2 + sp.cos(gamma) ** 2 - 1,  # needs simplify: the witness is ~0
+        sp.exp(sp.log(x) / 2) - sp.sqrt(x),
+    ],
+)
+def test_identities_vanish(expr: sp.Expr) -> None:
+    assert vanishes(expr)
+
+
+@pytest.mark.parametrize(
+    "expr",
+    [x - 1, sp.log(1 - x) - sp.log(x - 1), sp.sin(gamma) - gamma, x * y - x - y + 1 - 1e-12 * x],
+)
+def test_non_identities_do_not(expr: sp.Expr) -> None:
+    assert not vanishes(expr)
+
+
+def test_equivalent_up_to_a_never_zero_factor() -> None:
+    V, m, D = sp.symbols("V m D", positive=True)
+    dVdt = sp.Symbol("dVdt", real=True)
+    assert equivalent(sp.Eq(m * dVdt, -D), sp.Eq(dVdt, -D / m))
+    assert not equivalent(sp.Eq(m * dVdt, -D), sp.Eq(dVdt, -2 * D / m))
+    # an identity is not equivalent to an equation
+    assert not equivalent((V, V), sp.Eq(V, m))
+    assert equivalent((V, V), (m, m))
+
+
+def test_an_inner_limit_does_not_cancel_the_outer_one() -> None:
+    def hang_after_inner_check() -> None:
+        within(5, lambda: None)
+        while True:
+            time.sleep(0.01)
+
+    started = time.perf_counter()
+    with pytest.raises(CheckTimeout):
+        within(0.5, hang_after_inner_check)
+    assert time.perf_counter() - started < 3
+
+
+gamma_E = sp.Symbol("gamma_E", real=True)
+u, w = sp.symbols("u w", real=True)
+
+
+@pytest.mark.parametrize(
+    "expr",
+    [
+        sp.log(gamma * gamma_E) - sp.log(gamma) - sp.log(gamma_E),  # false for two negative angles
+        sp.log(gamma**2) - 2 * sp.log(gamma),  # false for gamma < 0
+    ],
+)
+def test_logarithms_of_real_symbols_are_not_split(expr: sp.Expr) -> None:
+    assert not vanishes(expr)
+
+
+def test_an_equation_is_not_its_square_in_disguise() -> None:
+    assert not equivalent((sp.log(gamma**2), 0), (sp.log(gamma), 0))
+
+
+def test_declared_positive_expressions_let_logarithms_split() -> None:
+    # 1 - x > 0 below circular velocity: a derivation declares it, with the assumption's name.
+    expr = sp.log((1 - u) / (1 - w)) - sp.log(1 - u) + sp.log(1 - w)
+    assert vanishes(expr, positive=(1 - u, 1 - w))
+    assert not vanishes(expr)
+
+
+def test_no_witness_for_assumptions_the_sample_cannot_honour() -> None:
+    # |z|^2 + z^2 is 0 for imaginary z; a real sample point would "prove" it nonzero.
+    z = sp.Symbol("z", imaginary=True)
+    assert not _witness(sp.Abs(z) ** 2 + z**2)
+    n = sp.Symbol("n", even=True)
+    assert not _witness(sp.cos(sp.pi * n) - 1)

@@ -1,0 +1,44 @@
+from __future__ import annotations
+
+from decimal import Decimal
+
+import pytest
+import sympy as sp
+from hypothesis import given
+from hypothesis import strategies as st
+
+from reentry_exams.errors import NumberError
+from reentry_exams.quantities.evaluate import evaluate_interval
+from reentry_exams.quantities.numbers import Number, meets
+
+
+def test_interval_of_last_digit() -> None:
+    low, high = Number("6157").interval().a, Number("6157").interval().b
+    assert (float(low), float(high)) == (6156.5, 6157.5)
+
+
+def test_every_written_digit_counts() -> None:
+    assert Number("6000").significant_digits == 4
+    assert Number("0.0078").significant_digits == 2
+    assert float(Number("0.0078").half_unit) == 0.00005
+
+
+def test_not_a_number() -> None:
+    with pytest.raises(NumberError):
+        Number("6.1.5")
+
+
+@given(st.decimals(min_value=Decimal("-1e6"), max_value=Decimal("1e6"), places=3, allow_nan=False))
+def test_interval_contains_the_value_and_is_one_unit_wide(value: Decimal) -> None:
+    number = Number(f"{value:.3f}")
+    interval = number.interval()
+    assert float(interval.a) <= float(number.value) <= float(interval.b)
+    assert abs(float(interval.b - interval.a) - 0.001) < 1e-9
+
+
+def test_skip_velocity_with_rounded_angle() -> None:
+    # (30): 8000 exp(-0.262) with 0.262 standing for [0.2615, 0.2625].
+    x = sp.Symbol("x")
+    computed = evaluate_interval(8000 * sp.exp(-x), {x: Number("0.262").interval()})
+    assert meets(computed, Number("6157").interval())
+    assert not meets(computed, Number("6160").interval())

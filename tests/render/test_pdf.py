@@ -1,0 +1,120 @@
+"""report.tex through the real TeX: latexmk compiles it cleanly and reproducibly, and the PDF
+holds the exam. Skips, with the reason, only when TeX or poppler is not installed."""
+
+from __future__ import annotations
+
+import calendar
+import os
+import re
+import shutil
+import subprocess
+import time
+from pathlib import Path
+
+import pytest
+
+from ..conftest import EXAM
+from .conftest import EXAM_ID
+
+
+def _exam_titles() -> list[str]:
+    """The titles of the exam's four numbered questions, read from the solution's headings."""
+    titles = re.findall(r"^# ([1-9]\d* .+?) \{#[^}]*\}\s*$", EXAM.read_text("utf-8"), re.M)
+    assert len(titles) == 4, f"expected the exam's four question headings, found {titles}"
+    return titles
+
+
+def _exam_date() -> str:
+    found = re.search(r"^:date: (\S+)$", EXAM.read_text("utf-8"), re.M)
+    assert found is not None
+    return found[1]
+
+
+def _squash(text: str) -> str:
+    return re.sub(r"\s+", " ", text.replace("\u00ad", "")).strip()
+
+
+def test_report_tex_compiles_cleanly(site: Path, tmp_path: Path) -> None:
+    latexmk = shutil.which("latexmk")
+    if latexmk is None:
+        pytest.skip("latexmk is not installed: cannot compile report.tex")
+    built = site / EXAM_ID
+    assert (built / "report.pdf").is_file(), (
+        "the build wrote no report.pdf although TeX is installed"
+    )
+    assert (built / "report.pdf").stat().st_size > 0
+
+    folder = tmp_path / EXAM_ID
+    shutil.copytree(built, folder)
+    for stale in ("report.pdf", "report.aux", "report.log", "report.toc", "report.out"):
+        (folder / stale).unlink(missing_ok=True)
+    # max_print_line: keep each log message on one line, so the searches below see it whole
+    env = {
+        **os.environ,
+        "openin_any": "p",
+        "openout_any": "p",
+        "max_print_line": "10000",
+        # As the build sets them: then the PDF must come out the same, byte for byte.
+        "SOURCE_DATE_EPOCH": str(calendar.timegm(time.strptime(_exam_date(), "%Y-%m-%d"))),
+        "FORCE_SOURCE_DATE": "1",
+    }
+    result = subprocess.run(
+        [
+            latexmk,
+            "-pdf",
+            "-interaction=nonstopmode",
+            "-halt-on-error",
+            "-no-shell-escape",
+            "report.tex",
+        ],
+        cwd=folder,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=600,
+        check=False,
+    )
+    log_path = folder / "report.log"
+    log = log_path.read_text("latin-1") if log_path.is_file() else ""
+    assert result.returncode == 0, (
+        f"latexmk exited {result.returncode}\n{result.stdout[-3000:]}\n{log[-3000:]}"
+    )
+    assert (folder / "report.pdf").is_file()
+    errors = [line for line in log.splitlines() if line.startswith("! ")]
+    assert not errors, "TeX errors:\n" + "\n".join(errors)
+    undefined = [
+        line
+        for line in log.splitlines()
+        if re.search(r"undefined", line, re.I)
+        and re.search(r"reference|citation|label|cite", line, re.I)
+    ]
+    assert not undefined, "undefined references or citations:\n" + "\n".join(undefined)
+    dangling = [
+        line for line in log.splitlines() if "has been referenced but does not exist" in line
+    ]
+    assert not dangling, "PDF links to missing destinations:\n" + "\n".join(dangling)
+    rerun = [line for line in log.splitlines() if "Rerun to get" in line]
+    assert not rerun, "labels still changing after latexmk:\n" + "\n".join(rerun)
+    assert (folder / "report.pdf").read_bytes() == (built / "report.pdf").read_bytes(), (
+        "a second compilation of report.tex gives another PDF"
+    )
+
+
+def test_report_pdf_has_the_exam_sections(site: Path) -> None:
+    if shutil.which("latexmk") is None:
+        pytest.skip("latexmk is not installed: the build writes no report.pdf")
+    pdftotext = shutil.which("pdftotext")
+    if pdftotext is None:
+        pytest.skip("pdftotext is not installed: cannot read the PDF's text")
+    pdf = site / EXAM_ID / "report.pdf"
+    assert pdf.is_file(), "the build wrote no report.pdf although TeX is installed"
+    text = subprocess.run(
+        [pdftotext, "-enc", "UTF-8", str(pdf), "-"],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=True,
+    ).stdout
+    flat = _squash(text)
+    for title in [*_exam_titles(), "Errata"]:
+        assert _squash(title) in flat, f"the PDF text lacks the heading {title!r}"
