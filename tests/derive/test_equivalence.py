@@ -90,3 +90,37 @@ def test_no_witness_for_assumptions_the_sample_cannot_honour() -> None:
     assert not _witness(sp.Abs(z) ** 2 + z**2)
     n = sp.Symbol("n", even=True)
     assert not _witness(sp.cos(sp.pi * n) - 1)
+
+
+def test_a_wrong_step_is_refuted_without_simplify(monkeypatch: pytest.MonkeyPatch) -> None:
+    # dV/dt = -D/m against the mutant dV/dt = -D/m + 1: D = m (1 + dV/dt)... a root of one
+    # residual where the other is 1. Found numerically, so simplify is never needed.
+    from reentry_exams.derive import equivalence
+
+    def forbidden(*args: object, **kwargs: object) -> sp.Expr:
+        raise AssertionError("simplify ran")
+
+    monkeypatch.setattr(equivalence.sp, "simplify", forbidden)
+    m, D = sp.symbols("m D", positive=True)
+    dVdt = sp.Symbol("dVdt", real=True)
+    assert not equivalent(sp.Eq(m * dVdt, -D), sp.Eq(dVdt, -D / m + 1))
+
+
+def test_a_root_outside_the_declared_domain_refutes_nothing() -> None:
+    from reentry_exams.derive.refutation import refuted
+
+    # |V_c - V| = V_c - V below circular velocity (declared positive), so a = b there; the
+    # root V = 1 of b lies above V_c = 0.3..0.9, outside the domain, and refutes nothing.
+    V, V_c = sp.symbols("V V_c", positive=True)
+    b = V - 1
+    a = sp.sqrt((V_c - V) ** 2) - (V_c - V) + b
+    assert not refuted(a, b, (V_c - V,))
+    assert refuted(a, b)  # without the declaration, V = 1 is admissible
+
+
+def test_a_witness_is_taken_inside_the_declared_domain() -> None:
+    # |y - x| - (y - x) vanishes where y > x, and only there.
+    x, y = sp.symbols("x y", positive=True)
+    expr = sp.sqrt((y - x) ** 2) - (y - x)
+    assert not _witness(expr, (y - x,))
+    assert _witness(expr, (x - y,))

@@ -3,23 +3,23 @@
 Proofs go from cheap to dear: a rational normal form (``cancel``) settles most
 checks in milliseconds, ``simplify`` only the rest. The opposite verdict, *not*
 zero, is proven by a witness: the expression evaluated to 40 digits at a point
-that satisfies every symbol's assumptions and found clearly nonzero there.
+that satisfies every symbol's assumptions and found clearly nonzero there; that two
+equations are *not* equivalent, by a point where one holds and the other does not
+(:mod:`.refutation`), before ``simplify`` is tried.
 """
 
 from __future__ import annotations
 
 import cmath
-import random
 from collections.abc import Sequence
 
 import sympy as sp
 
+from .refutation import refuted
+from .samples import DIGITS, sample_point
 from .timelimit import DEFAULT_LIMIT, within
 
 __all__ = ("Positive", "equivalent", "residual", "vanishes")
-
-#: Digits of the numeric witness; a zero expression evaluates to ~1e-40 there.
-_DIGITS = 40
 
 
 def carry_out(expr: sp.Expr) -> sp.Expr:
@@ -74,53 +74,20 @@ def _cheap(expr: sp.Expr, positive: Positive = ()) -> sp.Expr:
     return sp.cancel(_split_logs(sp.expand_log(expr), positive))
 
 
-#: Assumptions a sample point in (0.3, 0.9), or its negative, cannot honour: a symbol that
-#: has any of them gets no witness, since a value at such a point would prove nothing.
-_UNHONOURED = [
-    "zero",
-    "infinite",
-    "imaginary",
-    "antihermitian",
-    "algebraic",
-    "transcendental",
-    "rational",
-    "irrational",
-    "integer",
-    "noninteger",
-    "even",
-    "odd",
-    "prime",
-    "composite",
-]
-
-
-def _sample(symbol: sp.Symbol, chooser: random.Random) -> sp.Float | None:
-    """A value satisfying ``symbol``'s assumptions, or None if they ask for more than a sign."""
-    if symbol.is_real is not True or any(symbol.assumptions0.get(k) for k in _UNHONOURED):
-        return None
-    value = sp.Float(chooser.uniform(0.3, 0.9), _DIGITS)
-    return -value if symbol.is_nonpositive else value
-
-
-def _witness(expr: sp.Expr, seed: int = 0) -> bool:
+def _witness(expr: sp.Expr, positive: Positive = ()) -> bool:
     """Whether ``expr`` is provably nonzero at some admissible point.
 
-    The point is a fixed pseudo-random one (seeded, so runs agree); values lie
-    in (0.3, 0.9) so that ``1 - x`` and ``cos(x)`` stay positive. The value is
-    compared with the size of the terms, so cancellation at 40 digits is not
-    mistaken for a nonzero result.
+    The point is a fixed pseudo-random one inside the declared domain (see
+    :mod:`.samples`). The value is compared with the size of the terms, so
+    cancellation at 40 digits is not mistaken for a nonzero result.
     """
-    chooser = random.Random(seed)
-    point = {}
-    for symbol in sorted(expr.free_symbols, key=sp.default_sort_key):
-        value = _sample(symbol, chooser)
-        if value is None:
-            return False
-        point[symbol] = value
+    point = sample_point(expr.free_symbols, positive)
+    if point is None:
+        return False
     terms = sp.Add.make_args(expr)
     try:
-        value = complex(expr.evalf(_DIGITS, subs=point))
-        scale = max(abs(complex(t.evalf(_DIGITS, subs=point))) for t in terms)
+        value = complex(expr.evalf(DIGITS, subs=point))
+        scale = max(abs(complex(t.evalf(DIGITS, subs=point))) for t in terms)
     except (TypeError, ValueError, ZeroDivisionError, OverflowError):
         return False
     if not (cmath.isfinite(value) and cmath.isfinite(scale)):
@@ -134,7 +101,7 @@ def vanishes(expr: sp.Expr, limit: float = DEFAULT_LIMIT, positive: Positive = (
     def compute() -> bool:
         if _cheap(expr, positive) == 0:
             return True
-        if _witness(expr):
+        if _witness(expr, positive):
             return False
         return bool(sp.simplify(_split_logs(expr, positive)) == 0)
 
@@ -166,6 +133,8 @@ def equivalent(
             return first_zero and second_zero
         if _never_zero(_cheap(first / second, positive)):
             return True
+        if refuted(first, second, positive):
+            return False
         ratio = sp.simplify(_split_logs(sp.expand_log(first / second), positive))
         return _never_zero(ratio)
 

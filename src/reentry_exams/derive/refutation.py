@@ -1,0 +1,132 @@
+"""Proof that two equations are *not* equivalent: a point where one holds and the other not.
+
+Two residuals ``a`` and ``b`` are equivalent when ``a = r b`` for a factor ``r`` that is
+never zero. Then ``a`` and ``b`` vanish at the same points. So a single admissible point
+where ``b = 0`` but ``a != 0`` (or the other way round) refutes the equivalence, and
+finding one is far cheaper than the ``simplify`` that would otherwise be spent on ``r``.
+
+The point is the fixed sample point of :mod:`.samples`, moved along one symbol at a
+time: a sign change of ``b`` on a grid of admissible values brackets a root, bisection
+finds it to 30 digits, and the root counts only if ``b`` is tiny there (not a pole), it
+satisfies every expression the derivation declares positive, and ``a`` is clearly not
+zero there. Anything less proves nothing, and the caller goes on to ``simplify``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterator, Sequence
+
+import mpmath
+import sympy as sp
+
+from .samples import sample_point
+
+__all__ = ("refuted",)
+
+_DIGITS = 30
+#: Grid points along one symbol; roots between them are found by bisection.
+_GRID = 48
+#: At most this many symbols are moved along, per residual.
+_SYMBOLS = 6
+_DISCONTINUOUS = (sp.Piecewise, sp.sign, sp.floor, sp.ceiling, sp.Heaviside)
+
+
+def _grid(symbol: sp.Symbol) -> list[mpmath.mpf]:
+    """Admissible values of ``symbol``, from small to large magnitude."""
+    magnitudes = [mpmath.mpf(10) ** (mpmath.mpf(k) / 8 - 3) for k in range(_GRID)]  # 1e-3..1e3
+    if symbol.is_positive:
+        return magnitudes
+    if symbol.is_negative:
+        return [-m for m in reversed(magnitudes)]
+    negative = [-m for m in reversed(magnitudes)]
+    return negative + ([] if symbol.is_nonzero else [mpmath.mpf(0)]) + magnitudes
+
+
+def _real(value: object) -> mpmath.mpf | None:
+    try:
+        number = mpmath.mpmathify(value)
+    except (TypeError, ValueError):
+        return None
+    if isinstance(number, mpmath.mpc):
+        if abs(number.imag) > mpmath.mpf(10) ** -(_DIGITS - 5) * max(1, abs(number.real)):
+            return None
+        number = number.real
+    return number if mpmath.isfinite(number) else None
+
+
+def _function(expr: sp.Expr, symbol: sp.Symbol) -> Callable[[mpmath.mpf], mpmath.mpf | None]:
+    compiled = sp.lambdify(symbol, expr, "mpmath")
+
+    def call(value: mpmath.mpf) -> mpmath.mpf | None:
+        try:
+            return _real(compiled(value))
+        except (ZeroDivisionError, ValueError, TypeError, OverflowError):
+            return None
+
+    return call
+
+
+def _roots(
+    g: Callable[[mpmath.mpf], mpmath.mpf | None], grid: list[mpmath.mpf]
+) -> Iterator[mpmath.mpf]:
+    """Points of ``grid``'s range where ``g`` changes sign, refined by bisection."""
+    values = [(x, g(x)) for x in grid]
+    for (a, ga), (b, gb) in zip(values, values[1:], strict=False):
+        if ga is None or gb is None or ga == 0 or gb == 0 or (ga > 0) == (gb > 0):
+            continue
+        for _ in range(110):
+            middle = (a + b) / 2
+            gm = g(middle)
+            if gm is None:
+                break
+            if (gm > 0) == (ga > 0):
+                a, ga = middle, gm
+            else:
+                b = middle
+        else:
+            yield (a + b) / 2
+
+
+def _scale(expr: sp.Expr, point: dict[sp.Symbol, object]) -> mpmath.mpf | None:
+    """The size of ``expr``'s largest term at ``point`` (what "clearly not zero" is relative to)."""
+    sizes = [_real(sp.N(term.subs(point), _DIGITS)) for term in sp.Add.make_args(expr)]
+    known = [abs(s) for s in sizes if s is not None]
+    return max(known) if known else None
+
+
+def _holds_nowhere_else(
+    a: sp.Expr, b: sp.Expr, point: dict[sp.Symbol, object], positive: Sequence[sp.Expr]
+) -> bool:
+    """Whether some admissible root of ``b`` (moving one symbol from ``point``) leaves ``a``
+    clearly nonzero."""
+    for symbol in sorted(b.free_symbols, key=sp.default_sort_key)[:_SYMBOLS]:
+        others = {s: v for s, v in point.items() if s != symbol}
+        g = _function(b.subs(others), symbol)
+        for root in _roots(g, _grid(symbol)):
+            at = {**others, symbol: sp.Float(root, _DIGITS)}
+            size_b, size_a = _scale(b, at), _scale(a, at)
+            value_b, value_a = g(root), _real(sp.N(a.subs(at), _DIGITS))
+            if size_b is None or size_a is None or value_b is None or value_a is None:
+                continue
+            if abs(value_b) > mpmath.mpf(10) ** -20 * max(1, size_b):
+                continue  # a pole, not a root
+            inside = (_real(sp.N(p.subs(at), _DIGITS)) for p in positive)
+            if not all(value is not None and value > 0 for value in inside):
+                continue
+            if abs(value_a) > mpmath.mpf(10) ** -8 * max(1, size_a):
+                return True
+    return False
+
+
+def refuted(a: sp.Expr, b: sp.Expr, positive: Sequence[sp.Expr] = ()) -> bool:
+    """Whether residuals ``a`` and ``b`` provably do not vanish together: a root of one is
+    found at an admissible point where the other is clearly not zero."""
+    if a.has(*_DISCONTINUOUS) or b.has(*_DISCONTINUOUS) or a.has(sp.Integral) or b.has(sp.Integral):
+        return False
+    point = sample_point(a.free_symbols | b.free_symbols, positive)
+    if point is None:
+        return False
+    with mpmath.workdps(_DIGITS):
+        return _holds_nowhere_else(a, b, point, positive) or _holds_nowhere_else(
+            b, a, point, positive
+        )
