@@ -3,6 +3,9 @@
 from __future__ import annotations
 
 import argparse
+import atexit
+import shutil
+import tempfile
 import threading
 import urllib.request
 from pathlib import Path
@@ -23,9 +26,15 @@ GOOD = (
 )
 
 
+#: One cache of verdicts for the builds of this module, which test what is built, not what
+#: is checked: a derivation's steps are checked once, not once a test.
+CACHE = Path(tempfile.mkdtemp(prefix="reentry-exams-test-cache-"))
+atexit.register(shutil.rmtree, CACHE, ignore_errors=True)
+
+
 def _build(path: Path, build: Path, *extra: str) -> int:
     arguments = ["build", "--root", str(ROOT), "--build-dir", str(build), "--no-pdf", "-j", "1"]
-    return main([*arguments, *extra, str(path)])
+    return main([*arguments, "--cache-dir", str(CACHE), *extra, str(path)])
 
 
 def _files(folder: Path) -> dict[str, bytes]:

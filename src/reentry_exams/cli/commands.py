@@ -26,7 +26,8 @@ def say(message: str) -> None:
 def _cache(args: argparse.Namespace, root: Path) -> CheckCache | None:
     if getattr(args, "no_cache", False):
         return None
-    return CheckCache((args.build_dir or root / "build") / ".cache", root, args.time_limit)
+    folder = getattr(args, "cache_dir", None) or (args.build_dir or root / "build") / ".cache"
+    return CheckCache(folder, root, args.time_limit)
 
 
 def run_verify(args: argparse.Namespace, root: Path, documents: list[Path]) -> int:

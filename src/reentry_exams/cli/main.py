@@ -76,7 +76,14 @@ def _parser() -> argparse.ArgumentParser:
             "--no-cache",
             action="store_true",
             help="check everything again; by default a verdict is reused while the engine, "
-            "derivations/ and the document are unchanged (BUILD_DIR/.cache)",
+            "derivations/ and the document are unchanged",
+        )
+        command.add_argument(
+            "--cache-dir",
+            type=Path,
+            default=None,
+            help="where verdicts are cached (default: BUILD_DIR/.cache); a CI job can keep "
+            "it between runs",
         )
         if name in ("build", "serve"):
             command.add_argument(
