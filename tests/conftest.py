@@ -5,7 +5,6 @@ import os
 import shlex
 import subprocess
 import sys
-import tempfile
 import time
 from pathlib import Path
 
@@ -32,11 +31,21 @@ class SharedBuild:
     """
 
     def __init__(self, name: str, arguments: tuple[str, ...], command: str = "build") -> None:
-        run = os.environ.get("PYTEST_XDIST_TESTRUNUID") or f"pid{os.getpid()}"
-        self.home = Path(tempfile.gettempdir()) / f"reentry-exams-tests-{run}" / name
-        self.folder = self.home / "build"
+        self.name = name
         self.arguments = arguments
         self.command = command
+        self.home = Path()
+
+    def place(self, config: pytest.Config) -> None:
+        """Under pytest's own temporary folder of this run, which every worker shares (and
+        pytest removes with old runs)."""
+        base = config._tmp_path_factory.getbasetemp()  # type: ignore[attr-defined]
+        shared = base.parent if os.environ.get("PYTEST_XDIST_WORKER") else base
+        self.home = shared / f"reentry-exams-{self.name}"
+
+    @property
+    def folder(self) -> Path:
+        return self.home / "build"
 
     def start(self) -> None:
         self.home.mkdir(parents=True, exist_ok=True)
@@ -68,18 +77,22 @@ class SharedBuild:
 BUILDS = {"real_build": SharedBuild("real_build", ())}
 
 
-def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
     wanted = {name for item in items for name in getattr(item, "fixturenames", ())}
     for name, build in BUILDS.items():
+        build.place(config)
         if name in wanted:
             build.start()
 
 
 @pytest.fixture(scope="session")
-def real_build() -> Path:
+def real_build(pytestconfig: pytest.Config) -> Path:
     """The real exam built once for the whole session (PDF included where TeX is installed):
     every test that reads the real exam's output reads this one."""
-    return BUILDS["real_build"].wait()
+    build = BUILDS["real_build"]
+    if build.home == Path():  # collected without the hook (a plugin ran the test directly)
+        build.place(pytestconfig)
+    return build.wait()
 
 
 HEADER = """```{exam}
