@@ -18,7 +18,6 @@ g, g_0, h, rho_0, T, R_gas, R_e, H = (
 HYDROSTATIC = Assumption("hydrostatic equilibrium", "dp/dh = -rho g")
 IDEAL_GAS = Assumption("ideal gas", "p = rho R T")
 CONSTANT_T = Assumption("constant temperature", "T does not vary with h")
-CONSTANT_G = Assumption("constant g", "g does not vary with h (h << R_e)")
 
 
 def _density_profile(gravity: sp.Expr) -> sp.Expr:
@@ -33,32 +32,31 @@ def _density_profile(gravity: sp.Expr) -> sp.Expr:
     return solution.rhs
 
 
-def _exponential_needs_constant_g() -> ClaimResult:
+def _assumes_constant_temperature_and_gravity() -> ClaimResult:
     constant = _density_profile(g)
     scale_height = R_gas * T / g
     exponential = sp.simplify(constant - rho_0 * sp.exp(-h / scale_height)) == 0
     inverse_square = _density_profile(g_0 * R_e**2 / (R_e + h) ** 2)
     ratio = sp.simplify(inverse_square / (rho_0 * sp.exp(-g_0 * h / (R_gas * T))))
     still_exponential = sp.simplify(sp.diff(ratio, h)) == 0
-    # The reason "it only assumes constant temperature" holds if constant T alone gave the
-    # exponential law; with constant T and inverse-square gravity it does not.
-    holds = exponential and still_exponential
+    # The law needs both when constant T and g give it, and constant T alone does not.
+    needs_both = exponential and not still_exponential
     return ClaimResult(
-        holds,
-        f"constant $T$ and $g$: $\\rho = {sp.latex(constant)}$, exponential with "
-        f"$H = {sp.latex(scale_height)}$: {exponential}; constant $T$ and "
+        needs_both,
+        f"constant $T$ and $g$: $\\rho = {sp.latex(constant)}$, "
+        f"{'exponential' if exponential else 'not exponential'} with "
+        f"$H = {sp.latex(scale_height)}$; constant $T$ and "
         f"$g = {sp.latex(g_0 * R_e**2 / (R_e + h) ** 2)}$: $\\rho = {sp.latex(inverse_square)}$, "
         f"whose ratio to $\\rho_0 e^{{-g_0 h/(R T)}}$ is ${sp.latex(ratio)}$, "
-        f"{'constant' if still_exponential else 'not constant'} in $h$; "
-        "the exponential atmosphere assumes constant temperature and constant gravity",
+        f"{'constant' if still_exponential else 'not constant'} in $h$",
     )
 
 
 CLAIMS = {
-    "exponential_needs_constant_g": Claim(
-        "exponential_needs_constant_g",
-        "the exponential atmosphere only assumes constant temperature",
+    "assumes_constant_temperature_and_gravity": Claim(
+        "assumes_constant_temperature_and_gravity",
+        "the exponential atmosphere rests on a constant temperature and a constant gravity",
         (HYDROSTATIC, IDEAL_GAS, CONSTANT_T),
-        _exponential_needs_constant_g,
+        _assumes_constant_temperature_and_gravity,
     ),
 }

@@ -160,37 +160,34 @@ def _rate(equation: sp.Eq, top: sp.Symbol, bottom: sp.Symbol) -> sp.Expr:
 sigma = sp.Symbol("sigma", positive=True)
 
 
-def _max_deceleration_free_of_drag_coefficient() -> ClaimResult:
+def _max_deceleration_depends_on_drag_coefficient() -> ClaimResult:
     deceleration = -_rate(ballistic.step("deceleration").result[0], V, t)
     velocity = ballistic.step("velocity-law").result[0].rhs
     along = deceleration.subs(V, velocity).subs(B, m / (C_D * S_ref)).subs(sp.sin(gamma_E), -sigma)
     along = sp.simplify(along)
     critical = sp.solve(sp.diff(along, rho), rho)
     if len(critical) != 1:
-        return ClaimResult(False, f"stationary densities ${sp.latex(critical)}$, not one")
+        raise ValueError(f"stationary densities {critical}, not one")
     (rho_star,) = critical
     curvature = sp.simplify(sp.diff(along, rho, 2).subs(rho, rho_star))
+    if not curvature.is_negative:
+        raise ValueError(f"the stationary point at rho = {rho_star} is not a maximum")
     peak = sp.simplify(along.subs(rho, rho_star))
-    expected = V_E**2 * beta * sigma / (2 * sp.E)
-    holds = (
-        bool(curvature.is_negative)
-        and C_D not in peak.free_symbols
-        and sp.simplify(peak - expected) == 0
-    )
+    depends = C_D in peak.free_symbols
     return ClaimResult(
-        holds,
+        depends,
         f"$-\\frac{{dV}}{{dt}} = {sp.latex(along)}$ with $|\\sin\\gamma_E| = \\sigma$; maximum at "
         f"$\\rho = {sp.latex(rho_star)}$ (second derivative ${sp.latex(curvature)}$), value "
-        f"${sp.latex(peak)}$, free of $C_D$ (only the density where it occurs depends on $C_D$)",
+        f"${sp.latex(peak)}$, {'with' if depends else 'free of'} $C_D$ (only the density where "
+        "it occurs depends on $C_D$)",
     )
 
 
-def _flight_path_constant() -> ClaimResult:
+def _flight_path_angle_changes() -> ClaimResult:
     ballistic_rate = _rate(ballistic.step("ballistic").result[1], gamma, t)
     lift_only = _rate(ballistic.step("no-lift").result[1], gamma, t)
-    holds = ballistic_rate == 0 and sp.simplify(lift_only) != 0
     return ClaimResult(
-        holds,
+        ballistic_rate != 0,
         f"with $L = 0$ (ballistic) alone $\\frac{{d\\gamma}}{{dt}} = {sp.latex(lift_only)}$; "
         "neglecting gravity as well (Allen-Eggers) "
         f"$\\frac{{d\\gamma}}{{dt}} = {sp.latex(ballistic_rate)}$",
@@ -198,16 +195,16 @@ def _flight_path_constant() -> ClaimResult:
 
 
 CLAIMS = {
-    "max_deceleration_independent_of_drag_coefficient": Claim(
-        "max_deceleration_independent_of_drag_coefficient",
-        "the maximum deceleration of a ballistic entry does not depend on the drag coefficient",
+    "max_deceleration_depends_on_drag_coefficient": Claim(
+        "max_deceleration_depends_on_drag_coefficient",
+        "the maximum deceleration of a ballistic entry depends on the drag coefficient",
         (NO_LIFT, NO_GRAVITY, STRAIGHT, EXPONENTIAL, EMPTY_TOP),
-        _max_deceleration_free_of_drag_coefficient,
+        _max_deceleration_depends_on_drag_coefficient,
     ),
-    "ballistic_flight_path_constant": Claim(
-        "ballistic_flight_path_constant",
-        "in ballistic flight dgamma/dt = 0",
+    "flight_path_angle_changes": Claim(
+        "flight_path_angle_changes",
+        "in ballistic flight the flight-path angle changes along the trajectory (dgamma/dt != 0)",
         (NO_LIFT, NO_GRAVITY),
-        _flight_path_constant,
+        _flight_path_angle_changes,
     ),
 }

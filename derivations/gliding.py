@@ -16,6 +16,7 @@ from reentry_exams.derive import (
     Claim,
     ClaimResult,
     Derivation,
+    Differentiate,
     Divide,
     Formula,
     Given,
@@ -97,7 +98,6 @@ glide = Derivation(
                 (d(r) / d(t), d(h) / d(t)),
             ),
         ),
-        Step("chain-rule", Given("chain rule"), system((d(V) / d(t), d(V) / d(s) * d(s) / d(t)))),
         Step(
             "ground-speed", Given("kinematics, ds/dt = V cos(gamma) ~ V"), system((d(s) / d(t), V))
         ),
@@ -132,11 +132,19 @@ glide = Derivation(
             system((V * d(V), -g * (1 - V**2 / V_c**2) * d(s) / LD)),
         ),
         Step(
+            "x-variable",
+            Given("the integration variable of 2b, defined"),
+            system((x, V**2 / V_c**2)),
+        ),
+        Step("x-differential", Differentiate((x, V)), system((d(x), 2 * V / V_c**2 * d(V)))),
+        Step("dV-in-x", Solve(d(V)), system((d(V), V_c**2 / (2 * V) * d(x)))),
+        Step(
             "in-x",
             ChangeVariable(V, x, V_c * sp.sqrt(x)),
             system(
                 (V_c**2 / 2 * d(x), -g * (1 - x) * d(s) / LD),
             ),
+            source="separated",
         ),
         Step(
             "ds",
@@ -153,6 +161,18 @@ glide = Derivation(
             ),
         ),
         Step(
+            "x-at-entry",
+            Substitute({x: x_1, V: V_E}, "x at entry, where V = V_E"),
+            system((x_1, V_E**2 / V_c**2)),
+            source="x-variable",
+        ),
+        Step(
+            "x-at-end",
+            Substitute({x: x_2, V: V_F}, "x at the end, where V = V_F"),
+            system((x_2, V_F**2 / V_c**2)),
+            source="x-variable",
+        ),
+        Step(
             "range-velocities",
             Substitute(
                 {x_1: V_E**2 / V_c**2, x_2: V_F**2 / V_c**2}, "x_1 = V_E^2/V_c^2, x_2 = V_F^2/V_c^2"
@@ -160,6 +180,7 @@ glide = Derivation(
             system(
                 (LD / g * V_c**2 / 2 * sp.log((1 - V_F**2 / V_c**2) / (1 - V_E**2 / V_c**2)), R_f),
             ),
+            source="range-integral",
         ),
         Step(
             "range-at-rest",

@@ -22,7 +22,7 @@ from reentry_exams.derive import (
     system,
 )
 
-m, g, V, rho = (S[n] for n in ["m", "g", "V", "rho"])
+m, g, V, rho, D, S_ref, C_D = (S[n] for n in ["m", "g", "V", "rho", "D", "S", "C_D"])
 D_p, D_EV, S_p, C_Dp, S_EV, C_DEV, R_p, K = (
     S[n] for n in ["D_p", "D_EV", "S_p", "C_Dp", "S_EV", "C_DEV", "R_p", "K"]
 )
@@ -54,11 +54,18 @@ chute = Derivation(
             note="eq. (13)",
         ),
         Step(
+            "drag",
+            Given("aerodynamic drag of a body of reference area S"),
+            system((D, _drag(S_ref, C_D))),
+            note="3e: the general formula for drag",
+        ),
+        Step(
             "drag-law",
             Substitute({D_p: _drag(S_p, C_Dp), D_EV: _drag(S_EV, C_DEV)}, "D = 1/2 rho V^2 S C_D"),
             system(
                 (sp.Rational(1, 2) * rho * V**2 * (S_p * C_Dp + S_EV * C_DEV), m * g),
             ),
+            source="equilibrium",
             note="eq. (14)",
         ),
         Step(

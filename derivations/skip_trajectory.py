@@ -16,7 +16,7 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from derivations import skipping
+from derivations import pull_up, skipping
 from derivations.symbols import SYMBOLS as S
 from reentry_exams.derive import Substitute
 from reentry_exams.derive import differential as d
@@ -47,15 +47,15 @@ def skip_laws() -> dict[str, Callable[..., Any]]:
         curvature = curvature.subs(substitution.mapping)
     # rho(gamma) from the angle law, with W/S C_L eliminated by the pull-up density.
     angle_law = sp.solve(skip.step("angle-law").result[0], rho)[0]
-    weight = sp.solve(skip.step("pull-up-solved").result[0], W)[0]
+    weight = sp.solve(pull_up.pull_up.step("solved").result[0], W)[0]
     density = sp.simplify(angle_law.subs(W, weight))
     # W/S and C_L cancel: d(gamma)/ds = beta (cos(gamma) - cos(gamma_E)), beta = 1/H.
     curvature = sp.simplify(curvature.subs(rho, angle_law)).subs(skipping.DEFINITIONS)
     cosine = sp.Symbol("c")
     angle = sp.acos(sp.solve(sp.Eq(rho, density.subs(sp.cos(gamma), cosine)), cosine)[0])
-    altitude = skipping.FORMULAS["pull_up_altitude"].expression
+    altitude = pull_up.FORMULAS["altitude"].expression
     velocity = skipping.FORMULAS["velocity"].expression
-    scale = skip.step("scale-height").result[0].rhs
+    scale = pull_up.pull_up.step("scale-height").result[0].rhs
     return {
         "velocity": sp.lambdify((V_E, gamma, gamma_E, LD), velocity, "numpy"),
         "density": sp.lambdify((rho_p, gamma, gamma_E), density, "numpy"),

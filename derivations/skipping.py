@@ -2,8 +2,9 @@
 
 .. math::
     \\frac{V}{V_E} = \\exp\\left(-\\frac{\\gamma - \\gamma_E}{L/D}\\right), \\quad
-    \\cos\\gamma - \\cos\\gamma_E = \\frac{g}{2\\beta}\\frac{\\rho}{(W/S)/C_L}, \\quad
-    h_p = -H \\ln\\frac{\\rho_p}{\\rho_0}
+    \\cos\\gamma - \\cos\\gamma_E = \\frac{g}{2\\beta}\\frac{\\rho}{(W/S)/C_L}
+
+The lowest point and its altitude are :mod:`derivations.pull_up`.
 """
 
 from __future__ import annotations
@@ -24,10 +25,12 @@ from reentry_exams.derive import (
     Integrate,
     Multiply,
     Neglect,
+    Root,
     Separate,
     Solve,
     Step,
     Substitute,
+    SubtractEquations,
     system,
 )
 from reentry_exams.derive import differential as d
@@ -38,7 +41,7 @@ m, g, V, V_c, V_E, V_h, gamma, gamma_E, L, D, LD = (
 h, r, t, p, p_E, rho, rho_E, rho_0, rho_p, beta, H = (
     S[n] for n in ["h", "r", "t", "p", "p_E", "rho", "rho_E", "rho_0", "rho_p", "beta", "H"]
 )
-C_L, S_ref, W, h_p = (S[n] for n in ["C_L", "S", "W", "h_p"])
+C_L, S_ref, W, V_F1, gamma_F1 = (S[n] for n in ["C_L", "S", "W", "V_F1", "gamma_F1"])
 
 NO_WEIGHT = Assumption(
     "weight negligible",
@@ -52,6 +55,7 @@ ISOTHERMAL = Assumption(
     "p = rho g/beta, rho = rho_0 exp(-beta h)",
 )
 EMPTY_TOP = Assumption("top of the atmosphere", "the density at entry rho_E ~ 0")
+AT_EXIT = Assumption("edge of the atmosphere", "the density where the vehicle leaves is rho ~ 0")
 
 #: The document writes L/D as a ratio of two symbols; the derivation names it LD.
 DEFINITIONS = {D: L / LD, beta: 1 / H}
@@ -67,8 +71,8 @@ _LIFT_LAW = sp.Rational(1, 2) * rho * C_L * V**2 * S_ref
 
 skip = Derivation(
     name="skipping",
-    title="Velocity, flight-path angle and pull-up altitude of a skipping entry",
-    assumptions=(NO_WEIGHT, CONSTANT_LD, CONSTANT_CL, ISOTHERMAL, EMPTY_TOP),
+    title="Velocity and flight-path angle of a skipping entry",
+    assumptions=(NO_WEIGHT, CONSTANT_LD, CONSTANT_CL, ISOTHERMAL, EMPTY_TOP, AT_EXIT),
     steps=(
         eom.start(),
         Step("skip", Neglect({g: 0}, NO_WEIGHT), _SKIP, note="eq. (20)"),
@@ -91,18 +95,25 @@ skip = Derivation(
             system((sp.log(V / V_E), -(gamma - gamma_E) / LD)),
             note="eq. (24), second line",
         ),
+        Step("velocity", Solve(V), system((V, V_E * sp.exp(-(gamma - gamma_E) / LD)))),
         Step(
             "velocity-law",
-            Solve(V),
+            Divide(V_E),
             system((V / V_E, sp.exp(-(gamma - gamma_E) / LD))),
             note="eq. (24), third line",
         ),
         Step(
-            "chain-rule",
-            Given("chain rule"),
-            system((d(gamma) / d(t), d(gamma) / d(p) * d(p) / d(h) * d(h) / d(t))),
-            note="eq. (25)",
+            "lowest-point-condition",
+            Given("at the lowest point of a skip the altitude is stationary"),
+            system((d(h) / d(t), 0)),
         ),
+        Step(
+            "level-flight",
+            Substitute({d(h): 0}, "dh/dt = 0 at the lowest point", on=2),
+            system((0, V * sp.sin(gamma))),
+            source="skip",
+        ),
+        Step("level", Solve(gamma), system((gamma, 0)), note="4b, 4c: gamma = 0 there"),
         Step("hydrostatic", Given("hydrostatic equilibrium"), system((d(p) / d(h), -rho * g))),
         Step(
             "pressure-rate",
@@ -152,11 +163,23 @@ skip = Derivation(
             note="eq. (28)",
         ),
         Step(
+            "ideal-gas",
+            Given("ideal gas at constant temperature: p = rho R T = rho g/beta, beta = g/(R T)"),
+            system((p, g * rho / beta), (p_E, g * rho_E / beta)),
+        ),
+        Step(
+            "pressure-difference",
+            SubtractEquations(0, 1),
+            system((p - p_E, g / beta * (rho - rho_E))),
+            note="4a, the text before (29)",
+        ),
+        Step(
             "density",
             Substitute({p: g * rho / beta, p_E: g * rho_E / beta}, ISOTHERMAL.statement),
             system(
                 (sp.cos(gamma) - sp.cos(gamma_E), C_L * S_ref / (2 * W) * g / beta * (rho - rho_E))
             ),
+            source="angle-integral",
         ),
         Step(
             "angle-law",
@@ -165,61 +188,25 @@ skip = Derivation(
             note="eq. (29)",
         ),
         Step(
-            "lowest-point",
-            Substitute({gamma: 0}, "dh/dt = V sin(gamma) = 0 at the lowest point"),
-            system((1 - sp.cos(gamma_E), g / (2 * beta) * rho / ((W / S_ref) / C_L))),
-            note="eq. (32)",
+            "exit",
+            Neglect({rho: 0}, AT_EXIT),
+            system((sp.cos(gamma) - sp.cos(gamma_E), 0)),
+            note="4b: the exit of the atmosphere",
         ),
         Step(
-            "pull-up-named",
-            Substitute({rho: rho_p}, "rho_p is the density at the lowest point"),
-            system((1 - sp.cos(gamma_E), g / (2 * beta) * rho_p / ((W / S_ref) / C_L))),
-        ),
-        Step(
-            "pull-up-solved",
-            Solve(rho_p),
-            system((rho_p, (1 - sp.cos(gamma_E)) * 2 * beta / g * (W / S_ref) / C_L)),
-        ),
-        Step(
-            "pull-up-density",
-            Substitute(
-                {sp.cos(gamma_E): 1 - 2 * sp.sin(gamma_E / 2) ** 2},
-                "1 - cos(gamma_E) = 2 sin^2(gamma_E/2)",
-            ),
-            system((rho_p, sp.sin(gamma_E / 2) ** 2 * 4 * beta / g * (W / S_ref) / C_L)),
-            note="eq. (33): 2 sin^2(gamma_E/2) 2beta/g (W/S)/C_L "
-            "= sin^2(gamma_E/2) 4beta/g (W/S)/C_L",
-        ),
-        Step(
-            "exponential-atmosphere",
-            Given("isothermal exponential atmosphere, beta = 1/H"),
-            system(
-                (rho, rho_0 * sp.exp(-beta * h)),
-                (beta, 1 / H),
-            ),
-            note="eq. (34)",
-        ),
-        Step(
-            "scale-height",
-            Substitute({beta: 1 / H}, "beta = 1/H", on=0),
-            system((rho, rho_0 * sp.exp(-h / H))),
-            note="eq. (34), second form",
-        ),
-        Step(
-            "at-pull-up",
-            Substitute({rho: rho_p, h: h_p}, "at the lowest point"),
-            system((rho_p, rho_0 * sp.exp(-h_p / H))),
-        ),
-        Step(
-            "pull-up-altitude",
-            Solve(h_p),
-            system((h_p, -H * sp.log(rho_p / rho_0))),
-            note="eq. (35)",
+            "exit-angle",
+            Root(gamma, -gamma_E, "the root other than the entry angle itself"),
+            system((gamma, -gamma_E)),
         ),
         Step(
             "horizontal-velocity",
             Given("kinematics: the horizontal velocity is V cos(gamma)"),
             system((V_h, V * sp.cos(gamma))),
+        ),
+        Step(
+            "horizontal-at-exit",
+            Substitute({V: V_F1, gamma: gamma_F1}, "at the exit of skip 1"),
+            system((V_h, V_F1 * sp.cos(gamma_F1))),
         ),
     ),
 )
@@ -249,20 +236,7 @@ FORMULAS = {
         "m/s",
         "skipping/horizontal-velocity",
     ),
-    "pull_up_density": Formula.from_step("pull_up_density", skip, "pull-up-density", "kg/m^3"),
-    "pull_up_altitude": Formula.from_step("pull_up_altitude", skip, "pull-up-altitude", "m"),
 }
-
-
-def _pull_up_density_free_of_entry_velocity() -> ClaimResult:
-    density = skip.step("pull-up-density").result[0].rhs
-    derivative = sp.simplify(sp.diff(density, V_E))
-    free = V_E not in density.free_symbols
-    return ClaimResult(
-        derivative == 0 and free,
-        f"$\\rho_p = {sp.latex(density)}$, "
-        f"$\\partial \\rho_p/\\partial V_E = {sp.latex(derivative)}$",
-    )
 
 
 def _exit_angle_is_minus_entry_angle() -> ClaimResult:
@@ -285,12 +259,6 @@ def _exit_angle_is_minus_entry_angle() -> ClaimResult:
 
 
 CLAIMS = {
-    "pull_up_density_independent_of_entry_velocity": Claim(
-        "pull_up_density_independent_of_entry_velocity",
-        "the density at the lowest point of a skip does not depend on the entry velocity",
-        (NO_WEIGHT, CONSTANT_CL, ISOTHERMAL, EMPTY_TOP),
-        _pull_up_density_free_of_entry_velocity,
-    ),
     "exit_angle_is_minus_entry_angle": Claim(
         "exit_angle_is_minus_entry_angle",
         "the vehicle leaves the atmosphere (rho ~ 0) at the flight-path angle -gamma_E",

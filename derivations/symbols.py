@@ -56,8 +56,10 @@ _POSITIVE = [
     "V_h",
     "B",
     "V_F1",
+    "V_E2",
+    "V_F2",
 ]
-_REAL = ["gamma", "gamma_E", "gamma_F"]
+_REAL = ["gamma", "gamma_E", "gamma_F", "gamma_F1", "gamma_E2", "gamma_F2"]
 
 SYMBOLS: dict[str, sp.Symbol] = {name: sp.Symbol(name, positive=True) for name in _POSITIVE}
 SYMBOLS.update({name: sp.Symbol(name, real=True) for name in _REAL})

@@ -28,7 +28,7 @@ def test_schema(result) -> None:  # type: ignore[no-untyped-def]
     ids = [c["id"] for c in data["checks"]]
     assert len(ids) == len(set(ids))
     for check in data["checks"]:
-        assert check["kind"] in ("equation", "step", "answer", "claim")
+        assert check["kind"] in ("equation", "relation", "step", "answer", "claim")
         assert check["status"] in ("verified", "erratum", "input", "unchecked", "failed")
         if check["kind"] != "step":
             assert re.match(r"solutions/.+\.md:\d+$", check["where"])
@@ -63,3 +63,26 @@ def test_equation_errata(result, id: str) -> None:  # type: ignore[no-untyped-de
     data = result
     check = next(c for c in data["checks"] if c["id"] == id)
     assert check["status"] == "erratum" and check["corrected"]
+
+
+def test_no_verified_badge_beside_the_wrong_lift_to_drag_ratio(result) -> None:  # type: ignore[no-untyped-def]
+    # 1.922 is the document's erratum: wherever it is written, the check is not verified.
+    quoting = [c for c in result["checks"] if "1.922" in f"{c['latex']} {c['claimed_text']}"]
+    assert quoting and all(c["status"] != "verified" for c in quoting), [
+        (c["id"], c["status"]) for c in quoting
+    ]
+
+
+def test_the_correction_of_12_holds_the_recomputed_ratio(result) -> None:  # type: ignore[no-untyped-def]
+    check = next(c for c in result["checks"] if c["id"] == "equation-12-1-2")
+    assert check["status"] == "erratum" and check["corrected"].endswith("= 1.841")
+    assert "1.922 → 1.841" in check["changes"]
+
+
+def test_every_inline_relation_has_a_verdict(result, registry) -> None:  # type: ignore[no-untyped-def]
+    from reentry_exams.document import read_document
+
+    exam = read_document(EXAM, registry)
+    written = [r for b in exam.blocks for r in getattr(b, "relations", ())]
+    checked = {(c["where"], c["line"]) for c in result["checks"] if c["kind"] == "relation"}
+    assert len(written) >= 30 and len(checked) == len(written)

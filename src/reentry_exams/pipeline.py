@@ -20,7 +20,7 @@ from .checks.cache import CheckCache
 from .checks.plan import Checked, plan
 from .derive.registry import Registry, load_registry
 from .document import read_document
-from .document.model import Exam
+from .document.exam import Exam
 from .output.folder import write_build
 from .output.verification import verification_json
 from .render.pages import render_index

@@ -12,10 +12,10 @@ from ..conftest import ROOT
 #: A document with checks of every kind, so that every kind of task runs on the pool.
 BODY = (
     "```{equation} (1)\n:1: gliding/eom[0]\nm\\frac{dV}{dt} = -D - mg\\sin(\\gamma)\n```\n\n"
-    "The skip's lowest point: $V = 6157m/s$.\n\n"
+    "The skip's lowest point: $V = 6157m/s${=@v-low}.\n\n"
     "```{number} 6157m/s\n:id: v-low\n:formula: skipping.velocity\n"
     ":with: V_E=V_E, gamma=0 rad, gamma_E=gamma_E_rad, LD=LD\n```\n\n"
-    "```{claim} 1a\n:answer: False\n:test: ballistic.ballistic_flight_path_constant\n"
+    "```{claim} 1a\n:answer: False\n:test: ballistic.flight_path_angle_changes\n"
     "(dgamma/dt = 0)\n```\n"
 )
 
@@ -32,6 +32,6 @@ def test_several_processes_give_the_bytes_of_one(write_doc, tmp_path: Path) -> N
     assert parallel == serial
     checks = json.loads(serial)["checks"]
     # Every kind came back, and the steps of each derivation the document uses, only those.
-    assert {c["kind"] for c in checks} == {"equation", "answer", "claim", "step"}
+    assert {c["kind"] for c in checks} == {"equation", "relation", "answer", "claim", "step"}
     used = {c["ref"].split("/")[0] for c in checks if c["kind"] == "step"}
     assert used == {"gliding", "skipping", "ballistic"}

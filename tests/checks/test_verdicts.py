@@ -39,7 +39,8 @@ def test_verdicts(case: Case, write_doc, registry) -> None:  # type: ignore[no-u
 def test_the_interval_of_a_verified_number_is_recorded(write_doc, registry) -> None:  # type: ignore[no-untyped-def]
     case = next(c for c in CASES if c.title.startswith("a right number"))
     exam = read_document(write_doc(case.input), registry)
-    (check,) = [c for _, block in check_exam(exam, registry, ROOT) for c in block]
+    checks = [c for _, block in check_exam(exam, registry, ROOT) for c in block]
+    (check,) = [c for c in checks if c.kind == "answer"]
     assert check.claimed_interval == (6156.5, 6157.5)
     assert check.computed_range is not None
     assert check.computed_range[0] < 6156.5 < 6157.5 < check.computed_range[1]

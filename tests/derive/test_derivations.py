@@ -12,7 +12,8 @@ from functools import cache
 import pytest
 import sympy as sp
 
-from reentry_exams.derive import Given
+from reentry_exams.derive import Derivation, Divide, Given, Multiply, Step, system
+from reentry_exams.derive import differential as d
 from reentry_exams.derive.equivalence import equivalent
 from reentry_exams.derive.operations import Equations
 from reentry_exams.derive.registry import load_registry
@@ -68,3 +69,32 @@ def test_check_step_reports_the_line_that_differs() -> None:
 def test_claims_compute(name: str) -> None:
     result = REGISTRY.claims[name].test()
     assert isinstance(result.holds, bool) and result.detail
+
+
+def _one_step(operation: object, result: sp.Eq) -> Derivation:
+    m, D = sp.symbols("m D", positive=True)
+    dV, dt = sp.symbols("dV dt", real=True, nonzero=True)
+    start = Step("start", Given("Newton"), system((m * dV / dt, -D)))
+    return Derivation("test", "test", (), (start, Step("next", operation, result)))  # type: ignore[arg-type]
+
+
+def test_an_operation_is_applied_exactly_not_up_to_a_factor() -> None:
+    m, D = sp.symbols("m D", positive=True)
+    dV, dt = sp.symbols("dV dt", real=True, nonzero=True)
+    right = system((dV / dt, -D / m))
+    assert _one_step(Divide(m), right).check_step(1, 20).holds
+    # Dividing by 42 gives another equation with the same solutions: still not this step.
+    assert not _one_step(Divide(42), right).check_step(1, 20).holds
+    assert not _one_step(Multiply(2), right).check_step(1, 20).holds
+
+
+def test_a_given_step_that_states_an_identity_is_refused() -> None:
+    V, s, t = sp.symbols("V s t", positive=True)
+    chain = Derivation(
+        "chain",
+        "chain",
+        (),
+        (Step("chain", Given("chain rule"), system((d(V) / d(t), d(V) / d(s) * d(s) / d(t)))),),
+    )
+    outcome = chain.check_step(0, 20)
+    assert not outcome.holds and outcome.identity and outcome.line == 1

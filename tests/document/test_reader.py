@@ -23,6 +23,20 @@ def _error(write_doc, registry, body: str) -> DocumentError:  # type: ignore[no-
 
 
 @pytest.mark.parametrize("case", CASES, ids=str)
+def test_verify_and_build_refuse_the_same_documents(
+    case: Case, write_doc, tmp_path: Path, capsys
+) -> None:  # type: ignore[no-untyped-def]
+    path = write_doc(case.input)
+    for command in ("verify", "build"):
+        build = tmp_path / command
+        code = main([command, "--quiet", "--root", str(ROOT), "--build-dir", str(build), str(path)])
+        error = capsys.readouterr().err
+        assert code == 2, f"{command} exit {code}: {error}"
+        assert error.startswith(f"reentry-exams: {path}:") and "Traceback" not in error
+        assert not build.exists(), f"{command} wrote into the build folder"
+
+
+@pytest.mark.parametrize("case", CASES, ids=str)
 def test_malformed(case: Case, write_doc, registry) -> None:  # type: ignore[no-untyped-def]
     path = write_doc(case.input)
     with pytest.raises(DocumentError) as caught:

@@ -93,6 +93,14 @@ GOOD_PAIRS = [
     (r"p = 101325 Pa", [(p, sp.Integer(101325))]),
     (r"p = 101.325 kPa", [(p, sp.Integer(101325))]),
     (r"V = 4549\text{ m/s}", [(V, sp.Integer(4549))]),
+    # A number and a unit name that is also a symbol: the unit when they are the whole side.
+    (r"h_p=35392m", [(h_p, sp.Integer(35392))]),
+    (r"\rho_p = \frac{W}{2W}", [(rho_p, sp.Rational(1, 2))]),
+    # A number over a number is one fraction, as a reader takes 1/2 cos x.
+    (
+        r"\sin (\gamma_E/2)^2 = 1/2 - 1/2 \cos (\gamma_E)",
+        [(sp.sin(gamma_E / 2) ** 2, sp.Rational(1, 2) - sp.cos(gamma_E) / 2)],
+    ),
 ]
 
 #: Lines the reader must refuse: what the bare parser would silently misread or drop.

@@ -30,7 +30,9 @@ def _vnu(files: list[Path], *options: str) -> list[dict[str, Any]]:
         pytest.skip("java is not installed: cannot run the W3C Nu HTML Checker")
     jar = _vnu_jar()
     result = subprocess.run(
-        [java, "-jar", str(jar), *options, "--exit-zero-always", "--format", "json"]
+        # A short run: the quick compiler and the serial collector halve its CPU time.
+        [java, "-XX:TieredStopAtLevel=1", "-XX:+UseSerialGC", "-jar", str(jar), *options]
+        + ["--exit-zero-always", "--format", "json"]
         + [str(f) for f in files],
         capture_output=True,
         text=True,

@@ -13,7 +13,8 @@ from reentry_exams.checks.bindings import plot_values
 from reentry_exams.derive import Plot
 from reentry_exams.derive.registry import Registry
 from reentry_exams.document import read_document
-from reentry_exams.document.model import Exam, FigureBlock
+from reentry_exams.document.exam import Exam
+from reentry_exams.document.model import FigureBlock
 from reentry_exams.report.figures import render
 
 from ..conftest import EXAM

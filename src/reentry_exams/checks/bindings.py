@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import mpmath
 from mpmath import iv
 
-from ..document.model import Exam
+from ..document.exam import Exam
 from ..quantities.evaluate import to_interval, to_point
 from ..quantities.numbers import Number
 from ..quantities.units import parse_unit

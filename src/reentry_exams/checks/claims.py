@@ -1,4 +1,8 @@
-"""Claims: a true/false reason or a limit the text argues, tested by a derivation's computation."""
+"""Claims: a true/false answer, or a statement the text argues, tested by a computation.
+
+A claim's test says whether its statement holds. A true/false answer is right when it
+says what the test found; a statement argued without an answer is right when it holds.
+"""
 
 from __future__ import annotations
 
@@ -13,7 +17,7 @@ __all__ = ("check_claim",)
 
 
 def check_claim(checker: Checker, block: ClaimBlock) -> Check:
-    def verdict(status: Status, detail: wording.Text) -> Check:
+    def verdict(status: Status, detail: wording.Text, corrected: str | None = None) -> Check:
         return Check(
             id=f"claim-{slug(block.part)}",
             kind="claim",
@@ -23,6 +27,7 @@ def check_claim(checker: Checker, block: ClaimBlock) -> Check:
             latex=block.reason,
             status=status,
             detail=detail,
+            corrected=corrected,
         )
 
     if block.unchecked is not None:
@@ -32,11 +37,15 @@ def check_claim(checker: Checker, block: ClaimBlock) -> Check:
         result = within(checker.limit, claim.test)
     except CheckTimeout as timeout:
         return verdict(Status.FAILED, wording.claim_timed_out(claim, timeout))
-    detail = wording.claim_outcome(claim, result)
-    if result.holds and block.erratum:
+    except (ValueError, TypeError, ArithmeticError) as error:
+        return verdict(Status.FAILED, wording.claim_fails(claim, error))
+    detail = wording.claim_outcome(claim, result, block.answer or None)
+    right = result.holds == (block.answer == "True") if block.answer else result.holds
+    if right and block.erratum:
         return verdict(Status.FAILED, wording.claim_erratum_but_holds(detail))
-    if result.holds:
+    if right:
         return verdict(Status.VERIFIED, detail)
+    corrected = str(result.holds) if block.answer else None
     if block.erratum:
-        return verdict(Status.ERRATUM, wording.claim_erratum(block.erratum, detail))
-    return verdict(Status.FAILED, detail)
+        return verdict(Status.ERRATUM, wording.claim_erratum(block.erratum, detail), corrected)
+    return verdict(Status.FAILED, detail, corrected)

@@ -6,7 +6,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..derive.registry import Registry
-from ..document.model import Exam
+from ..document.exam import Exam
 from .verdict import Check
 
 __all__ = ("Checker",)

@@ -1,29 +1,60 @@
-"""Equation lines: each ``=`` of a line against what its binding says, and recorded errata."""
+"""Equation lines, display or inline: each ``=`` against what its binding says, and errata."""
 
 from __future__ import annotations
 
+from collections import Counter
 from typing import Any
 
 import sympy as sp
 
 from ..derive.timelimit import within
-from ..document.model import EquationBlock, EquationLine, slug
+from ..document.model import ClaimBlock, EquationBlock, EquationLine, Prose, slug
 from ..errors import CheckTimeout, ReadingError
+from ..latex.difference import changes, pair_text, same_changes, shown
 from ..latex.reading import Reading, read_equation
 from ..latex.text import Text
 from . import wording
 from .context import Checker
-from .relations import pair_holds
+from .relations import Outcome, pair_holds
 from .verdict import Check, Status
 
-__all__ = ("check_equation",)
+__all__ = ("check_equation", "check_relations")
 
 
 def check_equation(checker: Checker, block: EquationBlock) -> list[Check]:
     """The checks of every line of ``block``, one per ``=`` of each line."""
-    return [
-        c for n, line in enumerate(block.lines, 1) for c in _check_line(checker, block, n, line)
-    ]
+    checks = []
+    for number, line in enumerate(block.lines, 1):
+        common: dict[str, Any] = dict(
+            kind="equation",
+            ref=block.label,
+            where=line.location.where(checker.root),
+            block=block.anchor,
+            line=number,
+            latex=line.latex,
+        )
+        checks += _check_line(checker, f"equation-{slug(block.label)}-{number}", line, common)
+    return checks
+
+
+def check_relations(checker: Checker, block: Prose | ClaimBlock) -> list[Check]:
+    """The checks of every inline relation of ``block``'s prose, one per ``=``."""
+    checks = []
+    on_line: Counter[int] = Counter()
+    for number, relation in enumerate(block.relations, 1):
+        on_line[relation.location.line] += 1
+        common: dict[str, Any] = dict(
+            kind="relation",
+            ref=relation.ref,
+            where=relation.location.where(checker.root),
+            block=block.anchor,
+            line=number,
+            latex=relation.latex,
+        )
+        line = EquationLine(relation.latex, relation.location, relation.bindings)
+        base = f"relation-{relation.location.line}-{on_line[relation.location.line]}"
+        checks += _check_line(checker, base, line, common)
+    return checks
 
 
 def _read(checker: Checker, latex: str) -> tuple[Reading | None, str | None]:
@@ -34,19 +65,23 @@ def _read(checker: Checker, latex: str) -> tuple[Reading | None, str | None]:
 
 
 def _check_line(
-    checker: Checker, block: EquationBlock, number: int, line: EquationLine
+    checker: Checker, base: str, line: EquationLine, common: dict[str, Any]
 ) -> list[Check]:
-    base = f"equation-{slug(block.label)}-{number}"
-    common: dict[str, Any] = dict(
-        kind="equation",
-        ref=block.label,
-        where=line.location.where(checker.root),
-        block=block.anchor,
-        line=number,
-        latex=line.latex,
-    )
     reading, error = _read(checker, line.latex)
     pairs = reading.pairs() if reading else []
+    if len(line.bindings) == 1 and line.bindings[0].startswith("unchecked"):  # the whole line
+        reason = line.bindings[0].removeprefix("unchecked").strip()
+        shown = None if len(pairs) != 1 else f"{sp.latex(pairs[0][0])} = {sp.latex(pairs[0][1])}"
+        return [
+            Check(
+                id=f"{base}-1",
+                pair=1,
+                status=Status.UNCHECKED,
+                parsed=shown,
+                detail=wording.unchecked(reason),
+                **common,
+            )
+        ]
     if reading and len(pairs) != len(line.bindings):
         return [
             Check(
@@ -68,18 +103,36 @@ def _check_line(
 
 
 def _verdict(
-    checker: Checker, reading: Reading | None, index: int, binding: str, error: str | None
-) -> tuple[bool, Text]:
+    checker: Checker,
+    reading: Reading | None,
+    index: int,
+    binding: str,
+    error: str | None,
+    correction: bool = False,
+) -> Outcome:
     if error is not None or reading is None or index >= len(reading.pairs()):
-        return False, (error or wording.unreadable(),)
+        return Outcome(False, (error or wording.unreadable(),))
     if reading.undeclared:
-        return False, wording.undeclared(reading.undeclared)
+        return Outcome(False, wording.undeclared(reading.undeclared))
     if reading.dimension_error:
-        return False, wording.inconsistent(reading.dimension_error)
+        return Outcome(False, wording.inconsistent(reading.dimension_error))
     try:
-        return pair_holds(checker, reading, index, binding)
+        return pair_holds(checker, reading, index, binding, correction)
     except CheckTimeout as timeout:
-        return False, wording.equivalence_timed_out(timeout)
+        return Outcome(False, wording.equivalence_timed_out(timeout))
+
+
+def _with_number(checker: Checker, outcome: Outcome) -> tuple[Status, Text, str | None]:
+    """The verdict of an equation that holds as written, and rests on the number it quotes."""
+    number = checker.numbers.get(outcome.quotes or "")
+    if not outcome.holds:
+        return Status.FAILED, outcome.detail, None
+    if number is None or number.status is Status.VERIFIED:
+        return Status.VERIFIED, outcome.detail, None
+    if number.status is Status.ERRATUM:
+        detail = wording.number_is_erratum(outcome.detail, number.claimed_text, number.id)
+        return Status.ERRATUM, detail, number.corrected
+    return Status.FAILED, wording.number_fails(outcome.detail, number.claimed_text, number.id), None
 
 
 def _check_pair(
@@ -94,37 +147,31 @@ def _check_pair(
     if binding.startswith("unchecked"):
         reason = binding.removeprefix("unchecked").strip()
         return Check(status=Status.UNCHECKED, detail=wording.unchecked(reason), **common)
-    holds, detail = _verdict(checker, reading, index, binding, error)
-    number = checker.numbers.get(binding[1:]) if binding.startswith("@") else None
+    status, detail, corrected = _with_number(
+        checker, _verdict(checker, reading, index, binding, error)
+    )
     correction = line.corrections.get(index)
     if correction is None:
-        if holds and number is not None and number.status is Status.ERRATUM:
-            return Check(
-                status=Status.ERRATUM,
-                corrected=number.corrected,
-                detail=wording.number_is_erratum(detail, number.claimed_text, number.id),
-                **common,
-            )
-        status = Status.VERIFIED if holds else Status.FAILED
-        return Check(status=status, detail=detail, **common)
-    if holds:
+        return Check(status=status, detail=detail, corrected=corrected, **common)
+    if status is Status.VERIFIED:
         return Check(
             status=Status.FAILED, detail=wording.equation_erratum_but_verifies(detail), **common
         )
     fixed, fixed_error = _read(checker, correction)
     if fixed is not None and len(fixed.pairs()) != 1:
         fixed, fixed_error = None, wording.correction_not_one_equation()
-    fixed_holds, fixed_detail = _verdict(checker, fixed, 0, binding, fixed_error)
-    if not fixed_holds:
+    verdict = _verdict(checker, fixed, 0, binding, fixed_error, correction=True)
+    found = changes(pair_text(line.latex, index), correction)
+    own = dict(common, corrected=correction, changes=shown(found))
+    if not verdict.holds:
         return Check(
-            status=Status.FAILED,
-            corrected=correction,
-            detail=wording.correction_fails(detail, fixed_detail),
-            **common,
+            status=Status.FAILED, detail=wording.correction_fails(detail, verdict.detail), **own
         )
+    declared = line.changes.get(index, "")
+    if not same_changes(declared, found):
+        return Check(status=Status.FAILED, detail=wording.stale(declared, shown(found)), **own)
     return Check(
         status=Status.ERRATUM,
-        corrected=correction,
-        detail=wording.equation_erratum(line.errata[index], detail, fixed_detail),
-        **common,
+        detail=wording.equation_erratum(line.errata[index], detail, verdict.detail),
+        **own,
     )

@@ -12,22 +12,27 @@ from typing import Any
 
 from ..derive.registry import Registry
 from ..derive.timelimit import DEFAULT_LIMIT
-from ..document.model import Exam, NumberBlock
+from ..document.exam import Exam
+from ..document.model import NumberBlock
 from .claims import check_claim
 from .context import Checker
-from .equations import check_equation
+from .equations import check_equation, check_relations
 from .numbers import check_number
 from .verdict import Check
 
 __all__ = ("PARTS", "check_exam")
 
 #: How an exam's checks split into parts that can run in parallel, by kind of block.
-PARTS: dict[str, tuple[str, ...]] = {"equations": ("equation", "number"), "claims": ("claim",)}
+PARTS: dict[str, tuple[str, ...]] = {
+    "equations": ("equation", "number", "prose"),
+    "claims": ("claim",),
+}
 
 _CHECKERS: dict[str, Callable[[Checker, Any], list[Check]]] = {
     "equation": check_equation,
     "number": lambda checker, block: [checker.numbers[block.id]],
-    "claim": lambda checker, block: [check_claim(checker, block)],
+    "prose": check_relations,
+    "claim": lambda checker, block: [check_claim(checker, block), *check_relations(checker, block)],
 }
 
 

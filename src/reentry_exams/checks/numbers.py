@@ -90,11 +90,16 @@ def _check_repeat(checker: Checker, block: NumberBlock, common: dict[str, Any]) 
         and same_dimension(earlier.unit.dimension, block.unit.dimension)
         and earlier.unit.factor == block.unit.factor
     )
-    earlier_check = checker.numbers.get(earlier.id)
-    status = earlier_check.status if earlier_check else None
+    if not same:
+        return Check(status=Status.FAILED, detail=wording.repeat_differs(earlier), **common)
+    # A repeat is as right or as wrong as what it repeats: it takes that verdict whole.
+    repeated = checker.numbers[earlier.id]
     return Check(
-        status=Status.VERIFIED if same else Status.FAILED,
-        detail=wording.repeats(earlier, status),
+        status=repeated.status,
+        corrected=repeated.corrected,
+        computed=repeated.computed,
+        computed_range=repeated.computed_range,
+        detail=wording.repeats(earlier, repeated.status),
         **common,
     )
 

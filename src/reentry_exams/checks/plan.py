@@ -15,7 +15,7 @@ from pathlib import Path
 
 from ..derive.derivation import Derivation
 from ..derive.registry import Registry
-from ..document.model import Exam
+from ..document.exam import Exam
 from .cache import CheckCache
 from .exam import PARTS, check_exam
 from .steps import check_derivation

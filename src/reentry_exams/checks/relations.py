@@ -4,26 +4,48 @@ substitution of a quoted number's values into its formula."""
 from __future__ import annotations
 
 import re
+from dataclasses import dataclass
 
 import sympy as sp
 
 from ..derive.equivalence import equivalent, vanishes
 from ..derive.timelimit import within
+from ..document.model import NumberBlock
+from ..latex.normalise import Quantity
 from ..latex.reading import Reading
 from ..latex.text import Text
+from ..quantities.evaluate import evaluate_interval, to_interval
+from ..quantities.numbers import meets
 from . import wording
 from .bindings import value_of
 from .context import Checker
 
-__all__ = ("pair_holds",)
+__all__ = ("Outcome", "pair_holds")
 
 _STEP = re.compile(r"^(?P<derivation>[\w-]+)/(?P<step>[\w-]+)(?:\[(?P<line>\d+)\])?$")
 
 
-def pair_holds(checker: Checker, reading: Reading, index: int, binding: str) -> tuple[bool, Text]:
-    """Whether equation ``index`` of the line holds, as ``binding`` says to check it."""
+@dataclass(frozen=True)
+class Outcome:
+    """Whether one equation holds, why, and which quoted number's verdict it also rests on."""
+
+    holds: bool
+    detail: Text
+    quotes: str | None = None
+    """The id of the number whose quoted result the equation writes (an ``@id`` binding):
+    the equation holds only while that number verifies."""
+
+
+def pair_holds(
+    checker: Checker, reading: Reading, index: int, binding: str, correction: bool = False
+) -> Outcome:
+    """Whether equation ``index`` of the line holds, as ``binding`` says to check it.
+
+    In a ``correction`` no written number is taken for recomputed: a result it writes
+    must meet the recomputation by the interval rule, like any quoted number.
+    """
     if binding.startswith("@"):
-        return _substitution_holds(checker, reading, index, binding[1:])
+        return _substitution_holds(checker, reading, index, binding[1:], correction)
     pair = reading.pairs()[index]
     if binding == "identity":
         return _identity_holds(checker, pair)
@@ -36,55 +58,74 @@ def pair_holds(checker: Checker, reading: Reading, index: int, binding: str) -> 
     mine = (pair[0].subs(definitions), pair[1].subs(definitions))
     goal = (target.lhs.subs(definitions), target.rhs.subs(definitions))
     holds = equivalent(mine, goal, checker.limit, derivation.positive)
-    return holds, wording.equivalent_to(binding, target, holds)
+    return Outcome(holds, wording.equivalent_to(binding, target, holds))
 
 
-def _identity_holds(checker: Checker, pair: tuple[sp.Expr, sp.Expr]) -> tuple[bool, Text]:
+def _identity_holds(checker: Checker, pair: tuple[sp.Expr, sp.Expr]) -> Outcome:
     registry = checker.registry
     difference = (pair[0] - pair[1]).subs(registry.all_definitions).doit()
     if vanishes(difference, checker.limit, registry.all_positive):
-        return True, wording.identity(True)
+        return Outcome(True, wording.identity(True))
     residual = within(checker.limit, lambda: sp.simplify(difference))
-    return False, wording.identity(False, residual)
+    return Outcome(False, wording.identity(False, residual))
+
+
+def _is_result(quantity: Quantity, block: NumberBlock) -> bool:
+    """Whether a number written in a line is the one the ``{number}`` directive quotes."""
+    return quantity.number.text.lstrip("+") == block.number.text.lstrip(
+        "+"
+    ) and quantity.unit.factor in (block.unit.factor, 1)
 
 
 def _substitution_holds(
-    checker: Checker, reading: Reading, index: int, id: str
-) -> tuple[bool, Text]:
-    """A line that substitutes numbers: with the formula's inputs and result in place, it holds.
+    checker: Checker, reading: Reading, index: int, id: str, correction: bool
+) -> Outcome:
+    """A line that substitutes numbers: with the formula's inputs in place, it holds.
 
-    The quoted number and the formula's result symbol become the recomputed
-    value, the formula's arguments their values; every other number stays
-    as written. What remains must be an identity.
+    The formula's arguments take their values as written, a side that is one symbol
+    (``V_{F,1} = ...``) names the result, and every other number stays as written.
+    The number the directive quotes stands for the recomputed value, and the equation
+    then rests on that number's own verdict. In a correction, a side that is one
+    written number is the corrected result: it stands for the recomputed value only if
+    its interval meets the recomputation's range.
     """
     block = checker.exam.number(id)
     if block is None or block.formula is None:
         raise KeyError(f"@{id}")
     formula = checker.registry.formulas[block.formula]
     by_name = {str(s): s for s in formula.arguments}
-    points = {by_name[n]: value_of(checker.exam, bound).point for n, bound in block.arguments}
-    value = formula.expression.subs({s: sp.Float(points[s], 40) for s in points})
-    mapping: dict[sp.Expr, sp.Expr] = {s: sp.Float(points[s], 40) for s in points}
-    mapping[formula.result] = value
-    held = {
-        symbol: value if str(symbol).split(" ")[0] == block.number.text else number
-        for symbol, number in reading.numbers.items()
-    }
-    definitions = checker.registry.all_definitions
+    values = {by_name[n]: value_of(checker.exam, bound) for n, bound in block.arguments}
+    points = {s: sp.Float(v.point, 40) for s, v in values.items()}
+    value = formula.expression.subs(points)
+    mapping: dict[sp.Expr, sp.Expr] = {**points, formula.result: value}
     pair = reading.held_pairs()[index]
-    # A side that is one symbol names the result: V_{F,1} = 8000 exp(...).
-    sides = [
-        value
-        if side.is_Symbol and side not in held
-        else side.xreplace(held).subs(definitions).subs(mapping)
-        for side in pair
-    ]
+    quoted = {s for s, q in reading.numbers.items() if not correction and _is_result(q, block)}
+    held = {s: value if s in quoted else q.si for s, q in reading.numbers.items()}
+    definitions = checker.registry.all_definitions
+    sides, results = [], []
+    for side in pair:
+        if side.is_Symbol and side not in held:  # names the result: V_{F,1} = 8000 exp(...)
+            sides.append(value)
+        elif correction and side in reading.numbers:  # the corrected result, by its interval
+            results.append(reading.numbers[side])
+            sides.append(value)
+        else:
+            sides.append(side.xreplace(held).subs(definitions).subs(mapping))
+    quotes = id if quoted & set().union(*(side.free_symbols for side in pair)) else None
+    span = None
+    if results:
+        ranges = {s: v.interval for s, v in values.items()}
+        span = within(checker.limit, lambda: evaluate_interval(formula.expression, ranges))
+        for result in results:
+            written = result.number.interval() * to_interval(result.unit.factor)
+            if not meets(written, span):
+                return Outcome(False, wording.result_misses(block, result, written, span))
     difference = (sides[0] - sides[1]).doit()
     size = abs(complex(difference.evalf(30))) if not difference.free_symbols else None
     holds = (
         size is not None and size < 1e-20 * max(1.0, abs(complex(value.evalf(30))))
     ) or vanishes(difference, checker.limit, checker.registry.all_positive)
     if holds:
-        return True, wording.substitution(block, None)
+        return Outcome(True, wording.substitution(block, None, correction, results, span), quotes)
     difference = within(checker.limit, lambda: sp.simplify(difference))
-    return False, wording.substitution(block, difference)
+    return Outcome(False, wording.substitution(block, difference, correction), quotes)

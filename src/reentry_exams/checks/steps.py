@@ -20,9 +20,11 @@ __all__ = ("check_derivation",)
 
 def _detail(derivation: Derivation, index: int, limit: float) -> tuple[bool, Text]:
     step = derivation.steps[index]
-    if isinstance(step.operation, Given):
-        return True, wording.step_given(step.operation.source)
     outcome = within(limit, partial(derivation.check_step, index, limit))
+    if outcome.identity and outcome.line is not None:
+        return False, wording.given_identity(outcome.line, step.result[outcome.line - 1])
+    if outcome.holds and isinstance(step.operation, Given):
+        return True, wording.step_given(step.operation.source)
     if outcome.holds:
         return True, wording.step_holds(step.operation)
     if outcome.line is None:

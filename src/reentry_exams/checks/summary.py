@@ -11,6 +11,7 @@ __all__ = ("counts", "summary")
 
 _KINDS = {
     "equation": "equations",
+    "relation": "relations in the text",
     "answer": "numbers",
     "claim": "claims (true/false answers and the limits argued)",
     "step": "derivation steps",

@@ -47,12 +47,15 @@ class Check:
     block: str | None = None
     """The anchor of the document block it checks (None for a derivation step)."""
     line: int | None = None
-    """Index (1-based) of the line within a multi-line equation."""
+    """Index (1-based) of the line within a multi-line equation, or of an inline relation
+    among the relations of its block of prose."""
     pair: int | None = None
     """Index (1-based) of the equation within a chain ``a = b = c`` on one line."""
     latex: str | None = None
     parsed: str | None = None
     corrected: str | None = None
+    changes: str | None = None
+    """For an equation erratum: what differs between the line and its correction."""
     claimed: float | None = None
     claimed_text: str | None = None
     claimed_interval: tuple[float, float] | None = None

@@ -6,12 +6,16 @@ Each function returns a :data:`~..latex.text.Text`: plain strings with the math 
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import mpmath
 import sympy as sp
 
 from ..derive.library import Claim, ClaimResult, Formula
 from ..derive.operations import Equations, Operation
-from ..document.model import Input, NumberBlock
+from ..document.exam import Input
+from ..document.model import NumberBlock
+from ..latex.normalise import Quantity
 from ..latex.text import Math, Text, authored, text
 
 __all__ = ("Text",)
@@ -59,6 +63,10 @@ def input_provenance(inp: Input) -> Text:
 def repeats(earlier: NumberBlock, status: str | None) -> Text:
     note = f" (that number is {status})" if status else ""
     return (f"repeats {earlier.quoted} of {earlier.ref}{note}",)
+
+
+def repeat_differs(earlier: NumberBlock) -> Text:
+    return (f"claims to repeat {earlier.quoted} of {earlier.ref}, but writes another number",)
 
 
 def formula_gives(formula: Formula, quoted: Unit) -> Text:
@@ -122,7 +130,22 @@ def equivalent_to(binding: str, target: sp.Eq, holds: bool) -> Text:
     return text(f"{head} {binding}: ", Math(sp.latex(target)))
 
 
-def substitution(block: NumberBlock, difference: sp.Expr | None) -> Text:
+def substitution(
+    block: NumberBlock,
+    difference: sp.Expr | None,
+    correction: bool = False,
+    results: Sequence[Quantity] = (),
+    span: object = None,
+) -> Text:
+    if correction:
+        head = f"the corrected substitution of {block.formula}"
+        if difference is not None:
+            return text(head + " differs by ", Math(sp.latex(sp.N(difference, 6))))
+        shown = ", ".join(r.number.text for r in results)
+        meets = (
+            f", and {shown} meets its recomputation {_interval(span, block.unit)}" if shown else ""
+        )
+        return (head + " holds" + meets,)
     head = f"the substitution of {block.formula} at the values of {block.quoted}"
     if difference is None:
         return (head + " as written",)
@@ -131,6 +154,25 @@ def substitution(block: NumberBlock, difference: sp.Expr | None) -> Text:
 
 def number_is_erratum(detail: Text, claimed: str | None, check_id: str) -> Text:
     return text(detail, f"; but the number {claimed} is an erratum: see {check_id}")
+
+
+def number_fails(detail: Text, claimed: str | None, check_id: str) -> Text:
+    return text(detail, f"; but the number {claimed} it quotes fails: see {check_id}")
+
+
+def _interval(si: object, unit: Unit) -> str:
+    """An SI interval, in ``unit``."""
+    scale = float(unit.factor)
+    ends = (float(si.a) / scale, float(si.b) / scale)  # type: ignore[attr-defined]
+    low, high = (mpmath.nstr(mpmath.mpf(end), 8) for end in ends)
+    return f"[{low}, {high}]" + (f" {unit.text}" if unit.text not in ("", "1") else "")
+
+
+def result_misses(block: NumberBlock, result: Quantity, written: object, span: object) -> Text:
+    return (
+        f"the corrected result {result.number.text} stands for {_interval(written, block.unit)}, "
+        f"which misses the recomputation of {block.formula}, {_interval(span, block.unit)}",
+    )
 
 
 def equation_erratum_but_verifies(detail: Text) -> Text:
@@ -145,6 +187,13 @@ def correction_fails(detail: Text, fixed: Text) -> Text:
     return text(detail, "; and the recorded correction does not verify either: ", fixed)
 
 
+def stale(declared: str, found: str) -> Text:
+    return (
+        f"the erratum is stale: it names the changes {declared}, but the line now differs "
+        f"from its correction in {found}",
+    )
+
+
 def equation_erratum(why: str, detail: Text, fixed: Text) -> Text:
     return text(f"{why} As written: ", detail, ". Corrected: ", fixed)
 
@@ -156,11 +205,19 @@ def claim_timed_out(claim: Claim, timeout: object) -> Text:
     return (f"{claim.name} {timeout}",)
 
 
-def claim_outcome(claim: Claim, result: ClaimResult) -> Text:
+def claim_fails(claim: Claim, error: object) -> Text:
+    return (f"the computation of {claim.name} fails: {error}",)
+
+
+def claim_outcome(claim: Claim, result: ClaimResult, answer: str | None) -> Text:
     assumptions = "; ".join(f"{a.name}: {a.statement}" for a in claim.assumptions)
     verdict = "holds" if result.holds else "does not hold"
+    said = ""
+    if answer is not None:
+        right = result.holds == (answer == "True")
+        said = f" The document answers {answer}, which is {'right' if right else 'wrong'}."
     return text(
-        f"{claim.statement}: {verdict}. ",
+        f"{claim.statement}: {verdict}.{said} ",
         authored(result.detail),
         f" Assumptions: {assumptions}.",
     )
@@ -175,6 +232,13 @@ def claim_erratum(why: str, detail: Text) -> Text:
 
 
 # -- derivation steps -------------------------------------------------------------------------
+
+
+def given_identity(line: int, stated: sp.Eq) -> Text:
+    return text(
+        f"line {line} of the given step is an identity, which says nothing: ",
+        Math(sp.latex(stated)),
+    )
 
 
 def step_given(source: str) -> Text:

@@ -11,22 +11,21 @@ is the engine's own.
 from __future__ import annotations
 
 from ..latex.symbols import differential
+from .calculus import ChangeVariable, Differentiate, Integrate, Limit, Separate
 from .derivation import Derivation, Step, system
 from .library import Claim, ClaimResult, Formula
 from .operations import (
     Assumption,
-    ChangeVariable,
     Divide,
     DivideEquations,
     Given,
-    Integrate,
-    Limit,
     Multiply,
     Neglect,
     Operation,
-    Separate,
+    Root,
     Solve,
     Substitute,
+    SubtractEquations,
 )
 from .plots import Plot, PlotFunction
 
@@ -36,6 +35,7 @@ __all__ = (
     "Claim",
     "ClaimResult",
     "Derivation",
+    "Differentiate",
     "Divide",
     "DivideEquations",
     "Formula",
@@ -47,10 +47,12 @@ __all__ = (
     "Operation",
     "Plot",
     "PlotFunction",
+    "Root",
     "Separate",
     "Solve",
     "Step",
     "Substitute",
+    "SubtractEquations",
     "differential",
     "system",
 )

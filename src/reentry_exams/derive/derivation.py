@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from .equivalence import equivalent
+from .equivalence import identical, residual, vanishes
 from .operations import Assumption, Equations, Given, Operation, equation
 
 __all__ = ("Derivation", "Step", "StepOutcome", "system")
@@ -42,6 +42,8 @@ class StepOutcome:
     """What the operation gives (empty for a given step)."""
     line: int | None = None
     """The first (1-based) line whose result differs from the step's, if any."""
+    identity: bool = False
+    """Whether that line states an identity (which a given step may not: it says nothing)."""
 
 
 @dataclass(frozen=True)
@@ -70,15 +72,19 @@ class Derivation:
         return self.steps[index - 1].result
 
     def check_step(self, index: int, limit: float) -> StepOutcome:
-        """Apply step ``index``'s operation and compare with its stated result."""
+        """Apply step ``index``'s operation and compare with its stated result, exactly (sides
+        swapped at most); a given step is checked only for saying something."""
         step = self.steps[index]
         if isinstance(step.operation, Given):
+            for number, stated in enumerate(step.result, 1):
+                if vanishes(residual(stated), limit, self.positive):
+                    return StepOutcome(False, (), number, identity=True)
             return StepOutcome(True)
         produced = step.operation.apply(self.input_of(index))
         if len(produced) != len(step.result):
             return StepOutcome(False, produced)
         for number, (got, stated) in enumerate(zip(produced, step.result, strict=True), 1):
-            if not equivalent(got, stated, limit, self.positive):
+            if not identical(got, stated, limit, self.positive):
                 return StepOutcome(False, produced, number)
         return StepOutcome(True, produced)
 

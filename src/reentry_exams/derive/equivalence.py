@@ -19,7 +19,7 @@ from .refutation import refuted
 from .samples import DIGITS, sample_point
 from .timelimit import DEFAULT_LIMIT, within
 
-__all__ = ("Positive", "equivalent", "residual", "vanishes")
+__all__ = ("Positive", "equivalent", "identical", "residual", "vanishes")
 
 
 def carry_out(expr: sp.Expr) -> sp.Expr:
@@ -137,5 +137,26 @@ def equivalent(
             return False
         ratio = sp.simplify(_split_logs(sp.expand_log(first / second), positive))
         return _never_zero(ratio)
+
+    return within(limit, compute)
+
+
+def identical(
+    a: sp.Eq | tuple[sp.Expr, sp.Expr],
+    b: sp.Eq | tuple[sp.Expr, sp.Expr],
+    limit: float = DEFAULT_LIMIT,
+    positive: Positive = (),
+) -> bool:
+    """Whether equation ``a`` is equation ``b`` itself, its sides perhaps swapped.
+
+    Stricter than :func:`equivalent`: the factor between the residuals must be 1 or -1,
+    so that a step that divides by 42 is not the step that divides by ``m``.
+    """
+
+    def compute() -> bool:
+        first, second = residual(a), residual(b)
+        return vanishes(first - second, limit, positive) or vanishes(
+            first + second, limit, positive
+        )
 
     return within(limit, compute)

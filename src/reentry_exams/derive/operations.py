@@ -1,4 +1,5 @@
-"""The closed set of operations a derivation step may name.
+"""The closed set of operations a derivation step may name: the algebra (calculus is in
+:mod:`.calculus`).
 
 Each operation is applied by the engine itself to the previous result; its
 :meth:`Operation.describe` says, for the report, what it did.
@@ -10,23 +11,20 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ..latex.symbols import differential
 from ..latex.text import Math, Text, text
 
 __all__ = (
     "Assumption",
-    "ChangeVariable",
     "Divide",
     "DivideEquations",
     "Equations",
     "Given",
-    "Integrate",
-    "Limit",
     "Multiply",
     "Neglect",
     "Operation",
-    "Separate",
+    "Root",
     "Solve",
+    "SubtractEquations",
     "Substitute",
     "equation",
 )
@@ -166,113 +164,19 @@ class DivideEquations(Operation):
 
 
 @dataclass(frozen=True)
-class Separate(Operation):
-    """Separate variables: ``dX/dY = f(X) g(Y)`` becomes ``dX / f(X) = g(Y) dY``."""
+class SubtractEquations(Operation):
+    """Subtract one equation from another, side by side."""
 
-    dependent: sp.Symbol
-    independent: sp.Symbol
-    on: int | None = None
-    name = "separate variables"
+    first: int
+    second: int
+    name = "subtract equations"
 
-    def apply_one(self, eq: sp.Eq) -> sp.Eq:
-        dx, dy = differential(self.dependent), differential(self.independent)
-        rate = sp.Symbol("rate")
-        solved = sp.solve(equation(eq.lhs, eq.rhs).subs(dx, rate * dy), rate)
-        if len(solved) != 1:
-            raise ValueError(f"cannot isolate d{self.dependent}/d{self.independent}")
-        parts = sp.separatevars(solved[0], symbols=[self.dependent, self.independent], dict=True)
-        if not parts:
-            raise ValueError(f"{solved[0]} does not separate")
-        in_x = parts[self.dependent]
-        in_y = parts["coeff"] * parts[self.independent]
-        return equation(dx / in_x, in_y * dy)
+    def apply(self, previous: Equations) -> Equations:
+        top, bottom = previous[self.first], previous[self.second]
+        return (equation(top.lhs - bottom.lhs, top.rhs - bottom.rhs),)
 
     def describe(self) -> Text:
-        return text(
-            "separate ",
-            Math(sp.latex(self.dependent)),
-            " and ",
-            Math(sp.latex(self.independent)),
-        )
-
-
-@dataclass(frozen=True)
-class Integrate(Operation):
-    """Integrate ``f(X) dX = g(Y) dY`` from ``(X, a, b)`` and ``(Y, c, d)``."""
-
-    left: tuple[sp.Symbol, sp.Expr, sp.Expr]
-    right: tuple[sp.Symbol, sp.Expr, sp.Expr]
-    on: int | None = None
-    name = "integrate"
-
-    def apply_one(self, eq: sp.Eq) -> sp.Eq:
-        sides = []
-        for side, (variable, low, high) in ((eq.lhs, self.left), (eq.rhs, self.right)):
-            d = differential(variable)
-            integrand = side / d
-            if integrand.has(d) or (integrand.free_symbols & _differentials(integrand)):
-                raise ValueError(f"{side} is not a multiple of d{variable}")
-            dummy = sp.Dummy(variable.name, **variable.assumptions0)
-            body = integrand.subs(variable, dummy)
-            # manualintegrate keeps log(1 - x) real where risch gives log(x - 1).
-            value = sp.integrate(body, (dummy, low, high), manual=True)
-            if value.has(sp.Integral):
-                value = sp.integrate(body, (dummy, low, high))
-            sides.append(value)
-        return equation(sp.simplify(sides[0]), sp.simplify(sides[1]))
-
-    def describe(self) -> Text:
-        (x, a, b), (y, c, d) = self.left, self.right
-        return text(
-            *("integrate ", Math(sp.latex(x)), " from ", Math(sp.latex(a))),
-            *(" to ", Math(sp.latex(b)), " and ", Math(sp.latex(y))),
-            *(" from ", Math(sp.latex(c)), " to ", Math(sp.latex(d))),
-        )
-
-
-def _differentials(expr: sp.Expr) -> set[sp.Symbol]:
-    return {s for s in expr.free_symbols if s.name.startswith("d")}
-
-
-@dataclass(frozen=True)
-class ChangeVariable(Operation):
-    """Write ``old`` as a function of ``new``; ``d(old)`` follows by differentiation."""
-
-    old: sp.Symbol
-    new: sp.Symbol
-    old_in_new: sp.Expr
-    on: int | None = None
-    name = "change of variable"
-
-    def apply_one(self, eq: sp.Eq) -> sp.Eq:
-        d_old = sp.diff(self.old_in_new, self.new) * differential(self.new)
-        mapping = {differential(self.old): d_old, self.old: self.old_in_new}
-        lhs, rhs = (sp.simplify(side.subs(mapping)) for side in (eq.lhs, eq.rhs))
-        return equation(lhs, rhs)
-
-    def describe(self) -> Text:
-        latex = f"{sp.latex(self.old)} = {sp.latex(self.old_in_new)}"
-        return text("change of variable ", Math(latex))
-
-
-@dataclass(frozen=True)
-class Limit(Operation):
-    """Take the limit of both sides as ``symbol`` goes to ``value``."""
-
-    symbol: sp.Symbol
-    value: sp.Expr
-    direction: str = "+"
-    on: int | None = None
-    name = "take a limit"
-
-    def apply_one(self, eq: sp.Eq) -> sp.Eq:
-        return equation(
-            sp.limit(eq.lhs, self.symbol, self.value, self.direction),
-            sp.limit(eq.rhs, self.symbol, self.value, self.direction),
-        )
-
-    def describe(self) -> Text:
-        return text("limit ", Math(f"{sp.latex(self.symbol)} \\to {sp.latex(self.value)}"))
+        return (f"subtract equation {self.second + 1} from equation {self.first + 1}",)
 
 
 @dataclass(frozen=True)
@@ -292,3 +196,28 @@ class Solve(Operation):
 
     def describe(self) -> Text:
         return text("solve for ", Math(sp.latex(self.symbol)))
+
+
+@dataclass(frozen=True)
+class Root(Operation):
+    """Take ``symbol = value``, a root of the equation: checked by substituting it back.
+
+    For a root that :class:`Solve` cannot name simply, such as ``gamma = -gamma_E`` of
+    ``cos(gamma) = cos(gamma_E)`` (``acos(cos(gamma_E))`` to SymPy).
+    """
+
+    symbol: sp.Symbol
+    value: sp.Expr
+    because: str
+    on: int | None = None
+    name = "take a root"
+
+    def apply_one(self, eq: sp.Eq) -> sp.Eq:
+        left = sp.simplify((eq.lhs - eq.rhs).subs(self.symbol, self.value))
+        if left != 0:
+            raise ValueError(f"{self.symbol} = {self.value} is not a root: it leaves {left}")
+        return equation(self.symbol, self.value)
+
+    def describe(self) -> Text:
+        latex = f"{sp.latex(self.symbol)} = {sp.latex(self.value)}"
+        return text("the root ", Math(latex), f" ({self.because})")

@@ -13,8 +13,8 @@ from ..errors import DocumentError
 from ..latex.symbols import SymbolTable
 from .bibliography import check_citations
 from .context import Context
+from .exam import Exam
 from .math import check_math
-from .model import Exam
 from .quoted import unaccounted_numbers
 from .reader import read_blocks
 from .references import check_references, derivations_used

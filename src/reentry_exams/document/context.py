@@ -9,7 +9,8 @@ from pathlib import Path
 from ..derive.registry import Registry
 from ..errors import DocumentError
 from ..latex.symbols import SymbolEntry
-from .model import Block, Input, Location
+from .exam import Input
+from .model import Block, Location
 
 __all__ = ("Context",)
 

@@ -7,7 +7,7 @@ import re
 from ..quantities.numbers import Number
 from ..quantities.units import Unit, parse_unit
 
-__all__ = ("bindings", "dotted", "name", "quantity", "text", "unit")
+__all__ = ("answer", "bindings", "dotted", "name", "quantity", "text", "unit")
 
 #: Ids and citation keys end up in anchors, file names and TeX labels: a safe alphabet only.
 _NAME = re.compile(r"[A-Za-z0-9][\w.-]*")
@@ -45,6 +45,14 @@ def quantity(value: str) -> tuple[Number, Unit]:
     if match is None:
         raise ValueError(f"expected a number with its unit, got {value!r}")
     return Number(match["number"]), parse_unit(match["unit"] or "1")
+
+
+def answer(value: str) -> str:
+    """A true/false answer: ``True`` or ``False``."""
+    for written in ("True", "False"):
+        if value.strip().lower() == written.lower():
+            return written
+    raise ValueError(f"{value!r}: a true/false answer is True or False")
 
 
 def bindings(value: str) -> tuple[tuple[str, str], ...]:

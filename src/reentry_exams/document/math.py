@@ -23,8 +23,8 @@ def _math(block: Block) -> Iterator[tuple[str, int, str]]:
     for latex, line in block.displayed():
         yield latex, line, latex
     for text, inline in block.markdown():
-        for latex, offset in math_of(text, inline):
-            yield latex, block.location.line + offset, f"${latex}$"
+        for span in math_of(text, inline):
+            yield span.latex, block.location.line + span.line, f"${span.latex}$"
 
 
 def check_math(context: Context) -> None:

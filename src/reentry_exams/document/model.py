@@ -9,10 +9,8 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import ClassVar, TypeVar
 
-from ..latex.symbols import SymbolTable
 from ..quantities.numbers import Number
 from ..quantities.units import Unit
 from .location import Location, slug
@@ -22,14 +20,13 @@ __all__ = (
     "ClaimBlock",
     "EquationBlock",
     "EquationLine",
-    "Exam",
     "FigureBlock",
     "Heading",
-    "Input",
     "Location",
     "MissingBlock",
     "NumberBlock",
     "Prose",
+    "Relation",
     "of_kind",
     "slug",
 )
@@ -86,12 +83,27 @@ class Heading(_Writes):
 
 
 @dataclass(frozen=True, slots=True)
+class Relation:
+    """An equation written inline, ``$x = y${=binding}``: checked like a display line."""
+
+    latex: str
+    bindings: tuple[str, ...]
+    """What each ``=`` is checked against; empty when the document gives no binding."""
+    location: Location
+    ref: str
+    """The part it stands in, e.g. ``2b``."""
+    display: bool = False
+    """Written as display math (``$$...$$``) in prose, where no binding can follow it."""
+
+
+@dataclass(frozen=True, slots=True)
 class Prose(_Writes):
     """Markdown prose (paragraphs, lists) exactly as written."""
 
     kind: ClassVar[str] = "prose"
     text: str
     location: Location
+    relations: tuple[Relation, ...] = ()
 
     @property
     def anchor(self) -> str:
@@ -117,6 +129,8 @@ class EquationLine:
     """Corrected LaTeX of a pair (0-based pair index), recorded by the document."""
     errata: dict[int, str] = field(default_factory=dict)
     """The document's explanation of each recorded correction."""
+    changes: dict[int, str] = field(default_factory=dict)
+    """What each erratum changes, as the document names it (``V_e → V_c``)."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -184,6 +198,7 @@ class ClaimBlock(_Writes):
     unchecked: str | None
     erratum: str | None
     location: Location
+    relations: tuple[Relation, ...] = ()
 
     @property
     def anchor(self) -> str:
@@ -257,43 +272,3 @@ B = TypeVar("B", Heading, Prose, EquationBlock, NumberBlock, ClaimBlock, Missing
 def of_kind(blocks: Iterable[Block], kind: type[B]) -> list[B]:
     """The blocks of one kind, in document order."""
     return [block for block in blocks if isinstance(block, kind)]
-
-
-@dataclass(frozen=True, slots=True)
-class Input:
-    """A value a check starts from: exam data, a rounding of the solution, or an assumed constant.
-
-    Exam data is exact; a rounding carries its interval; an assumed constant its provenance.
-    """
-
-    name: str
-    number: Number
-    unit: Unit
-    kind: str
-    """``exact``, ``rounded`` or ``assumed``."""
-    rounds: tuple[Number, Unit] | None
-    """For ``rounded``: the exact value it stands for."""
-    provenance: str
-    location: Location
-
-
-@dataclass(frozen=True, slots=True)
-class Exam:
-    """One solution document, read whole, every name in it resolved."""
-
-    id: str
-    path: Path
-    metadata: dict[str, str]
-    symbols: SymbolTable
-    inputs: tuple[Input, ...]
-    blocks: tuple[Block, ...]
-    derivations: tuple[str, ...] = ()
-    """The derivations its checks rest on, in the order the document first uses them."""
-    bibliography: Path | None = None
-    """Its ``.bib`` file, when it has one."""
-
-    def input(self, name: str) -> Input | None:
-        return next((i for i in self.inputs if i.name == name), None)
-
-    def number(self, id: str) -> NumberBlock | None:
-        return next((b for b in of_kind(self.blocks, NumberBlock) if b.id == id), None)

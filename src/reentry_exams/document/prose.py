@@ -1,39 +1,95 @@
 """The math of a document's Markdown: every ``$...$`` of its prose, with its line.
 
 Prose is read with markdown-it-py and its dollarmath plugin, the same way the
-renderers read it, so that the math found here is exactly the math they set.
+renderers read it, so that the math found here is exactly the math they set. An
+inline relation carries its binding right after the math, ``$x = y${=identity}``:
+a token of its own (``relation_binding``) that the renderers show as its verdict.
 """
 
 from __future__ import annotations
 
 from collections.abc import Iterator
+from dataclasses import dataclass
+from typing import Any
 
 from markdown_it import MarkdownIt
 from mdit_py_plugins.dollarmath import dollarmath_plugin
 
-__all__ = ("markdown", "math_of")
+from ..latex.tokens import split_chain
+from .location import Location
+from .model import Relation
+
+__all__ = ("Span", "markdown", "math_of", "relations")
+
+_MATH = ("math_inline", "math_single", "math_block")
+BINDING = "relation_binding"
+
+
+def _binding(state: Any, silent: bool) -> bool:
+    """``{=...}`` right after an inline math span: the binding of that relation."""
+    if not state.src.startswith("{=", state.pos) or state.pending:
+        return False
+    if not state.tokens or state.tokens[-1].type != "math_inline":
+        return False
+    end = state.src.find("}", state.pos + 2)
+    if end < 0:
+        return False
+    if not silent:
+        token = state.push(BINDING, "", 0)
+        token.content = state.src[state.pos + 2 : end].strip()
+    state.pos = end + 1
+    return True
 
 
 def markdown() -> MarkdownIt:
-    """The one Markdown reading of prose: CommonMark, no raw HTML, ``$math$`` as tokens."""
-    return MarkdownIt("commonmark", {"html": False}).use(
+    """The one Markdown reading of prose: CommonMark, no raw HTML, ``$math$`` as tokens, and
+    the bindings of inline relations."""
+    md = MarkdownIt("commonmark", {"html": False}).use(
         dollarmath_plugin, allow_space=True, allow_digits=True
     )
+    md.inline.ruler.after("math_inline", BINDING, _binding)
+    return md
 
 
 _MARKDOWN = markdown()
-_MATH = ("math_inline", "math_single", "math_block")
 
 
-def math_of(text: str, inline: bool = False) -> Iterator[tuple[str, int]]:
-    """(TeX, line offset within ``text``) of each math span of Markdown ``text``."""
+@dataclass(frozen=True, slots=True)
+class Span:
+    """One math span of some prose."""
+
+    latex: str
+    line: int
+    """Its line offset within the prose."""
+    binding: str | None
+    """The text of the ``{=...}`` after it, if any."""
+    display: bool = False
+
+
+def math_of(text: str, inline: bool = False) -> Iterator[Span]:
+    """Each math span of Markdown ``text``, with its line offset and binding."""
     tokens = _MARKDOWN.parseInline(text) if inline else _MARKDOWN.parse(text)
     for token in tokens:
         line = token.map[0] if token.map else 0
         if token.type in _MATH:
-            yield token.content, line
+            yield Span(token.content, line, None, token.type == "math_block")
         # Within a paragraph, each line break moves the math that follows one line down.
-        for child in token.children or []:
+        children = token.children or []
+        for index, child in enumerate(children):
             if child.type in _MATH:
-                yield child.content, line
+                after = children[index + 1] if index + 1 < len(children) else None
+                bound = after.content if after is not None and after.type == BINDING else None
+                yield Span(child.content, line, bound)
             line += child.type in ("softbreak", "hardbreak")
+
+
+def relations(text: str, at: Location, ref: str) -> tuple[Relation, ...]:
+    """The inline relations of Markdown ``text`` written from ``at`` on: every math span with
+    an ``=`` outside braces, and every span with a binding after it."""
+    found = []
+    for span in math_of(text):
+        if len(split_chain(span.latex)) > 1 or span.binding is not None:
+            bindings = tuple(b.strip() for b in span.binding.split("|")) if span.binding else ()
+            where = Location(at.path, at.line + span.line)
+            found.append(Relation(span.latex, bindings, where, ref, span.display))
+    return tuple(found)

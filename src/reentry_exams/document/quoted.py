@@ -17,10 +17,12 @@ from .model import Block, Heading, NumberBlock
 
 __all__ = ("block_lines", "unaccounted_numbers")
 
-_NUMBER = re.compile(r"(?<![\w.\\{])[+-]?\d+(?:\.\d+)?(?![\w.]*\})")
+_NUMBER = re.compile(r"(?<![\w.\\])[+-]?\d+(?:\.\d+)?")
 _LABEL = re.compile(r"\(\d+(?:\.\d+)?(?:\[\d+\])?\)")
 _LIST_MARKER = re.compile(r"^\s*\d+[.)]\s", re.MULTILINE)
 _URL = re.compile(r"\S+://\S+")
+#: The binding of an inline relation, ``{=gliding/eom[0]}``: names, not numbers.
+_BINDING = re.compile(r"\{=[^}]*\}")
 #: The heading id whose prose is the reference list.
 REFERENCES = "references"
 
@@ -54,7 +56,7 @@ def unaccounted_numbers(blocks: Sequence[Block]) -> Iterator[tuple[str, int]]:
                 break
             named.append(_digits(following.number.text))
         for text, line in block_lines(block):
-            cleaned = _blank(_URL, _blank(_LIST_MARKER, _blank(_LABEL, text)))
+            cleaned = _blank(_BINDING, _blank(_URL, _blank(_LIST_MARKER, _blank(_LABEL, text))))
             for match in _NUMBER.finditer(cleaned):
                 digits = _digits(match.group())
                 if len(digits) > 1 and digits not in named:

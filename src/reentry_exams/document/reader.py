@@ -15,6 +15,7 @@ from .context import Context
 from .directives import DIRECTIVES
 from .model import Heading, Prose
 from .options import Directive, parse_options
+from .prose import relations
 
 __all__ = ("read_blocks",)
 
@@ -63,4 +64,5 @@ def read_blocks(context: Context) -> None:
             _heading(context, token, tokens[index + 1], start + 1)
         elif token.type.endswith("_open") or token.type in _PROSE:
             text = "\n".join(context.lines[start:end])
-            context.blocks.append(Prose(text, context.at(start + 1)))
+            at = context.at(start + 1)
+            context.blocks.append(Prose(text, at, relations(text, at, context.part)))

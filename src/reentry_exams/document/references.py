@@ -13,8 +13,9 @@ import re
 from collections.abc import Iterator
 
 from ..derive.registry import Registry
+from ..latex.tokens import split_chain
 from .context import Context
-from .model import Block, ClaimBlock, EquationBlock, FigureBlock, NumberBlock, of_kind
+from .model import Block, ClaimBlock, EquationBlock, FigureBlock, NumberBlock, Prose, of_kind
 
 __all__ = ("check_references", "derivations_used")
 
@@ -117,21 +118,47 @@ def _step_problem(registry: Registry, binding: str) -> str | None:
     return None
 
 
+def _bound(context: Context) -> Iterator[tuple[tuple[str, ...], int]]:
+    """(bindings, line) of every display line and every inline relation."""
+    for block in context.blocks:
+        for line in block.lines if isinstance(block, EquationBlock) else ():
+            yield line.bindings, line.location.line
+        for relation in block.relations if isinstance(block, Prose | ClaimBlock) else ():
+            if relation.display:
+                raise context.error(
+                    relation.location.line,
+                    f"the display math $${relation.latex}$$ is a relation: write it as an "
+                    "{equation} directive, which says what it is checked against",
+                )
+            if len(split_chain(relation.latex)) < 2:
+                raise context.error(
+                    relation.location.line,
+                    f"a binding follows ${relation.latex}$, which has no '=' to check",
+                )
+            if not relation.bindings:
+                raise context.error(
+                    relation.location.line,
+                    f"the relation ${relation.latex}$ needs what it is checked against, right "
+                    "after it: ${=identity}, ${=derivation/step[line]}, ${=@number-id} or "
+                    "${=unchecked <reason>}",
+                )
+            yield relation.bindings, relation.location.line
+
+
 def _check_bindings(context: Context) -> None:
     formulas = {b.id for b in of_kind(context.blocks, NumberBlock) if b.formula}
-    for block in of_kind(context.blocks, EquationBlock):
-        for line in block.lines:
-            for binding in line.bindings:
-                if binding.startswith("unchecked") or binding == "identity":
-                    continue
-                if not binding.startswith("@"):
-                    problem = _step_problem(context.registry, binding)
-                elif binding[1:] not in formulas:
-                    problem = f"{binding}: no number with a :formula: has this id"
-                else:
-                    problem = None
-                if problem is not None:
-                    raise context.error(line.location.line, problem)
+    for bindings, line in _bound(context):
+        for binding in bindings:
+            if binding.startswith("unchecked") or binding == "identity":
+                continue
+            if not binding.startswith("@"):
+                problem = _step_problem(context.registry, binding)
+            elif binding[1:] not in formulas:
+                problem = f"{binding}: no number with a :formula: has this id"
+            else:
+                problem = None
+            if problem is not None:
+                raise context.error(line, problem)
 
 
 def _check_claims(context: Context) -> None:
@@ -176,12 +203,13 @@ def check_references(context: Context) -> None:
 
 def _uses(block: Block, registry: Registry) -> Iterator[str]:
     """The derivations one block's checks rest on."""
-    if isinstance(block, EquationBlock):
-        bindings = (b for line in block.lines for b in line.bindings)
+    if isinstance(block, EquationBlock | Prose | ClaimBlock):
+        lines = block.lines if isinstance(block, EquationBlock) else block.relations
+        bindings = (b for line in lines for b in line.bindings)
         yield from (b.split("/")[0] for b in bindings if _STEP.match(b))
-    elif isinstance(block, NumberBlock) and block.formula in registry.formulas:
+    if isinstance(block, NumberBlock) and block.formula in registry.formulas:
         yield registry.formulas[block.formula].derivation
-    elif isinstance(block, ClaimBlock) and block.test is not None:
+    if isinstance(block, ClaimBlock) and block.test is not None:
         yield from registry.owners.get(block.test, ())
 
 

@@ -24,6 +24,8 @@ __all__ = ("Normaliser", "Placeholders", "Quantity")
 
 _SPACING = re.compile(r"\\[,;!: ]|\\quad|\\qquad")
 _TAG = re.compile(r"\\tag\s*\{[^{}]*\}")
+#: A number over a number, ``1/2``: one fraction, as a reader takes ``1/2 \cos x``.
+_NUMBER_FRACTION = re.compile(r"(?<![\w.}^_])(\d+(?:\.\d+)?)\s*/\s*(\d+(?:\.\d+)?)(?![\w.])")
 Tokens = list[tuple[str, int]]
 
 
@@ -47,7 +49,7 @@ class Placeholders:
     dimensions: dict[str, object] = field(default_factory=dict)
     raw_variables: dict[str, sp.Symbol] = field(default_factory=dict)
     quantities: list[Quantity] = field(default_factory=list)
-    numbers: dict[sp.Symbol, sp.Expr] = field(default_factory=dict)
+    numbers: dict[sp.Symbol, Quantity] = field(default_factory=dict)
 
     def add(self, value: sp.Expr, dimension: object) -> str:
         name = "ZQ" + "".join(next(_names(len(self.values))))
@@ -138,8 +140,13 @@ class Normaliser:
     def _number(self, latex: str, tokens: Tokens, index: int) -> tuple[str, int]:
         token, offset = tokens[index]
         number = Number(token)
+
+        def whole(end: int) -> bool:
+            before = latex[:offset].strip()
+            return before in ("", "-", "+") and not latex[end:].strip()
+
         found = unit_after_number(
-            latex, offset + len(token), lambda name: self.table.lookup(name) is not None
+            latex, offset + len(token), lambda name: self.table.lookup(name) is not None, whole
         )
         if found is None and "." not in token:
             return token, index + 1
@@ -155,7 +162,7 @@ class Normaliser:
                 end += 1
         # Held as a symbol, so that SymPy cannot fold -2 * 0.9408 into one number.
         held = sp.Symbol(f"{number.text} {unit.text}".strip())
-        self.holders.numbers[held] = quantity.si
+        self.holders.numbers[held] = quantity
         return self.holders.add(held, unit.dimension), end
 
     def _bracket(self, tokens: Tokens, index: int) -> tuple[str, int] | None:
@@ -209,6 +216,7 @@ class Normaliser:
 
     def normalise(self, latex: str) -> str:
         latex = _SPACING.sub(" ", _TAG.sub("", latex))
+        latex = _NUMBER_FRACTION.sub(r"\\frac{\1}{\2}", latex)
         tokens = latex_tokens(latex)
         out: list[str] = []
         index = 0

@@ -5,7 +5,9 @@ becomes ``S_{r*e*f}``, ``g(1-x)`` a function call, ``\\frac{dV}{dt}`` the deriva
 of a constant, ``\\pi`` a symbol, an evaluation bracket loses its limits. So the
 parser never sees a document's symbols. Before parsing, and only in this order:
 
-1. ``\\tag{...}`` and spacing commands (``\\,`` ``\\;`` ``\\!``) are stripped;
+1. ``\\tag{...}`` and spacing commands (``\\,`` ``\\;`` ``\\!``) are stripped, and a number
+   over a number (``1/2``) becomes one fraction: the parser alone reads ``1/2 \\cos x`` as
+   ``1/(2 cos x)``;
 2. a chain ``a = b = c`` is split into its sides, each read on its own;
 3. ``\\frac{dX}{dY}`` (or with ``\\partial``) of declared variables becomes dX/dY,
    ``d`` before a declared variable its differential dX, except the differential
@@ -14,8 +16,10 @@ parser never sees a document's symbols. Before parsing, and only in this order:
    one symbol, mapped back afterwards; an undeclared symbol is left alone, so it
    shows up in the reading under the parser's own name;
 5. a number followed by a unit (``6157m/s``, ``0.262rad``, ``15^o``, ``5000 N``; see
-   :mod:`..quantities.units`) becomes a quantity, a decimal number its exact rational,
-   ``\\pi`` and a lone ``e`` the constants;
+   :mod:`..quantities.units`) becomes a quantity (a unit name that is also a declared
+   symbol is the symbol, ``2W``, unless number and name are the whole side,
+   ``h_p = 35392m``), a decimal number its exact rational, ``\\pi`` and a lone ``e``
+   the constants;
 6. an evaluation bracket ``\\left[F\\right]_{a}^{b}`` becomes F(b) - F(a), F read
    on its own, in the one declared variable it holds.
 
@@ -55,12 +59,13 @@ class Reading:
     """Symbols the parser produced that the table does not declare (misreads show here)."""
     quantities: tuple[Quantity, ...]
     dimension_error: str | None = None
-    numbers: dict[sp.Symbol, sp.Expr] = field(default_factory=dict)
-    """Each decimal or quantity of the line, held as a symbol named by its text: its SI value."""
+    numbers: dict[sp.Symbol, Quantity] = field(default_factory=dict)
+    """Each decimal or quantity of the line, held as a symbol of its own, and what it is."""
 
     def pairs(self) -> list[tuple[sp.Expr, sp.Expr]]:
-        """The equations of the chain: (a, b), (b, c), ..., numbers in place."""
-        return [(a.xreplace(self.numbers), b.xreplace(self.numbers)) for a, b in self.held_pairs()]
+        """The equations of the chain: (a, b), (b, c), ..., numbers in place (SI values)."""
+        values = {symbol: quantity.si for symbol, quantity in self.numbers.items()}
+        return [(a.xreplace(values), b.xreplace(values)) for a, b in self.held_pairs()]
 
     def held_pairs(self) -> list[tuple[sp.Expr, sp.Expr]]:
         """The equations of the chain with each written number still a symbol of its own."""

@@ -108,12 +108,13 @@ def parse_unit(text: str) -> Unit:
 
 
 def unit_after_number(
-    latex: str, offset: int, is_symbol: Callable[[str], bool]
+    latex: str, offset: int, is_symbol: Callable[[str], bool], whole: Callable[[int], bool]
 ) -> tuple[str, int] | None:
     """The unit written at ``offset`` of an equation, right after a number, and where it ends.
 
-    A lone factor that names a declared symbol (``2 g``, ``2m``) is the symbol, not the
-    unit: write ``\\text{g}`` for grams.
+    A lone factor that names a declared symbol (``2 g``, ``2W``) is the symbol, not the
+    unit, unless the number and it are the whole side (``h_p = 35392m``): ``whole(end)``
+    says whether nothing but the number comes before ``offset`` and nothing after ``end``.
     """
     match = _AFTER_NUMBER.match(latex, offset)
     if match is None:
@@ -123,7 +124,7 @@ def unit_after_number(
     if match["text"]:
         return _plain(match["text"]), match.end()
     plain = match["plain"]
-    if "/" not in plain and is_symbol(re.sub(r"\^.*", "", plain)):
+    if "/" not in plain and is_symbol(re.sub(r"\^.*", "", plain)) and not whole(match.end()):
         return None
     return _plain(plain), match.end()
 

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 from pybtex.plugin import find_plugin
 
 from ..document.bibliography import read_bibliography
-from ..document.model import Exam
+from ..document.exam import Exam
 
 __all__ = ("Reference", "references")
 

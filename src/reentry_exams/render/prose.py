@@ -13,7 +13,8 @@ from typing import Any
 
 from markdown_it.token import Token
 
-from ..document.prose import markdown
+from ..checks.verdict import Check
+from ..document.prose import BINDING, markdown
 from ..errors import MathMLError
 from ..latex.mathml import to_mathml
 from ..latex.text import Text
@@ -46,16 +47,36 @@ def _math_rule(display: bool) -> Any:
     return render
 
 
+def _relation_checks(checks: Sequence[Check]) -> dict[int, list[Check]]:
+    """The checks of a block's inline relations, by the relation's place in the block."""
+    found: dict[int, list[Check]] = {}
+    for check in checks:
+        if check.kind == "relation" and check.line is not None:
+            found.setdefault(check.line, []).append(check)
+    return found
+
+
+def _binding_html(self: Any, tokens: Sequence[Token], idx: int, options: Any, env: Any) -> str:
+    """Where a relation's binding was written, its verdict: a badge per ``=``, linked."""
+    env["relation"] = env.get("relation", 0) + 1
+    return "".join(
+        f'<a class="badge mark {c.status}" href="#check-{c.id}">{c.status}</a>'
+        for c in env.get("relations", {}).get(env["relation"], ())
+    )
+
+
 _HTML = markdown()
 for _name, _display in (("math_inline", False), ("math_single", False), ("math_block", True)):
     _HTML.add_render_rule(_name, _math_rule(_display))
+_HTML.add_render_rule(BINDING, _binding_html)
 _LATEX = markdown()
 
 
-def prose_html(text: str, inline: bool = False) -> str:
-    """Markdown ``text`` as HTML, its math as MathML."""
+def prose_html(text: str, inline: bool = False, checks: Sequence[Check] = ()) -> str:
+    """Markdown ``text`` as HTML, its math as MathML, its relations' verdicts beside them."""
     tokens = _HTML.parseInline(text) if inline else _HTML.parse(text)
-    return str(_HTML.renderer.render(tokens, _HTML.options, {}))
+    env = {"relations": _relation_checks(checks)}
+    return str(_HTML.renderer.render(tokens, _HTML.options, env))
 
 
 def text_html(value: Text) -> str:
@@ -93,13 +114,15 @@ _INLINE_TEX = {
 }
 
 
-def prose_latex(text: str, inline: bool = False) -> str:
-    """Markdown ``text`` as LaTeX: text escaped, math verbatim."""
+def prose_latex(text: str, inline: bool = False, checks: Sequence[Check] = ()) -> str:
+    """Markdown ``text`` as LaTeX: text escaped, math verbatim, relations' verdicts beside."""
     tokens = _LATEX.parseInline(text) if inline else _LATEX.parse(text)
+    relations = _relation_checks(checks)
+    seen = [0]
     out = []
     for token in tokens:
         if token.type == "inline":
-            out.append(_inline_latex(token.children or []))
+            out.append(_inline_latex(token.children or [], relations, seen))
         elif token.type in _BLOCK_TEX:
             out.append(_BLOCK_TEX[token.type])
         elif token.type == "math_block":
@@ -115,10 +138,17 @@ def prose_latex(text: str, inline: bool = False) -> str:
     return "".join(out).strip() + ("" if inline else "\n")
 
 
-def _inline_latex(children: Sequence[Token]) -> str:
+def _inline_latex(
+    children: Sequence[Token], relations: dict[int, list[Check]], seen: list[int]
+) -> str:
+    """The inline tokens of one paragraph; ``seen`` counts the relations met so far."""
     out = []
     for child in children:
-        if child.type == "text":
+        if child.type == BINDING:
+            seen[0] += 1
+            statuses = ",".join(str(c.status) for c in relations.get(seen[0], ()))
+            out.append("\\relationverdict{" + statuses + "}")
+        elif child.type == "text":
             out.append(latex_escape(child.content))
         elif child.type == "code_inline":
             out.append("\\texttt{" + latex_escape(child.content) + "}")

@@ -15,7 +15,8 @@ from ..checks.summary import counts
 from ..checks.verdict import Check, Status
 from ..derive.derivation import Derivation
 from ..derive.registry import Registry
-from ..document.model import Block, EquationBlock, Exam, FigureBlock
+from ..document.exam import Exam
+from ..document.model import Block, EquationBlock, FigureBlock
 from .figures import Drawn
 from .model import DerivationView, Entry, LineView, Report, StepView
 

@@ -15,7 +15,8 @@ from dataclasses import dataclass
 from ..checks.bindings import plot_values
 from ..derive.plots import Plot, PlotFunction
 from ..derive.registry import Registry
-from ..document.model import Exam, FigureBlock
+from ..document.exam import Exam
+from ..document.model import FigureBlock
 from ..latex.text import Text, authored, plain
 
 __all__ = ("Drawn", "FigureTask", "draw", "figure_tasks", "render")

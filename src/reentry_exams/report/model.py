@@ -7,7 +7,8 @@ from dataclasses import dataclass
 
 from ..checks.summary import summary
 from ..checks.verdict import Check, Status
-from ..document.model import Block, EquationLine, Exam
+from ..document.exam import Exam
+from ..document.model import Block, EquationLine
 from ..latex.text import Text
 from .figures import Drawn
 

@@ -3,15 +3,17 @@
 from __future__ import annotations
 
 from ..context import Context
-from ..converters import dotted, text
+from ..converters import answer, dotted, text
 from ..model import ClaimBlock
 from ..options import Directive, Spec
+from ..prose import relations
 
 
 def read(directive: Directive, context: Context) -> None:
     if ("test" in directive.options) == ("unchecked" in directive.options):
         raise context.error(directive.line, "{claim} needs exactly one of :test: and :unchecked:")
     reason = "\n".join(line for line, _ in directive.body).strip()
+    first = next((row for line, row in directive.body if line.strip()), directive.line)
     context.blocks.append(
         ClaimBlock(
             directive.argument.strip(),
@@ -21,6 +23,7 @@ def read(directive: Directive, context: Context) -> None:
             directive.get("unchecked"),
             directive.get("erratum"),
             context.at(directive.line),
+            relations(reason, context.at(first), directive.argument.strip()),
         )
     )
 
@@ -28,5 +31,5 @@ def read(directive: Directive, context: Context) -> None:
 SPEC = Spec(
     "claim",
     read,
-    options={"answer": text, "test": dotted, "unchecked": text, "erratum": text},
+    options={"answer": answer, "test": dotted, "unchecked": text, "erratum": text},
 )

@@ -1,13 +1,16 @@
 """``{equation} (N)``: a numbered display equation, one LaTeX line per body line.
 
 ``:1:`` ... say what each line is checked against, one binding per ``=``, separated
-by ``|``; an erratum is ``:correct-L-P:`` with ``:erratum-L-P:`` (line L, pair P).
+by ``|``; an erratum is ``:correct-L-P:`` with ``:erratum-L-P:`` (line L, pair P) and
+``:changes-L-P:``, the changes it makes (``V_e → V_c``), which the engine checks.
 """
 
 from __future__ import annotations
 
 import re
 
+from ...latex.difference import changes as differences
+from ...latex.difference import pair_text, shown
 from ..context import Context
 from ..converters import name, text
 from ..model import EquationBlock, EquationLine
@@ -37,7 +40,9 @@ def read(directive: Directive, context: Context) -> None:
         bindings = tuple(b.strip() for b in binding.value.split("|"))
         corrections: dict[int, str] = {}
         errata: dict[int, str] = {}
-        for match, option in directive.matching(rf"(correct|erratum)-{number}-(\d+)"):
+        changes: dict[int, str] = {}
+        kinds = {"correct": corrections, "erratum": errata, "changes": changes}
+        for match, option in directive.matching(rf"(correct|erratum|changes)-{number}-(\d+)"):
             pair = int(match[2])
             if not 1 <= pair <= len(bindings):
                 raise context.error(
@@ -45,13 +50,24 @@ def read(directive: Directive, context: Context) -> None:
                     f":{match[0]}: names equation {pair} of line {number}, "
                     f"which has {len(bindings)} (one per '=')",
                 )
-            (corrections if match[1] == "correct" else errata)[pair - 1] = option.value
+            kinds[match[1]][pair - 1] = option.value
             used.add(match[0])
         if set(corrections) != set(errata):
             raise context.error(
                 row, f"line {number} of {label}: every :correct-: needs its :erratum-: explanation"
             )
-        lines.append(EquationLine(latex.strip(), context.at(row), bindings, corrections, errata))
+        for pair in sorted(set(corrections) - set(changes)):
+            found = shown(differences(pair_text(latex, pair), corrections[pair]))
+            raise context.error(
+                row,
+                f"line {number} of {label}: the erratum of equation {pair + 1} names no changes; "
+                f"add :changes-{number}-{pair + 1}: {found} (what differs from its correction)",
+            )
+        for pair in sorted(set(changes) - set(corrections)):
+            raise context.error(row, f":changes-{number}-{pair + 1}: of {label} has no correction")
+        lines.append(
+            EquationLine(latex.strip(), context.at(row), bindings, corrections, errata, changes)
+        )
     for key, option in directive.options.items():
         if key not in used:
             raise context.error(option.line, f"option :{key}: of {label} matches no line")
@@ -64,5 +80,10 @@ SPEC = Spec(
     "equation",
     read,
     options={"cite": name},
-    patterns={r"\d+": text, r"correct-\d+-\d+": text, r"erratum-\d+-\d+": text},
+    patterns={
+        r"\d+": text,
+        r"correct-\d+-\d+": text,
+        r"erratum-\d+-\d+": text,
+        r"changes-\d+-\d+": text,
+    },
 )

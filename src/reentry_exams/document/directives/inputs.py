@@ -6,7 +6,7 @@ import re
 
 from ..context import Context
 from ..converters import quantity
-from ..model import Input
+from ..exam import Input
 from ..options import Directive, Spec
 
 _ROUNDED = re.compile(r"rounded\((?P<of>.+)\)")

@@ -1,0 +1,126 @@
+"""The lowest point of a skip: its density and its altitude (document 4c).
+
+.. math::
+    \\rho_p = \\sin^2\\left(\\frac{\\gamma_E}{2}\\right) \\frac{4\\beta}{g} \\frac{W/S}{C_L},
+    \\quad h_p = -H \\ln\\frac{\\rho_p}{\\rho_0}
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from derivations import skipping
+from derivations.symbols import SYMBOLS as S
+from reentry_exams.derive import (
+    Claim,
+    ClaimResult,
+    Derivation,
+    Formula,
+    Given,
+    Solve,
+    Step,
+    Substitute,
+    system,
+)
+
+V_E, gamma, gamma_E, g, h, rho, rho_0, rho_p, beta, H = (
+    S[n] for n in ["V_E", "gamma", "gamma_E", "g", "h", "rho", "rho_0", "rho_p", "beta", "H"]
+)
+C_L, S_ref, W, h_p = (S[n] for n in ["C_L", "S", "W", "h_p"])
+
+#: beta is 1/H, as in the skip.
+DEFINITIONS = dict(skipping.DEFINITIONS)
+
+pull_up = Derivation(
+    name="pull-up",
+    title="Density and altitude of the lowest point of a skip",
+    assumptions=(skipping.CONSTANT_CL, skipping.ISOTHERMAL, skipping.EMPTY_TOP),
+    steps=(
+        Step(
+            "angle-law",
+            Given("the angle law of the skip, skipping/angle-law"),
+            skipping.skip.step("angle-law").result,
+            note="eq. (29)",
+        ),
+        Step(
+            "lowest-point",
+            Substitute({gamma: 0}, "dh/dt = V sin(gamma) = 0 at the lowest point"),
+            system((1 - sp.cos(gamma_E), g / (2 * beta) * rho / ((W / S_ref) / C_L))),
+            note="eq. (32)",
+        ),
+        Step(
+            "named",
+            Substitute({rho: rho_p}, "rho_p is the density at the lowest point"),
+            system((1 - sp.cos(gamma_E), g / (2 * beta) * rho_p / ((W / S_ref) / C_L))),
+        ),
+        Step(
+            "solved",
+            Solve(rho_p),
+            system((rho_p, (1 - sp.cos(gamma_E)) * 2 * beta / g * (W / S_ref) / C_L)),
+        ),
+        Step(
+            "density",
+            Substitute(
+                {sp.cos(gamma_E): 1 - 2 * sp.sin(gamma_E / 2) ** 2},
+                "1 - cos(gamma_E) = 2 sin^2(gamma_E/2)",
+            ),
+            system((rho_p, sp.sin(gamma_E / 2) ** 2 * 4 * beta / g * (W / S_ref) / C_L)),
+            note="eq. (33): 2 sin^2(gamma_E/2) 2beta/g (W/S)/C_L "
+            "= sin^2(gamma_E/2) 4beta/g (W/S)/C_L",
+        ),
+        Step(
+            "exponential-atmosphere",
+            Given("isothermal exponential atmosphere, beta = 1/H"),
+            system(
+                (rho, rho_0 * sp.exp(-beta * h)),
+                (beta, 1 / H),
+            ),
+            note="eq. (34)",
+        ),
+        Step(
+            "scale-height",
+            Substitute({beta: 1 / H}, "beta = 1/H", on=0),
+            system((rho, rho_0 * sp.exp(-h / H))),
+            note="eq. (34), second form",
+        ),
+        Step(
+            "at-lowest-point",
+            Substitute({rho: rho_p, h: h_p}, "at the lowest point"),
+            system((rho_p, rho_0 * sp.exp(-h_p / H))),
+        ),
+        Step(
+            "altitude",
+            Solve(h_p),
+            system((h_p, -H * sp.log(rho_p / rho_0))),
+            note="eq. (35)",
+        ),
+    ),
+)
+
+DERIVATIONS = (pull_up,)
+
+FORMULAS = {
+    "density": Formula.from_step("density", pull_up, "density", "kg/m^3"),
+    "altitude": Formula.from_step("altitude", pull_up, "altitude", "m"),
+}
+
+
+def _density_free_of_entry_velocity() -> ClaimResult:
+    density = pull_up.step("density").result[0].rhs
+    derivative = sp.simplify(sp.diff(density, V_E))
+    free = V_E not in density.free_symbols
+    return ClaimResult(
+        derivative == 0 and free,
+        f"$\\rho_p = {sp.latex(density)}$, "
+        f"$\\partial \\rho_p/\\partial V_E = {sp.latex(derivative)}$",
+    )
+
+
+CLAIMS = {
+    "density_independent_of_entry_velocity": Claim(
+        "density_independent_of_entry_velocity",
+        "the density at the lowest point of a skip does not depend on the entry velocity",
+        (skipping.NO_WEIGHT, skipping.CONSTANT_CL, skipping.ISOTHERMAL, skipping.EMPTY_TOP),
+        _density_free_of_entry_velocity,
+    ),
+}

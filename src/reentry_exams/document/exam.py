@@ -1,0 +1,54 @@
+"""An exam: one solution document read whole, and the inputs its checks start from."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from ..latex.symbols import SymbolTable
+from ..quantities.numbers import Number
+from ..quantities.units import Unit
+from .location import Location
+from .model import Block, NumberBlock, of_kind
+
+__all__ = ("Exam", "Input")
+
+
+@dataclass(frozen=True, slots=True)
+class Input:
+    """A value a check starts from: exam data, a rounding of the solution, or an assumed constant.
+
+    Exam data is exact; a rounding carries its interval; an assumed constant its provenance.
+    """
+
+    name: str
+    number: Number
+    unit: Unit
+    kind: str
+    """``exact``, ``rounded`` or ``assumed``."""
+    rounds: tuple[Number, Unit] | None
+    """For ``rounded``: the exact value it stands for."""
+    provenance: str
+    location: Location
+
+
+@dataclass(frozen=True, slots=True)
+class Exam:
+    """One solution document, read whole, every name in it resolved."""
+
+    id: str
+    path: Path
+    metadata: dict[str, str]
+    symbols: SymbolTable
+    inputs: tuple[Input, ...]
+    blocks: tuple[Block, ...]
+    derivations: tuple[str, ...] = ()
+    """The derivations its checks rest on, in the order the document first uses them."""
+    bibliography: Path | None = None
+    """Its ``.bib`` file, when it has one."""
+
+    def input(self, name: str) -> Input | None:
+        return next((i for i in self.inputs if i.name == name), None)
+
+    def number(self, id: str) -> NumberBlock | None:
+        return next((b for b in of_kind(self.blocks, NumberBlock) if b.id == id), None)

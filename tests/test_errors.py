@@ -1,0 +1,38 @@
+"""Every error of the package derives from the one base class and survives a trip through a
+pipe (checks run on worker processes), its message intact."""
+
+from __future__ import annotations
+
+import pickle
+
+import pytest
+
+from reentry_exams import errors
+
+INSTANCES = [
+    errors.DocumentError("solutions/x.md", 12, "unknown directive {equashun}", "```{equashun}"),
+    errors.ReadingError("the parser dropped part of 'x'"),
+    errors.UnitError("unknown unit 'furlong'"),
+    errors.NumberError("'6.1.5' is not a decimal number"),
+    errors.MathMLError("latex2mathml left the TeX command \\foo untranslated"),
+    errors.CheckTimeout(20.0),
+]
+
+
+def test_every_error_class_is_listed() -> None:
+    classes = {
+        value
+        for value in vars(errors).values()
+        if isinstance(value, type)
+        and issubclass(value, Exception)
+        and value.__module__ == errors.__name__
+    }
+    assert classes == {type(e) for e in INSTANCES} | {errors.ReentryExamsError}
+
+
+@pytest.mark.parametrize("error", INSTANCES, ids=lambda e: type(e).__name__)
+def test_an_error_pickles_with_its_message(error: Exception) -> None:
+    assert isinstance(error, errors.ReentryExamsError)
+    again = pickle.loads(pickle.dumps(error))
+    assert type(again) is type(error) and str(again) == str(error)
+    assert vars(again) == vars(error)
