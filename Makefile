@@ -5,7 +5,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: report test verify lint serve bench golden clean
+.PHONY: report test verify lint serve bench golden mutants clean
 
 $(STAMP): pyproject.toml constraints.txt
 	$(PYTHON) -m venv $(VENV)
@@ -43,3 +43,7 @@ clean:
 # Rewrite tests/golden/ from the current engine; review the diff before committing it.
 golden: $(STAMP)
 	REENTRY_EXAMS_UPDATE_GOLDEN=1 $(BIN)/python -m pytest -q tests/test_golden.py
+
+# The mutation benchmark: planted mistakes, the detection rate per class, every survivor.
+mutants: $(STAMP)
+	$(BIN)/python benchmarks/mutants.py

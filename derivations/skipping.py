@@ -42,6 +42,7 @@ h, r, t, p, p_E, rho, rho_E, rho_0, rho_p, beta, H = (
     S[n] for n in ["h", "r", "t", "p", "p_E", "rho", "rho_E", "rho_0", "rho_p", "beta", "H"]
 )
 C_L, S_ref, W, V_F1, gamma_F1 = (S[n] for n in ["C_L", "S", "W", "V_F1", "gamma_F1"])
+V_E2, gamma_E2 = S["V_E2"], S["gamma_E2"]
 
 NO_WEIGHT = Assumption(
     "weight negligible",
@@ -204,9 +205,16 @@ skip = Derivation(
             system((V_h, V * sp.cos(gamma))),
         ),
         Step(
+            "conservative-arc",
+            Given("no friction above the atmosphere: the arc between the skips is conservative"),
+            system((V_E2, V_F1), (gamma_E2, -gamma_F1)),
+            note="4b: skip 2 enters as skip 1 left, its angle mirrored",
+        ),
+        Step(
             "horizontal-at-exit",
             Substitute({V: V_F1, gamma: gamma_F1}, "at the exit of skip 1"),
             system((V_h, V_F1 * sp.cos(gamma_F1))),
+            source="horizontal-velocity",
         ),
     ),
 )

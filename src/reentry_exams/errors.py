@@ -33,12 +33,19 @@ class DocumentError(ValueError, ReentryExamsError):
     """
 
     def __init__(
-        self, path: Path | str, line: int, message: str, source: str | None = None
+        self,
+        path: Path | str,
+        line: int,
+        message: str,
+        source: str | None = None,
+        related: tuple[int, ...] = (),
     ) -> None:
         self.path = Path(path)
         self.line = line
         self.message = message
         self.source = source
+        self.related = related
+        """Other lines the error is about (the block a number was looked for in)."""
         super().__init__(str(self))
 
     def __str__(self) -> str:
@@ -48,7 +55,7 @@ class DocumentError(ValueError, ReentryExamsError):
         return text
 
     def __reduce__(self) -> tuple[Any, ...]:
-        return (type(self), (self.path, self.line, self.message, self.source))
+        return (type(self), (self.path, self.line, self.message, self.source, self.related))
 
 
 class ReadingError(ValueError, ReentryExamsError):

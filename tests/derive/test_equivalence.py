@@ -124,3 +124,17 @@ def test_a_witness_is_taken_inside_the_declared_domain() -> None:
     expr = sp.sqrt((y - x) ** 2) - (y - x)
     assert not _witness(expr, (y - x,))
     assert _witness(expr, (x - y,))
+
+
+def test_an_equation_that_sets_a_differential_to_zero_is_not_any_other() -> None:
+    # dh/dt = 0 (the lowest point) against dV/dt = 0: the ratio dV/dh of two nonzero
+    # differentials is a "never-zero factor", but the equations say different things.
+    from reentry_exams.latex.symbols import differential as d
+
+    V, h, s, t = sp.symbols("V h s t", positive=True)
+    assert equivalent((d(h) / d(t), 0), (d(h) / d(t), 0))
+    assert equivalent((d(h) / d(t), 0), (2 * d(h) / d(t), 0))
+    assert not equivalent((d(V) / d(t), 0), (d(h) / d(t), 0))
+    # Dividing by a differential ratio where the equation says more stays allowed:
+    # dV/dt = V dV/ds is ds/dt = V wherever dV is not zero.
+    assert equivalent((d(V) / d(t), V * d(V) / d(s)), (d(s) / d(t), V))

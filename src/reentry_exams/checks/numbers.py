@@ -16,6 +16,7 @@ from ..derive.library import Formula
 from ..derive.timelimit import within
 from ..document.model import NumberBlock
 from ..errors import CheckTimeout, NumberError
+from ..latex.difference import Change, same_changes
 from ..quantities.evaluate import evaluate_interval, evaluate_point, to_interval, to_point
 from ..quantities.numbers import Number, meets
 from ..quantities.units import Unit, parse_unit, same_dimension
@@ -133,6 +134,16 @@ def _check_formula(checker: Checker, block: NumberBlock, common: dict[str, Any])
         return Check(
             status=Status.FAILED, detail=wording.erratum_but_verifies(detail), **common, **extra
         )
+    found = f"{block.number.text} → {corrected}"
+    extra["changes"] = found
+    if block.erratum and not _names(block.changes, found):
+        return Check(
+            status=Status.FAILED,
+            corrected=corrected,
+            detail=wording.number_stale(block.changes, found),
+            **common,
+            **extra,
+        )
     return Check(
         status=Status.ERRATUM if block.erratum else Status.FAILED,
         corrected=corrected,
@@ -140,6 +151,14 @@ def _check_formula(checker: Checker, block: NumberBlock, common: dict[str, Any])
         **common,
         **extra,
     )
+
+
+def _names(declared: str | None, found: str) -> bool:
+    """Whether a number erratum's ``:changes:`` are the ones found (spaces and ``->`` aside)."""
+    if declared is None:
+        return False
+    old, _, new = found.partition(" → ")
+    return same_changes(declared, (Change(old, new),))
 
 
 def _check_rounding(

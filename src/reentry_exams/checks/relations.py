@@ -82,8 +82,9 @@ def _substitution_holds(
 ) -> Outcome:
     """A line that substitutes numbers: with the formula's inputs in place, it holds.
 
-    The formula's arguments take their values as written, a side that is one symbol
-    (``V_{F,1} = ...``) names the result, and every other number stays as written.
+    The formula's arguments take their values as written, a side that is the formula's
+    result symbol, or the number's ``:symbol:`` (``V_{F,1} = ...``), names the result, and
+    every other number stays as written.
     The number the directive quotes stands for the recomputed value, and the equation
     then rests on that number's own verdict. In a correction, a side that is one
     written number is the corrected result: it stands for the recomputed value only if
@@ -102,9 +103,11 @@ def _substitution_holds(
     quoted = {s for s, q in reading.numbers.items() if not correction and _is_result(q, block)}
     held = {s: value if s in quoted else q.si for s, q in reading.numbers.items()}
     definitions = checker.registry.all_definitions
+    named = checker.exam.symbols.lookup(block.symbol) if block.symbol else None
+    result_names = {formula.result} | ({named.symbol} if named else set())
     sides, results = [], []
     for side in pair:
-        if side.is_Symbol and side not in held:  # names the result: V_{F,1} = 8000 exp(...)
+        if side in result_names:  # names the result: V = 8000 exp(...), V_{F,1} = ...
             sides.append(value)
         elif correction and side in reading.numbers:  # the corrected result, by its interval
             results.append(reading.numbers[side])

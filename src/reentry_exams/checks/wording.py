@@ -87,6 +87,15 @@ def disagrees(why: str | None, corrected: str, relative: float, detail: Text) ->
     return text(f"{reason}. Recomputed {corrected} (relative difference {relative:.2%}): ", detail)
 
 
+def number_stale(declared: str | None, found: str) -> Text:
+    if declared is None:
+        return (f"the erratum names no changes: add :changes: {found} to its directive",)
+    return (
+        f"the erratum is stale: it names the changes {declared}, but the number and its "
+        f"recomputation are now {found}",
+    )
+
+
 def rounding(exact: tuple[Number, Unit], shown: mpmath.mpf, unit: Unit) -> Text:
     number, exact_unit = exact
     return (f"rounding of {number.text} {exact_unit.text} = {mpmath.nstr(shown, 8)} {unit.text}",)

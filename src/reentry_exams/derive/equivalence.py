@@ -11,10 +11,11 @@ equations are *not* equivalent, by a point where one holds and the other does no
 from __future__ import annotations
 
 import cmath
-from collections.abc import Sequence
+from functools import lru_cache
 
 import sympy as sp
 
+from ..latex.symbols import differentials
 from .refutation import refuted
 from .samples import DIGITS, sample_point
 from .timelimit import DEFAULT_LIMIT, within
@@ -42,9 +43,13 @@ def residual(equation: sp.Eq | tuple[sp.Expr, sp.Expr]) -> sp.Expr:
     return carry_out(lhs - rhs)
 
 
-Positive = Sequence[sp.Expr]
+Positive = tuple[sp.Expr, ...]
 """Expressions a derivation declares positive on its physical domain, such as ``1 - x``
 for a glide below circular velocity (x = V^2/V_c^2), named by one of its assumptions."""
+
+#: Proofs remembered per process: the same equation met again (a document rebuilt with one
+#: line changed, a mutant of it) is not proven twice. Every argument is immutable.
+_MEMO = 8192
 
 
 def _split_logs(expr: sp.Expr, positive: Positive) -> sp.Expr:
@@ -95,6 +100,7 @@ def _witness(expr: sp.Expr, positive: Positive = ()) -> bool:
     return abs(value) > 1e-25 * max(scale, 1.0)
 
 
+@lru_cache(maxsize=_MEMO)
 def vanishes(expr: sp.Expr, limit: float = DEFAULT_LIMIT, positive: Positive = ()) -> bool:
     """Whether ``expr`` is identically zero: cheap form, then witness, then simplify."""
 
@@ -108,10 +114,21 @@ def vanishes(expr: sp.Expr, limit: float = DEFAULT_LIMIT, positive: Positive = (
     return within(limit, compute)
 
 
+def _stationary(expr: sp.Expr) -> bool:
+    """Whether the residual ``expr`` = 0 says that a differential vanishes: its numerator is
+    differentials times factors free of them (``dh``, ``m dV``); not ``ds - V dt``, nor
+    ``dV (ds - V dt)``, which says ``ds = V dt`` where ``dV`` is not zero."""
+    numerator, _ = sp.fraction(sp.together(expr))
+    factors = sp.Mul.make_args(numerator)
+    bare = [f for f in factors if (f.base if f.is_Pow else f) in differentials(f)]
+    return bool(bare) and not any(differentials(f) for f in factors if f not in bare)
+
+
 def _never_zero(factor: sp.Expr) -> bool:
     return bool(factor.is_zero is False and factor.is_finite)
 
 
+@lru_cache(maxsize=_MEMO)
 def equivalent(
     a: sp.Eq | tuple[sp.Expr, sp.Expr],
     b: sp.Eq | tuple[sp.Expr, sp.Expr],
@@ -121,7 +138,9 @@ def equivalent(
     """Whether equation ``a`` is equation ``b`` times a factor that is never zero.
 
     ``m dV/dt = -D`` and ``dV/dt = -D/m`` are equivalent (factor m > 0); so are
-    ``dV/dgamma = -V D/L`` and ``dV/V = -(D/L) dgamma`` (factor dgamma/V).
+    ``dV/dgamma = -V D/L`` and ``dV/V = -(D/L) dgamma`` (factor dgamma/V). An equation that
+    sets a differential to zero is equivalent only to one in the same differentials:
+    ``dV/dt = 0`` is not ``dh/dt = 0``.
     Two identities are equivalent; an identity and an equation are not.
     """
 
@@ -131,6 +150,13 @@ def equivalent(
         second_zero = vanishes(second, limit, positive)
         if first_zero or second_zero:
             return first_zero and second_zero
+        # Differentials are nonzero (Leibniz), so a ratio of them is a never-zero factor; but an
+        # equation that sets a differential to zero (dh/dt = 0, the lowest point) is not met
+        # under that rule at all, and dV/dt = 0 would pass for it. Such equations must speak
+        # of the same differentials.
+        cheap = (_cheap(first, positive), _cheap(second, positive))
+        if any(_stationary(c) for c in cheap) and len({differentials(c) for c in cheap}) > 1:
+            return False
         if _never_zero(_cheap(first / second, positive)):
             return True
         if refuted(first, second, positive):
@@ -141,6 +167,7 @@ def equivalent(
     return within(limit, compute)
 
 
+@lru_cache(maxsize=_MEMO)
 def identical(
     a: sp.Eq | tuple[sp.Expr, sp.Expr],
     b: sp.Eq | tuple[sp.Expr, sp.Expr],

@@ -28,10 +28,10 @@ class Context:
     part: str = ""
     """The id of the heading read last: the part a number or claim belongs to."""
 
-    def error(self, line: int, message: str) -> DocumentError:
+    def error(self, line: int, message: str, related: tuple[int, ...] = ()) -> DocumentError:
         """A :class:`DocumentError` at ``line``, showing that line of the document."""
         source = self.lines[line - 1] if 0 < line <= len(self.lines) else None
-        return DocumentError(self.path, line, message, source)
+        return DocumentError(self.path, line, message, source, related)
 
     def at(self, line: int) -> Location:
         return Location(self.path, line)

@@ -181,6 +181,11 @@ class NumberBlock(_Writes):
     unchecked: str | None
     erratum: str | None
     location: Location
+    symbol: str | None = None
+    """The declared symbol whose value it is, when a line names it so (``V_{F,1}``); the
+    formula's result otherwise."""
+    changes: str | None = None
+    """For an erratum: the written and the recomputed digits, ``1.922 → 1.841``."""
 
     @property
     def anchor(self) -> str:

@@ -13,7 +13,7 @@ import re
 from collections.abc import Iterator
 
 from ..derive.registry import Registry
-from ..latex.tokens import split_chain
+from ..latex.tokens import canonical, split_chain
 from .context import Context
 from .model import Block, ClaimBlock, EquationBlock, FigureBlock, NumberBlock, Prose, of_kind
 
@@ -97,6 +97,10 @@ def _check_numbers(context: Context) -> None:
             _check_value(context, name, bound, line, seen)
         if block.formula is not None:
             _check_formula(context, block)
+        if block.symbol is not None and not any(
+            canonical(e.latex) == canonical(block.symbol) for e in context.symbols
+        ):
+            raise context.error(line, f":symbol: {block.symbol!r} is not declared in {{symbols}}")
 
 
 def _step_problem(registry: Registry, binding: str) -> str | None:

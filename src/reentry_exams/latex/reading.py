@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 import sympy as sp
 from sympy.parsing.latex import LaTeXParsingError, parse_latex
@@ -137,8 +138,10 @@ def read_expression(latex: str, table: SymbolTable, holders: Placeholders | None
     return _read_side(latex, table, holders)[0]
 
 
+@lru_cache(maxsize=4096)
 def read_equation(latex: str, table: SymbolTable) -> Reading:
-    """Read one line of a displayed equation, chain and all."""
+    """Read one line of a displayed equation, chain and all (remembered per process: the
+    parser costs ~35 ms a line, and most lines of a rebuilt document are unchanged)."""
     holders = Placeholders()
     sides, dimensions = [], []
     for side in split_chain(latex):

@@ -3,14 +3,13 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import cache
 
 import sympy as sp
 
 from ..quantities.units import Unit
 from .tokens import canonical
 
-__all__ = ("FORBIDDEN", "SymbolEntry", "SymbolTable", "differential", "forbidden")
+__all__ = ("FORBIDDEN", "SymbolEntry", "SymbolTable", "differential", "differentials", "forbidden")
 
 #: Tokens the LaTeX parser gives a meaning of its own; a document cannot declare them.
 FORBIDDEN = frozenset({"tag", "d", "rad", "circ", "text", "e", "pi", "partial", "mathit"})
@@ -21,7 +20,10 @@ def forbidden(latex: str) -> bool:
     return latex.strip().lstrip("\\") in FORBIDDEN
 
 
-@cache
+_DIFFERENTIALS: dict[sp.Symbol, sp.Symbol] = {}
+"""Each differential made so far, by itself: the variable it is the differential of."""
+
+
 def differential(symbol: sp.Symbol) -> sp.Symbol:
     """The differential ``dX`` of a variable, a nonzero real symbol of its own.
 
@@ -29,7 +31,14 @@ def differential(symbol: sp.Symbol) -> sp.Symbol:
     trajectory every variable is a function of one parameter, so
     ``dV/dt = (dV/ds)(ds/dt)`` holds as algebra.
     """
-    return sp.Symbol("d" + sp.latex(symbol), real=True, nonzero=True)
+    made = sp.Symbol("d" + sp.latex(symbol), real=True, nonzero=True)
+    _DIFFERENTIALS.setdefault(made, symbol)
+    return made
+
+
+def differentials(expr: sp.Expr) -> frozenset[sp.Symbol]:
+    """The differentials ``expr`` is written in."""
+    return frozenset(s for s in expr.free_symbols if s in _DIFFERENTIALS)
 
 
 @dataclass(frozen=True, slots=True)

@@ -23,9 +23,20 @@ def read(directive: Directive, context: Context) -> None:
     if not quoted:
         raise context.error(line, "{number} needs the number as written, e.g. ```{number} 6157m/s")
     previous = next((b for b in reversed(context.blocks) if not isinstance(b, NumberBlock)), None)
-    around = "" if previous is None else "\n".join(t for t, _ in block_lines(previous))
+    searched = [] if previous is None else list(block_lines(previous))
+    around = "\n".join(t for t, _ in searched)
     if quoted.replace(" ", "") not in around.replace(" ", ""):
-        raise context.error(line, f"{quoted!r} does not occur in the block before it")
+        rows = sorted({row for _, row in searched})
+        where = (
+            f", lines {rows[0]}-{rows[-1]}"
+            if len(rows) > 1
+            else f", line {rows[0]}"
+            if rows
+            else ""
+        )
+        raise context.error(
+            line, f"{quoted!r} does not occur in the block before it{where}", tuple(rows)
+        )
     match = _LEADING.match(quoted)
     if match is None:
         raise context.error(line, f"{quoted!r} does not start with a number")
@@ -58,6 +69,8 @@ def read(directive: Directive, context: Context) -> None:
             unchecked=directive.get("unchecked"),
             erratum=directive.get("erratum"),
             location=context.at(line),
+            symbol=directive.get("symbol"),
+            changes=directive.get("changes"),
         )
     )
 
@@ -74,5 +87,7 @@ SPEC = Spec(
         "same-as": text,
         "unchecked": text,
         "erratum": text,
+        "symbol": text,
+        "changes": text,
     },
 )
