@@ -79,7 +79,7 @@ def test_the_error_names_the_line_of_the_math(write_doc, tmp_path: Path, capsys)
     assert _build(path, tmp_path / "build") == 2
     line = HEADER.count("\n") + body.count("\n")
     assert (
-        f"{path}:{line}: $\\foo$: latex2mathml left the TeX command \\foo untranslated"
+        f"{path}:{line}: $\\foo$: uses \\foo, which is not among the commands"
         in capsys.readouterr().err
     )
 
@@ -226,7 +226,7 @@ def test_serve_on_a_busy_port_says_so(tmp_path: Path, capsys) -> None:  # type: 
     [
         ("x^^5cinput{secret}", "'^^' means something else to TeX"),  # ^^5c is a backslash to TeX
         ("a % b", "'%' means something else to TeX"),
-        ("\\style{position:fixed;inset:0}{x}", "has a style attribute"),
+        ("\\style{position:fixed;inset:0}{x}", "uses \\style, which is not among the commands"),
     ],
 )
 def test_math_that_tex_or_the_page_would_read_otherwise_is_refused(

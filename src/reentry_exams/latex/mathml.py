@@ -15,6 +15,7 @@ import xml.etree.ElementTree as ET
 from latex2mathml.converter import convert
 
 from ..errors import MathMLError
+from .allowed import refusal
 
 __all__ = ("MathMLError", "to_mathml")
 
@@ -77,6 +78,9 @@ def to_mathml(latex: str, display: bool = False) -> str:
     tex_only = _TEX_ONLY.search(latex)
     if tex_only:
         raise MathMLError(f"{tex_only.group()!r} means something else to TeX; write it otherwise")
+    refused = refusal(latex)
+    if refused is not None:
+        raise MathMLError(refused)
     try:
         markup = convert(latex, display="block" if display else "inline")
     except Exception as error:  # latex2mathml raises bare exceptions of many kinds
