@@ -18,22 +18,22 @@ from .math import check_math
 from .quoted import unaccounted_numbers
 from .reader import read_blocks
 from .references import check_references, derivations_used
+from .source import exam_id, read_source
 
 __all__ = ("read_document",)
 
 
 def read_document(path: Path, registry: Registry) -> Exam:
     """Read ``path`` into an :class:`Exam`; raise :class:`DocumentError` if it is malformed."""
-    try:
-        source = path.read_text(encoding="utf-8")
-    except UnicodeDecodeError as error:
-        raise DocumentError(path, 1, f"not UTF-8 text ({error.reason})") from error
-    context = Context(path, source.splitlines(), registry)
+    identity = exam_id(path)
+    context = Context(path, read_source(path).splitlines(), registry)
     read_blocks(context)
     if not context.metadata:
         raise DocumentError(
             path, 1, "the document needs an {exam} directive with :course: and :date:"
         )
+    if not context.blocks:
+        raise DocumentError(path, 1, "the document has nothing but its {exam}, symbols and inputs")
     check_references(context)
     for quoted, line in unaccounted_numbers(context.blocks):
         raise context.error(
@@ -44,7 +44,7 @@ def read_document(path: Path, registry: Registry) -> Exam:
     check_math(context)
     bibliography = check_citations(context, path.with_suffix(".bib"))
     return Exam(
-        path.stem,
+        identity,
         path,
         context.metadata,
         SymbolTable(tuple(context.symbols)),

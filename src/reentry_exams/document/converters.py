@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
+import datetime
 import re
 
 from ..quantities.numbers import Number
 from ..quantities.units import Unit, parse_unit
 
-__all__ = ("answer", "bindings", "dotted", "name", "quantity", "text", "unit")
+__all__ = ("answer", "bindings", "date", "dotted", "name", "quantity", "text", "unit")
 
 #: Ids and citation keys end up in anchors, file names and TeX labels: a safe alphabet only.
 _NAME = re.compile(r"[A-Za-z0-9][\w.-]*")
@@ -45,6 +46,14 @@ def quantity(value: str) -> tuple[Number, Unit]:
     if match is None:
         raise ValueError(f"expected a number with its unit, got {value!r}")
     return Number(match["number"]), parse_unit(match["unit"] or "1")
+
+
+def date(value: str) -> str:
+    """A date of the calendar, ``2013-04-18``."""
+    try:
+        return datetime.date.fromisoformat(value.strip()).isoformat()
+    except ValueError:
+        raise ValueError(f"{value!r}: a date is written YYYY-MM-DD") from None
 
 
 def answer(value: str) -> str:

@@ -19,8 +19,9 @@ __all__ = ("block_lines", "unaccounted_numbers")
 
 _NUMBER = re.compile(r"(?<![\w.\\])[+-]?\d+(?:\.\d+)?")
 _LABEL = re.compile(r"\(\d+(?:\.\d+)?(?:\[\d+\])?\)")
-_LIST_MARKER = re.compile(r"^\s*\d+[.)]\s", re.MULTILINE)
-_URL = re.compile(r"\S+://\S+")
+_LIST_MARKER = re.compile(r"^[ \t]*\d+[.)]\s", re.MULTILINE)
+#: An address: a scheme of a few letters before ://, so the pattern cannot backtrack long.
+_URL = re.compile(r"[A-Za-z][A-Za-z0-9+.-]{0,15}://\S*")
 #: The binding of an inline relation, ``{=gliding/eom[0]}``: names, not numbers.
 _BINDING = re.compile(r"\{=[^}]*\}")
 #: The heading id whose prose is the reference list.

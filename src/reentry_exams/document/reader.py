@@ -19,7 +19,7 @@ from .prose import relations
 
 __all__ = ("read_blocks",)
 
-_HEADING_ID = re.compile(r"\s*\{#(?P<id>[\w.-]+)\}\s*$")
+_HEADING_ID = re.compile(r"\{#(?P<id>[\w.-]+)\}$")
 _DIRECTIVE = re.compile(r"\{(?P<name>[\w-]+)\}\s*(?P<arg>.*)")
 _PROSE = ("fence", "code_block", "hr", "html_block")
 
@@ -43,10 +43,12 @@ def _directive(context: Context, token: Token, start: int, end: int) -> None:
 
 
 def _heading(context: Context, token: Token, inline: Token, line: int) -> None:
-    found = _HEADING_ID.search(inline.content)
+    # Stripped first: a pattern that itself skips the spaces backtracks on a long run of them.
+    content = inline.content.rstrip()
+    found = _HEADING_ID.search(content, max(0, content.rfind("{#")))
     if found is None:
         raise context.error(line, "a heading needs an id, e.g. '## a. {#2a}'")
-    text = inline.content[: found.start()].strip()
+    text = content[: found.start()].strip()
     context.part = found["id"]
     context.blocks.append(Heading(int(token.tag[1]), text, found["id"], context.at(line)))
 
