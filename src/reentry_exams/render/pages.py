@@ -5,8 +5,6 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
-from markupsafe import Markup
-
 from ..report.model import Report
 from .bibliography import Reference
 from .environment import environment
@@ -26,7 +24,6 @@ def render_html(
             exam=report.exam,
             references=references,
             figures=figures,
-            references_html={r.key: Markup(r.html) for r in references},
             labels={r.key: r.label for r in references},
         )
     )
