@@ -1,9 +1,11 @@
 """report.tex to report.pdf with latexmk, locked down and reproducible.
 
 TeX runs without shell escape and, with ``openin_any``/``openout_any`` set to
-``p`` (paranoid), reads and writes nothing outside the build folder. With
-SOURCE_DATE_EPOCH, FORCE_SOURCE_DATE and ``\\pdftrailerid{}`` in the template,
-two builds of the same sources give the same bytes.
+``p`` (paranoid), reads and writes nothing outside its scratch folder, which holds
+only report.tex and the figures. It runs under :mod:`.texguard`, in a process group
+that a time limit or the build's own death kills whole. With SOURCE_DATE_EPOCH,
+FORCE_SOURCE_DATE and ``\\pdftrailerid{}`` in the template, two builds of the same
+sources give the same bytes.
 """
 
 from __future__ import annotations
@@ -12,6 +14,7 @@ import os
 import re
 import shutil
 import subprocess
+import sys
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
@@ -36,17 +39,22 @@ def tex_available() -> bool:
     return shutil.which("latexmk") is not None and shutil.which("pdflatex") is not None
 
 
-def compile_pdf(folder: Path, epoch: int, timeout: float = 300) -> PdfResult:
+def compile_pdf(
+    folder: Path, epoch: int, timeout: float = 300, scratch: Path | None = None
+) -> PdfResult:
     """Compile ``folder/report.tex`` into ``folder/report.pdf`` (or ``report.log`` on failure).
 
-    TeX runs in a scratch folder holding only report.tex and the figures'
-    PDFs: what it may write (``openout_any=p`` still allows the current folder)
-    can never reach the site's own files, and only report.pdf comes back.
+    TeX runs in a folder of its own under ``scratch`` (the build's, so that a killed build's
+    leftovers are found and removed by the next) holding only report.tex and the figures'
+    PDFs: what it may write (``openout_any=p`` still allows the current folder) can never
+    reach the site's own files, and only report.pdf comes back.
     """
     if not tex_available():
         return PdfResult("skipped", f"PDF skipped: latexmk/pdflatex not found; {INSTALL_HINT}")
-    with tempfile.TemporaryDirectory(prefix="reentry-exams-tex-") as scratch:
-        work = Path(scratch)
+    if scratch is not None:
+        scratch.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory(prefix="tex-", dir=scratch) as own:
+        work = Path(own)
         shutil.copyfile(folder / "report.tex", work / "report.tex")
         if (folder / "figures").is_dir():
             (work / "figures").mkdir()
@@ -70,6 +78,9 @@ def _latexmk(work: Path, epoch: int, timeout: float) -> PdfResult:
         "FORCE_SOURCE_DATE": "1",
     }
     command = [
+        sys.executable,
+        "-m",
+        "reentry_exams.render.texguard",
         "latexmk",
         "-pdf",
         "-interaction=nonstopmode",
@@ -78,12 +89,16 @@ def _latexmk(work: Path, epoch: int, timeout: float) -> PdfResult:
         "-no-shell-escape",
         "report.tex",
     ]
+    guard = subprocess.Popen(
+        command, cwd=work, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True
+    )
     try:
-        done = subprocess.run(
-            command, cwd=work, env=env, capture_output=True, text=True, timeout=timeout, check=False
-        )
+        stdout, _ = guard.communicate(timeout=timeout)
     except subprocess.TimeoutExpired:
+        guard.terminate()  # the guard kills latexmk's whole process group
+        guard.communicate()
         return PdfResult("failed", f"PDF failed: latexmk ran past {timeout:g} s")
+    done = subprocess.CompletedProcess(command, guard.returncode, stdout, "")
     log = work / "report.log"
     log_text = log.read_text(encoding="latin-1") if log.is_file() else done.stdout
     if done.returncode != 0 or not (work / "report.pdf").is_file():
