@@ -80,7 +80,8 @@ def verify(
     doing = [f"checking {', '.join(work.names)}"] if work.names else []
     if figures:
         doing.append(f"drawing {len(figures)} figure{'s' * (len(figures) != 1)}")
-    tasks = [*work.tasks, *(task.draw for task in figures)]
+    figure_seconds = 3 * limit
+    tasks = [*work.tasks, *(pool.Task(f.draw, figure_seconds, f.instead) for f in figures)]
     if doing:
         progress(f"{' and '.join(doing)}{_processes(jobs, len(tasks))} ...")
     results = pool.run(tasks, jobs)

@@ -138,3 +138,18 @@ def test_an_equation_that_sets_a_differential_to_zero_is_not_any_other() -> None
     # Dividing by a differential ratio where the equation says more stays allowed:
     # dV/dt = V dV/ds is ds/dt = V wherever dV is not zero.
     assert equivalent((d(V) / d(t), V * d(V) / d(s)), (d(s) / d(t), V))
+
+
+def test_a_time_limit_is_not_swallowed_by_except_exception() -> None:
+    # SymPy catches Exception in many places; the limit must still stop the computation.
+    def stubborn() -> None:
+        while True:
+            try:
+                time.sleep(0.01)
+            except Exception:  # noqa: BLE001,S112 - what SymPy's heuristics do
+                continue
+
+    started = time.perf_counter()
+    with pytest.raises(CheckTimeout):
+        within(0.3, stubborn)
+    assert time.perf_counter() - started < 3

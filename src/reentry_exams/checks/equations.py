@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 from collections import Counter
+from collections.abc import Iterator
+from pathlib import Path
 from typing import Any
 
 import sympy as sp
@@ -18,43 +20,71 @@ from .context import Checker
 from .relations import Outcome, pair_holds
 from .verdict import Check, Status
 
-__all__ = ("check_equation", "check_relations")
+__all__ = ("check_equation", "check_relations", "unfinished")
 
 
-def check_equation(checker: Checker, block: EquationBlock) -> list[Check]:
-    """The checks of every line of ``block``, one per ``=`` of each line."""
-    checks = []
-    for number, line in enumerate(block.lines, 1):
-        common: dict[str, Any] = dict(
-            kind="equation",
-            ref=block.label,
-            where=line.location.where(checker.root),
-            block=block.anchor,
-            line=number,
-            latex=line.latex,
-        )
-        checks += _check_line(checker, f"equation-{slug(block.label)}-{number}", line, common)
-    return checks
-
-
-def check_relations(checker: Checker, block: Prose | ClaimBlock) -> list[Check]:
-    """The checks of every inline relation of ``block``'s prose, one per ``=``."""
-    checks = []
+def _written(
+    checker_root: Path, block: EquationBlock | Prose | ClaimBlock
+) -> Iterator[tuple[str, EquationLine, dict[str, Any]]]:
+    """(id base, line, what its checks share) of each display line or inline relation."""
+    if isinstance(block, EquationBlock):
+        for number, line in enumerate(block.lines, 1):
+            common: dict[str, Any] = dict(
+                kind="equation",
+                ref=block.label,
+                where=line.location.where(checker_root),
+                block=block.anchor,
+                line=number,
+                latex=line.latex,
+            )
+            yield f"equation-{slug(block.label)}-{number}", line, common
+        return
     on_line: Counter[int] = Counter()
     for number, relation in enumerate(block.relations, 1):
         on_line[relation.location.line] += 1
-        common: dict[str, Any] = dict(
+        common = dict(
             kind="relation",
             ref=relation.ref,
-            where=relation.location.where(checker.root),
+            where=relation.location.where(checker_root),
             block=block.anchor,
             line=number,
             latex=relation.latex,
         )
         line = EquationLine(relation.latex, relation.location, relation.bindings)
-        base = f"relation-{relation.location.line}-{on_line[relation.location.line]}"
-        checks += _check_line(checker, base, line, common)
-    return checks
+        yield f"relation-{relation.location.line}-{on_line[relation.location.line]}", line, common
+
+
+def check_equation(checker: Checker, block: EquationBlock) -> list[Check]:
+    """The checks of every line of ``block``, one per ``=`` of each line."""
+    return [
+        c
+        for base, line, common in _written(checker.root, block)
+        for c in _check_line(checker, base, line, common)
+    ]
+
+
+def check_relations(checker: Checker, block: Prose | ClaimBlock) -> list[Check]:
+    """The checks of every inline relation of ``block``'s prose, one per ``=``."""
+    return [
+        c
+        for base, line, common in _written(checker.root, block)
+        for c in _check_line(checker, base, line, common)
+    ]
+
+
+def unfinished(root: Path, block: EquationBlock | Prose | ClaimBlock, reason: str) -> list[Check]:
+    """The checks of ``block`` when their computation could not finish: each failed, why."""
+    return [
+        Check(
+            id=f"{base}-{pair}",
+            pair=pair,
+            status=Status.FAILED,
+            detail=wording.unfinished(reason),
+            **common,
+        )
+        for base, line, common in _written(root, block)
+        for pair in range(1, max(1, len(line.bindings)) + 1)
+    ]
 
 
 def _read(checker: Checker, latex: str) -> tuple[Reading | None, str | None]:

@@ -1,7 +1,9 @@
 """The checks of one exam, block by block, dispatched on the kind of block.
 
-An exam's checks split into parts that run side by side: the equations with the
-numbers they substitute, and the claims, which use no number.
+An exam's checks are tasks of their own, so that a worker that hangs on one block is
+killed without the others: one task for all its numbers (they depend on one another in
+order), and one for each block with equations, inline relations or a claim. A block's
+task computes the numbers it substitutes itself; they are cheap.
 """
 
 from __future__ import annotations
@@ -13,16 +15,20 @@ from typing import Any
 from ..derive.registry import Registry
 from ..derive.timelimit import DEFAULT_LIMIT
 from ..document.exam import Exam
-from ..document.model import NumberBlock
+from ..document.model import Block, ClaimBlock, EquationBlock, NumberBlock, Prose, slug
+from . import wording
 from .claims import check_claim
 from .context import Checker
-from .equations import check_equation, check_relations
+from .equations import check_equation, check_relations, unfinished
 from .numbers import check_number
-from .verdict import Check
+from .verdict import Check, Status
 
-__all__ = ("PARTS", "check_exam")
+__all__ = ("PARTS", "check_block", "check_exam", "check_numbers", "checked", "stand_in")
 
-#: How an exam's checks split into parts that can run in parallel, by kind of block.
+Result = list[tuple[int, list[Check]]]
+
+#: How an exam's checks split into parts, by kind of block (for callers that check whole
+#: parts in one process).
 PARTS: dict[str, tuple[str, ...]] = {
     "equations": ("equation", "number", "prose"),
     "claims": ("claim",),
@@ -36,21 +42,99 @@ _CHECKERS: dict[str, Callable[[Checker, Any], list[Check]]] = {
 }
 
 
+def checked(exam: Exam) -> list[int]:
+    """The blocks that a task of their own checks: equations, prose with relations, claims."""
+    return [
+        index
+        for index, block in enumerate(exam.blocks)
+        if isinstance(block, EquationBlock | ClaimBlock)
+        or (isinstance(block, Prose) and block.relations)
+    ]
+
+
+def _numbers(checker: Checker, ids: set[str] | None = None) -> None:
+    """Check the numbers (those ``ids``, or all) in document order, into ``checker``."""
+    for block in checker.exam.blocks:
+        if isinstance(block, NumberBlock) and (ids is None or block.id in ids):
+            checker.numbers[block.id] = check_number(checker, block)
+
+
+def check_numbers(exam: Exam, registry: Registry, root: Path, limit: float) -> Result:
+    """Every quoted number of ``exam``, by block index."""
+    checker = Checker(exam, registry, root, limit)
+    _numbers(checker)
+    return [
+        (index, [checker.numbers[block.id]])
+        for index, block in enumerate(exam.blocks)
+        if isinstance(block, NumberBlock)
+    ]
+
+
+def _quoted_ids(block: Block) -> set[str]:
+    lines = block.lines if isinstance(block, EquationBlock) else getattr(block, "relations", ())
+    return {b[1:] for line in lines for b in line.bindings if b.startswith("@")}
+
+
+def check_block(exam: Exam, registry: Registry, root: Path, index: int, limit: float) -> Result:
+    """The checks of block ``index``, with the numbers it substitutes checked first."""
+    checker = Checker(exam, registry, root, limit)
+    block = exam.blocks[index]
+    _numbers(checker, _quoted_ids(block))
+    return [(index, _CHECKERS[block.kind](checker, block))]
+
+
+def stand_in(exam: Exam, root: Path, indices: list[int], reason: str) -> Result:
+    """The checks of blocks ``indices`` when their task could not finish: each failed."""
+    out: Result = []
+    for index in indices:
+        block = exam.blocks[index]
+        checks: list[Check] = []
+        if isinstance(block, NumberBlock):
+            checks = [
+                Check(
+                    id=f"answer-{block.id}",
+                    kind="answer",
+                    ref=block.ref,
+                    where=block.location.where(root),
+                    block=block.anchor,
+                    status=Status.FAILED,
+                    detail=wording.unfinished(reason),
+                )
+            ]
+        elif isinstance(block, ClaimBlock):
+            checks = [_claim_stand_in(root, block, reason), *unfinished(root, block, reason)]
+        elif isinstance(block, EquationBlock | Prose):
+            checks = unfinished(root, block, reason)
+        out.append((index, checks))
+    return out
+
+
+def _claim_stand_in(root: Path, block: ClaimBlock, reason: str) -> Check:
+    return Check(
+        id=f"claim-{slug(block.part)}",
+        kind="claim",
+        ref=block.part,
+        where=block.location.where(root),
+        block=block.anchor,
+        latex=block.reason,
+        status=Status.FAILED,
+        detail=wording.unfinished(reason),
+    )
+
+
 def check_exam(
     exam: Exam,
     registry: Registry,
     root: Path,
     part: str | None = None,
     limit: float = DEFAULT_LIMIT,
-) -> list[tuple[int, list[Check]]]:
-    """The checks of each block (by index) of the kinds in ``part``, or of all blocks."""
+) -> Result:
+    """The checks of each block (by index) of the kinds in ``part``, or of all blocks, in one
+    process (the tests' and the benchmarks' way; a build runs :func:`check_block` tasks)."""
     kinds = PARTS[part] if part is not None else tuple(_CHECKERS)
     checker = Checker(exam, registry, root, limit)
-    # Numbers first: a line that substitutes a number reports the number's verdict too.
     if "number" in kinds:
-        for block in exam.blocks:
-            if isinstance(block, NumberBlock):
-                checker.numbers[block.id] = check_number(checker, block)
+        _numbers(checker)
     return [
         (index, _CHECKERS[block.kind](checker, block))
         for index, block in enumerate(exam.blocks)

@@ -9,22 +9,23 @@ them in the cache.
 from __future__ import annotations
 
 import functools
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..derive.derivation import Derivation
 from ..derive.registry import Registry
 from ..document.exam import Exam
+from ..document.model import Block, EquationBlock, NumberBlock
+from . import pool
 from .cache import CheckCache
-from .exam import PARTS, check_exam
-from .steps import check_derivation
+from .exam import check_block, check_numbers, checked, stand_in
+from .steps import check_derivation, unfinished_steps
 from .verdict import Check
 
-__all__ = ("CheckPlan", "Checked", "Task", "plan")
+__all__ = ("CheckPlan", "Checked", "plan")
 
 Result = list[tuple[int, list[Check]]]
-Task = Callable[[], Result]
 
 
 @dataclass(frozen=True)
@@ -44,6 +45,12 @@ def _steps(derivation: Derivation, limit: float) -> Result:
     return [(0, list(check_derivation(derivation, limit)))]
 
 
+def _operations(block: Block) -> int:
+    """How many SymPy proofs a block's check makes, about: one per ``=``, and one more."""
+    lines = block.lines if isinstance(block, EquationBlock) else getattr(block, "relations", ())
+    return 1 + sum(len(line.bindings) for line in lines)
+
+
 #: Whose checks a task computes: ("steps", derivation name) or ("exam", exam index).
 Owner = tuple[str, str | int]
 
@@ -59,7 +66,7 @@ class CheckPlan:
     done: dict[Owner, list[Check]]
     owners: list[Owner] = field(default_factory=list)
     """For each task, whose checks it computes."""
-    tasks: list[Task] = field(default_factory=list)
+    tasks: list[pool.Task] = field(default_factory=list)
     cache: CheckCache | None = None
 
     @property
@@ -110,17 +117,43 @@ def plan(
         keys = {o: cache.key(None if o[0] == "steps" else exams[int(o[1])].path, o) for o in owners}
         done = {o: c for o, key in keys.items() if (c := cache.get(key)) is not None}
     result = CheckPlan(exams, derivations, keys, done, cache=cache)
+    grace = max(2.0, limit / 4)
     for owner in owners:
         if owner in done:
             continue
         kind, which = owner
         if kind == "steps":
+            derivation = registry.derivations[str(which)]
             result.owners.append(owner)
-            task = functools.partial(_steps, registry.derivations[str(which)], limit)
-            result.tasks.append(task)
+            result.tasks.append(
+                pool.Task(
+                    functools.partial(_steps, derivation, limit),
+                    limit * len(derivation.steps) + grace,
+                    functools.partial(_unfinished_steps, derivation),
+                )
+            )
             continue
-        for part in PARTS:
+        exam = exams[int(which)]
+        numbers = [i for i, b in enumerate(exam.blocks) if isinstance(b, NumberBlock)]
+        result.owners.append(owner)
+        result.tasks.append(
+            pool.Task(
+                functools.partial(check_numbers, exam, registry, root, limit),
+                limit * (1 + len(numbers)) + grace,
+                functools.partial(stand_in, exam, root, numbers),
+            )
+        )
+        for index in checked(exam):
             result.owners.append(owner)
-            exam = exams[int(which)]
-            result.tasks.append(functools.partial(check_exam, exam, registry, root, part, limit))
+            result.tasks.append(
+                pool.Task(
+                    functools.partial(check_block, exam, registry, root, index, limit),
+                    limit * _operations(exam.blocks[index]) + grace,
+                    functools.partial(stand_in, exam, root, [index]),
+                )
+            )
     return result
+
+
+def _unfinished_steps(derivation: Derivation, reason: str) -> Result:
+    return [(0, unfinished_steps(derivation, reason))]

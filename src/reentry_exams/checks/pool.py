@@ -1,27 +1,47 @@
-"""Run independent tasks (checks, figures) on several processes, forked so tasks need no pickling.
+"""Run independent tasks (checks, figures) on worker processes that can be killed.
 
-A task is a function of no arguments. The functions are put where the
-workers will find them just before the workers fork, so a task may close over
-anything already loaded (a registry holds functions, a document is large);
-only the results, plain data, travel back.
+A task is a function of no arguments, with a deadline and what to say instead when it
+runs past it. The tasks are put where the workers find them before the workers fork, so
+a task may close over anything already loaded (a registry holds functions, a document
+is large); only indices and results, plain data, travel through the pipes.
+
+A time limit inside a worker (a signal) cannot stop SymPy in a C loop (an integer power
+tower, say), so the parent watches each task's wall time and kills the worker that runs
+past its deadline, then forks a fresh one for the tasks that remain. A worker also dies
+with its parent (``PR_SET_PDEATHSIG``), so a killed build leaves no process behind.
 """
 
 from __future__ import annotations
 
+import ctypes
 import multiprocessing
 import os
+import resource
+import signal
+import time
 from collections.abc import Callable, Sequence
-from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
+from multiprocessing.connection import Connection, wait
 from typing import Any
 
-__all__ = ("default_jobs", "run")
+__all__ = ("Task", "default_jobs", "die_with_parent", "run")
 
 #: The tasks of the current run; set in the parent before the workers fork.
-_TASKS: Sequence[Callable[[], Any]] = ()
+_TASKS: Sequence[Task] = ()
+_PR_SET_PDEATHSIG = 1
+#: The memory one worker may take: a check that needs more fails alone, the machine lives.
+MEMORY_BYTES = 4 * 1024**3
 
 
-def _call(index: int) -> Any:
-    return _TASKS[index]()
+@dataclass(frozen=True)
+class Task:
+    """One unit of work: its function, its wall-time deadline, and its stand-in result."""
+
+    run: Callable[[], Any]
+    deadline: float
+    """Seconds the task may take before its worker is killed."""
+    instead: Callable[[str], Any]
+    """The result when the task could not finish, given why (computed in the parent)."""
 
 
 def default_jobs() -> int:
@@ -30,17 +50,132 @@ def default_jobs() -> int:
     return max(1, min(4, cores or 1))
 
 
-def run(tasks: Sequence[Callable[[], Any]], jobs: int) -> list[Any]:
-    """The results of ``tasks``, in order; on ``jobs`` processes when fork is available."""
+def die_with_parent() -> None:
+    """Ask the kernel to kill this process when its parent dies (Linux; elsewhere nothing)."""
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(_PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
+    except (OSError, AttributeError):
+        pass
+
+
+def _work(connection: Connection) -> None:
+    """A worker: run the tasks the parent sends, send back each result or error."""
+    die_with_parent()
+    _, hard = resource.getrlimit(resource.RLIMIT_DATA)
+    if hard == resource.RLIM_INFINITY or hard > MEMORY_BYTES:
+        resource.setrlimit(resource.RLIMIT_DATA, (MEMORY_BYTES, hard))
+    while True:
+        try:
+            index = connection.recv()
+        except EOFError:
+            os._exit(0)
+        try:
+            reply = ("ok", index, _TASKS[index].run())
+        except MemoryError:
+            reply = ("instead", index, f"ran out of its {MEMORY_BYTES // 1024**3} GB of memory")
+        except Exception as error:  # noqa: BLE001 - sent to the parent, raised there
+            reply = ("error", index, error)
+        try:
+            connection.send(reply)
+        except (BrokenPipeError, EOFError):
+            os._exit(0)
+
+
+@dataclass
+class _Worker:
+    process: Any
+    connection: Connection
+    task: int | None = None
+    started: float = 0.0
+
+    def kill(self) -> None:
+        if self.process.is_alive():
+            self.process.kill()
+        self.process.join()
+        self.connection.close()
+
+
+def _start(context: Any) -> _Worker:
+    parent, child = context.Pipe()
+    process = context.Process(target=_work, args=(child,), daemon=True)
+    process.start()
+    child.close()
+    return _Worker(process, parent)
+
+
+def run(tasks: Sequence[Task], jobs: int) -> list[Any]:
+    """The results of ``tasks``, in order, computed on up to ``jobs`` worker processes."""
     global _TASKS
     if not tasks:
         return []
-    if jobs <= 1 or len(tasks) == 1 or "fork" not in multiprocessing.get_all_start_methods():
-        return [task() for task in tasks]
+    if "fork" not in multiprocessing.get_all_start_methods():
+        return [task.run() for task in tasks]  # no worker to kill: the signal limit only
     _TASKS = tasks
+    context = multiprocessing.get_context("fork")
+    results: list[Any] = [None] * len(tasks)
+    pending = list(range(len(tasks)))[::-1]
+    workers: list[_Worker] = []
     try:
-        context = multiprocessing.get_context("fork")
-        with ProcessPoolExecutor(max_workers=min(jobs, len(tasks)), mp_context=context) as pool:
-            return list(pool.map(_call, range(len(tasks))))
+        workers = [_start(context) for _ in range(min(max(1, jobs), len(tasks)))]
+        _assign(workers, pending)
+        while any(w.task is not None for w in workers):
+            busy = [w for w in workers if w.task is not None]
+            soonest = min(w.started + tasks[w.task].deadline for w in busy if w.task is not None)
+            ready = wait([w.connection for w in busy], timeout=max(0.0, soonest - time.monotonic()))
+            for slot, worker in enumerate(workers):
+                if worker.task is None:
+                    continue
+                if worker.connection in ready:
+                    finished = _receive(worker, tasks, results)
+                else:
+                    finished = _expire(worker, tasks, results)
+                if not finished:  # dead or killed: a fresh worker takes its place
+                    workers[slot] = _start(context)
+            _assign(workers, pending)
+        return results
     finally:
+        for worker in workers:
+            worker.kill()
         _TASKS = ()
+
+
+def _assign(workers: list[_Worker], pending: list[int]) -> None:
+    for worker in workers:
+        if worker.task is None and pending:
+            worker.task = pending.pop()
+            worker.started = time.monotonic()
+            worker.connection.send(worker.task)
+
+
+def _expire(worker: _Worker, tasks: Sequence[Task], results: list[Any]) -> bool:
+    """Kill ``worker`` if its task is past its deadline; whether the worker lives on."""
+    index = worker.task
+    if index is None or time.monotonic() < worker.started + tasks[index].deadline:
+        return True
+    results[index] = tasks[index].instead(f"ran past {tasks[index].deadline:g} s")
+    worker.task = None
+    worker.kill()
+    return False
+
+
+def _receive(worker: _Worker, tasks: Sequence[Task], results: list[Any]) -> bool:
+    """Take ``worker``'s result; whether the worker lives on (False when it died)."""
+    index = worker.task
+    worker.task = None
+    if index is None:
+        return True
+    try:
+        kind, got, value = worker.connection.recv()
+    except (EOFError, OSError):
+        worker.kill()
+        code = worker.process.exitcode
+        results[index] = tasks[index].instead(f"its process ended (exit status {code})")
+        return False
+    if kind == "error":
+        raise value
+    if kind == "instead":
+        results[got] = tasks[got].instead(value)
+        return True
+    results[got] = value
+    return True

@@ -15,7 +15,7 @@ from ..latex.text import Text
 from . import wording
 from .verdict import Check, Status
 
-__all__ = ("check_derivation",)
+__all__ = ("check_derivation", "unfinished_steps")
 
 
 def _detail(derivation: Derivation, index: int, limit: float) -> tuple[bool, Text]:
@@ -51,3 +51,19 @@ def check_derivation(derivation: Derivation, limit: float = DEFAULT_LIMIT) -> It
             detail=detail,
             latex=" ; ".join(sp.latex(eq) for eq in step.result),
         )
+
+
+def unfinished_steps(derivation: Derivation, reason: str) -> list[Check]:
+    """The checks of ``derivation``'s steps when their task could not finish: each failed."""
+    return [
+        Check(
+            id=f"step-{derivation.name}-{step.name}",
+            kind="step",
+            ref=f"{derivation.name}/{step.name}",
+            where=f"derivations/{derivation.name}",
+            status=Status.FAILED,
+            detail=wording.unfinished(reason),
+            latex=" ; ".join(sp.latex(eq) for eq in step.result),
+        )
+        for step in derivation.steps
+    ]

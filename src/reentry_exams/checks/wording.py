@@ -104,6 +104,10 @@ def rounding(exact: tuple[Number, Unit], shown: mpmath.mpf, unit: Unit) -> Text:
 # -- equations --------------------------------------------------------------------------------
 
 
+def unfinished(reason: str) -> Text:
+    return (f"the check could not finish: it {reason}",)
+
+
 def count_mismatch(pairs: int, bindings: int) -> Text:
     return (f"the line has {pairs} equations but {bindings} bindings",)
 

@@ -17,7 +17,7 @@ def site_files(report: Report, templates: Path, stylesheet: str) -> dict[str, st
     files: dict[str, str | bytes] = {}
     svg, pdf = {}, {}
     for entry in report.entries:
-        if entry.plot is not None:
+        if entry.plot is not None and entry.plot.error is None:
             name = entry.plot.name
             svg[name], pdf[name] = f"figures/{name}.svg", f"figures/{name}.pdf"
             files[svg[name]], files[pdf[name]] = entry.plot.files["svg"], entry.plot.files["pdf"]

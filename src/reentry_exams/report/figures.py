@@ -19,7 +19,7 @@ from ..document.exam import Exam
 from ..document.model import FigureBlock
 from ..latex.text import Text, authored, plain
 
-__all__ = ("Drawn", "FigureTask", "draw", "figure_tasks", "render")
+__all__ = ("Drawn", "FigureTask", "draw", "failed", "figure_tasks", "render")
 
 #: Fixed metadata: no dates, no version strings, so two builds give the same bytes.
 _SVG_METADATA = {"Date": None, "Creator": None, "Format": None, "Type": None}
@@ -59,13 +59,28 @@ class Drawn:
     data: Mapping[str, float]
     files: Mapping[str, bytes]
     """``{"svg": ..., "pdf": ...}``."""
+    error: str | None = None
+    """Why it could not be drawn (its values, its time), when it could not."""
 
 
 def draw(name: str, function: PlotFunction, values: Mapping[str, float]) -> Drawn:
-    """Call a plot function with its SI values and render it; a plain, picklable result."""
-    plot = function(**values)
+    """Call a plot function with its SI values and render it; a plain, picklable result.
+
+    A document's values may be any numbers: a plot that cannot be drawn with them is a
+    failed figure, not a crashed build.
+    """
+    try:
+        plot = function(**values)
+        files = render(plot)
+    except (ArithmeticError, ValueError, TypeError, RuntimeError, MemoryError) as error:
+        return failed(name, f"the plot cannot be drawn with these values: {error}")
     caption = authored(plot.caption)
-    return Drawn(name, caption, plot.alt or plain(caption), dict(plot.data), render(plot))
+    return Drawn(name, caption, plot.alt or plain(caption), dict(plot.data), files)
+
+
+def failed(name: str, reason: str) -> Drawn:
+    """The figure ``name`` that could not be drawn, and why."""
+    return Drawn(name, (), "", {}, {}, reason)
 
 
 @dataclass(frozen=True)
@@ -75,6 +90,9 @@ class FigureTask:
     exam: str
     name: str
     draw: Callable[[], Drawn]
+
+    def instead(self, reason: str) -> Drawn:
+        return failed(self.name, f"the plot {reason}")
 
 
 def figure_tasks(exam: Exam, registry: Registry) -> list[FigureTask]:

@@ -78,4 +78,8 @@ class Report:
 
     @property
     def failed(self) -> bool:
-        return any(c.status is Status.FAILED for c in self.checks)
+        """Whether a check failed, or a figure could not be drawn."""
+        figures = (e.plot for e in self.entries if e.plot is not None)
+        return any(c.status is Status.FAILED for c in self.checks) or any(
+            f.error is not None for f in figures
+        )
