@@ -118,6 +118,17 @@ def test_a_root_outside_the_declared_domain_refutes_nothing() -> None:
     assert refuted(a, b)  # without the declaration, V = 1 is admissible
 
 
+def test_a_steep_residual_at_a_root_known_to_30_digits_refutes_nothing() -> None:
+    from reentry_exams.derive.refutation import refuted
+
+    # Both vanish exactly where x^2 = 2; at the root found to 30 digits, a's steepness
+    # (e^100) still makes it about 1e15. At twice the digits it shrinks: no refutation.
+    x, m = sp.symbols("x m", positive=True)
+    assert not refuted(m * (sp.exp(50 * x**2) - sp.exp(100)), x**2 - 2)
+    # A steep residual that truly differs is still refuted.
+    assert refuted(m * (sp.exp(50 * x**2) - sp.exp(101)), x**2 - 2)
+
+
 def test_a_witness_is_taken_inside_the_declared_domain() -> None:
     # |y - x| - (y - x) vanishes where y > x, and only there.
     x, y = sp.symbols("x y", positive=True)
@@ -135,6 +146,15 @@ def test_an_equation_that_sets_a_differential_to_zero_is_not_any_other() -> None
     assert equivalent((d(h) / d(t), 0), (d(h) / d(t), 0))
     assert equivalent((d(h) / d(t), 0), (2 * d(h) / d(t), 0))
     assert not equivalent((d(V) / d(t), 0), (d(h) / d(t), 0))
+    # dt/dh = 0 says dt = 0, not dh = 0: the same differentials, the other one set to zero.
+    assert not equivalent((d(t) / d(h), 0), (d(h) / d(t), 0))
+    # What it divides the zero differential by does not matter: dh = 0 is dh/dV = 0.
+    assert equivalent((d(h), 0), (d(h) / d(t), 0))
+    assert equivalent((d(h) / d(V), 0), (d(h) / d(t), 0))
+    # A factor beside the differential that may vanish is not a never-zero one.
+    assert not equivalent(((V - s) * d(h), 0), (d(h), 0))
+    # An equation that sets a differential to zero is no equation that does not.
+    assert not equivalent((d(h) / d(t), 0), (d(h) / d(t), V))
     # Dividing by a differential ratio where the equation says more stays allowed:
     # dV/dt = V dV/ds is ds/dt = V wherever dV is not zero.
     assert equivalent((d(V) / d(t), V * d(V) / d(s)), (d(s) / d(t), V))

@@ -17,6 +17,7 @@ from ..latex.reading import Reading, read_equation
 from ..latex.text import Text
 from . import wording
 from .context import Checker
+from .numbers import number_verdict
 from .relations import Outcome, pair_holds
 from .verdict import Check, Status
 
@@ -154,14 +155,19 @@ def _verdict(
 
 def _with_number(checker: Checker, outcome: Outcome) -> tuple[Status, Text, str | None]:
     """The verdict of an equation that holds as written, and rests on the number it quotes."""
-    number = checker.numbers.get(outcome.quotes or "")
     if not outcome.holds:
         return Status.FAILED, outcome.detail, None
-    if number is None or number.status is Status.VERIFIED:
+    if outcome.quotes is None:
+        return Status.VERIFIED, outcome.detail, None
+    number = number_verdict(checker, outcome.quotes)
+    if number.status is Status.VERIFIED:
         return Status.VERIFIED, outcome.detail, None
     if number.status is Status.ERRATUM:
         detail = wording.number_is_erratum(outcome.detail, number.claimed_text, number.id)
         return Status.ERRATUM, detail, number.corrected
+    if number.status is Status.UNCHECKED:
+        detail = wording.number_unchecked(outcome.detail, number.claimed_text, number.id)
+        return Status.UNCHECKED, detail, None
     return Status.FAILED, wording.number_fails(outcome.detail, number.claimed_text, number.id), None
 
 

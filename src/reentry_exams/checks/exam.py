@@ -20,7 +20,7 @@ from . import wording
 from .claims import check_claim
 from .context import Checker
 from .equations import check_equation, check_relations, unfinished
-from .numbers import check_number
+from .numbers import number_verdict
 from .verdict import Check, Status
 
 __all__ = ("PARTS", "check_block", "check_exam", "check_numbers", "checked", "stand_in")
@@ -56,7 +56,7 @@ def _numbers(checker: Checker, ids: set[str] | None = None) -> None:
     """Check the numbers (those ``ids``, or all) in document order, into ``checker``."""
     for block in checker.exam.blocks:
         if isinstance(block, NumberBlock) and (ids is None or block.id in ids):
-            checker.numbers[block.id] = check_number(checker, block)
+            number_verdict(checker, block.id)
 
 
 def check_numbers(exam: Exam, registry: Registry, root: Path, limit: float) -> Result:

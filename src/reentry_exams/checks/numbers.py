@@ -25,7 +25,7 @@ from .bindings import value_of
 from .context import Checker
 from .verdict import Check, Status
 
-__all__ = ("check_number",)
+__all__ = ("check_number", "number_verdict")
 
 
 def _float(value: object) -> float:
@@ -47,6 +47,16 @@ def _environment(
         ranges[by_name[name]], points[by_name[name]] = value.interval, value.point
         used.append(wording.argument(name, value.description))
     return ranges, points, used
+
+
+def number_verdict(checker: Checker, id: str) -> Check:
+    """The verdict of quoted number ``id``, computed the first time it is asked for."""
+    if id not in checker.numbers:
+        block = checker.exam.number(id)
+        if block is None:
+            raise KeyError(id)
+        checker.numbers[id] = check_number(checker, block)
+    return checker.numbers[id]
 
 
 def check_number(checker: Checker, block: NumberBlock) -> Check:
@@ -74,6 +84,8 @@ def _check_input(checker: Checker, block: NumberBlock, common: dict[str, Any]) -
     inp = checker.exam.input(block.input or "")
     if inp is None:
         raise KeyError(block.input)
+    if not same_dimension(inp.unit.dimension, block.unit.dimension):
+        return Check(status=Status.FAILED, detail=wording.input_differs(inp, block), **common)
     if inp.kind == "rounded" and inp.rounds is not None:
         return _check_rounding(block, inp.rounds, common)
     same = inp.number.rational() * inp.unit.factor == block.number.rational() * block.unit.factor
@@ -94,7 +106,7 @@ def _check_repeat(checker: Checker, block: NumberBlock, common: dict[str, Any]) 
     if not same:
         return Check(status=Status.FAILED, detail=wording.repeat_differs(earlier), **common)
     # A repeat is as right or as wrong as what it repeats: it takes that verdict whole.
-    repeated = checker.numbers[earlier.id]
+    repeated = number_verdict(checker, earlier.id)
     return Check(
         status=repeated.status,
         corrected=repeated.corrected,

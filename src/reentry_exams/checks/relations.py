@@ -16,6 +16,7 @@ from ..latex.reading import Reading
 from ..latex.text import Text
 from ..quantities.evaluate import evaluate_interval, to_interval
 from ..quantities.numbers import meets
+from ..quantities.units import same_dimension
 from . import wording
 from .bindings import value_of
 from .context import Checker
@@ -71,10 +72,16 @@ def _identity_holds(checker: Checker, pair: tuple[sp.Expr, sp.Expr]) -> Outcome:
 
 
 def _is_result(quantity: Quantity, block: NumberBlock) -> bool:
-    """Whether a number written in a line is the one the ``{number}`` directive quotes."""
-    return quantity.number.text.lstrip("+") == block.number.text.lstrip(
-        "+"
-    ) and quantity.unit.factor in (block.unit.factor, 1)
+    """Whether a number written in a line is the one the ``{number}`` directive quotes: the
+    same digits, and either no unit or the directive's own (``6157 m/s``, not ``6157 km/s``)."""
+    if quantity.number.text.lstrip("+") != block.number.text.lstrip("+"):
+        return False
+    if quantity.unit.text in ("", "1"):  # no unit written
+        return True
+    return (
+        same_dimension(quantity.unit.dimension, block.unit.dimension)
+        and quantity.unit.factor == block.unit.factor
+    )
 
 
 def _substitution_holds(
@@ -105,11 +112,17 @@ def _substitution_holds(
     definitions = checker.registry.all_definitions
     named = checker.exam.symbols.lookup(block.symbol) if block.symbol else None
     result_names = {formula.result} | ({named.symbol} if named else set())
-    sides, results = [], []
+    if all(side in result_names for side in pair):
+        return Outcome(False, wording.result_both_sides(block))
+    if not set(reading.numbers) & set().union(*(side.free_symbols for side in pair)):
+        return Outcome(False, wording.no_number_written(block))
+    sides: list[sp.Expr] = []
+    results: list[Quantity] = []
     for side in pair:
         if side in result_names:  # names the result: V = 8000 exp(...), V_{F,1} = ...
             sides.append(value)
-        elif correction and side in reading.numbers:  # the corrected result, by its interval
+        elif correction and side in reading.numbers and not results:
+            # the corrected result, by its interval; a second lone number stays as written
             results.append(reading.numbers[side])
             sides.append(value)
         else:

@@ -169,6 +169,10 @@ def number_is_erratum(detail: Text, claimed: str | None, check_id: str) -> Text:
     return text(detail, f"; but the number {claimed} is an erratum: see {check_id}")
 
 
+def number_unchecked(detail: Text, claimed: str | None, check_id: str) -> Text:
+    return text(detail, f"; but the number {claimed} it quotes is not checked: see {check_id}")
+
+
 def number_fails(detail: Text, claimed: str | None, check_id: str) -> Text:
     return text(detail, f"; but the number {claimed} it quotes fails: see {check_id}")
 
@@ -179,6 +183,17 @@ def _interval(si: object, unit: Unit) -> str:
     ends = (float(si.a) / scale, float(si.b) / scale)  # type: ignore[attr-defined]
     low, high = (mpmath.nstr(mpmath.mpf(end), 8) for end in ends)
     return f"[{low}, {high}]" + (f" {unit.text}" if unit.text not in ("", "1") else "")
+
+
+def result_both_sides(block: NumberBlock) -> Text:
+    return (f"both sides name the result of {block.formula}: the equation says nothing",)
+
+
+def no_number_written(block: NumberBlock) -> Text:
+    return (
+        f"the equation writes no number to substitute into {block.formula}: bind it to a "
+        "derivation step or to identity",
+    )
 
 
 def result_misses(block: NumberBlock, result: Quantity, written: object, span: object) -> Text:

@@ -114,14 +114,18 @@ def vanishes(expr: sp.Expr, limit: float = DEFAULT_LIMIT, positive: Positive = (
     return within(limit, compute)
 
 
-def _stationary(expr: sp.Expr) -> bool:
-    """Whether the residual ``expr`` = 0 says that a differential vanishes: its numerator is
-    differentials times factors free of them (``dh``, ``m dV``); not ``ds - V dt``, nor
-    ``dV (ds - V dt)``, which says ``ds = V dt`` where ``dV`` is not zero."""
+def _stationary(expr: sp.Expr) -> tuple[frozenset[sp.Symbol], sp.Expr] | None:
+    """When the residual ``expr`` = 0 says that differentials vanish, which ones and the
+    factor beside them: its numerator is differentials times factors free of them (``dh``,
+    ``m dV``); not ``ds - V dt``, nor ``dV (ds - V dt)``, which says ``ds = V dt`` where
+    ``dV`` is not zero. None when it says no such thing."""
     numerator, _ = sp.fraction(sp.together(expr))
     factors = sp.Mul.make_args(numerator)
     bare = [f for f in factors if (f.base if f.is_Pow else f) in differentials(f)]
-    return bool(bare) and not any(differentials(f) for f in factors if f not in bare)
+    rest = [f for f in factors if f not in bare]
+    if not bare or any(differentials(f) for f in rest):
+        return None
+    return frozenset((f.base if f.is_Pow else f) for f in bare), sp.Mul(*rest)
 
 
 def _never_zero(factor: sp.Expr) -> bool:
@@ -139,8 +143,8 @@ def equivalent(
 
     ``m dV/dt = -D`` and ``dV/dt = -D/m`` are equivalent (factor m > 0); so are
     ``dV/dgamma = -V D/L`` and ``dV/V = -(D/L) dgamma`` (factor dgamma/V). An equation that
-    sets a differential to zero is equivalent only to one in the same differentials:
-    ``dV/dt = 0`` is not ``dh/dt = 0``.
+    sets differentials to zero is equivalent only to one that sets the same ones to zero:
+    ``dh = 0`` is ``dh/dt = 0``; ``dV/dt = 0`` and ``dt/dh = 0`` are not.
     Two identities are equivalent; an identity and an equation are not.
     """
 
@@ -152,11 +156,15 @@ def equivalent(
             return first_zero and second_zero
         # Differentials are nonzero (Leibniz), so a ratio of them is a never-zero factor; but an
         # equation that sets a differential to zero (dh/dt = 0, the lowest point) is not met
-        # under that rule at all, and dV/dt = 0 would pass for it. Such equations must speak
-        # of the same differentials.
+        # under that rule at all: dt/dh = 0 would pass for dh/dt = 0. Such an equation is
+        # equivalent only to another that sets the same differentials to zero, whatever it
+        # divides them by (dh = 0, dh/dV = 0), beside a factor that differs by a never-zero one.
         cheap = (_cheap(first, positive), _cheap(second, positive))
-        if any(_stationary(c) for c in cheap) and len({differentials(c) for c in cheap}) > 1:
-            return False
+        one, other = _stationary(cheap[0]), _stationary(cheap[1])
+        if one is not None or other is not None:
+            if one is None or other is None:
+                return False
+            return one[0] == other[0] and _never_zero(_cheap(one[1] / other[1], positive))
         if _never_zero(_cheap(first / second, positive)):
             return True
         if refuted(first, second, positive):

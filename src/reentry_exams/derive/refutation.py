@@ -9,7 +9,8 @@ The point is the fixed sample point of :mod:`.samples`, moved along one symbol a
 time: a sign change of ``b`` on a grid of admissible values brackets a root, bisection
 finds it to 30 digits, and the root counts only if ``b`` is tiny there (not a pole), it
 satisfies every expression the derivation declares positive, and ``a`` is clearly not
-zero there. Anything less proves nothing, and the caller goes on to ``simplify``.
+zero there, at twice the digits as well (a cancellation of large terms leaves noise that
+more digits remove). Anything less proves nothing, and the caller goes on to ``simplify``.
 """
 
 from __future__ import annotations
@@ -66,25 +67,36 @@ def _function(expr: sp.Expr, symbol: sp.Symbol) -> Callable[[mpmath.mpf], mpmath
     return call
 
 
+def _bisect(
+    g: Callable[[mpmath.mpf], mpmath.mpf | None], a: mpmath.mpf, b: mpmath.mpf, steps: int
+) -> tuple[mpmath.mpf, mpmath.mpf] | None:
+    """The bracket ``[a, b]`` of a sign change of ``g`` narrowed ``steps`` times, or None."""
+    ga = g(a)
+    if ga is None:
+        return None
+    for _ in range(steps):
+        middle = (a + b) / 2
+        gm = g(middle)
+        if gm is None:
+            return None
+        if (gm > 0) == (ga > 0):
+            a, ga = middle, gm
+        else:
+            b = middle
+    return a, b
+
+
 def _roots(
     g: Callable[[mpmath.mpf], mpmath.mpf | None], grid: list[mpmath.mpf]
-) -> Iterator[mpmath.mpf]:
-    """Points of ``grid``'s range where ``g`` changes sign, refined by bisection."""
+) -> Iterator[tuple[mpmath.mpf, mpmath.mpf]]:
+    """Brackets, narrowed to the working precision, of each sign change of ``g`` on ``grid``."""
     values = [(x, g(x)) for x in grid]
     for (a, ga), (b, gb) in zip(values, values[1:], strict=False):
         if ga is None or gb is None or ga == 0 or gb == 0 or (ga > 0) == (gb > 0):
             continue
-        for _ in range(110):
-            middle = (a + b) / 2
-            gm = g(middle)
-            if gm is None:
-                break
-            if (gm > 0) == (ga > 0):
-                a, ga = middle, gm
-            else:
-                b = middle
-        else:
-            yield (a + b) / 2
+        bracket = _bisect(g, a, b, 110)
+        if bracket is not None:
+            yield bracket
 
 
 def _scale(expr: sp.Expr, point: dict[sp.Symbol, object]) -> mpmath.mpf | None:
@@ -102,7 +114,8 @@ def _holds_nowhere_else(
     for symbol in sorted(b.free_symbols, key=sp.default_sort_key)[:_SYMBOLS]:
         others = {s: v for s, v in point.items() if s != symbol}
         g = _function(b.subs(others), symbol)
-        for root in _roots(g, _grid(symbol)):
+        for bracket in _roots(g, _grid(symbol)):
+            root = sum(bracket) / 2
             at = {**others, symbol: sp.Float(root, _DIGITS)}
             size_b, size_a = _scale(b, at), _scale(a, at)
             value_b, value_a = g(root), _real(sp.N(a.subs(at), _DIGITS))
@@ -113,9 +126,31 @@ def _holds_nowhere_else(
             inside = (_real(sp.N(p.subs(at), _DIGITS)) for p in positive)
             if not all(value is not None and value > 0 for value in inside):
                 continue
-            if abs(value_a) > mpmath.mpf(10) ** -8 * max(1, size_a):
+            if abs(value_a) > mpmath.mpf(10) ** -8 * max(1, size_a) and _confirmed(
+                a, g, symbol, others, bracket, value_a
+            ):
                 return True
     return False
+
+
+def _confirmed(
+    a: sp.Expr,
+    g: Callable[[mpmath.mpf], mpmath.mpf | None],
+    symbol: sp.Symbol,
+    others: dict[sp.Symbol, object],
+    bracket: tuple[mpmath.mpf, mpmath.mpf],
+    value_a: mpmath.mpf,
+) -> bool:
+    """Whether ``a`` stays the same at the root found to twice the digits. Where ``a`` is
+    steep (``m (e^{50 x^2} - e^{100})`` beside ``x^2 - 2``), the root's last digit alone can
+    make it large; then it shrinks with every digit gained, and it refutes nothing."""
+    with mpmath.workdps(2 * _DIGITS):
+        finer = _bisect(g, *bracket, 110)
+        if finer is None:
+            return False
+        at = {**others, symbol: sp.Float(sum(finer) / 2, 2 * _DIGITS)}
+        again = _real(sp.N(a.subs(at), 2 * _DIGITS))
+    return again is not None and abs(again - value_a) <= mpmath.mpf(10) ** -6 * abs(value_a)
 
 
 def refuted(a: sp.Expr, b: sp.Expr, positive: Sequence[sp.Expr] = ()) -> bool:

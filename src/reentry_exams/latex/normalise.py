@@ -148,8 +148,8 @@ class Normaliser:
         found = unit_after_number(
             latex, offset + len(token), lambda name: self.table.lookup(name) is not None, whole
         )
-        if found is None and "." not in token:
-            return token, index + 1
+        if found is None and "." not in token and len(token.lstrip("0")) < 2:
+            return token, index + 1  # a digit of a formula (2 V^2): a quoted number has two
         try:
             unit = parse_unit(found[0]) if found else DIMENSIONLESS
         except UnitError as error:
