@@ -13,6 +13,7 @@ from ..errors import DocumentError
 from ..latex.symbols import SymbolTable
 from .bibliography import check_citations
 from .context import Context
+from .dimensions import check_dimensions
 from .exam import Exam
 from .math import check_math
 from .quoted import unaccounted_numbers
@@ -35,6 +36,7 @@ def read_document(path: Path, registry: Registry) -> Exam:
     if not context.blocks:
         raise DocumentError(path, 1, "the document has nothing but its {exam}, symbols and inputs")
     check_references(context)
+    check_dimensions(context)
     for quoted, line in unaccounted_numbers(context.blocks):
         raise context.error(
             line,

@@ -11,9 +11,10 @@ from collections.abc import Iterator
 
 from ..errors import MathMLError
 from ..latex.mathml import to_mathml
+from ..latex.tokens import split_chain
 from .context import Context
-from .model import Block
-from .prose import math_of
+from .model import Block, ClaimBlock, Prose
+from .prose import math_of, stray_bindings
 
 __all__ = ("check_math",)
 
@@ -28,12 +29,33 @@ def _math(block: Block) -> Iterator[tuple[str, int, str]]:
 
 
 def check_math(context: Context) -> None:
-    """Raise a :class:`DocumentError` at the first TeX that does not become clean MathML."""
+    """Raise a :class:`DocumentError` at the first TeX that does not become clean MathML, at
+    the first binding that binds nothing, and at the first relation where none is checked."""
     for entry in context.symbols:
         _check(context, entry.latex, entry.line, entry.latex)
     for block in context.blocks:
         for latex, line, shown in _math(block):
             _check(context, latex, line, shown)
+        for text, inline in block.markdown():
+            for offset in stray_bindings(text, inline):
+                raise context.error(
+                    block.location.line + offset,
+                    "a binding {=...} belongs right after a $relation$, with nothing between",
+                )
+        if not isinstance(block, Prose | ClaimBlock):
+            _refuse_relations(context, block)
+
+
+def _refuse_relations(context: Context, block: Block) -> None:
+    """A heading, caption or aside is not checked: a relation there would pass unseen."""
+    for text, inline in block.markdown():
+        for span in math_of(text, inline):
+            if len(split_chain(span.latex)) > 1 or span.binding is not None:
+                raise context.error(
+                    block.location.line + span.line,
+                    f"${span.latex}$ is a relation in a {block.kind}, where relations are not "
+                    "checked: move it into the text",
+                )
 
 
 def _check(context: Context, latex: str, line: int, shown: str) -> None:

@@ -19,7 +19,7 @@ from ..latex.tokens import split_chain
 from .location import Location
 from .model import Relation
 
-__all__ = ("Span", "markdown", "math_of", "relations")
+__all__ = ("Span", "markdown", "math_of", "relations", "stray_bindings")
 
 _MATH = ("math_inline", "math_single", "math_block")
 BINDING = "relation_binding"
@@ -80,6 +80,17 @@ def math_of(text: str, inline: bool = False) -> Iterator[Span]:
                 after = children[index + 1] if index + 1 < len(children) else None
                 bound = after.content if after is not None and after.type == BINDING else None
                 yield Span(child.content, line, bound)
+            line += child.type in ("softbreak", "hardbreak")
+
+
+def stray_bindings(text: str, inline: bool = False) -> Iterator[int]:
+    """The line offset of each ``{=`` that is no binding: text, not right after ``$math$``."""
+    tokens = _MARKDOWN.parseInline(text) if inline else _MARKDOWN.parse(text)
+    for token in tokens:
+        line = token.map[0] if token.map else 0
+        for child in token.children or []:
+            if child.type == "text" and "{=" in child.content:
+                yield line
             line += child.type in ("softbreak", "hardbreak")
 
 

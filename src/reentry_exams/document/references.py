@@ -153,9 +153,12 @@ def _check_bindings(context: Context) -> None:
     formulas = {b.id for b in of_kind(context.blocks, NumberBlock) if b.formula}
     for bindings, line in _bound(context):
         for binding in bindings:
-            if binding.startswith("unchecked") or binding == "identity":
+            if binding == "identity" or binding.startswith("unchecked "):
                 continue
-            if not binding.startswith("@"):
+            problem: str | None
+            if binding == "unchecked":
+                problem = "unchecked needs its reason: unchecked <why it is not checked>"
+            elif not binding.startswith("@"):
                 problem = _step_problem(context.registry, binding)
             elif binding[1:] not in formulas:
                 problem = f"{binding}: no number with a :formula: has this id"

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import re
 
+from ...quantities.units import same_dimension
 from ..context import Context
 from ..converters import quantity
 from ..exam import Input
@@ -28,6 +29,12 @@ def read(directive: Directive, context: Context) -> None:
             )
         if not provenance:
             raise context.error(row, f"input {name!r} needs its provenance")
+        if any(earlier.name == name for earlier in context.inputs):
+            raise context.error(row, f"input {name!r} is declared twice")
+        if rounds is not None and not same_dimension(rounds[1].dimension, unit.dimension):
+            raise context.error(
+                row, f"input {name!r} is in {unit.text} but rounds {rounds[1].text}: another kind"
+            )
         context.inputs.append(Input(name, number, unit, kind, rounds, provenance, context.at(row)))
 
 

@@ -45,6 +45,11 @@ def read(directive: Directive, context: Context) -> None:
         raise context.error(
             line, f"{quoted!r} has no unit: write it, or add :unit: (1 for a pure number)"
         )
+    if "unit" in directive.options and written:
+        raise context.error(
+            line,
+            f"{quoted!r} writes its unit, {written!r}, and has a :unit: as well: keep one",
+        )
     if "id" not in directive.options:
         raise context.error(line, "{number} needs an :id:")
     if sum(kind in directive.options for kind in _KINDS) != 1:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from ...errors import UnitError
 from ...latex.symbols import SymbolEntry, forbidden
+from ...latex.tokens import canonical
 from ...quantities.units import parse_unit
 from ..context import Context
 from ..options import Directive, Spec
@@ -14,21 +15,33 @@ def read(directive: Directive, context: Context) -> None:
     shape = "a symbol row is: latex | name | unit | depends | meaning"
     for (latex, name, unit, depends, meaning), row in context.rows(directive.body, shape):
         if forbidden(latex):
-            raise context.error(row, f"{latex!r} is a parser artefact and cannot be declared")
+            raise context.error(row, f"'{latex}' is a parser artefact and cannot be declared")
         if name not in vocabulary:
             raise context.error(
                 row, f"unknown symbol name {name!r} (not in derivations/symbols.py)"
             )
         if not unit:
-            raise context.error(row, f"symbol {latex!r} has no unit (write 1 for a pure number)")
+            raise context.error(row, f"symbol '{latex}' has no unit (write 1 for a pure number)")
         try:
             parsed = parse_unit(unit)
         except UnitError as error:
             raise context.error(row, str(error)) from None
         vary = () if depends in ("-", "") else tuple(d.strip() for d in depends.split(","))
-        if any(e.latex == latex for e in context.symbols):
-            raise context.error(row, f"symbol {latex!r} is declared twice")
+        twice = next((e for e in context.symbols if canonical(e.latex) == canonical(latex)), None)
+        if twice is not None:
+            raise context.error(
+                row, f"symbol '{latex}' is declared twice (as '{twice.latex}' at line {twice.line})"
+            )
         context.symbols.append(SymbolEntry(latex, vocabulary[name], meaning, parsed, vary, row))
+    names = {str(e.symbol) for e in context.symbols}
+    for entry in context.symbols:
+        unknown = [d for d in entry.depends if d != "var" and d not in names]
+        if unknown:
+            raise context.error(
+                entry.line,
+                f"symbol '{entry.latex}' varies with {unknown[0]!r}, which is not declared "
+                "(write - for a constant, var for an independent variable)",
+            )
 
 
 SPEC = Spec("symbols", read)
