@@ -23,7 +23,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "src"))
 
-from mutation import CLASSES, Outcome, baseline, judge, mutants  # noqa: E402
+from mutation import CLASSES, Mutant, Outcome, baseline, judge, mutants  # noqa: E402
 
 from reentry_exams.checks import pool  # noqa: E402
 from reentry_exams.derive.registry import load_registry  # noqa: E402
@@ -62,6 +62,10 @@ def _report(outcomes: list[Outcome]) -> int:
     return 1 if any(o.result == "survived" for o in outcomes) else 0
 
 
+def _unjudged(mutant: Mutant, why: str) -> Outcome:
+    return Outcome(mutant, "survived", f"the judge could not finish: it {why}")
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--per-class", type=int, default=40, help="mutants per class at most")
@@ -81,8 +85,14 @@ def main() -> int:
                 flush=True,
             )
             folders = [Path(scratch) / f"m{i}" for i in range(len(planted))]
+            # A judge that cannot finish counts against the engine: survived, not caught.
             tasks = [
-                functools.partial(judge, m, base, f) for m, f in zip(planted, folders, strict=True)
+                pool.Task(
+                    functools.partial(judge, m, base, f),
+                    600.0,
+                    functools.partial(_unjudged, m),
+                )
+                for m, f in zip(planted, folders, strict=True)
             ]
             outcomes = pool.run(tasks, args.jobs)
         print(

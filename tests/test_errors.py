@@ -16,6 +16,7 @@ INSTANCES = [
     errors.NumberError("'6.1.5' is not a decimal number"),
     errors.MathMLError("latex2mathml left the TeX command \\foo untranslated"),
     errors.CheckTimeout(20.0),
+    errors.OutputError("build is a symbolic link: the build folder must be a folder of its own"),
 ]
 
 

@@ -15,6 +15,7 @@ __all__ = (
     "DocumentError",
     "MathMLError",
     "NumberError",
+    "OutputError",
     "ReadingError",
     "ReentryExamsError",
     "UnitError",
@@ -23,6 +24,14 @@ __all__ = (
 
 class ReentryExamsError(Exception):
     """Base class of every error this package raises on purpose."""
+
+
+def _shortened(text: str, keep: int = 100) -> str:
+    """``text`` with its middle cut when long: a line of 20,000 terms is not repeated whole,
+    and the end, where a message says what is wrong, stays."""
+    if len(text) <= 3 * keep:
+        return text
+    return f"{text[:keep]} ... [{len(text) - 2 * keep} characters] ... {text[-keep:]}"
 
 
 class DocumentError(ValueError, ReentryExamsError):
@@ -49,9 +58,9 @@ class DocumentError(ValueError, ReentryExamsError):
         super().__init__(str(self))
 
     def __str__(self) -> str:
-        text = f"{self.path}:{self.line}: {self.message}"
+        text = f"{self.path}:{self.line}: {_shortened(self.message)}"
         if self.source is not None and self.source.strip():
-            text += f"\n    {self.source.strip()}"
+            text += f"\n    {_shortened(self.source.strip())}"
         return text
 
     def __reduce__(self) -> tuple[Any, ...]:
@@ -72,6 +81,10 @@ class NumberError(ValueError, ReentryExamsError):
 
 class MathMLError(ValueError, ReentryExamsError):
     """TeX that does not become clean MathML; the message says what is left."""
+
+
+class OutputError(OSError, ReentryExamsError):
+    """The build folder cannot be written safely: a link where a folder of its own should be."""
 
 
 class CheckTimeout(TimeoutError, ReentryExamsError):

@@ -21,7 +21,9 @@ from .checks.plan import Checked, plan
 from .derive.registry import Registry, load_registry
 from .document import read_document
 from .document.exam import Exam
+from .errors import DocumentError
 from .output.folder import write_build
+from .output.guard import SCRATCH, claimed, refuse_links
 from .output.verification import verification_json
 from .render.pages import render_index
 from .render.pdf import PdfResult, compile_pdf
@@ -42,7 +44,18 @@ def _quiet(message: str) -> None:
 def load(root: Path, documents: Sequence[Path]) -> tuple[Registry, list[Exam]]:
     """The registry of ``root/derivations`` and every document, read whole (or DocumentError)."""
     registry = load_registry(root)
-    return registry, [read_document(path.resolve(), registry) for path in documents]
+    exams = [read_document(path.absolute(), registry) for path in documents]
+    first: dict[str, Exam] = {}
+    for exam in exams:
+        if exam.id in first:
+            raise DocumentError(
+                exam.path,
+                1,
+                f"another document, {first[exam.id].path}, has the exam id {exam.id!r}: "
+                "each names its own folder",
+            )
+        first[exam.id] = exam
+    return registry, exams
 
 
 @dataclass(frozen=True)
@@ -106,10 +119,12 @@ def _epoch(exam: Exam) -> int:
         return 0
 
 
-def _compile(exam: Exam, results: list[PdfResult], progress: Progress, folder: Path) -> None:
+def _compile(
+    exam: Exam, results: list[PdfResult], progress: Progress, scratch: Path, folder: Path
+) -> None:
     """Compile the PDF in the staging folder, before it replaces the old build."""
     progress(f"{exam.id}: compiling report.pdf ...")
-    results.append(compile_pdf(folder, _epoch(exam)))
+    results.append(compile_pdf(folder, _epoch(exam), scratch=scratch))
 
 
 def build(
@@ -124,6 +139,7 @@ def build(
     progress: Progress = _quiet,
 ) -> list[Built]:
     """Check and render every document into ``build_dir/<exam>/``, and the index of all."""
+    refuse_links(build_dir)
     registry, exams = load(root, documents)
     verified = verify(
         exams, registry, root, limit=limit, jobs=jobs, cache=cache, draw=True, progress=progress
@@ -138,11 +154,16 @@ def build(
         files["verification.json"] = verification_json(exam.id, checks)
         rendered.append((report, files))
     built = []
-    for report, files in rendered:
-        compiled: list[PdfResult] = []
-        finish = functools.partial(_compile, report.exam, compiled, progress) if pdf else None
-        folder = write_build(build_dir, report.exam.id, files, finish)
-        built.append(Built(report, folder, compiled[0] if compiled else None))
-    write_file(build_dir / "index.html", render_index([r for r, _ in rendered], templates))
-    write_file(build_dir / "style.css", stylesheet)
+    with claimed(build_dir, progress):
+        for report, files in rendered:
+            compiled: list[PdfResult] = []
+            finish = (
+                functools.partial(_compile, report.exam, compiled, progress, build_dir / SCRATCH)
+                if pdf
+                else None
+            )
+            folder = write_build(build_dir, report.exam.id, files, finish)
+            built.append(Built(report, folder, compiled[0] if compiled else None))
+        write_file(build_dir / "index.html", render_index([r for r, _ in rendered], templates))
+        write_file(build_dir / "style.css", stylesheet)
     return built

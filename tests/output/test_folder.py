@@ -44,6 +44,7 @@ def test_a_failed_swap_puts_the_old_build_back(
             raise OSError("disk full")
         os.rename(source, target)
 
+    monkeypatch.setattr(folder, "_exchange", lambda new, target: False)  # no renameat2
     monkeypatch.setattr(folder.os, "replace", replace)
     with pytest.raises(OSError):
         write_build(tmp_path, "exam", {"a.txt": "new"})
@@ -62,3 +63,24 @@ def test_write_file_leaves_no_temporary_file(tmp_path: Path) -> None:
     write_file(tmp_path / "v.json", "[]")
     assert [p.name for p in tmp_path.iterdir()] == ["v.json"]
     assert (tmp_path / "v.json").read_text() == "[]"
+
+
+def test_the_swap_is_one_exchange_where_the_kernel_has_one(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    write_build(tmp_path, "exam", {"a.txt": "old"})
+    exchanged = []
+    real = folder._exchange
+
+    def exchange(new: Path, target: Path) -> bool:
+        done = real(new, target)
+        exchanged.append(done)
+        return done
+
+    monkeypatch.setattr(folder, "_exchange", exchange)
+    # No moment without the folder: os.replace of the old folder aside is never called.
+    monkeypatch.setattr(folder.os, "replace", lambda *a: pytest.fail("moved the old folder aside"))
+    write_build(tmp_path, "exam", {"a.txt": "new"})
+    assert exchanged == [True]
+    assert (tmp_path / "exam" / "a.txt").read_text() == "new"
+    assert [p.name for p in tmp_path.iterdir()] == ["exam"]

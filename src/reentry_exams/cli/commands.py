@@ -12,6 +12,7 @@ from ..checks.cache import CheckCache
 from ..checks.summary import summary
 from ..checks.verdict import Status
 from ..output.console import table
+from ..output.guard import claimed, refuse_links
 from ..output.verification import verification_json
 from ..pipeline import build, load, verify
 
@@ -32,6 +33,8 @@ def _cache(args: argparse.Namespace, root: Path) -> CheckCache | None:
 
 def run_verify(args: argparse.Namespace, root: Path, documents: list[Path]) -> int:
     """Check every document, print the table and a summary line, write verification.json."""
+    build_dir = args.build_dir or root / "build"
+    refuse_links(build_dir)
     registry, exams = load(root, documents)
     started = time.perf_counter()
     verified = verify(
@@ -44,15 +47,17 @@ def run_verify(args: argparse.Namespace, root: Path, documents: list[Path]) -> i
         progress=say,
     )
     failed = False
-    for exam in exams:
-        checks = verified.checked.of(exam)
-        failed = failed or any(c.status is Status.FAILED for c in checks)
-        if not args.quiet:
-            print(table(checks))
-        # Only this file: the rest of build/<exam>/ (the report) stays as the last build left it.
-        target = (args.build_dir or root / "build") / exam.id / "verification.json"
-        write_file(target, verification_json(exam.id, checks))
-        print(f"{exam.id}: {summary(checks)} -> {target}")
+    with claimed(build_dir, say):
+        for exam in exams:
+            checks = verified.checked.of(exam)
+            failed = failed or any(c.status is Status.FAILED for c in checks)
+            if not args.quiet:
+                print(table(checks))
+            # Only this file: the rest of build/<exam>/ (the report) stays as the last build
+            # left it.
+            target = build_dir / exam.id / "verification.json"
+            write_file(target, verification_json(exam.id, checks))
+            print(f"{exam.id}: {summary(checks)} -> {target}")
     say(f"checked in {time.perf_counter() - started:.1f} s")
     return 1 if failed else 0
 

@@ -9,7 +9,7 @@ from pathlib import Path
 
 from ..checks.pool import default_jobs
 from ..derive.timelimit import DEFAULT_LIMIT
-from ..errors import DocumentError
+from ..errors import DocumentError, OutputError
 from .commands import run_build, run_verify
 from .serve import serve
 
@@ -105,6 +105,6 @@ def main(argv: Sequence[str] | None = None) -> int:
     commands = {"verify": run_verify, "build": run_build, "serve": serve}
     try:
         return commands[args.command](args, root, documents)
-    except (DocumentError, FileNotFoundError) as error:
+    except (DocumentError, OutputError, FileNotFoundError) as error:
         print(f"reentry-exams: {error}", file=sys.stderr)
         return 2

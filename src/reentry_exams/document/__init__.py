@@ -26,8 +26,9 @@ __all__ = ("read_document",)
 
 def read_document(path: Path, registry: Registry) -> Exam:
     """Read ``path`` into an :class:`Exam`; raise :class:`DocumentError` if it is malformed."""
+    source = read_source(path)
     identity = exam_id(path)
-    context = Context(path, read_source(path).splitlines(), registry)
+    context = Context(path, source.splitlines(), registry)
     read_blocks(context)
     if not context.metadata:
         raise DocumentError(

@@ -15,7 +15,7 @@ from ..latex.tokens import canonical
 from ..quantities.units import Unit, parse_unit, same_dimension
 from .context import Context
 from .converters import quantity
-from .model import NumberBlock, of_kind
+from .model import FigureBlock, NumberBlock, of_kind
 
 __all__ = ("check_dimensions",)
 
@@ -31,10 +31,14 @@ def _value_unit(context: Context, bound: str, line: int) -> Unit | None:
     try:
         return quantity(bound)[1]
     except (ValueError, UnitError) as error:
-        raise context.error(line, f"{bound!r}: {error}") from None
+        raise context.error(
+            line,
+            f"{bound!r} is no input, no @number and no value: a value is a decimal number and "
+            f"its unit, like 45.16 m^2/s ({error})",
+        ) from None
 
 
-def _check_arguments(context: Context, block: NumberBlock, line: int) -> None:
+def _check_arguments(context: Context, block: NumberBlock | FigureBlock, line: int) -> None:
     names = [name for name, _ in block.arguments]
     twice = next((n for i, n in enumerate(names) if n in names[:i]), None)
     if twice is not None:
@@ -77,7 +81,10 @@ def _check_erratum(context: Context, block: NumberBlock, line: int) -> None:
 
 
 def check_dimensions(context: Context) -> None:
-    """Each ``{number}``'s symbol, values and erratum agree with what they stand for."""
+    """Each ``{number}``'s symbol, values and erratum, and each figure's values, agree with
+    what they stand for."""
+    for figure in of_kind(context.blocks, FigureBlock):
+        _check_arguments(context, figure, figure.location.line)
     for block in of_kind(context.blocks, NumberBlock):
         line = block.location.line
         _check_erratum(context, block, line)

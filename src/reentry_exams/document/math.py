@@ -62,4 +62,5 @@ def _check(context: Context, latex: str, line: int, shown: str) -> None:
     try:
         to_mathml(latex)
     except MathMLError as error:
-        raise context.error(line, f"{shown}: {error}") from None
+        short = shown if len(shown) <= 80 else f"{shown[:60]} ..."
+        raise context.error(line, f"{short}: {error}") from None

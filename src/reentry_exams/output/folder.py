@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import ctypes
 import os
 import shutil
 import tempfile
@@ -47,10 +48,32 @@ def write_build(
     return target
 
 
+def _exchange(new: Path, target: Path) -> bool:
+    """Swap ``new`` and ``target`` in one step (Linux ``renameat2(RENAME_EXCHANGE)``);
+    whether it could."""
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        renameat2 = libc.renameat2
+    except (OSError, AttributeError):
+        return False
+    at_cwd, exchange = -100, 2  # AT_FDCWD, RENAME_EXCHANGE
+    done = renameat2(at_cwd, os.fsencode(new), at_cwd, os.fsencode(target), exchange)
+    return bool(done == 0)
+
+
 def _swap(new: Path, target: Path) -> None:
-    """Put ``new`` where ``target`` is; the old one is removed only once ``new`` is in place."""
+    """Put ``new`` where ``target`` is; the old one is removed only once ``new`` is in place.
+
+    Where the kernel can exchange two names at once, there is no moment without a
+    ``target``; elsewhere the old folder is moved aside first, and a build killed between
+    the two renames leaves it in ``.<exam>-old-*``, where the next build finds it
+    (:mod:`.guard`).
+    """
     if not target.exists():
         os.replace(new, target)
+        return
+    if _exchange(new, target):
+        shutil.rmtree(new, ignore_errors=True)  # ``new`` now holds the old build
         return
     # A name of this run's own: two builds at once do not share it.
     old = Path(tempfile.mkdtemp(prefix=f".{target.name}-old-", dir=target.parent))

@@ -20,6 +20,7 @@ from ..errors import UnitError
 
 __all__ = (
     "DIMENSIONLESS",
+    "MAX_POWER",
     "UNITS",
     "Unit",
     "parse_unit",
@@ -83,6 +84,10 @@ def _plain(text: str) -> str:
     return re.sub(r"\^\{(-?\d+)\}", r"^\1", inner)
 
 
+MAX_POWER = 12
+"""The largest power a unit may carry (``m^12``); physics needs a few, a hostile one more."""
+
+
 def parse_unit(text: str) -> Unit:
     """Parse ``"kg/m^3"``, ``"m^2/s"``, ``"km"``, ``"^\\circ"``, ``"1"`` ... into a :class:`Unit`.
 
@@ -101,7 +106,12 @@ def parse_unit(text: str) -> Unit:
         if match is None or match["name"] not in UNITS:
             known = ", ".join(sorted(UNITS))
             raise UnitError(f"unknown unit {part!r} in {text!r} (known: {known})")
-        factor = UNITS[match["name"]] ** int(match["power"] or 1)
+        written = match["power"] or "1"
+        power = int(written) if len(written) <= 4 else MAX_POWER + 1
+        if abs(power) > MAX_POWER:
+            shown = text if len(text) <= 40 else text[:40] + "..."
+            raise UnitError(f"unit {shown!r}: a unit's power is at most {MAX_POWER}")
+        factor = UNITS[match["name"]] ** power
         expr = expr / factor if operator == "/" else expr * factor
     factor = u.convert_to(expr, _SI_BASE).subs({q: 1 for q in _SI_BASE})
     return Unit(cleaned, factor, u.Dimension(u.si.SI.get_dimensional_expr(expr)))

@@ -147,7 +147,7 @@ def _inline_latex(
         if child.type == BINDING:
             seen[0] += 1
             statuses = ",".join(str(c.status) for c in relations.get(seen[0], ()))
-            out.append("\\relationverdict{" + statuses + "}")
+            out.append("\\ReexRelationVerdict{" + statuses + "}")
         elif child.type == "text":
             out.append(latex_escape(child.content))
         elif child.type == "code_inline":
