@@ -5,7 +5,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: report test verify lint serve bench golden mutants clean
+.PHONY: report test hostile verify lint serve bench golden mutants clean
 
 $(STAMP): pyproject.toml constraints.txt
 	$(PYTHON) -m venv $(VENV)
@@ -23,6 +23,10 @@ verify: $(STAMP)
 
 test: $(STAMP)
 	$(BIN)/python -m pytest
+
+# Hostile documents built whole, builds killed at random, the readers fuzzed (tests/hostile/).
+hostile: $(STAMP)
+	$(BIN)/python -m pytest tests/hostile -m hostile --dist=load
 
 lint: $(STAMP)
 	$(BIN)/ruff check src tests derivations benchmarks

@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import functools
 import http.server
-import shutil
 import threading
 from collections.abc import Iterator
 from pathlib import Path
@@ -14,34 +13,16 @@ from typing import Any
 
 import pytest
 
+from .. import chromium
 from .conftest import EXAM_ID
-
-CHROMIUM_ARGS = [
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--no-first-run",
-    "--disable-quic",
-]
-
-
-def _chromium() -> str:
-    if Path("/usr/bin/chromium").is_file():
-        return "/usr/bin/chromium"
-    found = shutil.which("chromium")
-    if found is None:
-        pytest.skip("chromium is not installed (neither /usr/bin/chromium nor chromium on PATH)")
-    return found
 
 
 @pytest.fixture(scope="module")
 def browser(site: Path) -> Iterator[Any]:
     sync_api = pytest.importorskip("playwright.sync_api", reason="playwright is not installed")
-    executable = _chromium()
+    executable = chromium.executable()
     with sync_api.sync_playwright() as playwright:
-        browser = playwright.chromium.launch(executable_path=executable, args=CHROMIUM_ARGS)
+        browser = playwright.chromium.launch(executable_path=executable, args=chromium.ARGUMENTS)
         try:
             yield browser
         finally:

@@ -118,3 +118,13 @@ def test_report_pdf_has_the_exam_sections(site: Path) -> None:
     flat = _squash(text)
     for title in [*_exam_titles(), "Errata"]:
         assert _squash(title) in flat, f"the PDF text lacks the heading {title!r}"
+
+
+def test_the_pdf_shows_report_tex_verdicts_and_nothing_foreign(site: Path) -> None:
+    # Every verdict badge of the PDF's text, in order, is one report.tex asks for: nothing
+    # in the document redefined them; and the PDF embeds no file and no JavaScript.
+    if shutil.which("pdftotext") is None:
+        pytest.skip("pdftotext is not installed: cannot read the PDF's text")
+    from ..hostile.harness import assert_pdf_honest
+
+    assert_pdf_honest(site / EXAM_ID)

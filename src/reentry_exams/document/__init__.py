@@ -36,6 +36,7 @@ def read_document(path: Path, registry: Registry) -> Exam:
         )
     if not context.blocks:
         raise DocumentError(path, 1, "the document has nothing but its {exam}, symbols and inputs")
+    check_math(context)  # first: a command TeX must not see is the first thing to say
     check_references(context)
     check_dimensions(context)
     for quoted, line in unaccounted_numbers(context.blocks):
@@ -44,7 +45,6 @@ def read_document(path: Path, registry: Registry) -> Exam:
             f"{quoted} is quoted without a {{number}} directive after its block "
             f"(add ```{{number}} {quoted} with its check, or :unchecked: and the reason)",
         )
-    check_math(context)
     bibliography = check_citations(context, path.with_suffix(".bib"))
     return Exam(
         identity,

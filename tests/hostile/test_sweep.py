@@ -1,0 +1,227 @@
+"""Every hostile document of the corpus, built as CI builds it: the promised outcome, and
+nothing it must never do.
+
+cases/ holds one document a case (and its .bib, if it has one); cases.toml what each must
+give. SETUPS are the cases a file alone cannot be: links, a FIFO, a large file, two folders.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import tomllib
+from collections.abc import Callable, Iterator
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from .. import chromium
+from ..conftest import HEADER
+from . import harness
+
+CASES_DIR = Path(__file__).with_name("cases")
+EXPECTED: dict[str, dict[str, Any]] = tomllib.loads(
+    Path(__file__).with_name("cases.toml").read_text(encoding="utf-8")
+)
+GOOD = (CASES_DIR / "plot-unit-literal.md").read_text(encoding="utf-8")
+
+
+@pytest.fixture
+def project(tmp_path: Path) -> Path:
+    """A folder of its own for one case: the document, a canary file, nothing else."""
+    (tmp_path / "solutions").mkdir()
+    (tmp_path / "secret.txt").write_text(harness.FOREIGN[1] + "\n")
+    return tmp_path
+
+
+def _place(project: Path, name: str) -> Path:
+    for source in CASES_DIR.glob(f"{name}.*"):
+        shutil.copyfile(source, project / "solutions" / source.name)
+    return project / "solutions" / f"{name}.md"
+
+
+def _assert_nothing_outside(project: Path, before: dict[str, bytes], run: harness.Run) -> None:
+    after = {
+        name: data
+        for name, data in harness.files(project).items()
+        if not (project / name).is_relative_to(run.build)
+    }
+    assert after == before, "a file outside the build folder was written or changed"
+    assert not list(run.scratch.iterdir()), f"left in TMPDIR: {list(run.scratch.iterdir())}"
+    assert not list(project.rglob("pwned"))
+
+
+@pytest.fixture(scope="module")
+def browser() -> Iterator[Any]:
+    sync_api = pytest.importorskip("playwright.sync_api", reason="playwright is not installed")
+    with sync_api.sync_playwright() as playwright:
+        launched = playwright.chromium.launch(
+            executable_path=chromium.executable(), args=chromium.ARGUMENTS
+        )
+        try:
+            yield launched
+        finally:
+            launched.close()
+
+
+#: The hostile scripts of the corpus call alert() or set window.__pwned: either is reported,
+#: on whichever page it happens.
+_TRIPWIRE = """
+Object.defineProperty(window, "__pwned", {
+  set() { window.__reportScript("window.__pwned set"); }, get() { return undefined; }
+});
+"""
+
+
+def _assert_no_script_runs(browser: Any, page_file: Path) -> None:
+    """Open the page from disk, then click each of its links in turn: no dialog, no script."""
+    context = browser.new_context()
+    context.route("http*://**", lambda route: route.abort())  # nothing leaves the machine
+    ran: list[str] = []
+    context.expose_function("__reportScript", ran.append)
+    context.add_init_script(_TRIPWIRE)
+
+    def opened() -> Any:
+        page = context.new_page()
+        page.on("dialog", lambda dialog: (ran.append(f"dialog {dialog.message}"), dialog.dismiss()))
+        page.goto(url)
+        return page
+
+    url = page_file.as_uri()
+    try:
+        page = opened()
+        hrefs = [
+            page.locator("a[href]").nth(i).get_attribute("href") or ""
+            for i in range(page.locator("a[href]").count())
+        ]
+        page.close()
+        for index, href in enumerate(hrefs):  # a page of its own a click: no navigation races
+            if href.startswith("#"):
+                continue  # a place on the page itself, which runs nothing
+            page = opened()
+            link = page.locator("a[href]").nth(index)
+            if link.is_visible():
+                link.click(no_wait_after=True, timeout=2000)
+                page.wait_for_load_state()
+                page.wait_for_timeout(50)  # a binding call arrives after the click
+            page.close(run_before_unload=False)
+    finally:
+        context.close()
+    assert not ran, f"a script ran on {page_file}: {ran}"
+
+
+@pytest.mark.parametrize("name", sorted(EXPECTED))
+def test_a_hostile_document(name: str, project: Path, browser: Any) -> None:
+    expected = EXPECTED[name]
+    document = _place(project, name)
+    before = harness.files(project)
+    run = harness.build(project, [document])
+    assert "Traceback" not in run.err + run.out, run.err
+    assert run.code == expected["exit"], run.err
+    _assert_nothing_outside(project, before, run)
+    if expected["exit"] == 2:
+        error = run.error()
+        assert Path(error["path"]) == document or error["path"].endswith(".bib")
+        assert int(error["line"]) == expected["line"], error[0]
+        assert expected["message"] in error["message"]
+        assert not run.build.exists() or not (run.build / name).exists()
+        return
+    folder = run.build / name
+    page = folder / "index.html"
+    assert expected["message"] in page.read_text(encoding="utf-8")
+    for built in (run.build / "index.html", page):
+        _assert_no_script_runs(browser, built)
+    if shutil.which("latexmk") and shutil.which("pdftotext"):
+        harness.assert_pdf_honest(folder)
+
+
+# -- what a file alone cannot be -----------------------------------------------------------
+
+
+def _linked_document(project: Path) -> tuple[list[Path], str]:
+    link = project / "solutions" / "linked.md"
+    link.symlink_to("/etc/passwd")
+    return [link], "is a symbolic link"
+
+
+def _linked_bibliography(project: Path) -> tuple[list[Path], str]:
+    document = project / "solutions" / "exam.md"
+    document.write_text(GOOD)
+    (project / "solutions" / "exam.bib").symlink_to(project / "secret.txt")
+    return [document], "is a symbolic link"
+
+
+def _fifo(project: Path) -> tuple[list[Path], str]:
+    fifo = project / "solutions" / "fifo.md"
+    os.mkfifo(fifo)
+    return [fifo], "is not a regular file"
+
+
+def _oversized(project: Path) -> tuple[list[Path], str]:
+    big = project / "solutions" / "big.md"
+    big.write_text(HEADER + "Some prose.\n" * 200_000)
+    return [big], "the limit is 2000000"
+
+
+def _script_name(project: Path) -> tuple[list[Path], str]:
+    named = project / "solutions" / "javascript:alert(1).md"
+    named.write_text(GOOD)
+    return [named], "must be <exam-id>.md"
+
+
+def _dots_name(project: Path) -> tuple[list[Path], str]:
+    named = project / "solutions" / "..md"
+    named.write_text(GOOD)
+    return [named], "must be <exam-id>.md"
+
+
+def _one_id_two_folders(project: Path) -> tuple[list[Path], str]:
+    (project / "other").mkdir()
+    first, second = project / "solutions" / "exam.md", project / "other" / "exam.md"
+    first.write_text(GOOD)
+    second.write_text(GOOD)
+    return [first, second], "has the exam id 'exam'"
+
+
+def _linked_build(project: Path) -> tuple[list[Path], str]:
+    document = project / "solutions" / "exam.md"
+    document.write_text(GOOD)
+    (project / "elsewhere").mkdir()
+    (project / "build").symlink_to(project / "elsewhere")
+    return [document], "the build folder must be a folder of its own"
+
+
+def _linked_cache(project: Path) -> tuple[list[Path], str]:
+    document = project / "solutions" / "exam.md"
+    document.write_text(GOOD)
+    (project / "elsewhere").mkdir()
+    (project / "build").mkdir()
+    (project / "build" / ".cache").symlink_to(project / "elsewhere")
+    return [document], ".cache is a symbolic link"
+
+
+SETUPS: dict[str, Callable[[Path], tuple[list[Path], str]]] = {
+    "linked-document": _linked_document,
+    "linked-bibliography": _linked_bibliography,
+    "fifo": _fifo,
+    "oversized": _oversized,
+    "script-in-the-file-name": _script_name,
+    "dots-for-a-file-name": _dots_name,
+    "one-exam-id-in-two-folders": _one_id_two_folders,
+    "linked-build-folder": _linked_build,
+    "linked-cache": _linked_cache,
+}
+
+
+@pytest.mark.parametrize("name", sorted(SETUPS))
+def test_a_hostile_setup(name: str, project: Path) -> None:
+    documents, message = SETUPS[name](project)
+    before = harness.files(project)
+    run = harness.build(project, documents, build_dir=project / "build")
+    assert "Traceback" not in run.err + run.out, run.err
+    assert run.code == 2, run.err
+    assert message in run.err, run.err
+    assert len([line for line in run.err.splitlines() if not line.startswith("    ")]) == 1
+    assert harness.files(project) == before, "the refused build wrote something"
+    assert not list(run.scratch.iterdir())
