@@ -75,39 +75,37 @@ Object.defineProperty(window, "__pwned", {
 
 
 def _assert_no_script_runs(browser: Any, page_file: Path) -> None:
-    """Open the page from disk, then click each of its links in turn: no dialog, no script."""
-    context = browser.new_context()
-    context.route("http*://**", lambda route: route.abort())  # nothing leaves the machine
+    """Open the page from disk, then click each of its links in turn: no dialog, no script.
+
+    Each click gets a browser context of its own, closed whole afterwards: closing only the
+    page while the click's navigation commits can leave Playwright waiting forever.
+    """
     ran: list[str] = []
-    context.expose_function("__reportScript", ran.append)
-    context.add_init_script(_TRIPWIRE)
-
-    def opened() -> Any:
-        page = context.new_page()
-        page.on("dialog", lambda dialog: (ran.append(f"dialog {dialog.message}"), dialog.dismiss()))
-        page.goto(url)
-        return page
-
     url = page_file.as_uri()
-    try:
-        page = opened()
-        hrefs = [
-            page.locator("a[href]").nth(i).get_attribute("href") or ""
-            for i in range(page.locator("a[href]").count())
-        ]
-        page.close()
-        for index, href in enumerate(hrefs):  # a page of its own a click: no navigation races
-            if href.startswith("#"):
-                continue  # a place on the page itself, which runs nothing
-            page = opened()
-            link = page.locator("a[href]").nth(index)
-            if link.is_visible():
-                link.click(no_wait_after=True, timeout=2000)
+
+    def click(index: int | None) -> list[str]:
+        """Open the page in a fresh context; click its link ``index``; the links' hrefs."""
+        context = browser.new_context()
+        try:
+            context.route("http*://**", lambda route: route.abort())  # nothing leaves the host
+            context.expose_function("__reportScript", ran.append)
+            context.add_init_script(_TRIPWIRE)
+            page = context.new_page()
+            page.on("dialog", lambda d: (ran.append(f"dialog {d.message}"), d.dismiss()))
+            page.goto(url)
+            links = page.locator("a[href]")
+            hrefs = [links.nth(i).get_attribute("href") or "" for i in range(links.count())]
+            if index is not None and links.nth(index).is_visible():
+                links.nth(index).click(no_wait_after=True, timeout=2000)
                 page.wait_for_load_state()
                 page.wait_for_timeout(50)  # a binding call arrives after the click
-            page.close(run_before_unload=False)
-    finally:
-        context.close()
+            return hrefs
+        finally:
+            context.close()
+
+    for index, href in enumerate(click(None)):
+        if not href.startswith("#"):  # a place on the page itself runs nothing
+            click(index)
     assert not ran, f"a script ran on {page_file}: {ran}"
 
 
