@@ -217,6 +217,7 @@ DERIVATIONS = (glide,)
 
 #: Symbols the formulas below take that are not physical symbols of their own.
 k, v = sp.Symbol("k", real=True), sp.Symbol("v", positive=True)
+R_over_R_e = sp.Symbol("R_over_R_e", positive=True)
 
 FORMULAS = {
     "range_ratio": Formula("range_ratio", sp.Symbol("R/R_e"), R / R_e, "1", "gliding/range-ratio"),
@@ -224,7 +225,7 @@ FORMULAS = {
     "minus_two_range_ratio": Formula(
         "minus_two_range_ratio",
         sp.Symbol("-2R/R_e"),
-        -2 * sp.Symbol("R_over_R_e", positive=True),
+        -2 * R_over_R_e,
         "1",
         "gliding/lift-to-drag-needed",
     ),
@@ -241,6 +242,17 @@ FORMULAS = {
         "1",
         "gliding/lift-to-drag-needed",
     ),
+}
+
+
+#: How the solution writes the symbols only these formulas and steps use.
+NOTATION = {
+    LD: r"L/D",
+    R_over_R_e: r"R/R_e",
+    sp.Symbol("R/R_e"): r"R/R_e",
+    sp.Symbol("-2R/R_e"): r"-2R/R_e",
+    sp.Symbol("V_E^2/V_c^2"): r"V_E^2/V_c^2",
+    v: r"V_E/V_c",
 }
 
 

@@ -247,6 +247,13 @@ FORMULAS = {
 }
 
 
+#: How the solution writes the symbols only these formulas use.
+NOTATION = {
+    sp.Symbol("cos(gamma)"): r"\cos\gamma",
+    sp.Symbol("cos_gamma", positive=True): r"\cos\gamma",
+}
+
+
 def _exit_angle_is_minus_entry_angle() -> ClaimResult:
     law = skip.step("angle-law").result[0]
     outside = law.lhs.subs(rho, 0) - law.rhs.subs(rho, 0)

@@ -24,7 +24,7 @@ def test_nothing_failed(result) -> None:  # type: ignore[no-untyped-def]
 
 def test_schema(result) -> None:  # type: ignore[no-untyped-def]
     data = result
-    assert data["schema_version"] == 1 and data["exam"] == EXAM.stem
+    assert data["schema_version"] == 2 and data["exam"] == EXAM.stem
     ids = [c["id"] for c in data["checks"]]
     assert len(ids) == len(set(ids))
     for check in data["checks"]:
@@ -32,6 +32,11 @@ def test_schema(result) -> None:  # type: ignore[no-untyped-def]
         assert check["status"] in ("verified", "erratum", "input", "unchecked", "failed")
         if check["kind"] != "step":
             assert re.match(r"solutions/.+\.md:\d+$", check["where"])
+        if check["kind"] == "answer" and check["formula"]:  # what a recomputation rests on
+            assert check["step"].startswith(check["derivation"] + "/")
+            assert check["inputs"] and all(
+                set(i) == {"symbol", "value", "unit", "kind", "source_ref"} for i in check["inputs"]
+            )
 
 
 def test_every_numbered_equation_line_by_line(result) -> None:  # type: ignore[no-untyped-def]

@@ -28,7 +28,15 @@ _LITERAL = re.compile(r"^(?P<n>[+-]?\d+(?:\.\d+)?)\s*(?P<u>.*)$")
 class Value:
     interval: iv.mpf
     point: mpmath.mpf
-    description: str
+    shown: tuple[str, str]
+    """The value as TeX, and where it comes from (``as quoted in (11)``, ``exam data``)."""
+    kind: str
+    """``quoted``, ``literal``, or the input's kind (``exact``, ``rounded``, ``assumed``)."""
+    source: str
+    """The quoted number's reference, the input's name, or the literal as written."""
+    number: str
+    unit: str
+    """The value's digits and unit as written (``""`` for a pure number)."""
 
 
 def value_of(exam: Exam, bound: str) -> Value:
@@ -45,7 +53,11 @@ def value_of(exam: Exam, bound: str) -> Value:
         return Value(
             block.number.interval() * to_interval(si),
             to_point(block.number.rational() * si),
-            wording.quoted_value(block.quoted, bound),
+            wording.quoted_value(block),
+            "quoted",
+            block.ref,
+            block.number.text,
+            block.unit.text,
         )
     inp = exam.input(bound)
     if inp is not None:
@@ -56,13 +68,18 @@ def value_of(exam: Exam, bound: str) -> Value:
             if inp.kind == "rounded"
             else to_interval(inp.number.rational() * si)
         )
-        return Value(interval, exact, wording.input_value(inp))
+        return Value(interval, exact, wording.input_value(inp), inp.kind, inp.name,
+            inp.number.text, inp.unit.text,
+        )  # fmt: skip
     match = _LITERAL.match(bound)
     if match is None:
         raise KeyError(bound)
     unit = parse_unit(match["u"] or "1")
     value = Number(match["n"]).rational() * unit.factor
-    return Value(to_interval(value), to_point(value), wording.literal_value(bound))
+    shown = wording.literal_value(bound, match["n"], match["u"])
+    return Value(
+        to_interval(value), to_point(value), shown, "literal", bound, match["n"], match["u"]
+    )
 
 
 def plot_values(exam: Exam, arguments: tuple[tuple[str, str], ...]) -> dict[str, float]:

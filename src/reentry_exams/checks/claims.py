@@ -9,9 +9,10 @@ from __future__ import annotations
 from ..derive.timelimit import within
 from ..document.model import ClaimBlock, slug
 from ..errors import CheckTimeout
-from . import wording
+from . import claim_wording as wording
 from .context import Checker
 from .verdict import Check, Status
+from .wording import unchecked
 
 __all__ = ("check_claim",)
 
@@ -31,7 +32,7 @@ def check_claim(checker: Checker, block: ClaimBlock) -> Check:
         )
 
     if block.unchecked is not None:
-        return verdict(Status.UNCHECKED, (block.unchecked,))
+        return verdict(Status.UNCHECKED, unchecked(block.unchecked))
     claim = checker.registry.claims[block.test or ""]
     try:
         result = within(checker.limit, claim.test)
@@ -45,7 +46,7 @@ def check_claim(checker: Checker, block: ClaimBlock) -> Check:
         return verdict(Status.FAILED, wording.claim_erratum_but_holds(detail))
     if right:
         return verdict(Status.VERIFIED, detail)
-    corrected = str(result.holds) if block.answer else None
+    corrected = ("true" if result.holds else "false") if block.answer else None
     if block.erratum:
         return verdict(Status.ERRATUM, wording.claim_erratum(block.erratum, detail), corrected)
     return verdict(Status.FAILED, detail, corrected)

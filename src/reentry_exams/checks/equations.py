@@ -14,11 +14,12 @@ from ..document.model import ClaimBlock, EquationBlock, EquationLine, Prose, slu
 from ..errors import CheckTimeout, ReadingError
 from ..latex.difference import changes, pair_text, same_changes, shown
 from ..latex.reading import Reading, read_equation
+from ..latex.suggest import nearest
 from ..latex.text import Text
 from . import wording
 from .context import Checker
 from .numbers import number_verdict
-from .relations import Outcome, pair_holds
+from .relations import Outcome, expected_symbols, pair_holds
 from .verdict import Check, Status
 
 __all__ = ("check_equation", "check_relations", "unfinished")
@@ -144,7 +145,10 @@ def _verdict(
     if error is not None or reading is None or index >= len(reading.pairs()):
         return Outcome(False, (error or wording.unreadable(),))
     if reading.undeclared:
-        return Outcome(False, wording.undeclared(reading.undeclared))
+        expected = expected_symbols(checker, binding)
+        table = checker.exam.symbols
+        near = [(name, nearest(name, table, expected)) for name in reading.undeclared]
+        return Outcome(False, wording.undeclared(near))
     if reading.dimension_error:
         return Outcome(False, wording.inconsistent(reading.dimension_error))
     try:
@@ -162,13 +166,28 @@ def _with_number(checker: Checker, outcome: Outcome) -> tuple[Status, Text, str 
     number = number_verdict(checker, outcome.quotes)
     if number.status is Status.VERIFIED:
         return Status.VERIFIED, outcome.detail, None
+    said = wording.number_is(
+        outcome.detail, number.claimed_text, number.ref, str(number.status), number.corrected
+    )
     if number.status is Status.ERRATUM:
-        detail = wording.number_is_erratum(outcome.detail, number.claimed_text, number.id)
-        return Status.ERRATUM, detail, number.corrected
+        return Status.ERRATUM, said, number.corrected
     if number.status is Status.UNCHECKED:
-        detail = wording.number_unchecked(outcome.detail, number.claimed_text, number.id)
-        return Status.UNCHECKED, detail, None
-    return Status.FAILED, wording.number_fails(outcome.detail, number.claimed_text, number.id), None
+        return Status.UNCHECKED, said, None
+    return Status.FAILED, said, None
+
+
+def _bound_to(checker: Checker, binding: str) -> dict[str, str]:
+    """What a line is checked against, by name, for verification.json (never for a student)."""
+    if binding.startswith("@"):
+        block = checker.exam.number(binding[1:])
+        formula = checker.registry.formulas.get(block.formula or "") if block else None
+        if formula is None:
+            return {}
+        name = block.formula if block is not None else None
+        return dict(formula=name or "", step=formula.source, derivation=formula.derivation)
+    if "/" in binding:
+        return dict(step=binding, derivation=binding.split("/")[0])
+    return {}
 
 
 def _check_pair(
@@ -183,12 +202,14 @@ def _check_pair(
     if binding.startswith("unchecked"):
         reason = binding.removeprefix("unchecked").strip()
         return Check(status=Status.UNCHECKED, detail=wording.unchecked(reason), **common)
+    common = dict(common, **_bound_to(checker, binding))
     status, detail, corrected = _with_number(
         checker, _verdict(checker, reading, index, binding, error)
     )
     correction = line.corrections.get(index)
     if correction is None:
-        return Check(status=status, detail=detail, corrected=corrected, **common)
+        said = wording.line(common["kind"], detail)
+        return Check(status=status, detail=said, corrected=corrected, **common)
     if status is Status.VERIFIED:
         return Check(
             status=Status.FAILED, detail=wording.equation_erratum_but_verifies(detail), **common

@@ -7,6 +7,7 @@ from. There is no tolerance of any other kind.
 
 from __future__ import annotations
 
+from functools import partial
 from typing import Any
 
 import mpmath
@@ -21,7 +22,7 @@ from ..quantities.evaluate import evaluate_interval, evaluate_point, to_interval
 from ..quantities.numbers import Number, meets
 from ..quantities.units import Unit, parse_unit, same_dimension
 from . import wording
-from .bindings import value_of
+from .bindings import Value, value_of
 from .context import Checker
 from .verdict import Check, Status
 
@@ -38,15 +39,29 @@ def _range(value: iv.mpf) -> tuple[float, float]:
 
 def _environment(
     checker: Checker, block: NumberBlock, formula: Formula
-) -> tuple[dict[Any, iv.mpf], dict[Any, mpmath.mpf], list[str]]:
-    """The formula's arguments over their intervals, at their points, and how they are named."""
+) -> tuple[dict[Any, iv.mpf], dict[Any, mpmath.mpf], list[Value]]:
+    """The formula's arguments over their intervals, at their points, and their values."""
     by_name = {str(s): s for s in formula.arguments}
-    ranges, points, used = {}, {}, []
+    ranges, points, values = {}, {}, []
     for name, bound in block.arguments:
         value = value_of(checker.exam, bound)
         ranges[by_name[name]], points[by_name[name]] = value.interval, value.point
-        used.append(wording.argument(name, value.description))
-    return ranges, points, used
+        values.append(value)
+    return ranges, points, values
+
+
+def _used(checker: Checker, block: NumberBlock, formula: Formula, values: list[Value]) -> Any:
+    """How the verdict names each value, and the machine-readable record of each."""
+    by_name = {str(s): s for s in formula.arguments}
+    shown, records = [], []
+    for (name, _), value in zip(block.arguments, values, strict=True):
+        symbol = checker.notation.name(by_name[name])
+        shown.append(wording.used(symbol, value.shown))
+        records.append(
+            {"symbol": symbol, "value": value.number, "unit": value.unit or "1",
+             "kind": value.kind, "source_ref": value.source}
+        )  # fmt: skip
+    return shown, tuple(records)
 
 
 def number_verdict(checker: Checker, id: str) -> Check:
@@ -72,7 +87,7 @@ def check_number(checker: Checker, block: NumberBlock) -> Check:
         unit=block.unit.text or "1",
     )
     if block.unchecked is not None:
-        return Check(status=Status.UNCHECKED, detail=(block.unchecked,), **common)
+        return Check(status=Status.UNCHECKED, detail=wording.unchecked(block.unchecked), **common)
     if block.input is not None:
         return _check_input(checker, block, common)
     if block.same_as is not None:
@@ -112,7 +127,7 @@ def _check_repeat(checker: Checker, block: NumberBlock, common: dict[str, Any]) 
         corrected=repeated.corrected,
         computed=repeated.computed,
         computed_range=repeated.computed_range,
-        detail=wording.repeats(earlier, repeated.status),
+        detail=wording.repeats(earlier, repeated.status, repeated.corrected),
         **common,
     )
 
@@ -120,13 +135,17 @@ def _check_repeat(checker: Checker, block: NumberBlock, common: dict[str, Any]) 
 def _check_formula(checker: Checker, block: NumberBlock, common: dict[str, Any]) -> Check:
     formula = checker.registry.formulas[block.formula or ""]
     try:
-        ranges, points, used = _environment(checker, block, formula)
+        ranges, points, values = _environment(checker, block, formula)
         computed_range = within(
             checker.limit, lambda: evaluate_interval(formula.expression, ranges)
         )
         computed = within(checker.limit, lambda: evaluate_point(formula.expression, points))
     except (ValueError, ZeroDivisionError, NumberError, CheckTimeout) as error:
         return Check(status=Status.FAILED, detail=(str(error),), **common)
+    used, records = _used(checker, block, formula, values)
+    common.update(
+        formula=block.formula, step=formula.source, derivation=formula.derivation, inputs=records
+    )
     unit = parse_unit(formula.unit)
     if not same_dimension(unit.dimension, block.unit.dimension):
         return Check(
@@ -137,8 +156,12 @@ def _check_formula(checker: Checker, block: NumberBlock, common: dict[str, Any])
     in_quoted_unit = computed / to_point(block.unit.factor)
     corrected = block.number.round_like(in_quoted_unit)
     shown = _float(in_quoted_unit)
-    relative = abs(shown - _float(block.number.rational())) / abs(shown) if shown else 0.0
-    detail = wording.recomputed(formula, used)
+    detail = wording.recomputed(
+        checker.notation,
+        formula,
+        used,
+        wording.quantity_tex(mpmath.nstr(in_quoted_unit, 6), block.unit.text),
+    )
     extra: dict[str, Any] = dict(computed=shown, computed_range=_range(computed_range / scale))
     if agrees and block.erratum is None:
         return Check(status=Status.VERIFIED, detail=detail, **common, **extra)
@@ -159,10 +182,53 @@ def _check_formula(checker: Checker, block: NumberBlock, common: dict[str, Any])
     return Check(
         status=Status.ERRATUM if block.erratum else Status.FAILED,
         corrected=corrected,
-        detail=wording.disagrees(block.erratum, corrected, relative, detail),
+        detail=wording.disagrees(
+            block.erratum,
+            block,
+            corrected,
+            wording.how_far(_float(block.number.rational()), shown),
+            detail,
+            _assumed(checker, block, formula, points, values),
+        ),
         **common,
         **extra,
     )
+
+
+def _assumed(
+    checker: Checker,
+    block: NumberBlock,
+    formula: Formula,
+    points: dict[Any, mpmath.mpf],
+    values: list[Value],
+) -> wording.Text:
+    """When the number is off only through an assumed constant: the value of that constant it
+    agrees with (within 1 %), for example the Earth's radius another table gives."""
+    by_name = {str(s): s for s in formula.arguments}
+    target = block.number.rational() * block.unit.factor
+    for (name, _), value in zip(block.arguments, values, strict=True):
+        if value.kind != "assumed" or not value.point:
+            continue
+        symbol = by_name[name]
+
+        def residual(x: mpmath.mpf, symbol: Any = symbol) -> mpmath.mpf:
+            return evaluate_point(formula.expression, {**points, symbol: x}) - to_point(target)
+
+        start = value.point
+        try:
+            found = within(checker.limit, partial(mpmath.findroot, residual, start))
+        except (ValueError, ZeroDivisionError, NumberError, CheckTimeout, TypeError):
+            continue
+        if abs(found - value.point) > abs(value.point) / 100:
+            continue
+        factor = to_point(parse_unit(value.unit or "1").factor)
+        digits = len(value.number.replace("-", "").replace(".", "").lstrip("0")) or 1
+        shown_found = wording.quantity_tex(
+            mpmath.nstr(found / factor, max(digits - 2, 3)), value.unit
+        )
+        shown_assumed = wording.quantity_tex(value.number, value.unit)
+        return wording.agrees_with(checker.notation, symbol, shown_found, shown_assumed)
+    return ()
 
 
 def _names(declared: str | None, found: str) -> bool:

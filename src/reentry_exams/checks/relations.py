@@ -21,7 +21,7 @@ from . import wording
 from .bindings import value_of
 from .context import Checker
 
-__all__ = ("Outcome", "pair_holds")
+__all__ = ("Outcome", "expected_symbols", "pair_holds")
 
 _STEP = re.compile(r"^(?P<derivation>[\w-]+)/(?P<step>[\w-]+)(?:\[(?P<line>\d+)\])?$")
 
@@ -59,7 +59,20 @@ def pair_holds(
     mine = (pair[0].subs(definitions), pair[1].subs(definitions))
     goal = (target.lhs.subs(definitions), target.rhs.subs(definitions))
     holds = equivalent(mine, goal, checker.limit, derivation.positive)
-    return Outcome(holds, wording.equivalent_to(binding, target, holds))
+    return Outcome(holds, wording.follows(checker.notation, target, holds))
+
+
+def expected_symbols(checker: Checker, binding: str) -> frozenset[sp.Symbol]:
+    """The symbols of the derivation step a line is bound to (none for other bindings)."""
+    match = _STEP.match(binding)
+    if match is None or match["derivation"] not in checker.registry.derivations:
+        return frozenset()
+    derivation = checker.registry.derivations[match["derivation"]]
+    try:
+        target = derivation.step(match["step"]).result[int(match["line"] or 0)]
+    except (KeyError, IndexError):
+        return frozenset()
+    return frozenset(target.free_symbols)
 
 
 def _identity_holds(checker: Checker, pair: tuple[sp.Expr, sp.Expr]) -> Outcome:
@@ -68,7 +81,7 @@ def _identity_holds(checker: Checker, pair: tuple[sp.Expr, sp.Expr]) -> Outcome:
     if vanishes(difference, checker.limit, registry.all_positive):
         return Outcome(True, wording.identity(True))
     residual = within(checker.limit, lambda: sp.simplify(difference))
-    return Outcome(False, wording.identity(False, residual))
+    return Outcome(False, wording.identity(False, checker.notation(residual)))
 
 
 def _is_result(quantity: Quantity, block: NumberBlock) -> bool:
@@ -141,7 +154,9 @@ def _substitution_holds(
     holds = (
         size is not None and size < 1e-20 * max(1.0, abs(complex(value.evalf(30))))
     ) or vanishes(difference, checker.limit, checker.registry.all_positive)
+    notation = checker.notation
     if holds:
-        return Outcome(True, wording.substitution(block, None, correction, results, span), quotes)
+        said = wording.substitution(notation, formula, None, correction, results, span, block.unit)
+        return Outcome(True, said, quotes)
     difference = within(checker.limit, lambda: sp.simplify(difference))
-    return Outcome(False, wording.substitution(block, difference, correction), quotes)
+    return Outcome(False, wording.substitution(notation, formula, difference, correction), quotes)

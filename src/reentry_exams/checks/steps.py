@@ -12,8 +12,9 @@ from ..derive.operations import Given
 from ..derive.timelimit import DEFAULT_LIMIT, within
 from ..errors import CheckTimeout
 from ..latex.text import Text
-from . import wording
+from . import claim_wording as wording
 from .verdict import Check, Status
+from .wording import unfinished
 
 __all__ = ("check_derivation", "unfinished_steps")
 
@@ -62,7 +63,7 @@ def unfinished_steps(derivation: Derivation, reason: str) -> list[Check]:
             ref=f"{derivation.name}/{step.name}",
             where=f"derivations/{derivation.name}",
             status=Status.FAILED,
-            detail=wording.unfinished(reason),
+            detail=unfinished(reason),
             latex=" ; ".join(sp.latex(eq) for eq in step.result),
         )
         for step in derivation.steps

@@ -62,6 +62,15 @@ class Check:
     computed: float | None = None
     computed_range: tuple[float, float] | None = None
     unit: str | None = None
+    derivation: str | None = None
+    """The derivation the check rests on (``gliding``)."""
+    step: str | None = None
+    """The derivation step (``derivation/step``) a line is checked against, or that a
+    number's formula comes from."""
+    formula: str | None = None
+    """The formula (``module.name``) a quoted number is recomputed with."""
+    inputs: tuple[dict[str, str], ...] = ()
+    """What a recomputation used, one ``{symbol, value, unit, kind, source_ref}`` each."""
 
     def as_json(self) -> dict[str, object]:
         """The check as verification.json has it: the detail one string, math between ``$``."""
@@ -71,6 +80,7 @@ class Check:
         for name in ("claimed_interval", "computed_range"):
             if data[name] is not None:
                 data[name] = list(data[name])
+        data["inputs"] = list(self.inputs)
         return data
 
     def as_record(self) -> dict[str, object]:
@@ -91,4 +101,5 @@ class Check:
         for name in ("claimed_interval", "computed_range"):
             if values.get(name) is not None:
                 values[name] = tuple(values[name])
+        values["inputs"] = tuple(values.get("inputs", ()))
         return cls(**values)

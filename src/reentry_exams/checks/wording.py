@@ -1,7 +1,10 @@
 """Every sentence a verdict says, in one place, so that wording is reviewed in one diff.
 
 Each function returns a :data:`~..latex.text.Text`: plain strings with the math as
-:class:`~..latex.text.Math` segments. The checkers decide; this module only words.
+:class:`~..latex.text.Math` segments, in the document's own notation. Clauses start in
+lower case and have no full stop; :func:`~..latex.text.sentence` makes them sentences.
+No code identifier (a step's or formula's name, an input's name, a check's id) is said
+here: those go to the check's own fields. The checkers decide; this module only words.
 """
 
 from __future__ import annotations
@@ -11,288 +14,317 @@ from collections.abc import Sequence
 import mpmath
 import sympy as sp
 
-from ..derive.library import Claim, ClaimResult, Formula
-from ..derive.operations import Equations, Operation
+from ..derive.library import Formula
 from ..document.exam import Input
 from ..document.model import NumberBlock
 from ..latex.normalise import Quantity
-from ..latex.text import Math, Text, authored, text
-
-__all__ = ("Text",)
+from ..latex.notation import Notation
+from ..latex.symbols import SymbolEntry
+from ..latex.text import Math, Text, authored, joined, sentence, sentences, text
+from ..quantities.named import dimension_name
 from ..quantities.numbers import Number
-from ..quantities.units import Unit
+from ..quantities.units import Unit, parse_unit
 
-# -- the values a formula is evaluated at ----------------------------------------------------
+__all__ = ("Text", "quantity_tex")
 
+# -- values and quantities --------------------------------------------------------------------
 
-def _quantity(number: str, unit: str) -> str:
-    return number if unit in ("", "1") else f"{number} {unit}"
-
-
-def quoted_value(quoted: str, bound: str) -> str:
-    return f"{quoted} (quoted at {bound})"
+_ORIGIN = {"exact": "exam data", "assumed": "assumed", "rounded": "the solution's rounding"}
 
 
-def input_value(inp: Input) -> str:
-    return f"{inp.name} = {_quantity(inp.number.text, inp.unit.text)} ({inp.kind})"
+def quantity_tex(number: str, unit: str) -> str:
+    """``6000\\ \\mathrm{km}``, ``-15^{\\circ}``, ``0.8``: a value with its unit set upright."""
+    if unit in ("", "1"):
+        return number
+    if unit == "deg":
+        return f"{number}^{{\\circ}}"
+    return f"{number}\\ \\mathrm{{{unit}}}"
 
 
-def literal_value(bound: str) -> str:
-    return f"{bound} (exact)"
+def input_value(inp: Input) -> tuple[str, str]:
+    """(the value as TeX, where it comes from) of an input."""
+    return quantity_tex(inp.number.text, inp.unit.text), _ORIGIN.get(inp.kind, inp.kind)
 
 
-def argument(name: str, description: str) -> str:
-    """``V_E = 8000 m/s (exact)`` names itself; ``gamma_E = gamma_E_rad = ...`` says more."""
-    return description if description.startswith(f"{name} = ") else f"{name} = {description}"
+def quoted(block: NumberBlock) -> str:
+    """A quoted number as TeX, its unit upright: ``4737\\ \\mathrm{m/s}``."""
+    return quantity_tex(block.number.text, block.unit.text)
+
+
+def quoted_value(block: NumberBlock) -> tuple[str, str]:
+    return quoted(block), f"as quoted in {block.ref}"
+
+
+def literal_value(bound: str, number: str, unit: str) -> tuple[str, str]:
+    return quantity_tex(number, unit), "exact"
+
+
+def used(name: str, value: tuple[str, str]) -> Text:
+    """``$k = -1.881$ (as quoted in (11))``."""
+    return text(Math(f"{name} = {value[0]}"), f" ({value[1]})")
+
+
+def _listed(items: Sequence[Text]) -> Text:
+    if len(items) <= 1:
+        return text(*items)
+    return text(*(text(item, ", ") for item in items[:-2]), items[-2], " and ", items[-1])
+
+
+def _value(value: mpmath.mpf | float, unit: str) -> str:
+    return quantity_tex(mpmath.nstr(mpmath.mpf(value), 6), unit)
+
+
+def _formula(notation: Notation, formula: Formula) -> Math:
+    """``L/D = \\frac{k}{\\ln(1 - x)}``; a formula that only renames (``R/R_e``) shown once."""
+    left, right = notation(formula.result), notation(formula.expression)
+    return Math(left if left == right else f"{left} = {right}")
 
 
 # -- numbers ----------------------------------------------------------------------------------
 
 
 def input_differs(inp: Input, block: NumberBlock) -> Text:
-    return (
-        f"the input {inp.name} is {inp.number.text} {inp.unit.text}, "
-        f"the document writes {block.quoted}",
-    )
+    value, origin = input_value(inp)
+    return sentence(
+        "the inputs table gives ", Math(value), f" ({origin}), but the document writes ",
+        Math(quoted(block)),
+    )  # fmt: skip
 
 
 def input_provenance(inp: Input) -> Text:
-    return (f"{inp.name}: {inp.provenance} ({inp.kind})",)
+    return sentence(authored(inp.provenance))
 
 
-def repeats(earlier: NumberBlock, status: str | None) -> Text:
-    note = f" (that number is {status})" if status else ""
-    return (f"repeats {earlier.quoted} of {earlier.ref}{note}",)
+def repeats(earlier: NumberBlock, status: str | None, corrected: str | None) -> Text:
+    head = text("repeats ", Math(quoted(earlier)), f" of {earlier.ref}")
+    tail = {
+        "verified": ", which verifies",
+        "erratum": f", which is an erratum: it should be {corrected}",
+        "failed": ", which fails its check",
+        "unchecked": ", which is not checked",
+        "input": ", an input",
+    }.get(status or "", "")
+    return sentence(head, tail)
 
 
 def repeat_differs(earlier: NumberBlock) -> Text:
-    return (f"claims to repeat {earlier.quoted} of {earlier.ref}, but writes another number",)
+    return sentence(
+        "it claims to repeat ",
+        Math(quoted(earlier)),
+        f" of {earlier.ref}, but writes another number",
+    )
 
 
 def formula_gives(formula: Formula, quoted: Unit) -> Text:
-    return (f"{formula.name} gives {formula.unit}, the document quotes {quoted.text}",)
+    gives = dimension_name(parse_unit(formula.unit).dimension)
+    return sentence(f"the formula gives {gives}, but the document quotes {quoted.text}")
 
 
-def recomputed(formula: Formula, used: list[str]) -> Text:
-    latex = f"{sp.latex(formula.result)} = {sp.latex(formula.expression)}"
-    return text(Math(latex), f" ({formula.source}) with " + "; ".join(used))
+def recomputed(notation: Notation, formula: Formula, values: Sequence[Text], result: str) -> Text:
+    """``Recomputed from $L/D = ...$ with $k = -1.881$ (as quoted in (11)): 1.841.``"""
+    return sentence(
+        "recomputed from ", _formula(notation, formula), " with ", _listed(values), ": ",
+        Math(result),
+    )  # fmt: skip
 
 
 def erratum_but_verifies(detail: Text) -> Text:
-    return text("an erratum is recorded, but the number verifies: ", detail)
+    return sentences(("an erratum is recorded, but the number verifies",), detail)
 
 
-def disagrees(why: str | None, corrected: str, relative: float, detail: Text) -> Text:
-    reason = why or "the document and the recomputation disagree, and no erratum is recorded"
-    return text(f"{reason}. Recomputed {corrected} (relative difference {relative:.2%}): ", detail)
+def how_far(claimed: float, computed: float) -> str:
+    """``4.4 % high``, ``0.0096 % high``, ``12 % low``."""
+    if computed == 0:
+        return "the recomputation is 0"
+    relative = (claimed - computed) / abs(computed)
+    size = mpmath.nstr(mpmath.mpf(abs(relative) * 100), 2)
+    return f"{size} % {'high' if relative > 0 else 'low'}"
+
+
+def disagrees(
+    why: str | None, block: NumberBlock, corrected: str, off: str, detail: Text, agrees: Text
+) -> Text:
+    wrong = text(Math(quoted(block)), f" should be {corrected} ({off})")
+    if why is None:
+        wrong = text(wrong, ", and no erratum is recorded")
+    return sentences(authored(why or ""), wrong, agrees, detail)
+
+
+def agrees_with(notation: Notation, symbol: sp.Symbol, found: str, assumed: str) -> Text:
+    """The value of an assumed constant the document's number agrees with."""
+    name = notation.name(symbol)
+    return text(
+        "the document's number agrees with ", Math(f"{name} = {found}"),
+        ": the difference lies in the assumed ", Math(f"{name} = {assumed}"),
+        ", not in the solution's working",
+    )  # fmt: skip
 
 
 def number_stale(declared: str | None, found: str) -> Text:
     if declared is None:
-        return (f"the erratum names no changes: add :changes: {found} to its directive",)
-    return (
+        return sentence(f"the erratum names no changes: add :changes: {found} to its directive")
+    return sentence(
         f"the erratum is stale: it names the changes {declared}, but the number and its "
-        f"recomputation are now {found}",
+        f"recomputation are now {found}"
     )
 
 
 def rounding(exact: tuple[Number, Unit], shown: mpmath.mpf, unit: Unit) -> Text:
     number, exact_unit = exact
-    return (f"rounding of {number.text} {exact_unit.text} = {mpmath.nstr(shown, 8)} {unit.text}",)
+    exact_tex = quantity_tex(number.text, exact_unit.text)
+    shown_tex = quantity_tex(mpmath.nstr(shown, 8), unit.text)
+    return sentence("the solution's rounding of ", Math(exact_tex), ", which is ", Math(shown_tex))
 
 
 # -- equations --------------------------------------------------------------------------------
 
 
 def unfinished(reason: str) -> Text:
-    return (f"the check could not finish: it {reason}",)
+    return sentence(f"the check could not finish: it {reason}")
 
 
 def count_mismatch(pairs: int, bindings: int) -> Text:
-    return (f"the line has {pairs} equations but {bindings} bindings",)
+    return sentence(f"the line has {pairs} equations, but its directive binds {bindings}")
 
 
 def unchecked(reason: str) -> Text:
-    return (reason or "unchecked",)
+    return sentence(authored(reason or "not checked"))
 
 
 def unreadable(error: object | None = None) -> str:
-    return "cannot read the LaTeX" if error is None else f"cannot read the LaTeX: {error}"
+    return "cannot be read" if error is None else f"cannot be read: {error}"
 
 
-def undeclared(symbols: tuple[str, ...]) -> Text:
-    return (f"undeclared symbols {', '.join(symbols)} (a misreading or a typo)",)
+def _entry(entry: SymbolEntry) -> Text:
+    return text(Math(entry.latex), f", the {entry.meaning}" if entry.meaning else "")
+
+
+def undeclared(symbols: Sequence[tuple[str, Sequence[SymbolEntry]]]) -> Text:
+    """``writes $V_e$, which the nomenclature does not declare; did you mean $V_c$, the
+    circular velocity, or $V_E$, the entry velocity?``"""
+    parts = []
+    for written, near in symbols:
+        head = text("writes ", Math(written), ", which the nomenclature does not declare")
+        if near:
+            head = text(head, "; did you mean ", *joined([_entry(e) for e in near], ", or "), "?")
+        parts.append(head)
+    return text(*joined(parts, "; it "))
 
 
 def inconsistent(error: str) -> Text:
-    return (f"dimensionally inconsistent: {error}",)
+    return (f"is dimensionally inconsistent: {error}",)
 
 
 def equivalence_timed_out(timeout: object) -> Text:
-    return (f"the equivalence check {timeout}",)
+    return (f"could not be checked: the equivalence check {timeout}",)
 
 
-def identity(holds: bool, residual: sp.Expr | None = None) -> Text:
+def identity(holds: bool, residual: str | None = None) -> Text:
     if holds:
-        return ("an identity",)
-    return text("not an identity: the difference is ", Math(sp.latex(residual)))
+        return ("holds as an identity",)
+    return text("is not an identity: the two sides differ by ", Math(residual or "?"))
 
 
-def equivalent_to(binding: str, target: sp.Eq, holds: bool) -> Text:
-    head = "equivalent to" if holds else "not equivalent to"
-    return text(f"{head} {binding}: ", Math(sp.latex(target)))
+def follows(notation: Notation, target: sp.Eq, holds: bool) -> Text:
+    if holds:
+        return text("follows from the derivation: ", Math(notation(target)))
+    return text("does not follow from the derivation, which gives ", Math(notation(target)))
 
 
 def substitution(
-    block: NumberBlock,
+    notation: Notation,
+    formula: Formula,
     difference: sp.Expr | None,
     correction: bool = False,
     results: Sequence[Quantity] = (),
     span: object = None,
+    unit: Unit | None = None,
 ) -> Text:
-    if correction:
-        head = f"the corrected substitution of {block.formula}"
-        if difference is not None:
-            return text(head + " differs by ", Math(sp.latex(sp.N(difference, 6))))
-        shown = ", ".join(r.number.text for r in results)
-        meets = (
-            f", and {shown} meets its recomputation {_interval(span, block.unit)}" if shown else ""
+    shown = _formula(notation, formula)
+    if difference is not None:
+        off = Math(notation(sp.N(difference, 4)))
+        return text(
+            "does not hold with the numbers put into ", shown, ": the sides differ by ", off
         )
-        return (head + " holds" + meets,)
-    head = f"the substitution of {block.formula} at the values of {block.quoted}"
-    if difference is None:
-        return (head + " as written",)
-    return text(head + " differs by ", Math(sp.latex(sp.N(difference, 6))))
+    head = text("holds with the numbers put into ", shown)
+    if correction and results and unit is not None:
+        written = ", ".join(r.number.text for r in results)
+        return text(
+            head, f", and {written} lies in the recomputation's range ", _interval(span, unit)
+        )
+    return head
 
 
-def number_is_erratum(detail: Text, claimed: str | None, check_id: str) -> Text:
-    return text(detail, f"; but the number {claimed} is an erratum: see {check_id}")
+def number_is(
+    detail: Text, number: str | None, ref: str, status: str, corrected: str | None
+) -> Text:
+    """The line holds, but the number it quotes does not: it rests on that number's verdict."""
+    said = {
+        "erratum": f"is an erratum: it should be {corrected}",
+        "unchecked": "is not checked",
+        "failed": "fails its check",
+    }[status]
+    return text(detail, f"; but the number it quotes, {number}, {said} (see the number of {ref})")
 
 
-def number_unchecked(detail: Text, claimed: str | None, check_id: str) -> Text:
-    return text(detail, f"; but the number {claimed} it quotes is not checked: see {check_id}")
-
-
-def number_fails(detail: Text, claimed: str | None, check_id: str) -> Text:
-    return text(detail, f"; but the number {claimed} it quotes fails: see {check_id}")
-
-
-def _interval(si: object, unit: Unit) -> str:
+def _interval(si: object, unit: Unit) -> Math:
     """An SI interval, in ``unit``."""
     scale = float(unit.factor)
     ends = (float(si.a) / scale, float(si.b) / scale)  # type: ignore[attr-defined]
-    low, high = (mpmath.nstr(mpmath.mpf(end), 8) for end in ends)
-    return f"[{low}, {high}]" + (f" {unit.text}" if unit.text not in ("", "1") else "")
+    low, high = (mpmath.nstr(mpmath.mpf(end), 6) for end in ends)
+    return Math(
+        f"[{low}, {high}]" + ("" if unit.text in ("", "1") else f"\\ \\mathrm{{{unit.text}}}")
+    )
 
 
 def result_both_sides(block: NumberBlock) -> Text:
-    return (f"both sides name the result of {block.formula}: the equation says nothing",)
+    return (f"names the result of the formula of {block.ref} on both sides, which says nothing",)
 
 
 def no_number_written(block: NumberBlock) -> Text:
     return (
-        f"the equation writes no number to substitute into {block.formula}: bind it to a "
+        f"writes no number to substitute into the formula of {block.ref}: bind it to a "
         "derivation step or to identity",
     )
 
 
 def result_misses(block: NumberBlock, result: Quantity, written: object, span: object) -> Text:
-    return (
-        f"the corrected result {result.number.text} stands for {_interval(written, block.unit)}, "
-        f"which misses the recomputation of {block.formula}, {_interval(span, block.unit)}",
-    )
+    head = f"writes the result {result.number.text}, which stands for "
+    tail = " and misses the recomputation's range "
+    return text(head, _interval(written, block.unit), tail, _interval(span, block.unit))
+
+
+def line(kind: str, clause: Text) -> Text:
+    """``The line follows from the derivation: ...``: a line's verdict as a sentence."""
+    return sentence(f"the {'line' if kind == 'equation' else kind} ", clause)
 
 
 def equation_erratum_but_verifies(detail: Text) -> Text:
-    return text("an erratum is recorded, but the document's equation verifies: ", detail)
+    return sentences(
+        ("an erratum is recorded, but the line verifies as written",), line("line", detail)
+    )
 
 
 def correction_not_one_equation() -> str:
-    return "a correction is one equation, lhs = rhs"
+    return "is not one equation, as a correction must be (lhs = rhs)"
 
 
 def correction_fails(detail: Text, fixed: Text) -> Text:
-    return text(detail, "; and the recorded correction does not verify either: ", fixed)
+    written = text("as written, the line ", detail)
+    return sentences(written, text("the recorded correction does not hold either: it ", fixed))
 
 
 def stale(declared: str, found: str) -> Text:
-    return (
+    return sentence(
         f"the erratum is stale: it names the changes {declared}, but the line now differs "
-        f"from its correction in {found}",
+        f"from its correction in {found}"
     )
 
 
 def equation_erratum(why: str, detail: Text, fixed: Text) -> Text:
-    return text(f"{why} As written: ", detail, ". Corrected: ", fixed)
-
-
-# -- claims -----------------------------------------------------------------------------------
-
-
-def claim_timed_out(claim: Claim, timeout: object) -> Text:
-    return (f"{claim.name} {timeout}",)
-
-
-def claim_fails(claim: Claim, error: object) -> Text:
-    return (f"the computation of {claim.name} fails: {error}",)
-
-
-def claim_outcome(claim: Claim, result: ClaimResult, answer: str | None) -> Text:
-    assumptions = "; ".join(f"{a.name}: {a.statement}" for a in claim.assumptions)
-    verdict = "holds" if result.holds else "does not hold"
-    said = ""
-    if answer is not None:
-        right = result.holds == (answer == "True")
-        said = f" The document answers {answer}, which is {'right' if right else 'wrong'}."
-    return text(
-        f"{claim.statement}: {verdict}.{said} ",
-        authored(result.detail),
-        f" Assumptions: {assumptions}.",
-    )
-
-
-def claim_erratum_but_holds(detail: Text) -> Text:
-    return text("an erratum is recorded, but ", detail)
-
-
-def claim_erratum(why: str, detail: Text) -> Text:
-    return text(f"{why} ", detail)
-
-
-# -- derivation steps -------------------------------------------------------------------------
-
-
-def given_identity(line: int, stated: sp.Eq) -> Text:
-    return text(
-        f"line {line} of the given step is an identity, which says nothing: ",
-        Math(sp.latex(stated)),
-    )
-
-
-def step_given(source: str) -> Text:
-    return (f"given: {source}",)
-
-
-def step_holds(operation: Operation) -> Text:
-    return operation.describe()
-
-
-def step_count(produced: Equations, stated: Equations) -> Text:
-    return (f"the operation gives {len(produced)} equations, the step states {len(stated)}",)
-
-
-def step_differs(line: int, got: sp.Eq, stated: sp.Eq) -> Text:
-    return text(
-        f"line {line}: the operation gives ",
-        Math(sp.latex(got)),
-        ", the step states ",
-        Math(sp.latex(stated)),
-    )
-
-
-def step_timed_out(timeout: object) -> Text:
-    return (f"the step {timeout}",)
-
-
-def step_fails(error: object) -> Text:
-    return (f"the operation fails: {error}",)
+    """The document's reason, what the line says as written, and that the correction holds;
+    math the written verdict already shows is not repeated."""
+    shown = {s for s in detail if isinstance(s, Math)}
+    repeated = any(isinstance(s, Math) and s in shown for s in fixed)
+    correction = ("the correction holds",) if repeated else text("the correction ", fixed)
+    return sentences(authored(why), text("as written, the line ", detail), correction)

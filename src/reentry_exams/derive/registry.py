@@ -34,6 +34,9 @@ class Registry:
     claims: dict[str, Claim]
     plots: dict[str, PlotFunction] = field(default_factory=dict)
     """Functions of SI floats (by keyword) that draw a :class:`~.plots.Plot`."""
+    notation: dict[sp.Symbol, str] = field(default_factory=dict)
+    """How a document writes the symbols the derivations name for themselves (``LD`` is
+    ``L/D``), from each module's ``NOTATION``; a document's nomenclature comes first."""
     owners: dict[str, tuple[str, ...]] = field(default_factory=dict)
     """Per claim and plot (``module.name``), the derivations its module defines: what it
     rests on."""
@@ -63,7 +66,7 @@ def _modules(root: Path) -> list[ModuleType]:
 
 def load_registry(root: Path) -> Registry:
     """Import every module of ``root/derivations`` and index what they define."""
-    registry = Registry({}, {}, {}, {}, {}, {}, {})
+    registry = Registry({}, {}, {}, {}, {}, {}, {}, {})
     for module in _modules(root):
         short = module.__name__.rsplit(".", 1)[-1]
         if short == "symbols":
@@ -74,6 +77,7 @@ def load_registry(root: Path) -> Registry:
             registry.definitions[derivation.name] = dict(getattr(module, "DEFINITIONS", {}))
         for attribute, table in (("FORMULAS", registry.formulas), ("CLAIMS", registry.claims)):
             table.update({f"{short}.{k}": v for k, v in getattr(module, attribute, {}).items()})
+        registry.notation.update(getattr(module, "NOTATION", {}))
         for name, plot in getattr(module, "PLOTS", {}).items():
             registry.plots[f"{short}.{name}"] = plot
         for name in [*getattr(module, "CLAIMS", {}), *getattr(module, "PLOTS", {})]:

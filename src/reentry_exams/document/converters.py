@@ -5,10 +5,12 @@ from __future__ import annotations
 import datetime
 import re
 
+from ..errors import MathMLError
+from ..latex.mathml import to_mathml
 from ..quantities.numbers import Number
 from ..quantities.units import Unit, parse_unit
 
-__all__ = ("answer", "bindings", "date", "dotted", "name", "quantity", "text", "unit")
+__all__ = ("answer", "bindings", "date", "dotted", "name", "note", "quantity", "text", "unit")
 
 #: Ids and citation keys end up in anchors, file names and TeX labels: a safe alphabet only.
 _NAME = re.compile(r"[A-Za-z0-9][\w.-]*")
@@ -19,6 +21,25 @@ _QUANTITY = re.compile(r"^(?P<number>[+-]?\d+(?:\.\d+)?)\s*(?P<unit>.*)$")
 def text(value: str) -> str:
     """Any text, stripped."""
     return value.strip()
+
+
+def note(value: str) -> str:
+    """An author's note shown in a verdict (an erratum's reason, why a line is unchecked):
+    text with its math between ``$``, each piece of which must pass the MathML gate."""
+    value = value.strip()
+    pieces = value.split("$")
+    if len(pieces) % 2 == 0:
+        raise ValueError(f"{_short(value)}: an odd number of $: close the math")
+    for latex in pieces[1::2]:
+        try:
+            to_mathml(latex)
+        except MathMLError as error:
+            raise ValueError(f"${_short(latex)}$: {error}") from None
+    return value
+
+
+def _short(value: str) -> str:
+    return value if len(value) <= 80 else f"{value[:60]} ..."
 
 
 def name(value: str) -> str:

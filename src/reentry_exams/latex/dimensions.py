@@ -12,6 +12,7 @@ from collections.abc import Callable
 import sympy as sp
 from sympy.physics.units import Dimension
 
+from ..quantities.named import dimension_name
 from ..quantities.units import same_dimension
 
 __all__ = ("agree", "dimension_of", "name_of")
@@ -25,7 +26,8 @@ def agree(a: object, b: object) -> bool:
 
 
 def name_of(dimension: object) -> str:
-    return "a pure number" if dimension is None else str(dimension).removeprefix("Dimension")
+    """``"a density (kg/m³)"``, ``"dimensionless"``: what a student calls it."""
+    return dimension_name(dimension)
 
 
 def dimension_of(expr: sp.Expr, dims: Dimensions, show: Callable[[sp.Expr], object]) -> object:

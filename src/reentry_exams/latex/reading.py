@@ -138,6 +138,14 @@ def read_expression(latex: str, table: SymbolTable, holders: Placeholders | None
     return _read_side(latex, table, holders)[0]
 
 
+def _sides(dimensions: list[object]) -> str:
+    """``the left side is dimensionless, the right side is a density (kg/m³)``."""
+    if len(dimensions) == 2:
+        left, right = (name_of(d) for d in dimensions)
+        return f"the left side is {left}, the right side is {right}"
+    return "; ".join(f"side {i} is {name_of(d)}" for i, d in enumerate(dimensions, 1))
+
+
 @lru_cache(maxsize=4096)
 def read_equation(latex: str, table: SymbolTable) -> Reading:
     """Read one line of a displayed equation, chain and all (remembered per process: the
@@ -156,7 +164,7 @@ def read_equation(latex: str, table: SymbolTable) -> Reading:
     error = next((str(d) for d in dimensions if isinstance(d, ValueError)), None)
     known = [d for d in dimensions if d is not None and not isinstance(d, ValueError)]
     if error is None and any(not same_dimension(known[0], d) for d in known[1:]):
-        error = "the sides have different dimensions: " + ", ".join(name_of(d) for d in known)
+        error = "the sides have different dimensions: " + _sides(known)
     if undeclared:
         error = None  # a dimension verdict over undeclared symbols would mean nothing
     return Reading(

@@ -9,7 +9,15 @@ import sympy as sp
 from ..quantities.units import Unit
 from .tokens import canonical
 
-__all__ = ("FORBIDDEN", "SymbolEntry", "SymbolTable", "differential", "differentials", "forbidden")
+__all__ = (
+    "FORBIDDEN",
+    "SymbolEntry",
+    "SymbolTable",
+    "differential",
+    "differentials",
+    "forbidden",
+    "is_differential",
+)
 
 #: Tokens the LaTeX parser gives a meaning of its own; a document cannot declare them.
 FORBIDDEN = frozenset({"tag", "d", "rad", "circ", "text", "e", "pi", "partial", "mathit"})
@@ -34,6 +42,11 @@ def differential(symbol: sp.Symbol) -> sp.Symbol:
     made = sp.Symbol("d" + sp.latex(symbol), real=True, nonzero=True)
     _DIFFERENTIALS.setdefault(made, symbol)
     return made
+
+
+def is_differential(expr: object) -> bool:
+    """Whether ``expr`` is a differential ``dX`` made by :func:`differential`."""
+    return isinstance(expr, sp.Symbol) and expr in _DIFFERENTIALS
 
 
 def differentials(expr: sp.Expr) -> frozenset[sp.Symbol]:

@@ -9,7 +9,17 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-__all__ = ("Math", "Text", "authored", "dollars", "plain", "text")
+__all__ = (
+    "Math",
+    "Text",
+    "authored",
+    "dollars",
+    "joined",
+    "plain",
+    "sentence",
+    "sentences",
+    "text",
+)
 
 
 @dataclass(frozen=True, slots=True)
@@ -51,3 +61,33 @@ def dollars(value: Text) -> str:
 def plain(value: Text) -> str:
     """``value`` with its math as written TeX and no ``$``."""
     return "".join(s if isinstance(s, str) else s.latex for s in value)
+
+
+def sentence(*parts: Segment | Text) -> Text:
+    """``parts`` as one sentence: its first letter a capital, a full stop at its end (and
+    only one: an author's note that ends in one keeps it)."""
+    joined = list(text(*parts))
+    if not joined:
+        return ()
+    if isinstance(joined[0], str):
+        joined[0] = joined[0][:1].upper() + joined[0][1:]
+    last = joined[-1]
+    if isinstance(last, Math):
+        joined.append(".")
+    elif not last.rstrip().endswith((".", "?", "!")):
+        joined[-1] = last.rstrip() + "."
+    return tuple(joined)
+
+
+def sentences(*parts: Text) -> Text:
+    """Sentences one after the other, a space between."""
+    out: list[Segment | Text] = []
+    for part in parts:
+        if part:
+            out.extend((" ", sentence(part)) if out else (sentence(part),))
+    return text(*out)
+
+
+def joined(items: list[Text], separator: str) -> list[Text]:
+    """``items`` with ``separator`` after each but the last, for :func:`text`."""
+    return [text(item, separator if i < len(items) - 1 else "") for i, item in enumerate(items)]

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from ..checks.verdict import Check
+from ..checks.verdict import Check, Status
+from ..latex.text import dollars
 
 __all__ = ("table",)
 
@@ -25,7 +26,8 @@ def table(checks: Sequence[Check]) -> str:
             + (f" l{check.line}" if check.line else "")
             + (f".{check.pair}" if check.pair and check.pair > 1 else "")
         )
-        says = check.claimed_text + f" {check.unit}" if check.claimed_text else check.latex
+        unit = "" if check.unit in (None, "", "1") else f" {check.unit}"
+        says = check.claimed_text + unit if check.claimed_text else check.latex
         recomputed = check.corrected or (
             f"{check.computed:.6g}" if check.computed is not None else ""
         )
@@ -33,7 +35,24 @@ def table(checks: Sequence[Check]) -> str:
             (ref, _cut(says, 44), _cut(check.parsed, 44), _cut(recomputed, 16), str(check.status))
         )
     widths = [max(len(r[i]) for r in rows) for i in range(5)]
-    return "\n".join(
+    lines = [
         "  ".join(cell.ljust(w) for cell, w in zip(row, widths, strict=True)).rstrip()
         for row in rows
-    )
+    ]
+    return "\n".join(lines + _why(checks))
+
+
+def _why(checks: Sequence[Check]) -> list[str]:
+    """Each erratum and failure with its reason, as the page gives it (math between $)."""
+    wrong = [c for c in checks if c.status in (Status.ERRATUM, Status.FAILED)]
+    if not wrong:
+        return []
+    out = ["", "why:"]
+    for check in wrong:
+        line = f" l{check.line}" if check.line and check.kind != "step" else ""
+        noun = _NOUNS.get(check.kind, check.kind)
+        out += [f"{check.ref}{line}, {noun}: {check.status}", f"  {dollars(check.detail)}"]
+    return out
+
+
+_NOUNS = {"answer": "number", "relation": "relation in the text", "step": "derivation step"}

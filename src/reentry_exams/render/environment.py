@@ -18,7 +18,7 @@ import jinja2
 from markupsafe import Markup
 
 from ..checks.verdict import Check, Status
-from ..latex.text import Text
+from ..latex.text import Text, authored
 from .escape import latex_escape
 from .prose import math_html, prose_html, prose_latex, text_html, text_latex
 
@@ -45,7 +45,15 @@ def _html_filters() -> dict[str, Callable[..., Markup]]:
     def text(value: Text) -> str:
         return text_html(value)
 
-    return {"math": _markup(math), "prose": _markup(prose_html), "text": _markup(text)}
+    def note(value: str) -> str:
+        return text_html(authored(value))
+
+    return {
+        "math": _markup(math),
+        "prose": _markup(prose_html),
+        "text": _markup(text),
+        "note": _markup(note),
+    }
 
 
 @cache
@@ -76,6 +84,11 @@ def environment(templates: Path, kind: str) -> jinja2.Environment:
             lstrip_blocks=True,
             keep_trailing_newline=True,
         )
-        env.filters.update(tex=latex_escape, prose=prose_latex, text=text_latex)
+        env.filters.update(
+            tex=latex_escape,
+            prose=prose_latex,
+            text=text_latex,
+            note=lambda value: text_latex(authored(value)),
+        )
     env.globals.update(Status=Status, relative_difference=relative_difference)
     return env

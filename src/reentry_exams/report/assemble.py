@@ -57,6 +57,16 @@ def _entry(block: Block, checks: tuple[Check, ...], drawn: Mapping[str, Drawn]) 
     return Entry(block, checks)
 
 
+def _repeats(check: Check) -> bool:
+    """Whether an erratum is only that of the number a line quotes (the line has no correction
+    of its own): the errata list names that mistake once, at the number."""
+    return (
+        check.status is Status.ERRATUM
+        and check.kind in ("equation", "relation")
+        and check.changes is None
+    )
+
+
 def make_report(
     exam: Exam, checks: list[Check], registry: Registry, drawn: Mapping[str, Drawn]
 ) -> Report:
@@ -71,7 +81,9 @@ def make_report(
         _derivation_view(registry.derivations[name], steps) for name in exam.derivations
     )
     errata = tuple(
-        c for c in checks if c.status in (Status.ERRATUM, Status.FAILED) and c.kind != "step"
+        c
+        for c in checks
+        if c.status in (Status.ERRATUM, Status.FAILED) and c.kind != "step" and not _repeats(c)
     ) + tuple(c for c in checks if c.status is Status.FAILED and c.kind == "step")
     # Every exam's document may be called "Exam Solution": the title names the exam, the
     # document's own title stays beside it (metadata "title").

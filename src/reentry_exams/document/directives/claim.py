@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from ..context import Context
-from ..converters import answer, dotted, text
+from ..converters import answer, dotted, note
 from ..model import ClaimBlock
 from ..options import Directive, Spec
 from ..prose import relations
@@ -31,5 +31,5 @@ def read(directive: Directive, context: Context) -> None:
 SPEC = Spec(
     "claim",
     read,
-    options={"answer": answer, "test": dotted, "unchecked": text, "erratum": text},
+    options={"answer": answer, "test": dotted, "unchecked": note, "erratum": note},
 )

@@ -12,7 +12,7 @@ import re
 from ...latex.difference import changes as differences
 from ...latex.difference import pair_text, shown
 from ..context import Context
-from ..converters import name, text
+from ..converters import name, note, text
 from ..model import EquationBlock, EquationLine
 from ..options import Directive, Spec
 
@@ -83,7 +83,7 @@ SPEC = Spec(
     patterns={
         r"\d+": text,
         r"correct-\d+-\d+": text,
-        r"erratum-\d+-\d+": text,
+        r"erratum-\d+-\d+": note,
         r"changes-\d+-\d+": text,
     },
 )

@@ -6,7 +6,7 @@ import re
 
 from ...quantities.units import same_dimension
 from ..context import Context
-from ..converters import quantity
+from ..converters import note, quantity
 from ..exam import Input
 from ..options import Directive, Spec
 
@@ -29,6 +29,10 @@ def read(directive: Directive, context: Context) -> None:
             )
         if not provenance:
             raise context.error(row, f"input {name!r} needs its provenance")
+        try:
+            provenance = note(provenance)
+        except ValueError as error:
+            raise context.error(row, f"the provenance of input {name!r}: {error}") from None
         if any(earlier.name == name for earlier in context.inputs):
             raise context.error(row, f"input {name!r} is declared twice")
         if rounds is not None and not same_dimension(rounds[1].dimension, unit.dimension):

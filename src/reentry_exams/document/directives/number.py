@@ -8,7 +8,7 @@ from ...errors import UnitError
 from ...quantities.numbers import Number
 from ...quantities.units import parse_unit
 from ..context import Context
-from ..converters import bindings, dotted, name, text, unit
+from ..converters import bindings, dotted, name, note, text, unit
 from ..model import EquationBlock, NumberBlock
 from ..options import Directive, Spec
 from ..quoted import block_lines
@@ -90,8 +90,8 @@ SPEC = Spec(
         "with": bindings,
         "input": text,
         "same-as": text,
-        "unchecked": text,
-        "erratum": text,
+        "unchecked": note,
+        "erratum": note,
         "symbol": text,
         "changes": text,
     },
