@@ -74,6 +74,8 @@ def _work(connection: Connection) -> None:
             reply = ("ok", index, _TASKS[index].run())
         except MemoryError:
             reply = ("instead", index, f"ran out of its {MEMORY_BYTES // 1024**3} GB of memory")
+        except RecursionError:  # an expression nested too deep for SymPy to walk
+            reply = ("instead", index, "met an expression nested too deeply to compute")
         except Exception as error:  # noqa: BLE001 - sent to the parent, raised there
             reply = ("error", index, error)
         try:

@@ -70,7 +70,14 @@ class Notation:
         return self._names.get(symbol) or str(self._printer.doprint(symbol))
 
     def __call__(self, expr: sp.Basic) -> str:
-        """``expr`` (an expression or an equation) as the document would write it."""
+        """``expr`` (an expression or an equation) as the document would write it; an
+        expression nested too deep to print (a tower of factorials) is shown as ``...``."""
+        try:
+            return self._show(expr)
+        except RecursionError:
+            return "\\ldots"
+
+    def _show(self, expr: sp.Basic) -> str:
         if isinstance(expr, sp.Equality):
             return f"{self._side(expr.lhs)} = {self._side(expr.rhs)}"
         return str(self._printer.doprint(expr))
