@@ -1,8 +1,8 @@
 """What a ``:with:`` value stands for: an input, an earlier quoted number, or a literal.
 
 Each resolves to its interval (the rounding it carries), its point (the value as
-written) and how the verdict names it. The reader has already checked that every
-name resolves.
+written) and what it is (kind, source, digits and unit), from which a verdict names it.
+The reader has already checked that every name resolves.
 """
 
 from __future__ import annotations
@@ -17,7 +17,6 @@ from ..document.exam import Exam
 from ..quantities.evaluate import to_interval, to_point
 from ..quantities.numbers import Number
 from ..quantities.units import parse_unit
-from . import wording
 
 __all__ = ("Value", "plot_values", "value_of")
 
@@ -28,8 +27,6 @@ _LITERAL = re.compile(r"^(?P<n>[+-]?\d+(?:\.\d+)?)\s*(?P<u>.*)$")
 class Value:
     interval: iv.mpf
     point: mpmath.mpf
-    shown: tuple[str, str]
-    """The value as TeX, and where it comes from (``as quoted in (11)``, ``exam data``)."""
     kind: str
     """``quoted``, ``literal``, or the input's kind (``exact``, ``rounded``, ``assumed``)."""
     source: str
@@ -53,7 +50,6 @@ def value_of(exam: Exam, bound: str) -> Value:
         return Value(
             block.number.interval() * to_interval(si),
             to_point(block.number.rational() * si),
-            wording.quoted_value(block),
             "quoted",
             block.ref,
             block.number.text,
@@ -68,18 +64,13 @@ def value_of(exam: Exam, bound: str) -> Value:
             if inp.kind == "rounded"
             else to_interval(inp.number.rational() * si)
         )
-        return Value(interval, exact, wording.input_value(inp), inp.kind, inp.name,
-            inp.number.text, inp.unit.text,
-        )  # fmt: skip
+        return Value(interval, exact, inp.kind, inp.name, inp.number.text, inp.unit.text)
     match = _LITERAL.match(bound)
     if match is None:
         raise KeyError(bound)
     unit = parse_unit(match["u"] or "1")
     value = Number(match["n"]).rational() * unit.factor
-    shown = wording.literal_value(bound, match["n"], match["u"])
-    return Value(
-        to_interval(value), to_point(value), shown, "literal", bound, match["n"], match["u"]
-    )
+    return Value(to_interval(value), to_point(value), "literal", bound, match["n"], match["u"])
 
 
 def plot_values(exam: Exam, arguments: tuple[tuple[str, str], ...]) -> dict[str, float]:

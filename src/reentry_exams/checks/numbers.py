@@ -11,6 +11,7 @@ from functools import partial
 from typing import Any
 
 import mpmath
+import sympy as sp
 from mpmath import iv
 
 from ..derive.library import Formula
@@ -39,26 +40,23 @@ def _range(value: iv.mpf) -> tuple[float, float]:
 
 def _environment(
     checker: Checker, block: NumberBlock, formula: Formula
-) -> tuple[dict[Any, iv.mpf], dict[Any, mpmath.mpf], list[Value]]:
-    """The formula's arguments over their intervals, at their points, and their values."""
+) -> list[tuple[sp.Symbol, Value]]:
+    """Each argument of the formula with the value the document binds it to."""
     by_name = {str(s): s for s in formula.arguments}
-    ranges, points, values = {}, {}, []
-    for name, bound in block.arguments:
-        value = value_of(checker.exam, bound)
-        ranges[by_name[name]], points[by_name[name]] = value.interval, value.point
-        values.append(value)
-    return ranges, points, values
+    return [(by_name[name], value_of(checker.exam, bound)) for name, bound in block.arguments]
 
 
-def _used(checker: Checker, block: NumberBlock, formula: Formula, values: list[Value]) -> Any:
+def _used(
+    checker: Checker, arguments: list[tuple[sp.Symbol, Value]]
+) -> tuple[list[wording.Text], tuple[dict[str, str], ...]]:
     """How the verdict names each value, and the machine-readable record of each."""
-    by_name = {str(s): s for s in formula.arguments}
-    shown, records = [], []
-    for (name, _), value in zip(block.arguments, values, strict=True):
-        symbol = checker.notation.name(by_name[name])
-        shown.append(wording.used(symbol, value.shown))
+    shown: list[wording.Text] = []
+    records: list[dict[str, str]] = []
+    for symbol, value in arguments:
+        name = checker.notation.name(symbol)
+        shown.append(wording.used(name, value))
         records.append(
-            {"symbol": symbol, "value": value.number, "unit": value.unit or "1",
+            {"symbol": name, "value": value.number, "unit": value.unit or "1",
              "kind": value.kind, "source_ref": value.source}
         )  # fmt: skip
     return shown, tuple(records)
@@ -135,14 +133,16 @@ def _check_repeat(checker: Checker, block: NumberBlock, common: dict[str, Any]) 
 def _check_formula(checker: Checker, block: NumberBlock, common: dict[str, Any]) -> Check:
     formula = checker.registry.formulas[block.formula or ""]
     try:
-        ranges, points, values = _environment(checker, block, formula)
+        arguments = _environment(checker, block, formula)
+        ranges = {symbol: value.interval for symbol, value in arguments}
+        points = {symbol: value.point for symbol, value in arguments}
         computed_range = within(
             checker.limit, lambda: evaluate_interval(formula.expression, ranges)
         )
         computed = within(checker.limit, lambda: evaluate_point(formula.expression, points))
     except (ValueError, ZeroDivisionError, NumberError, CheckTimeout) as error:
         return Check(status=Status.FAILED, detail=(str(error),), **common)
-    used, records = _used(checker, block, formula, values)
+    used, records = _used(checker, arguments)
     common.update(
         formula=block.formula, step=formula.source, derivation=formula.derivation, inputs=records
     )
@@ -156,12 +156,7 @@ def _check_formula(checker: Checker, block: NumberBlock, common: dict[str, Any])
     in_quoted_unit = computed / to_point(block.unit.factor)
     corrected = block.number.round_like(in_quoted_unit)
     shown = _float(in_quoted_unit)
-    detail = wording.recomputed(
-        checker.notation,
-        formula,
-        used,
-        wording.quantity_tex(mpmath.nstr(in_quoted_unit, 6), block.unit.text),
-    )
+    detail = wording.recomputed(checker.notation, formula, used, in_quoted_unit, block.unit.text)
     extra: dict[str, Any] = dict(computed=shown, computed_range=_range(computed_range / scale))
     if agrees and block.erratum is None:
         return Check(status=Status.VERIFIED, detail=detail, **common, **extra)
@@ -188,7 +183,7 @@ def _check_formula(checker: Checker, block: NumberBlock, common: dict[str, Any])
             corrected,
             wording.how_far(_float(block.number.rational()), shown),
             detail,
-            _assumed(checker, block, formula, points, values),
+            _assumed(checker, block, formula, arguments),
         ),
         **common,
         **extra,
@@ -199,24 +194,21 @@ def _assumed(
     checker: Checker,
     block: NumberBlock,
     formula: Formula,
-    points: dict[Any, mpmath.mpf],
-    values: list[Value],
+    arguments: list[tuple[sp.Symbol, Value]],
 ) -> wording.Text:
     """When the number is off only through an assumed constant: the value of that constant it
     agrees with (within 1 %), for example the Earth's radius another table gives."""
-    by_name = {str(s): s for s in formula.arguments}
-    target = block.number.rational() * block.unit.factor
-    for (name, _), value in zip(block.arguments, values, strict=True):
+    points = {symbol: value.point for symbol, value in arguments}
+    target = to_point(block.number.rational() * block.unit.factor)
+    for symbol, value in arguments:
         if value.kind != "assumed" or not value.point:
             continue
-        symbol = by_name[name]
 
         def residual(x: mpmath.mpf, symbol: Any = symbol) -> mpmath.mpf:
-            return evaluate_point(formula.expression, {**points, symbol: x}) - to_point(target)
+            return evaluate_point(formula.expression, {**points, symbol: x}) - target
 
-        start = value.point
         try:
-            found = within(checker.limit, partial(mpmath.findroot, residual, start))
+            found = within(checker.limit, partial(mpmath.findroot, residual, value.point))
         except (ValueError, ZeroDivisionError, NumberError, CheckTimeout, TypeError):
             continue
         if abs(found - value.point) > abs(value.point) / 100:

@@ -24,6 +24,7 @@ from ..latex.text import Math, Text, authored, joined, sentence, sentences, text
 from ..quantities.named import dimension_name
 from ..quantities.numbers import Number
 from ..quantities.units import Unit, parse_unit
+from .bindings import Value
 
 __all__ = ("Text", "quantity_tex")
 
@@ -41,27 +42,17 @@ def quantity_tex(number: str, unit: str) -> str:
     return f"{number}\\ \\mathrm{{{unit}}}"
 
 
-def input_value(inp: Input) -> tuple[str, str]:
-    """(the value as TeX, where it comes from) of an input."""
-    return quantity_tex(inp.number.text, inp.unit.text), _ORIGIN.get(inp.kind, inp.kind)
-
-
 def quoted(block: NumberBlock) -> str:
     """A quoted number as TeX, its unit upright: ``4737\\ \\mathrm{m/s}``."""
     return quantity_tex(block.number.text, block.unit.text)
 
 
-def quoted_value(block: NumberBlock) -> tuple[str, str]:
-    return quoted(block), f"as quoted in {block.ref}"
-
-
-def literal_value(bound: str, number: str, unit: str) -> tuple[str, str]:
-    return quantity_tex(number, unit), "exact"
-
-
-def used(name: str, value: tuple[str, str]) -> Text:
-    """``$k = -1.881$ (as quoted in (11))``."""
-    return text(Math(f"{name} = {value[0]}"), f" ({value[1]})")
+def used(name: str, value: Value) -> Text:
+    """``$k = -1.881$ (as quoted in (11))``, ``$V_E = 8000\\ \\mathrm{m/s}$ (exam data)``."""
+    origin = {"quoted": f"as quoted in {value.source}", "literal": "exact"}.get(
+        value.kind, _ORIGIN.get(value.kind, value.kind)
+    )
+    return text(Math(f"{name} = {quantity_tex(value.number, value.unit)}"), f" ({origin})")
 
 
 def _listed(items: Sequence[Text]) -> Text:
@@ -84,7 +75,8 @@ def _formula(notation: Notation, formula: Formula) -> Math:
 
 
 def input_differs(inp: Input, block: NumberBlock) -> Text:
-    value, origin = input_value(inp)
+    value = quantity_tex(inp.number.text, inp.unit.text)
+    origin = _ORIGIN.get(inp.kind, inp.kind)
     return sentence(
         "the inputs table gives ", Math(value), f" ({origin}), but the document writes ",
         Math(quoted(block)),
@@ -120,11 +112,13 @@ def formula_gives(formula: Formula, quoted: Unit) -> Text:
     return sentence(f"the formula gives {gives}, but the document quotes {quoted.text}")
 
 
-def recomputed(notation: Notation, formula: Formula, values: Sequence[Text], result: str) -> Text:
-    """``Recomputed from $L/D = ...$ with $k = -1.881$ (as quoted in (11)): 1.841.``"""
+def recomputed(
+    notation: Notation, formula: Formula, values: Sequence[Text], result: mpmath.mpf, unit: str
+) -> Text:
+    """``Recomputed from $L/D = ...$ with $k = -1.881$ (as quoted in (11)): 1.84114.``"""
     return sentence(
         "recomputed from ", _formula(notation, formula), " with ", _listed(values), ": ",
-        Math(result),
+        Math(_value(result, unit)),
     )  # fmt: skip
 
 
