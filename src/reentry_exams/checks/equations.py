@@ -19,7 +19,7 @@ from ..latex.text import Text
 from . import wording
 from .context import Checker
 from .numbers import number_verdict
-from .relations import Outcome, expected_symbols, pair_holds
+from .relations import Outcome, bound_to, expected_symbols, pair_holds
 from .verdict import Check, Status
 
 __all__ = ("check_equation", "check_relations", "unfinished")
@@ -176,20 +176,6 @@ def _with_number(checker: Checker, outcome: Outcome) -> tuple[Status, Text, str 
     return Status.FAILED, said, None
 
 
-def _bound_to(checker: Checker, binding: str) -> dict[str, str]:
-    """What a line is checked against, by name, for verification.json (never for a student)."""
-    if binding.startswith("@"):
-        block = checker.exam.number(binding[1:])
-        formula = checker.registry.formulas.get(block.formula or "") if block else None
-        if formula is None:
-            return {}
-        name = block.formula if block is not None else None
-        return dict(formula=name or "", step=formula.source, derivation=formula.derivation)
-    if "/" in binding:
-        return dict(step=binding, derivation=binding.split("/")[0])
-    return {}
-
-
 def _check_pair(
     checker: Checker,
     line: EquationLine,
@@ -202,7 +188,7 @@ def _check_pair(
     if binding.startswith("unchecked"):
         reason = binding.removeprefix("unchecked").strip()
         return Check(status=Status.UNCHECKED, detail=wording.unchecked(reason), **common)
-    common = dict(common, **_bound_to(checker, binding))
+    common = dict(common, **bound_to(checker, binding))
     status, detail, corrected = _with_number(
         checker, _verdict(checker, reading, index, binding, error)
     )

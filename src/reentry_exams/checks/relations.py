@@ -8,6 +8,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
+from ..derive.derivation import Derivation
 from ..derive.equivalence import equivalent, vanishes
 from ..derive.timelimit import within
 from ..document.model import NumberBlock
@@ -21,7 +22,7 @@ from . import wording
 from .bindings import value_of
 from .context import Checker
 
-__all__ = ("Outcome", "expected_symbols", "pair_holds")
+__all__ = ("Outcome", "bound_to", "expected_symbols", "pair_holds")
 
 _STEP = re.compile(r"^(?P<derivation>[\w-]+)/(?P<step>[\w-]+)(?:\[(?P<line>\d+)\])?$")
 
@@ -50,11 +51,7 @@ def pair_holds(
     pair = reading.pairs()[index]
     if binding == "identity":
         return _identity_holds(checker, pair)
-    match = _STEP.match(binding)
-    if match is None:
-        raise KeyError(binding)
-    derivation = checker.registry.derivations[match["derivation"]]
-    target = derivation.step(match["step"]).result[int(match["line"] or 0)]
+    derivation, target = _bound_step(checker, binding)
     definitions = checker.registry.definitions.get(derivation.name, {})
     mine = (pair[0].subs(definitions), pair[1].subs(definitions))
     goal = (target.lhs.subs(definitions), target.rhs.subs(definitions))
@@ -62,17 +59,35 @@ def pair_holds(
     return Outcome(holds, wording.follows(checker.notation, target, holds))
 
 
+def _bound_step(checker: Checker, binding: str) -> tuple[Derivation, sp.Eq]:
+    """The derivation and the equation of its step that ``derivation/step[line]`` names;
+    KeyError when ``binding`` names none."""
+    match = _STEP.match(binding)
+    if match is None:
+        raise KeyError(binding)
+    derivation = checker.registry.derivations[match["derivation"]]
+    return derivation, derivation.step(match["step"]).result[int(match["line"] or 0)]
+
+
 def expected_symbols(checker: Checker, binding: str) -> frozenset[sp.Symbol]:
     """The symbols of the derivation step a line is bound to (none for other bindings)."""
-    match = _STEP.match(binding)
-    if match is None or match["derivation"] not in checker.registry.derivations:
-        return frozenset()
-    derivation = checker.registry.derivations[match["derivation"]]
     try:
-        target = derivation.step(match["step"]).result[int(match["line"] or 0)]
+        return frozenset(_bound_step(checker, binding)[1].free_symbols)
     except (KeyError, IndexError):
         return frozenset()
-    return frozenset(target.free_symbols)
+
+
+def bound_to(checker: Checker, binding: str) -> dict[str, str]:
+    """What a line is checked against, by name, for verification.json (never for a student):
+    the step, or the formula of the number it substitutes."""
+    if binding.startswith("@"):
+        block = checker.exam.number(binding[1:])
+        if block is None or block.formula not in checker.registry.formulas:
+            return {}
+        formula = checker.registry.formulas[block.formula]
+        return dict(formula=block.formula, step=formula.source, derivation=formula.derivation)
+    match = _STEP.match(binding)
+    return {} if match is None else dict(step=binding, derivation=match["derivation"])
 
 
 def _identity_holds(checker: Checker, pair: tuple[sp.Expr, sp.Expr]) -> Outcome:
