@@ -14,19 +14,19 @@ __all__ = ("Text",)
 # -- claims -----------------------------------------------------------------------------------
 
 
-def claim_timed_out(claim: Claim, timeout: object) -> Text:
+def claim_timed_out(timeout: object) -> Text:
     return sentence(f"the computation behind the claim {timeout}")
 
 
-def claim_fails(claim: Claim, error: object) -> Text:
+def claim_fails(error: object) -> Text:
     return sentence(f"the computation behind the claim fails: {error}")
 
 
-def claim_outcome(claim: Claim, result: ClaimResult, answer: str | None) -> Text:
+def claim_outcome(claim: Claim, result: ClaimResult, answer: str | None, right: bool) -> Text:
+    """What the claim's test found and, for a true/false ``answer``, whether it is ``right``."""
     verdict = "it holds" if result.holds else "it does not hold"
     said: Text = ()
     if answer is not None:
-        right = result.holds == (answer == "True")
         said = (
             f"the document answers “{answer.lower()}”, which is {'right' if right else 'wrong'}",
         )

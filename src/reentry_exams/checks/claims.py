@@ -37,11 +37,11 @@ def check_claim(checker: Checker, block: ClaimBlock) -> Check:
     try:
         result = within(checker.limit, claim.test)
     except CheckTimeout as timeout:
-        return verdict(Status.FAILED, wording.claim_timed_out(claim, timeout))
+        return verdict(Status.FAILED, wording.claim_timed_out(timeout))
     except (ValueError, TypeError, ArithmeticError) as error:
-        return verdict(Status.FAILED, wording.claim_fails(claim, error))
-    detail = wording.claim_outcome(claim, result, block.answer or None)
+        return verdict(Status.FAILED, wording.claim_fails(error))
     right = result.holds == (block.answer == "True") if block.answer else result.holds
+    detail = wording.claim_outcome(claim, result, block.answer or None, right)
     if right and block.erratum:
         return verdict(Status.FAILED, wording.claim_erratum_but_holds(detail))
     if right:
