@@ -10,7 +10,18 @@ from ..latex.mathml import to_mathml
 from ..quantities.numbers import Number
 from ..quantities.units import Unit, parse_unit
 
-__all__ = ("answer", "bindings", "date", "dotted", "name", "note", "quantity", "text", "unit")
+__all__ = (
+    "answer",
+    "bindings",
+    "date",
+    "dotted",
+    "excerpt",
+    "name",
+    "note",
+    "quantity",
+    "text",
+    "unit",
+)
 
 #: Ids and citation keys end up in anchors, file names and TeX labels: a safe alphabet only.
 _NAME = re.compile(r"[A-Za-z0-9][\w.-]*")
@@ -29,16 +40,17 @@ def note(value: str) -> str:
     value = value.strip()
     pieces = value.split("$")
     if len(pieces) % 2 == 0:
-        raise ValueError(f"{_short(value)}: an odd number of $: close the math")
+        raise ValueError(f"{excerpt(value)}: an odd number of $: close the math")
     for latex in pieces[1::2]:
         try:
             to_mathml(latex)
         except MathMLError as error:
-            raise ValueError(f"${_short(latex)}$: {error}") from None
+            raise ValueError(f"${excerpt(latex)}$: {error}") from None
     return value
 
 
-def _short(value: str) -> str:
+def excerpt(value: str) -> str:
+    """``value`` as an error message shows it: whole up to 80 characters, else its start."""
     return value if len(value) <= 80 else f"{value[:60]} ..."
 
 

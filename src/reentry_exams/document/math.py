@@ -13,6 +13,7 @@ from ..errors import MathMLError
 from ..latex.mathml import to_mathml
 from ..latex.tokens import split_chain
 from .context import Context
+from .converters import excerpt
 from .model import Block, ClaimBlock, Prose
 from .prose import math_of, stray_bindings
 
@@ -62,5 +63,4 @@ def _check(context: Context, latex: str, line: int, shown: str) -> None:
     try:
         to_mathml(latex)
     except MathMLError as error:
-        short = shown if len(shown) <= 80 else f"{shown[:60]} ..."
-        raise context.error(line, f"{short}: {error}") from None
+        raise context.error(line, f"{excerpt(shown)}: {error}") from None

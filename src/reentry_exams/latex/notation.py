@@ -16,7 +16,7 @@ from sympy.printing.latex import LatexPrinter
 
 from .symbols import SymbolTable, is_differential
 
-__all__ = ("Notation", "plain_notation")
+__all__ = ("Notation",)
 
 
 class _Printer(LatexPrinter):  # type: ignore[misc]
@@ -37,10 +37,10 @@ class _Printer(LatexPrinter):  # type: ignore[misc]
         numerator, denominator = sp.fraction(expr)
         over = [f for f in sp.Mul.make_args(denominator) if is_differential(f)]
         up = [f for f in sp.Mul.make_args(numerator) if is_differential(f)]
-        if len(over) != 1 or len(up) != 1 or expr.could_extract_minus_sign():
-            if expr.could_extract_minus_sign() and up and over:
-                return "- " + self._print_Mul(-expr)
+        if len(over) != 1 or len(up) != 1:
             return str(super()._print_Mul(expr))
+        if expr.could_extract_minus_sign():
+            return f"- {self._print(-expr)}"
         rest = expr * over[0] / up[0]
         derivative = f"\\frac{{{self._print(up[0])}}}{{{self._print(over[0])}}}"
         if rest == 1:
@@ -70,14 +70,7 @@ class Notation:
         return self._names.get(symbol) or str(self._printer.doprint(symbol))
 
     def __call__(self, expr: sp.Basic) -> str:
-        """``expr`` (an expression or an equation) as the document would write it; an
-        expression nested too deep to print (a tower of factorials) is shown as ``...``."""
-        try:
-            return self._show(expr)
-        except RecursionError:
-            return "\\ldots"
-
-    def _show(self, expr: sp.Basic) -> str:
+        """``expr`` (an expression or an equation) as the document would write it."""
         if isinstance(expr, sp.Equality):
             return f"{self._side(expr.lhs)} = {self._side(expr.rhs)}"
         return str(self._printer.doprint(expr))
@@ -86,8 +79,3 @@ class Notation:
         if isinstance(expr, sp.Symbol) and expr in self._names:
             return str(self._names[expr])  # L/D = ..., not (L/D) = ...
         return str(self._printer.doprint(expr))
-
-
-def plain_notation() -> Notation:
-    """SymPy's own names, for text that belongs to no document (a derivation step's check)."""
-    return Notation({})

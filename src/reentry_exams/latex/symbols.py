@@ -51,7 +51,7 @@ def is_differential(expr: object) -> bool:
 
 def differentials(expr: sp.Expr) -> frozenset[sp.Symbol]:
     """The differentials ``expr`` is written in."""
-    return frozenset(s for s in expr.free_symbols if s in _DIFFERENTIALS)
+    return frozenset(s for s in expr.free_symbols if is_differential(s))
 
 
 @dataclass(frozen=True, slots=True)
