@@ -22,7 +22,7 @@ from ..latex.difference import Change, same_changes
 from ..quantities.evaluate import evaluate_interval, evaluate_point, to_interval, to_point
 from ..quantities.numbers import Number, meets
 from ..quantities.units import Unit, parse_unit, same_dimension
-from . import wording
+from . import number_wording, wording
 from .bindings import Value, value_of
 from .context import Checker
 from .verdict import Check, Status
@@ -54,7 +54,7 @@ def _used(
     records: list[dict[str, str]] = []
     for symbol, value in arguments:
         name = checker.notation.name(symbol)
-        shown.append(wording.used(name, value))
+        shown.append(number_wording.used(name, value))
         records.append(
             {"symbol": name, "value": value.number, "unit": value.unit or "1",
              "kind": value.kind, "source_ref": value.source}
@@ -98,13 +98,17 @@ def _check_input(checker: Checker, block: NumberBlock, common: dict[str, Any]) -
     if inp is None:
         raise KeyError(block.input)
     if not same_dimension(inp.unit.dimension, block.unit.dimension):
-        return Check(status=Status.FAILED, detail=wording.input_differs(inp, block), **common)
+        return Check(
+            status=Status.FAILED, detail=number_wording.input_differs(inp, block), **common
+        )
     if inp.kind == "rounded" and inp.rounds is not None:
         return _check_rounding(block, inp.rounds, common)
     same = inp.number.rational() * inp.unit.factor == block.number.rational() * block.unit.factor
     if not same:
-        return Check(status=Status.FAILED, detail=wording.input_differs(inp, block), **common)
-    return Check(status=Status.INPUT, detail=wording.input_provenance(inp), **common)
+        return Check(
+            status=Status.FAILED, detail=number_wording.input_differs(inp, block), **common
+        )
+    return Check(status=Status.INPUT, detail=number_wording.input_provenance(inp), **common)
 
 
 def _check_repeat(checker: Checker, block: NumberBlock, common: dict[str, Any]) -> Check:
@@ -117,7 +121,7 @@ def _check_repeat(checker: Checker, block: NumberBlock, common: dict[str, Any]) 
         and earlier.unit.factor == block.unit.factor
     )
     if not same:
-        return Check(status=Status.FAILED, detail=wording.repeat_differs(earlier), **common)
+        return Check(status=Status.FAILED, detail=number_wording.repeat_differs(earlier), **common)
     # A repeat is as right or as wrong as what it repeats: it takes that verdict whole.
     repeated = number_verdict(checker, earlier.id)
     return Check(
@@ -125,7 +129,7 @@ def _check_repeat(checker: Checker, block: NumberBlock, common: dict[str, Any]) 
         corrected=repeated.corrected,
         computed=repeated.computed,
         computed_range=repeated.computed_range,
-        detail=wording.repeats(earlier, repeated.status, repeated.corrected),
+        detail=number_wording.repeats(earlier, repeated.status, repeated.corrected),
         **common,
     )
 
@@ -149,20 +153,25 @@ def _check_formula(checker: Checker, block: NumberBlock, common: dict[str, Any])
     unit = parse_unit(formula.unit)
     if not same_dimension(unit.dimension, block.unit.dimension):
         return Check(
-            status=Status.FAILED, detail=wording.formula_gives(formula, block.unit), **common
+            status=Status.FAILED, detail=number_wording.formula_gives(formula, block.unit), **common
         )
     scale = to_interval(block.unit.factor)
     agrees = meets(block.number.interval() * scale, computed_range)
     in_quoted_unit = computed / to_point(block.unit.factor)
     corrected = block.number.round_like(in_quoted_unit)
     shown = _float(in_quoted_unit)
-    detail = wording.recomputed(checker.notation, formula, used, in_quoted_unit, block.unit.text)
+    detail = number_wording.recomputed(
+        checker.notation, formula, used, in_quoted_unit, block.unit.text
+    )
     extra: dict[str, Any] = dict(computed=shown, computed_range=_range(computed_range / scale))
     if agrees and block.erratum is None:
         return Check(status=Status.VERIFIED, detail=detail, **common, **extra)
     if agrees:
         return Check(
-            status=Status.FAILED, detail=wording.erratum_but_verifies(detail), **common, **extra
+            status=Status.FAILED,
+            detail=number_wording.erratum_but_verifies(detail),
+            **common,
+            **extra,
         )
     found = f"{block.number.text} → {corrected}"
     extra["changes"] = found
@@ -170,18 +179,18 @@ def _check_formula(checker: Checker, block: NumberBlock, common: dict[str, Any])
         return Check(
             status=Status.FAILED,
             corrected=corrected,
-            detail=wording.number_stale(block.changes, found),
+            detail=number_wording.number_stale(block.changes, found),
             **common,
             **extra,
         )
     return Check(
         status=Status.ERRATUM if block.erratum else Status.FAILED,
         corrected=corrected,
-        detail=wording.disagrees(
+        detail=number_wording.disagrees(
             block.erratum,
             block,
             corrected,
-            wording.how_far(_float(block.number.rational()), shown),
+            number_wording.how_far(_float(block.number.rational()), shown),
             detail,
             _assumed(checker, block, formula, arguments),
         ),
@@ -219,7 +228,7 @@ def _assumed(
             mpmath.nstr(found / factor, max(digits - 2, 3)), value.unit
         )
         shown_assumed = wording.quantity_tex(value.number, value.unit)
-        return wording.agrees_with(checker.notation, symbol, shown_found, shown_assumed)
+        return number_wording.agrees_with(checker.notation, symbol, shown_found, shown_assumed)
     return ()
 
 
@@ -243,7 +252,7 @@ def _check_rounding(
         status=status,
         computed=_float(shown),
         computed_range=(_float(shown), _float(shown)),
-        detail=wording.rounding(rounds, shown, block.unit),
+        detail=number_wording.rounding(rounds, shown, block.unit),
         corrected=None if status is Status.VERIFIED else block.number.round_like(shown),
         **common,
     )

@@ -1,10 +1,12 @@
-"""Every sentence a verdict says, in one place, so that wording is reviewed in one diff.
+"""The sentences of equation verdicts, and the rules every verdict's wording follows.
 
-Each function returns a :data:`~..latex.text.Text`: plain strings with the math as
+Every sentence a verdict says lives in this module, :mod:`.number_wording` (quoted numbers)
+or :mod:`.claim_wording` (claims and derivation steps), so that wording is reviewed in their
+diffs. Each function returns a :data:`~..latex.text.Text`: plain strings with the math as
 :class:`~..latex.text.Math` segments, in the document's own notation. Clauses start in
 lower case and have no full stop; :func:`~..latex.text.sentence` makes them sentences.
 No code identifier (a step's or formula's name, an input's name, a check's id) is said
-here: those go to the check's own fields. The checkers decide; this module only words.
+here: those go to the check's own fields. The checkers decide; these modules only word.
 """
 
 from __future__ import annotations
@@ -15,22 +17,16 @@ import mpmath
 import sympy as sp
 
 from ..derive.library import Formula
-from ..document.exam import Input
 from ..document.model import NumberBlock
 from ..latex.normalise import Quantity
 from ..latex.notation import Notation
 from ..latex.symbols import SymbolEntry
 from ..latex.text import Math, Text, authored, joined, sentence, sentences, text
-from ..quantities.named import dimension_name
-from ..quantities.numbers import Number
-from ..quantities.units import Unit, parse_unit
-from .bindings import Value
+from ..quantities.units import Unit
 
-__all__ = ("Text", "quantity_tex")
+__all__ = ("Text", "formula_shown", "quantity_tex")
 
 # -- values and quantities --------------------------------------------------------------------
-
-_ORIGIN = {"exact": "exam data", "assumed": "assumed", "rounded": "the solution's rounding"}
 
 
 def quantity_tex(number: str, unit: str) -> str:
@@ -42,132 +38,10 @@ def quantity_tex(number: str, unit: str) -> str:
     return f"{number}\\ \\mathrm{{{unit}}}"
 
 
-def quoted(block: NumberBlock) -> str:
-    """A quoted number as TeX, its unit upright: ``4737\\ \\mathrm{m/s}``."""
-    return quantity_tex(block.number.text, block.unit.text)
-
-
-def used(name: str, value: Value) -> Text:
-    """``$k = -1.881$ (as quoted in (11))``, ``$V_E = 8000\\ \\mathrm{m/s}$ (exam data)``."""
-    origin = {"quoted": f"as quoted in {value.source}", "literal": "exact"}.get(
-        value.kind, _ORIGIN.get(value.kind, value.kind)
-    )
-    return text(Math(f"{name} = {quantity_tex(value.number, value.unit)}"), f" ({origin})")
-
-
-def _listed(items: Sequence[Text]) -> Text:
-    if len(items) <= 1:
-        return text(*items)
-    return text(*(text(item, ", ") for item in items[:-2]), items[-2], " and ", items[-1])
-
-
-def _value(value: mpmath.mpf | float, unit: str) -> str:
-    return quantity_tex(mpmath.nstr(mpmath.mpf(value), 6), unit)
-
-
-def _formula(notation: Notation, formula: Formula) -> Math:
+def formula_shown(notation: Notation, formula: Formula) -> Math:
     """``L/D = \\frac{k}{\\ln(1 - x)}``; a formula that only renames (``R/R_e``) shown once."""
     left, right = notation(formula.result), notation(formula.expression)
     return Math(left if left == right else f"{left} = {right}")
-
-
-# -- numbers ----------------------------------------------------------------------------------
-
-
-def input_differs(inp: Input, block: NumberBlock) -> Text:
-    value = quantity_tex(inp.number.text, inp.unit.text)
-    origin = _ORIGIN.get(inp.kind, inp.kind)
-    return sentence(
-        "the inputs table gives ", Math(value), f" ({origin}), but the document writes ",
-        Math(quoted(block)),
-    )  # fmt: skip
-
-
-def input_provenance(inp: Input) -> Text:
-    return sentence(authored(inp.provenance))
-
-
-def repeats(earlier: NumberBlock, status: str | None, corrected: str | None) -> Text:
-    head = text("repeats ", Math(quoted(earlier)), f" of {earlier.ref}")
-    tail = {
-        "verified": ", which verifies",
-        "erratum": f", which is an erratum: it should be {corrected}",
-        "failed": ", which fails its check",
-        "unchecked": ", which is not checked",
-        "input": ", an input",
-    }.get(status or "", "")
-    return sentence(head, tail)
-
-
-def repeat_differs(earlier: NumberBlock) -> Text:
-    return sentence(
-        "it claims to repeat ",
-        Math(quoted(earlier)),
-        f" of {earlier.ref}, but writes another number",
-    )
-
-
-def formula_gives(formula: Formula, quoted: Unit) -> Text:
-    gives = dimension_name(parse_unit(formula.unit).dimension)
-    return sentence(f"the formula gives {gives}, but the document quotes {quoted.text}")
-
-
-def recomputed(
-    notation: Notation, formula: Formula, values: Sequence[Text], result: mpmath.mpf, unit: str
-) -> Text:
-    """``Recomputed from $L/D = ...$ with $k = -1.881$ (as quoted in (11)): 1.84114.``"""
-    return sentence(
-        "recomputed from ", _formula(notation, formula), " with ", _listed(values), ": ",
-        Math(_value(result, unit)),
-    )  # fmt: skip
-
-
-def erratum_but_verifies(detail: Text) -> Text:
-    return sentences(("an erratum is recorded, but the number verifies",), detail)
-
-
-def how_far(claimed: float, computed: float) -> str:
-    """``4.4 % high``, ``0.0096 % high``, ``12 % low``."""
-    if computed == 0:
-        return "the recomputation is 0"
-    relative = (claimed - computed) / abs(computed)
-    size = mpmath.nstr(mpmath.mpf(abs(relative) * 100), 2)
-    return f"{size} % {'high' if relative > 0 else 'low'}"
-
-
-def disagrees(
-    why: str | None, block: NumberBlock, corrected: str, off: str, detail: Text, agrees: Text
-) -> Text:
-    wrong = text(Math(quoted(block)), f" should be {corrected} ({off})")
-    if why is None:
-        wrong = text(wrong, ", and no erratum is recorded")
-    return sentences(authored(why or ""), wrong, agrees, detail)
-
-
-def agrees_with(notation: Notation, symbol: sp.Symbol, found: str, assumed: str) -> Text:
-    """The value of an assumed constant the document's number agrees with."""
-    name = notation.name(symbol)
-    return text(
-        "the document's number agrees with ", Math(f"{name} = {found}"),
-        ": the difference lies in the assumed ", Math(f"{name} = {assumed}"),
-        ", not in the solution's working",
-    )  # fmt: skip
-
-
-def number_stale(declared: str | None, found: str) -> Text:
-    if declared is None:
-        return sentence(f"the erratum names no changes: add :changes: {found} to its directive")
-    return sentence(
-        f"the erratum is stale: it names the changes {declared}, but the number and its "
-        f"recomputation are now {found}"
-    )
-
-
-def rounding(exact: tuple[Number, Unit], shown: mpmath.mpf, unit: Unit) -> Text:
-    number, exact_unit = exact
-    exact_tex = quantity_tex(number.text, exact_unit.text)
-    shown_tex = quantity_tex(mpmath.nstr(shown, 8), unit.text)
-    return sentence("the solution's rounding of ", Math(exact_tex), ", which is ", Math(shown_tex))
 
 
 # -- equations --------------------------------------------------------------------------------
@@ -234,7 +108,7 @@ def substitution(
     span: object = None,
     unit: Unit | None = None,
 ) -> Text:
-    shown = _formula(notation, formula)
+    shown = formula_shown(notation, formula)
     if difference is not None:
         off = Math(notation(sp.N(difference, 4)))
         return text(
