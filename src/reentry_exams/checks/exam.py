@@ -90,33 +90,35 @@ def stand_in(exam: Exam, root: Path, indices: list[int], reason: str) -> Result:
         block = exam.blocks[index]
         checks: list[Check] = []
         if isinstance(block, NumberBlock):
-            checks = [
-                Check(
-                    id=f"answer-{block.id}",
-                    kind="answer",
-                    ref=block.ref,
-                    where=block.location.where(root),
-                    block=block.anchor,
-                    status=Status.FAILED,
-                    detail=wording.unfinished(reason),
-                )
-            ]
+            checks = [_stand_in(root, block, reason, f"answer-{block.id}", "answer", block.ref)]
         elif isinstance(block, ClaimBlock):
-            checks = [_claim_stand_in(root, block, reason), *unfinished(root, block, reason)]
+            claim = _stand_in(
+                root, block, reason, f"claim-{slug(block.part)}", "claim", block.part, block.reason
+            )
+            checks = [claim, *unfinished(root, block, reason)]
         elif isinstance(block, EquationBlock | Prose):
             checks = unfinished(root, block, reason)
         out.append((index, checks))
     return out
 
 
-def _claim_stand_in(root: Path, block: ClaimBlock, reason: str) -> Check:
+def _stand_in(
+    root: Path,
+    block: NumberBlock | ClaimBlock,
+    reason: str,
+    id: str,
+    kind: str,
+    ref: str,
+    latex: str | None = None,
+) -> Check:
+    """The failed check of a number or claim whose computation could not finish."""
     return Check(
-        id=f"claim-{slug(block.part)}",
-        kind="claim",
-        ref=block.part,
+        id=id,
+        kind=kind,
+        ref=ref,
         where=block.location.where(root),
         block=block.anchor,
-        latex=block.reason,
+        latex=latex,
         status=Status.FAILED,
         detail=wording.unfinished(reason),
     )
