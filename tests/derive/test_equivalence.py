@@ -7,7 +7,7 @@ import time
 import pytest
 import sympy as sp
 
-from reentry_exams.derive.equivalence import _witness, equivalent, vanishes
+from reentry_exams.derive.equivalence import _witness, doubtful_factor, equivalent, vanishes
 from reentry_exams.derive.timelimit import within
 from reentry_exams.errors import CheckTimeout
 
@@ -173,3 +173,24 @@ def test_a_time_limit_is_not_swallowed_by_except_exception() -> None:
     with pytest.raises(CheckTimeout):
         within(0.3, stubborn)
     assert time.perf_counter() - started < 3
+
+
+def test_a_factor_that_might_be_zero_is_named() -> None:
+    # The line divided by sin(gamma_E), with gamma_E only real: not proven, and why.
+    gamma_E = sp.Symbol("gamma_E", real=True)
+    line = (x * sp.sin(gamma_E), y * sp.sin(gamma_E))
+    assert not equivalent(line, (x, y))
+    assert doubtful_factor(line, (x, y)) == sp.sin(gamma_E)
+    assert doubtful_factor((x / sp.cos(gamma), y / sp.cos(gamma)), (x, y)) == sp.cos(gamma)
+
+
+@pytest.mark.parametrize(
+    ("a", "b"),
+    [
+        ((x, y), (x, -y)),  # unrelated: the ratio (x - y)/(x + y) is not a simple factor
+        ((x * gamma, y), (x, y)),  # the factor is not between the residuals
+        ((2 * x, 2 * y), (x, y)),  # equivalent: no factor in doubt
+    ],
+)
+def test_no_factor_is_named_where_none_is_in_doubt(a: tuple, b: tuple) -> None:  # type: ignore[type-arg]
+    assert doubtful_factor(a, b) is None

@@ -113,9 +113,11 @@ BAD_STRINGS = [
     (r"V = \left[V\right]_{V_E}^{V_c", "unbalanced braces"),
 ]
 
-#: Known gaps: the reading they get today is wrong, and the reader does not say so yet.
+#: Known gaps: the reading they get is not what TeX sets. The reader keeps the parser's one
+#: reading; a checker whose line fails tries the other (:mod:`reentry_exams.latex.misreading`)
+#: and says which it is (tests/checks/fixtures/verdicts.md, "a function that swallows").
 FAILING_PAIRS = [
-    # An implicit product read as a function call: cos(gamma (1 - V^2/V_c^2)).
+    # A bracket after a function's bare argument taken into it: cos(gamma (1 - V^2/V_c^2)).
     (
         r"L = mg\cos\gamma\left(1 - \frac{V^2}{V_c^2}\right)",
         [(L, m * g * sp.cos(gamma) * (1 - V**2 / V_c**2))],

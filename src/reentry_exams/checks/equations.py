@@ -13,6 +13,7 @@ from ..derive.timelimit import within
 from ..document.model import ClaimBlock, EquationBlock, EquationLine, Prose, slug
 from ..errors import CheckTimeout, ReadingError
 from ..latex.difference import changes, pair_text, same_changes, shown
+from ..latex.misreading import rewrites
 from ..latex.reading import Reading, read_equation
 from ..latex.suggest import nearest
 from ..latex.text import Text
@@ -152,9 +153,26 @@ def _verdict(
     if reading.dimension_error:
         return Outcome(False, wording.inconsistent(reading.dimension_error))
     try:
-        return pair_holds(checker, reading, index, binding, correction)
+        outcome = pair_holds(checker, reading, index, binding, correction)
+        if outcome.holds or correction:
+            return outcome
+        return _misread(checker, reading, index, binding) or outcome
     except CheckTimeout as timeout:
         return Outcome(False, wording.equivalence_timed_out(timeout))
+
+
+def _misread(checker: Checker, reading: Reading, index: int, binding: str) -> Outcome | None:
+    """A line that holds once a function's argument has the parentheses perhaps meant: it
+    still fails, since it says something else as written, but the verdict says why."""
+    for rewrite in rewrites(reading.latex):
+        other, _ = _read(checker, rewrite.latex)
+        if other is None or other.undeclared or len(other.pairs()) != len(reading.pairs()):
+            continue
+        meant = pair_holds(checker, other, index, binding)
+        if meant.holds:
+            _, detail, _ = _with_number(checker, meant)
+            return Outcome(False, wording.misread(rewrite, detail))
+    return None
 
 
 def _with_number(checker: Checker, outcome: Outcome) -> tuple[Status, Text, str | None]:

@@ -9,9 +9,10 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ..derive.derivation import Derivation
-from ..derive.equivalence import equivalent, vanishes
+from ..derive.equivalence import doubtful_factor, equivalent, vanishes
 from ..derive.timelimit import within
 from ..document.model import NumberBlock
+from ..errors import CheckTimeout
 from ..latex.normalise import Quantity
 from ..latex.reading import Reading
 from ..latex.text import Text
@@ -56,7 +57,22 @@ def pair_holds(
     mine = (pair[0].subs(definitions), pair[1].subs(definitions))
     goal = (target.lhs.subs(definitions), target.rhs.subs(definitions))
     holds = equivalent(mine, goal, checker.limit, derivation.positive)
-    return Outcome(holds, wording.follows(checker.notation, target, holds))
+    factor = None if holds else _doubtful(checker, mine, goal, derivation)
+    return Outcome(holds, wording.follows(checker.notation, target, holds, factor))
+
+
+def _doubtful(
+    checker: Checker,
+    mine: tuple[sp.Expr, sp.Expr],
+    goal: tuple[sp.Expr, sp.Expr],
+    derivation: Derivation,
+) -> sp.Expr | None:
+    """The factor that might be zero between a line and its step, if that is all that
+    stands between them; a search that runs out of time finds none."""
+    try:
+        return doubtful_factor(mine, goal, checker.limit, derivation.positive)
+    except CheckTimeout:
+        return None
 
 
 def _bound_step(checker: Checker, binding: str) -> tuple[Derivation, sp.Eq]:

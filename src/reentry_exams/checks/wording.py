@@ -18,6 +18,7 @@ import sympy as sp
 
 from ..derive.library import Formula
 from ..document.model import NumberBlock
+from ..latex.misreading import Rewrite
 from ..latex.normalise import Quantity
 from ..latex.notation import Notation
 from ..latex.symbols import SymbolEntry
@@ -40,8 +41,9 @@ def quantity_tex(number: str, unit: str) -> str:
 
 def formula_shown(notation: Notation, formula: Formula) -> Math:
     """``L/D = \\frac{k}{\\ln(1 - x)}``; a formula that only renames (``R/R_e``) shown once."""
-    left, right = notation(formula.result), notation(formula.expression)
-    return Math(left if left == right else f"{left} = {right}")
+    shown = notation(sp.Eq(formula.result, formula.expression, evaluate=False))
+    left, right = shown.split(" = ", 1)
+    return Math(left if left == right else shown)
 
 
 # -- equations --------------------------------------------------------------------------------
@@ -79,6 +81,33 @@ def undeclared(symbols: Sequence[tuple[str, Sequence[SymbolEntry]]]) -> Text:
     return text(*joined(parts, "; it "))
 
 
+_FUNCTION_NAMES = {
+    r"\sin": "sine",
+    r"\cos": "cosine",
+    r"\tan": "tangent",
+    r"\ln": "logarithm",
+    r"\log": "logarithm",
+    r"\exp": "exponential",
+}
+
+
+def misread(rewrite: Rewrite, meant: Text) -> Text:
+    r"""``is read as $\cos(\gamma(1 - x))$, the cosine of the whole product; if
+    $\cos(\gamma)(1 - x)$ is meant, give the cosine's argument its parentheses: the line
+    then follows from the derivation: ...``"""
+    name = _FUNCTION_NAMES[rewrite.function]
+    head = text("is read as ", Math(rewrite.read))
+    if rewrite.swallowed:
+        head = text(head, f", the {name} of the whole product")
+    return text(
+        head,
+        "; if ",
+        Math(rewrite.meant),
+        f" is meant, give the {name}'s argument its parentheses: the line then ",
+        meant,
+    )
+
+
 def inconsistent(error: str) -> Text:
     return (f"is dimensionally inconsistent: {error}",)
 
@@ -93,10 +122,23 @@ def identity(holds: bool, residual: str | None = None) -> Text:
     return text("is not an identity: the two sides differ by ", Math(residual or "?"))
 
 
-def follows(notation: Notation, target: sp.Eq, holds: bool) -> Text:
+def follows(notation: Notation, target: sp.Eq, holds: bool, factor: sp.Expr | None = None) -> Text:
+    """``follows from the derivation: ...``; or it does not, perhaps only for a ``factor``
+    that might be zero (``it differs from it only by the factor $\\cos\\gamma$, which the
+    derivation does not assume nonzero``)."""
     if holds:
         return text("follows from the derivation: ", Math(notation(target)))
-    return text("does not follow from the derivation, which gives ", Math(notation(target)))
+    said = text("does not follow from the derivation, which gives ", Math(notation(target)))
+    if factor is None:
+        return said
+    return text(
+        said,
+        "; it differs from it only by the factor ",
+        Math(notation(factor)),
+        ", and the derivation does not assume ",
+        Math(f"{notation(factor)} \\neq 0"),
+        ", so the line follows only where that holds",
+    )
 
 
 def substitution(

@@ -20,7 +20,7 @@ from .refutation import refuted
 from .samples import DIGITS, sample_point
 from .timelimit import DEFAULT_LIMIT, within
 
-__all__ = ("Positive", "equivalent", "identical", "residual", "vanishes")
+__all__ = ("Positive", "doubtful_factor", "equivalent", "identical", "residual", "vanishes")
 
 
 def carry_out(expr: sp.Expr) -> sp.Expr:
@@ -193,5 +193,38 @@ def identical(
         return vanishes(first - second, limit, positive) or vanishes(
             first + second, limit, positive
         )
+
+    return within(limit, compute)
+
+
+@lru_cache(maxsize=_MEMO)
+def doubtful_factor(
+    a: sp.Eq | tuple[sp.Expr, sp.Expr],
+    b: sp.Eq | tuple[sp.Expr, sp.Expr],
+    limit: float = DEFAULT_LIMIT,
+    positive: Positive = (),
+) -> sp.Expr | None:
+    """When equation ``a`` is ``b`` times a factor that might be zero, and so is not proven
+    equivalent, that factor: the part of it the symbols' assumptions do not make nonzero.
+
+    Only a product of simple factors counts, each in one symbol and free of differentials
+    (``\\sin\\gamma_E``, ``\\cos\\gamma``): two unrelated equations have a ratio too, but
+    not one of that kind. None when there is no such factor.
+    """
+
+    def compute() -> sp.Expr | None:
+        first, second = residual(a), residual(b)
+        if vanishes(first, limit, positive) or vanishes(second, limit, positive):
+            return None
+        numerator, denominator = sp.fraction(sp.factor(_cheap(first / second, positive)))
+        doubtful = []
+        for factor in (*sp.Mul.make_args(numerator), *sp.Mul.make_args(denominator)):
+            base = factor.base if factor.is_Pow and factor.exp.is_number else factor
+            if base.is_number or _never_zero(base):
+                continue
+            if differentials(base) or len(base.free_symbols) != 1:
+                return None
+            doubtful.append(base)
+        return sp.Mul(*doubtful) if doubtful else None
 
     return within(limit, compute)
