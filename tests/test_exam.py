@@ -91,3 +91,45 @@ def test_every_inline_relation_has_a_verdict(result, registry) -> None:  # type:
     written = [r for b in exam.blocks for r in getattr(b, "relations", ())]
     checked = {(c["where"], c["line"]) for c in result["checks"] if c["kind"] == "relation"}
     assert len(written) >= 30 and len(checked) == len(written)
+
+
+def _errata_entries(real_build: Path) -> list[tuple[str, str]]:
+    """(where, entry markup) of each item of the page's errata list."""
+    page = (real_build / EXAM.stem / "index.html").read_text(encoding="utf-8")
+    section = page[page.index('<section id="errata"') : page.index("</section>")]
+    items = re.findall(
+        r'<li class="\w+"><a href="#check-[\w-]+">(.*?)</a>(.*?)</li>', section, re.S
+    )
+    return [(where, body) for where, body in items]
+
+
+def test_the_errata_name_each_mistake_once_at_its_place(real_build: Path) -> None:
+    # (12) misses the same parentheses at both of its = signs: one mistake; its 1.922 is
+    # another; the 2d line that repeats 1.922, and the (11) line that quotes 0.9408, are not.
+    assert [where for where, _ in _errata_entries(real_build)] == [
+        "1f",
+        "(2), line 2",
+        "(10)",
+        "(11), first =",
+        "(11): 0.9408",
+        "(12), first and second =",
+        "(12): 1.922",
+        "(26), line 2",
+        "(27), line 3",
+        "(28), line 1",
+        "(28), line 2",
+    ]
+
+
+def test_each_erratum_shows_the_written_and_the_corrected_form_with_the_change_marked(
+    real_build: Path,
+) -> None:
+    for where, body in _errata_entries(real_build):
+        if where == "1f":  # a claim: its answer, not a formula
+            continue
+        assert 'class="side-by-side"' in body, where
+        written, corrected = body.split("Corrected</span>", 1)
+        # What was written is marked where something was taken out or changed, the
+        # correction where something was put in: every entry marks one side at least.
+        assert 'mathcolor="Red"' in written or 'mathcolor="teal"' in corrected, where
+        assert "<code>" not in body, where  # both forms pass the gate and render as math

@@ -9,11 +9,12 @@ move, and the erratum no longer describes the line.
 from __future__ import annotations
 
 import difflib
+import re
 from dataclasses import dataclass
 
 from .tokens import latex_tokens, split_chain
 
-__all__ = ("Change", "changes", "pair_text", "same_changes", "shown")
+__all__ = ("Change", "Marked", "changes", "marked", "pair_text", "same_changes", "shown")
 
 
 @dataclass(frozen=True, slots=True)
@@ -71,6 +72,75 @@ def changes(written: str, corrected: str) -> tuple[Change, ...]:
             i2, j2 = i2 + 1, j2 + 1
         found.append(Change("".join(a[i1:i2]), "".join(b[j1:j2])))
     return tuple(found)
+
+
+Marked = tuple[tuple[str, bool], ...]
+"""TeX in pieces, each marked when it is part of a change; the pieces joined are the TeX."""
+
+#: Sized delimiters drop their \\left and \\right in a marked formula: a mark around one of a
+#: pair would split it.
+_SIZED = re.compile(r"\\(?:left|right)\s*(\\[{}|]|[()\[\]|.])")
+
+
+def _balanced(tokens: list[str]) -> bool:
+    depth = 0
+    for token in tokens:
+        depth += (token == "{") - (token == "}")
+        if depth < 0:
+            return False
+    return depth == 0
+
+
+def _pieces(tokens: list[str], runs: list[tuple[int, int]]) -> Marked:
+    out: list[tuple[str, bool]] = []
+    position = 0
+    for start, end in [*runs, (len(tokens), len(tokens))]:
+        for piece, mark in ((tokens[position:start], False), (tokens[start:end], True)):
+            if piece:
+                if out and piece[0][:1].isalpha() and re.search(r"\\[A-Za-z]+$", out[-1][0]):
+                    out[-1] = (out[-1][0] + " ", out[-1][1])  # \rho q, not \rhoq
+                out.append((_joined(piece), mark))
+        position = end
+    return tuple(out)
+
+
+def _joined(tokens: list[str]) -> str:
+    """Tokens as TeX again: a command keeps a space before a letter that follows it."""
+    out = ""
+    for token in tokens:
+        if re.search(r"\\[A-Za-z]+$", out) and token[:1].isalpha():
+            out += " "
+        out += token
+    return out
+
+
+def marked(written: str, corrected: str) -> tuple[Marked, Marked]:
+    """``written`` and ``corrected`` with the tokens that differ marked, each change widened
+    to its whole symbol; a change that would cut a brace group is left unmarked."""
+    a = _significant(_SIZED.sub(lambda m: m.group(1).removesuffix("."), written))
+    b = _significant(_SIZED.sub(lambda m: m.group(1).removesuffix("."), corrected))
+    runs_a, runs_b = [], []
+    matcher = difflib.SequenceMatcher(a=a, b=b, autojunk=False)
+    for tag, i1, i2, j1, j2 in matcher.get_opcodes():
+        if tag == "equal":
+            continue
+        i1, j1 = _widened(a, b, i1, j1)
+        if _balanced(a[i1:i2]) and _balanced(b[j1:j2]):
+            runs_a.append((i1, i2))
+            runs_b.append((j1, j2))
+    return _pieces(a, _merged(runs_a)), _pieces(b, _merged(runs_b))
+
+
+def _merged(runs: list[tuple[int, int]]) -> list[tuple[int, int]]:
+    out: list[tuple[int, int]] = []
+    for start, end in runs:
+        if start == end:
+            continue
+        if out and start <= out[-1][1]:
+            out[-1] = (out[-1][0], max(end, out[-1][1]))
+        else:
+            out.append((start, end))
+    return out
 
 
 def pair_text(latex: str, pair: int) -> str:

@@ -17,7 +17,7 @@ from latex2mathml.converter import convert
 from ..errors import MathMLError
 from .allowed import refusal
 
-__all__ = ("MathMLError", "to_mathml")
+__all__ = ("MARKS", "MathMLError", "marked_tex", "to_mathml")
 
 _NS = "{http://www.w3.org/1998/Math/MathML}"
 _ELEMENTS = frozenset(
@@ -70,17 +70,40 @@ ET.register_namespace("", _NS[1:-1])
 _TEX_ONLY = re.compile(r"\^\^|(?<!\\)[%#]")
 
 
-def to_mathml(latex: str, display: bool = False) -> str:
-    """``latex`` as a MathML ``<math>`` element, or :class:`MathMLError`.
+#: The colours a marked formula's changes take (the same names mean the same colour to
+#: xcolor with dvipsnames and to CSS): what a document wrote, and what corrects it.
+MARKS = {"written": "Red", "corrected": "teal"}
 
-    Passing here is also what lets a document's math into report.tex verbatim.
-    """
+
+def _gate(latex: str) -> None:
     tex_only = _TEX_ONLY.search(latex)
     if tex_only:
         raise MathMLError(f"{tex_only.group()!r} means something else to TeX; write it otherwise")
     refused = refusal(latex)
     if refused is not None:
         raise MathMLError(refused)
+
+
+def marked_tex(pieces: tuple[tuple[str, bool], ...], mark: str) -> str:
+    """TeX in ``pieces`` (see :func:`..difference.marked`), the marked ones coloured ``mark``
+    (a key of :data:`MARKS`), or :class:`MathMLError` when the pieces do not pass the gate.
+
+    The colour is the engine's, put in after the gate, which refuses ``\\color`` in a
+    document: the result is for :func:`to_mathml` with ``marked=True`` and for report.tex.
+    """
+    _gate("".join(piece for piece, _ in pieces))
+    colour = MARKS[mark]
+    return "".join(f"{{\\color{{{colour}}}{p}}}" if on else p for p, on in pieces)
+
+
+def to_mathml(latex: str, display: bool = False, marked: bool = False) -> str:
+    """``latex`` as a MathML ``<math>`` element, or :class:`MathMLError`.
+
+    Passing here is also what lets a document's math into report.tex verbatim. TeX that
+    :func:`marked_tex` made (``marked``) passed the gate before its colours went in.
+    """
+    if not marked:
+        _gate(latex)
     try:
         markup = convert(latex, display="block" if display else "inline")
     except Exception as error:  # latex2mathml raises bare exceptions of many kinds

@@ -6,6 +6,7 @@ from collections.abc import Sequence
 
 from ..checks.verdict import Check, Status
 from ..latex.text import dollars
+from ..report.errata import place
 
 __all__ = ("table",)
 
@@ -49,9 +50,10 @@ def _why(checks: Sequence[Check]) -> list[str]:
         return []
     out = ["", "why:"]
     for check in wrong:
-        line = f" l{check.line}" if check.line and check.kind != "step" else ""
+        at = place(check, lines=2) if check.kind in ("equation", "relation") else ""
         noun = _NOUNS.get(check.kind, check.kind)
-        out += [f"{check.ref}{line}, {noun}: {check.status}", f"  {dollars(check.detail)}"]
+        where = f"{check.ref}, {at}" if at else check.ref
+        out += [f"{where}, {noun}: {check.status}", f"  {dollars(check.detail)}"]
     return out
 
 

@@ -19,8 +19,17 @@ from markupsafe import Markup
 
 from ..checks.verdict import Check, Status
 from ..latex.text import Text, authored
+from ..report.errata import place
 from .escape import latex_escape
-from .prose import math_html, prose_html, prose_latex, text_html, text_latex
+from .prose import (
+    marked_html,
+    marked_latex,
+    math_html,
+    prose_html,
+    prose_latex,
+    text_html,
+    text_latex,
+)
 
 __all__ = ("environment",)
 
@@ -53,6 +62,7 @@ def _html_filters() -> dict[str, Callable[..., Markup]]:
         "prose": _markup(prose_html),
         "text": _markup(text),
         "note": _markup(note),
+        "marked": _markup(marked_html),
     }
 
 
@@ -89,6 +99,7 @@ def environment(templates: Path, kind: str) -> jinja2.Environment:
             prose=prose_latex,
             text=text_latex,
             note=lambda value: text_latex(authored(value)),
+            marked=marked_latex,
         )
-    env.globals.update(Status=Status, relative_difference=relative_difference)
+    env.globals.update(Status=Status, relative_difference=relative_difference, place=place)
     return env

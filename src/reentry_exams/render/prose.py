@@ -16,11 +16,21 @@ from markdown_it.token import Token
 from ..checks.verdict import Check
 from ..document.prose import BINDING, markdown
 from ..errors import MathMLError
-from ..latex.mathml import to_mathml
+from ..latex.difference import Marked
+from ..latex.mathml import marked_tex, to_mathml
 from ..latex.text import Text
 from .escape import html_escape, latex_escape
 
-__all__ = ("math_html", "math_latex", "prose_html", "prose_latex", "text_html", "text_latex")
+__all__ = (
+    "marked_html",
+    "marked_latex",
+    "math_html",
+    "math_latex",
+    "prose_html",
+    "prose_latex",
+    "text_html",
+    "text_latex",
+)
 
 
 def math_html(latex: str, display: bool = False) -> str:
@@ -29,6 +39,22 @@ def math_html(latex: str, display: bool = False) -> str:
         return to_mathml(latex, display=display)
     except MathMLError:
         return "<code>" + html_escape(latex) + "</code>"
+
+
+def marked_html(pieces: Marked, mark: str) -> str:
+    """A marked formula (see :func:`..latex.difference.marked`) as MathML, its changes in colour."""
+    try:
+        return to_mathml(marked_tex(pieces, mark), marked=True)
+    except MathMLError:
+        return "<code>" + html_escape("".join(p for p, _ in pieces)) + "</code>"
+
+
+def marked_latex(pieces: Marked, mark: str) -> str:
+    """A marked formula as LaTeX math, its changes in colour."""
+    try:
+        return f"$\\displaystyle {marked_tex(pieces, mark)}$"
+    except MathMLError:
+        return "\\texttt{" + latex_escape("".join(p for p, _ in pieces)) + "}"
 
 
 def math_latex(latex: str, display: bool = False) -> str:
@@ -146,8 +172,8 @@ def _inline_latex(
     for child in children:
         if child.type == BINDING:
             seen[0] += 1
-            statuses = ",".join(str(c.status) for c in relations.get(seen[0], ()))
-            out.append("\\ReexRelationVerdict{" + statuses + "}")
+            for check in relations.get(seen[0], ()):
+                out.append("\\ReexRelationVerdict{" + str(check.status) + "}")
         elif child.type == "text":
             out.append(latex_escape(child.content))
         elif child.type == "code_inline":

@@ -12,11 +12,12 @@ from collections.abc import Mapping
 import sympy as sp
 
 from ..checks.summary import counts
-from ..checks.verdict import Check, Status
+from ..checks.verdict import Check
 from ..derive.derivation import Derivation
 from ..derive.registry import Registry
 from ..document.exam import Exam
 from ..document.model import Block, EquationBlock, FigureBlock
+from .errata import errata
 from .figures import Drawn
 from .model import DerivationView, Entry, LineView, Report, StepView
 
@@ -57,16 +58,6 @@ def _entry(block: Block, checks: tuple[Check, ...], drawn: Mapping[str, Drawn]) 
     return Entry(block, checks)
 
 
-def _repeats(check: Check) -> bool:
-    """Whether an erratum is only that of the number a line quotes (the line has no correction
-    of its own): the errata list names that mistake once, at the number."""
-    return (
-        check.status is Status.ERRATUM
-        and check.kind in ("equation", "relation")
-        and check.changes is None
-    )
-
-
 def make_report(
     exam: Exam, checks: list[Check], registry: Registry, drawn: Mapping[str, Drawn]
 ) -> Report:
@@ -80,11 +71,7 @@ def make_report(
     derivations = tuple(
         _derivation_view(registry.derivations[name], steps) for name in exam.derivations
     )
-    errata = tuple(
-        c
-        for c in checks
-        if c.status in (Status.ERRATUM, Status.FAILED) and c.kind != "step" and not _repeats(c)
-    ) + tuple(c for c in checks if c.status is Status.FAILED and c.kind == "step")
+    blocks = {b.anchor: b for b in exam.blocks}
     # Every exam's document may be called "Exam Solution": the title names the exam, the
     # document's own title stays beside it (metadata "title").
     title = f"{exam.metadata.get('course', exam.id)}: exam of {exam.metadata.get('date', '?')}"
@@ -92,7 +79,7 @@ def make_report(
         exam=exam,
         title=title,
         entries=entries,
-        errata=errata,
+        errata=errata(checks, blocks),
         derivations=derivations,
         counts=counts(checks),
         checks=tuple(checks),

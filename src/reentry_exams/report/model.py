@@ -10,6 +10,7 @@ from ..checks.verdict import Check, Status
 from ..document.exam import Exam
 from ..document.model import Block, EquationLine
 from ..latex.text import Text
+from .errata import Erratum
 from .figures import Drawn
 
 __all__ = ("DerivationView", "Entry", "LineView", "Report", "StepView")
@@ -64,8 +65,8 @@ class Report:
     exam: Exam
     title: str
     entries: tuple[Entry, ...]
-    errata: tuple[Check, ...]
-    """Every disagreement with the document: errata and failures, in document order."""
+    errata: tuple[Erratum, ...]
+    """Every mistake of the document and every failure, once each, in document order."""
     derivations: tuple[DerivationView, ...]
     counts: Mapping[str, Mapping[str, int]]
     """Per kind (``equation``, ``answer``, ``claim``, ``step``), the count of each status."""

@@ -1,0 +1,116 @@
+"""The errata list: one entry per mistake of the document, where it is, and what it changes.
+
+A mistake can show in several checks: a line that writes ``\\ln 1 - 0.64`` at both of its
+``=`` signs, a wrong number that a later line only quotes, a number repeated in another
+part. The list names each mistake once, at its first place, with the other places beside
+it; a check whose erratum is only that of another (a line resting on the number it
+quotes, a repeated number) is not a mistake of its own.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+
+from ..checks.verdict import Check, Status
+from ..checks.wording import quantity_tex
+from ..document.model import Block, EquationBlock, NumberBlock
+from ..latex.difference import Marked, marked, pair_text
+from ..latex.tokens import split_chain
+
+__all__ = ("Erratum", "errata", "place")
+
+_ORDINALS = ("first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth")
+
+
+@dataclass(frozen=True)
+class Erratum:
+    """One mistake: the check that finds it first, and the same mistake elsewhere."""
+
+    check: Check
+    where: str
+    """``(12), first and second =``, ``(2), line 2``, ``(12): 1.922``, ``1f``."""
+    written: Marked | None = None
+    """What the document wrote, the changed parts marked (an equation's or a number's)."""
+    corrected: Marked | None = None
+    also: tuple[Check, ...] = ()
+
+
+def _ordinal(number: int) -> str:
+    return _ORDINALS[number - 1] if number <= len(_ORDINALS) else f"{number}th"
+
+
+def place(check: Check, lines: int = 1) -> str:
+    """Where on its block an equation's check is: ``line 2``, ``second =``, ``line 2,
+    first =``; nothing for the only equation of a one-line block."""
+    parts = []
+    if lines > 1 and check.line is not None:
+        parts.append(f"line {check.line}")
+    if check.latex is not None and check.pair is not None and len(split_chain(check.latex)) > 2:
+        parts.append(f"{_ordinal(check.pair)} =")
+    return ", ".join(parts)
+
+
+def _mistake(check: Check) -> str:
+    """What an equation's erratum changes, numbers aside: the quoted number's change is the
+    number's own erratum."""
+    kept = [
+        change
+        for change in (check.changes or "").split("; ")
+        if not all(
+            part.strip().lstrip("-").replace(".", "").isdigit() for part in change.split("→")
+        )
+    ]
+    return "; ".join(kept)
+
+
+def _repeats(check: Check, blocks: Mapping[str, Block]) -> bool:
+    """Whether an erratum is only another's: a line with no correction of its own (it rests
+    on the number it quotes), or a number that repeats another (``:same-as:``)."""
+    if check.kind in ("equation", "relation"):
+        return check.status is Status.ERRATUM and check.changes is None
+    block = blocks.get(check.block or "")
+    return isinstance(block, NumberBlock) and block.same_as is not None
+
+
+def _entry(checks: list[Check], blocks: Mapping[str, Block]) -> Erratum:
+    lead = checks[0]
+    block = blocks.get(lead.block or "")
+    lines = len(block.lines) if isinstance(block, EquationBlock) else 1
+    if lead.kind in ("equation", "relation") and lead.latex is not None:
+        pairs = [c.pair for c in checks if c.pair is not None]
+        at = place(lead, lines)
+        if len(pairs) > 1 and at.endswith(" ="):
+            ordinals = [_ordinal(p) for p in pairs]
+            head = at.rsplit(", ", 1)[0] + ", " if ", " in at else ""
+            at = head + ", ".join(ordinals[:-1]) + f" and {ordinals[-1]} ="
+        where = f"{lead.ref}, {at}" if at else lead.ref
+        if lead.corrected and lead.pair is not None:
+            written, corrected = marked(pair_text(lead.latex, lead.pair - 1), lead.corrected)
+            return Erratum(lead, where, written, corrected, tuple(checks[1:]))
+        return Erratum(lead, where, also=tuple(checks[1:]))
+    if lead.kind == "answer" and lead.claimed_text and lead.corrected:
+        unit = lead.unit or ""
+        was, now = (quantity_tex(n, unit) for n in (lead.claimed_text, lead.corrected))
+        where = f"{lead.ref}: {lead.claimed_text}"
+        return Erratum(lead, where, ((was, True),), ((now, True),))
+    return Erratum(lead, lead.ref)
+
+
+def errata(checks: Iterable[Check], blocks: Mapping[str, Block]) -> tuple[Erratum, ...]:
+    """Every mistake once, in document order; failed checks of derivation steps last."""
+    groups: dict[tuple[str, ...], list[Check]] = {}
+    steps = []
+    for check in checks:
+        if check.status not in (Status.ERRATUM, Status.FAILED) or _repeats(check, blocks):
+            continue
+        if check.kind == "step":
+            steps.append(check)
+            continue
+        key: tuple[str, ...] = (check.id,)
+        if check.kind == "equation" and check.status is Status.ERRATUM:
+            key = ("equation", check.block or "", str(check.line), _mistake(check))
+        groups.setdefault(key, []).append(check)
+    return tuple(_entry(g, blocks) for g in groups.values()) + tuple(
+        Erratum(c, c.ref) for c in steps
+    )
