@@ -7,9 +7,11 @@ import sympy as sp
 from hypothesis import given
 from hypothesis import strategies as st
 
-from reentry_exams.errors import NumberError
+from reentry_exams.errors import NumberError, UnitError
+from reentry_exams.latex.allowed import refusal
 from reentry_exams.quantities.evaluate import evaluate_interval
 from reentry_exams.quantities.numbers import Number, meets
+from reentry_exams.quantities.units import parse_unit
 
 
 def test_interval_of_last_digit() -> None:
@@ -42,3 +44,22 @@ def test_skip_velocity_with_rounded_angle() -> None:
     computed = evaluate_interval(8000 * sp.exp(-x), {x: Number("0.262").interval()})
     assert meets(computed, Number("6157").interval())
     assert not meets(computed, Number("6160").interval())
+
+
+@pytest.mark.parametrize(
+    "written",
+    ["m/s^2", r"\mathrm{m/s^2}", r"\ \mathrm{m/s^2}", r"\,\text{m/s^2}", r"~\mathrm{m/s^2}"],
+)
+def test_one_unit_spelling_whatever_the_spacing(written: str) -> None:
+    assert parse_unit(written).text == "m/s^2"
+
+
+def test_a_power_outside_a_spelled_unit_is_refused_with_the_way_to_write_it() -> None:
+    with pytest.raises(UnitError, match=r"write it inside the unit, as \\text\{m/s\^2\}"):
+        parse_unit(r"\text{m/s}^2")
+
+
+def test_tex_that_cannot_set_a_script_in_text_is_refused_at_the_gate() -> None:
+    # latex2mathml shows \text{ m/s^2}; TeX stops with "Missing $ inserted" in the PDF.
+    assert "write a unit as \\mathrm{m/s^2}" in (refusal(r"g = 516\text{ m/s^2}") or "")
+    assert refusal(r"g = 516\mathrm{m/s^2}") is None

@@ -10,6 +10,8 @@ is refused, as is anything not listed here.
 
 from __future__ import annotations
 
+import re
+
 from .tokens import GREEK, latex_tokens
 
 __all__ = ("COMMANDS", "MAX_DEPTH", "MAX_LENGTH", "refusal")
@@ -62,6 +64,9 @@ MAX_DEPTH = 24
 """Nesting of braces, parentheses and brackets in one piece of math."""
 
 _OPEN, _CLOSE = "{([", "})]"
+#: Text inside ``\\text{...}`` that TeX sets in text mode, where ``^`` and ``_`` stop the run
+#: ("Missing $ inserted") though latex2mathml shows them.
+_TEXT_SCRIPT = re.compile(r"\\(?:text|textrm)\s*\{[^{}]*[\^_][^{}]*\}")
 
 
 def refusal(latex: str) -> str | None:
@@ -82,4 +87,10 @@ def refusal(latex: str) -> str | None:
             depth -= 1
     if deepest > MAX_DEPTH:
         return f"nests {deepest} deep; the limit is {MAX_DEPTH}"
+    script = _TEXT_SCRIPT.search(latex)
+    if script:
+        return (
+            f"writes {script.group()}, which TeX cannot set (^ and _ are math, not text): "
+            "write a unit as \\mathrm{m/s^2}"
+        )
     return None

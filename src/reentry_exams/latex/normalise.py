@@ -145,12 +145,12 @@ class Normaliser:
             before = latex[:offset].strip()
             return before in ("", "-", "+") and not latex[end:].strip()
 
-        found = unit_after_number(
-            latex, offset + len(token), lambda name: self.table.lookup(name) is not None, whole
-        )
-        if found is None and "." not in token and len(token.lstrip("0")) < 2:
-            return token, index + 1  # a digit of a formula (2 V^2): a quoted number has two
         try:
+            found = unit_after_number(
+                latex, offset + len(token), lambda name: self.table.lookup(name) is not None, whole
+            )
+            if found is None and "." not in token and len(token.lstrip("0")) < 2:
+                return token, index + 1  # a digit of a formula (2 V^2): a quoted number has two
             unit = parse_unit(found[0]) if found else DIMENSIONLESS
         except UnitError as error:
             raise ReadingError(str(error)) from error

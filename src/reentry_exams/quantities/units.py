@@ -58,8 +58,11 @@ _AFTER_NUMBER = re.compile(
     r"|(?P<deg>\^\s*o(?![A-Za-z])|\^\s*\{\s*\\circ\s*\}|\^\s*\\circ(?![A-Za-z]))"
     rf"|(?P<plain>(?:{_NAMES}){_POWER}(?:/(?:{_NAMES}){_POWER})*)(?![A-Za-z\\]))"
 )
-#: TeX's spellings of a whole unit, as a number directive or an input may write them.
+#: TeX's spellings of a whole unit, as a number directive or an input may write them, after
+#: the spacing an equation may put between number and unit (``\\ ``, ``\\,``, ``\\;``, ``~``).
+_SPACING = re.compile(r"^(?:\s|\\[ ,;:!]|~)*")
 _SPELLED = re.compile(r"^\s*\\(?:text|mathrm)\{\s*(?P<unit>[^{}]*?)\s*\}\s*$")
+_POWER_OUTSIDE = re.compile(r"^\s*\\(?:text|mathrm)\{[^{}]*\}\s*\^")
 _DEGREE = re.compile(r"^\s*\^\s*(?:o|\\circ|\{\s*\\circ\s*\})\s*$")
 
 
@@ -77,12 +80,20 @@ class Unit:
 
 def _plain(text: str) -> str:
     """A unit's TeX spellings in the plain grammar: ``^\\circ`` -> ``deg``, ``^{2}`` -> ``^2``."""
+    text = _SPACING.sub("", text)
     if _DEGREE.match(text):
         return "deg"
+    if _POWER_OUTSIDE.match(text):
+        raise UnitError(_OUTSIDE.format(text.strip()))
     spelled = _SPELLED.match(text)
     inner = spelled["unit"] if spelled else text
     return re.sub(r"\^\{(-?\d+)\}", r"^\1", inner)
 
+
+_OUTSIDE = (
+    "the power after {!r} would apply to the whole unit, or to the number: write it inside "
+    "the unit, as \\text{{m/s^2}}"
+)
 
 MAX_POWER = 12
 """The largest power a unit may carry (``m^12``); physics needs a few, a hostile one more."""
@@ -132,6 +143,8 @@ def unit_after_number(
     if match["deg"]:
         return "deg", match.end()
     if match["text"]:
+        if latex[match.end() :].lstrip().startswith("^"):
+            raise UnitError(_OUTSIDE.format(latex[offset:].strip()))
         return _plain(match["text"]), match.end()
     plain = match["plain"]
     if "/" not in plain and is_symbol(re.sub(r"\^.*", "", plain)) and not whole(match.end()):
