@@ -15,9 +15,9 @@ g, g_0, h, rho_0, T, R_gas, R_e, H = (
     S[n] for n in ["g", "g_0", "h", "rho_0", "T", "R_gas", "R_e", "H"]
 )
 
-HYDROSTATIC = Assumption("hydrostatic equilibrium", "dp/dh = -rho g")
-IDEAL_GAS = Assumption("ideal gas", "p = rho R T")
-CONSTANT_T = Assumption("constant temperature", "T does not vary with h")
+HYDROSTATIC = Assumption("hydrostatic equilibrium", r"$dp/dh = -\rho g$")
+IDEAL_GAS = Assumption("ideal gas", r"$p = \rho R T$")
+CONSTANT_T = Assumption("constant temperature", "$T$ does not vary with $h$")
 
 
 def _density_profile(gravity: sp.Expr) -> sp.Expr:

@@ -36,17 +36,17 @@ h, r, t, rho, rho_E, rho_0, beta, C_D, S_ref, B = (
     S[n] for n in ["h", "r", "t", "rho", "rho_E", "rho_0", "beta", "C_D", "S", "B"]
 )
 
-NO_LIFT = Assumption("ballistic flight", "no lift: L = 0")
+NO_LIFT = Assumption("ballistic flight", "no lift: $L = 0$")
 NO_GRAVITY = Assumption(
     "gravity negligible",
-    "the gravity terms are small against drag and against the inertia of "
-    "the flight path (Allen-Eggers): m g sin(gamma) << D, g cos(gamma)(1 - V^2/V_c^2) -> 0",
+    "the gravity terms are small against drag and against the inertia of the flight path "
+    r"(Allen-Eggers): $m g \sin\gamma \ll D$, $g \cos\gamma \left(1 - V^2/V_c^2\right) \to 0$",
 )
 STRAIGHT = Assumption(
-    "straight-line flight", "gamma = gamma_E is constant (follows from dgamma/dt = 0)"
+    "straight-line flight", r"$\gamma = \gamma_E$ is constant (follows from $d\gamma/dt = 0$)"
 )
-EXPONENTIAL = Assumption("exponential atmosphere", "rho = rho_0 exp(-beta h)")
-EMPTY_TOP = Assumption("top of the atmosphere", "the density at entry rho_E ~ 0")
+EXPONENTIAL = Assumption("exponential atmosphere", r"$\rho = \rho_0 \exp(-\beta h)$")
+EMPTY_TOP = Assumption("top of the atmosphere", r"the density at entry $\rho_E \approx 0$")
 
 _BALLISTIC = system(
     (m * d(V) / d(t), -D),
@@ -85,7 +85,9 @@ ballistic = Derivation(
         Step(
             "drag-law",
             Substitute(
-                {D: sp.Rational(1, 2) * rho * V**2 * C_D * S_ref}, "D = 1/2 rho V^2 C_D S", on=0
+                {D: sp.Rational(1, 2) * rho * V**2 * C_D * S_ref},
+                r"$D = \frac{1}{2} \rho V^2 C_d S$",
+                on=0,
             ),
             system(
                 (m * d(V) / d(t), -sp.Rational(1, 2) * rho * V**2 * C_D * S_ref),
@@ -93,7 +95,7 @@ ballistic = Derivation(
         ),
         Step(
             "ballistic-coefficient",
-            Substitute({m: B * C_D * S_ref}, "B = m/(C_D S)"),
+            Substitute({m: B * C_D * S_ref}, "$B = m/(C_d S)$"),
             system(
                 (B * C_D * S_ref * d(V) / d(t), -sp.Rational(1, 2) * rho * V**2 * C_D * S_ref),
             ),
@@ -101,7 +103,7 @@ ballistic = Derivation(
         Step("deceleration", Divide(C_D * S_ref), system((B * d(V) / d(t), -rho * V**2 / 2))),
         Step(
             "per-altitude",
-            Substitute({d(t): d(h) / (V * sp.sin(gamma_E))}, "dh/dt = V sin(gamma_E)"),
+            Substitute({d(t): d(h) / (V * sp.sin(gamma_E))}, r"$dh/dt = V \sin\gamma_E$"),
             system(
                 (B * V * sp.sin(gamma_E) * d(V) / d(h), -rho * V**2 / 2),
             ),
@@ -112,7 +114,7 @@ ballistic = Derivation(
             system(
                 (-B * beta * rho * V * sp.sin(gamma_E) * d(V) / d(rho), -rho * V**2 / 2),
             ),
-            note="rho = rho_0 exp(-beta h), so dh = -drho/(beta rho)",
+            note=r"$\rho = \rho_0 \exp(-\beta h)$, so $dh = -d\rho/(\beta \rho)$",
         ),
         Step(
             "separated",
@@ -141,7 +143,8 @@ ballistic = Derivation(
             system(
                 (V, V_E * sp.exp(rho / (2 * B * beta * sp.sin(gamma_E)))),
             ),
-            note="sin(gamma_E) < 0 on the way down: V = V_E exp(-rho/(2 B beta |sin gamma_E|))",
+            note=r"$\sin\gamma_E < 0$ on the way down: "
+            r"$V = V_E \exp\left(-\rho/(2 B \beta |\sin\gamma_E|)\right)$",
         ),
     ),
 )
@@ -178,8 +181,8 @@ def _max_deceleration_depends_on_drag_coefficient() -> ClaimResult:
         depends,
         f"$-\\frac{{dV}}{{dt}} = {sp.latex(along)}$ with $|\\sin\\gamma_E| = \\sigma$; maximum at "
         f"$\\rho = {sp.latex(rho_star)}$ (second derivative ${sp.latex(curvature)}$), value "
-        f"${sp.latex(peak)}$, {'with' if depends else 'free of'} $C_D$ (only the density where "
-        "it occurs depends on $C_D$)",
+        f"${sp.latex(peak)}$, {'with' if depends else 'free of'} $C_d$ (only the density where "
+        "it occurs depends on $C_d$)",
     )
 
 
@@ -203,7 +206,8 @@ CLAIMS = {
     ),
     "flight_path_angle_changes": Claim(
         "flight_path_angle_changes",
-        "in ballistic flight the flight-path angle changes along the trajectory (dgamma/dt != 0)",
+        r"in ballistic flight the flight-path angle changes along the trajectory "
+        r"($d\gamma/dt \neq 0$)",
         (NO_LIFT, NO_GRAVITY),
         _flight_path_angle_changes,
     ),

@@ -38,17 +38,18 @@ h, r, s, t, x, x_1, x_2, R_f, R, R_e = (
 )
 
 SHALLOW = Assumption(
-    "shallow glide", "gamma ~ 0 and dgamma/dt ~ 0: sin(gamma) -> 0, cos(gamma) -> 1"
+    "shallow glide",
+    r"$\gamma \approx 0$ and $d\gamma/dt \approx 0$: $\sin\gamma \to 0$, $\cos\gamma \to 1$",
 )
-GROUND_SPEED = Assumption("ground speed", "ds/dt = V cos(gamma) ~ V in a shallow glide")
-CONSTANT_LD = Assumption("constant L/D", "the lift-to-drag ratio is constant along the glide")
-CONSTANT_G = Assumption("constant g", "g is constant, h << R_e")
-ENDS_AT_REST = Assumption("ends at rest", "the final velocity V_F ~ 0")
+GROUND_SPEED = Assumption("ground speed", r"$ds/dt = V \cos\gamma \approx V$ in a shallow glide")
+CONSTANT_LD = Assumption("constant $L/D$", "the lift-to-drag ratio is constant along the glide")
+CONSTANT_G = Assumption("constant $g$", r"$g$ is constant, $h \ll R_e$")
+ENDS_AT_REST = Assumption("ends at rest", r"the final velocity $V_F \approx 0$")
 BELOW_CIRCULAR = Assumption(
     "below circular velocity",
-    "V < V_c along the glide: x = V^2/V_c^2 < 1, so 1 - x > 0 and V_c^2 - V^2 > 0",
+    "$V < V_c$ along the glide: $x = V^2/V_c^2 < 1$, so $1 - x > 0$ and $V_c^2 - V^2 > 0$",
 )
-SURFACE_ORBIT = Assumption("circular velocity at the surface", "V_c^2 = g R_e (h << R_e)")
+SURFACE_ORBIT = Assumption("circular velocity at the surface", r"$V_c^2 = g R_e$ ($h \ll R_e$)")
 
 #: The document writes L/D as a ratio of two symbols; the derivation names it LD.
 DEFINITIONS = {D: L / LD}
@@ -80,7 +81,7 @@ glide = Derivation(
         eom.start(),
         Step(
             "lift-over-drag",
-            Substitute(DEFINITIONS, "LD = L/D"),
+            Substitute(DEFINITIONS, "the lift-to-drag ratio $L/D$"),
             system(
                 (m * d(V) / d(t), -L / LD - m * g * sp.sin(gamma)),
                 eom.EQUATIONS[1],
@@ -99,11 +100,13 @@ glide = Derivation(
             ),
         ),
         Step(
-            "ground-speed", Given("kinematics, ds/dt = V cos(gamma) ~ V"), system((d(s) / d(t), V))
+            "ground-speed",
+            Given(r"kinematics, $ds/dt = V \cos\gamma \approx V$"),
+            system((d(s) / d(t), V)),
         ),
         Step(
             "per-distance",
-            Substitute({d(t): d(s) / V}, "ds/dt = V", on=0),
+            Substitute({d(t): d(s) / V}, "$ds/dt = V$", on=0),
             system(
                 (m * V * d(V) / d(s), -L / LD),
             ),
@@ -162,20 +165,21 @@ glide = Derivation(
         ),
         Step(
             "x-at-entry",
-            Substitute({x: x_1, V: V_E}, "x at entry, where V = V_E"),
+            Substitute({x: x_1, V: V_E}, "$x$ at entry, where $V = V_E$"),
             system((x_1, V_E**2 / V_c**2)),
             source="x-variable",
         ),
         Step(
             "x-at-end",
-            Substitute({x: x_2, V: V_F}, "x at the end, where V = V_F"),
+            Substitute({x: x_2, V: V_F}, "$x$ at the end, where $V = V_F$"),
             system((x_2, V_F**2 / V_c**2)),
             source="x-variable",
         ),
         Step(
             "range-velocities",
             Substitute(
-                {x_1: V_E**2 / V_c**2, x_2: V_F**2 / V_c**2}, "x_1 = V_E^2/V_c^2, x_2 = V_F^2/V_c^2"
+                {x_1: V_E**2 / V_c**2, x_2: V_F**2 / V_c**2},
+                "$x_1 = V_E^2/V_c^2$, $x_2 = V_F^2/V_c^2$",
             ),
             system(
                 (LD / g * V_c**2 / 2 * sp.log((1 - V_F**2 / V_c**2) / (1 - V_E**2 / V_c**2)), R_f),
@@ -265,7 +269,7 @@ def _range_grows_without_bound() -> ClaimResult:
 CLAIMS = {
     "range_infinite_at_circular": Claim(
         "range_infinite_at_circular",
-        "the range goes to infinity as V_E approaches V_c",
+        "the range goes to infinity as $V_E$ approaches $V_c$",
         (SHALLOW, CONSTANT_LD, ENDS_AT_REST, SURFACE_ORBIT),
         _range_grows_without_bound,
     ),

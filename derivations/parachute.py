@@ -27,11 +27,12 @@ D_p, D_EV, S_p, C_Dp, S_EV, C_DEV, R_p, K = (
     S[n] for n in ["D_p", "D_EV", "S_p", "C_Dp", "S_EV", "C_DEV", "R_p", "K"]
 )
 
-STEADY = Assumption("steady vertical descent", "drag balances weight: D_p + D_EV = m g")
+STEADY = Assumption("steady vertical descent", "drag balances weight: $D_p + D_{EV} = m g$")
 CAPSULE_DRAG = Assumption(
-    "entry-vehicle drag negligible", "S_EV C_DEV << S_p C_Dp: the vehicle's drag area is dropped"
+    "entry-vehicle drag negligible",
+    r"$S_{EV} C_{D_{EV}} \ll S_p C_{D_p}$: the vehicle's drag area is dropped",
 )
-CIRCULAR = Assumption("circular canopy", "S_p = pi R_p^2")
+CIRCULAR = Assumption("circular canopy", r"$S_p = \pi R_p^2$")
 
 
 def _drag(area: sp.Expr, coefficient: sp.Expr) -> sp.Expr:
@@ -55,13 +56,16 @@ chute = Derivation(
         ),
         Step(
             "drag",
-            Given("aerodynamic drag of a body of reference area S"),
+            Given("aerodynamic drag of a body of reference area $S$"),
             system((D, _drag(S_ref, C_D))),
             note="3e: the general formula for drag",
         ),
         Step(
             "drag-law",
-            Substitute({D_p: _drag(S_p, C_Dp), D_EV: _drag(S_EV, C_DEV)}, "D = 1/2 rho V^2 S C_D"),
+            Substitute(
+                {D_p: _drag(S_p, C_Dp), D_EV: _drag(S_EV, C_DEV)},
+                r"$D = \frac{1}{2} \rho V^2 S C_d$",
+            ),
             system(
                 (sp.Rational(1, 2) * rho * V**2 * (S_p * C_Dp + S_EV * C_DEV), m * g),
             ),
@@ -103,17 +107,19 @@ chute = Derivation(
         ),
         Step(
             "radius-constant",
-            Given("definition of K, the velocity-independent factor of eq. (18)"),
+            Given("definition of $K$, the velocity-independent factor of eq. (18)"),
             system((K, sp.sqrt(_K_SQUARED))),
         ),
         Step(
             "radius-over-velocity",
-            Substitute({m: K**2 * rho * C_Dp * sp.pi / (2 * g)}, "K^2 = 2 m g/(rho C_Dp pi)"),
+            Substitute(
+                {m: K**2 * rho * C_Dp * sp.pi / (2 * g)}, r"$K^2 = 2 m g/(\rho C_{D_p} \pi)$"
+            ),
             system(
                 (R_p, K / V),
             ),
             source="radius",
-            note="eq. (18), second form; the document quotes K = 45.16 m^2/s",
+            note="eq. (18), second form; the document quotes $K = 45.16$ m$^2$/s",
         ),
     ),
 )

@@ -38,19 +38,19 @@ pull_up = Derivation(
     steps=(
         Step(
             "angle-law",
-            Given("the angle law of the skip, skipping/angle-law"),
+            Given("the angle law of the skip, eq. (29)"),
             skipping.skip.step("angle-law").result,
             note="eq. (29)",
         ),
         Step(
             "lowest-point",
-            Substitute({gamma: 0}, "dh/dt = V sin(gamma) = 0 at the lowest point"),
+            Substitute({gamma: 0}, r"$dh/dt = V \sin\gamma = 0$ at the lowest point"),
             system((1 - sp.cos(gamma_E), g / (2 * beta) * rho / ((W / S_ref) / C_L))),
             note="eq. (32)",
         ),
         Step(
             "named",
-            Substitute({rho: rho_p}, "rho_p is the density at the lowest point"),
+            Substitute({rho: rho_p}, r"$\rho_p$ is the density at the lowest point"),
             system((1 - sp.cos(gamma_E), g / (2 * beta) * rho_p / ((W / S_ref) / C_L))),
         ),
         Step(
@@ -62,15 +62,15 @@ pull_up = Derivation(
             "density",
             Substitute(
                 {sp.cos(gamma_E): 1 - 2 * sp.sin(gamma_E / 2) ** 2},
-                "1 - cos(gamma_E) = 2 sin^2(gamma_E/2)",
+                r"$1 - \cos\gamma_E = 2 \sin^2(\gamma_E/2)$",
             ),
             system((rho_p, sp.sin(gamma_E / 2) ** 2 * 4 * beta / g * (W / S_ref) / C_L)),
-            note="eq. (33): 2 sin^2(gamma_E/2) 2beta/g (W/S)/C_L "
-            "= sin^2(gamma_E/2) 4beta/g (W/S)/C_L",
+            note=r"eq. (33): $2 \sin^2(\gamma_E/2) \frac{2\beta}{g} \frac{W/S}{C_L} "
+            r"= \sin^2(\gamma_E/2) \frac{4\beta}{g} \frac{W/S}{C_L}$",
         ),
         Step(
             "exponential-atmosphere",
-            Given("isothermal exponential atmosphere, beta = 1/H"),
+            Given(r"isothermal exponential atmosphere, $\beta = 1/H$"),
             system(
                 (rho, rho_0 * sp.exp(-beta * h)),
                 (beta, 1 / H),
@@ -79,7 +79,7 @@ pull_up = Derivation(
         ),
         Step(
             "scale-height",
-            Substitute({beta: 1 / H}, "beta = 1/H", on=0),
+            Substitute({beta: 1 / H}, r"$\beta = 1/H$", on=0),
             system((rho, rho_0 * sp.exp(-h / H))),
             note="eq. (34), second form",
         ),

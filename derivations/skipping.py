@@ -46,17 +46,22 @@ V_E2, gamma_E2 = S["V_E2"], S["gamma_E2"]
 
 NO_WEIGHT = Assumption(
     "weight negligible",
-    "W << L, D: the weight terms m g sin(gamma) and m g cos(gamma)(1 - V^2/V_c^2) are dropped",
+    r"$W \ll L, D$: the weight terms $m g \sin\gamma$ and "
+    r"$m g \cos\gamma \left(1 - V^2/V_c^2\right)$ are dropped",
 )
-CONSTANT_LD = Assumption("constant L/D", "the lift-to-drag ratio is constant along the skip")
-CONSTANT_CL = Assumption("constant C_L", "the lift coefficient and W/S are constant along the skip")
+CONSTANT_LD = Assumption("constant $L/D$", "the lift-to-drag ratio is constant along the skip")
+CONSTANT_CL = Assumption(
+    "constant $C_L$", "the lift coefficient and $W/S$ are constant along the skip"
+)
 ISOTHERMAL = Assumption(
     "isothermal exponential atmosphere",
-    "dp/dh = -rho g and p = rho R T with T and g constant: "
-    "p = rho g/beta, rho = rho_0 exp(-beta h)",
+    r"$dp/dh = -\rho g$ and $p = \rho R T$ with $T$ and $g$ constant: "
+    r"$p = \rho g/\beta$, $\rho = \rho_0 \exp(-\beta h)$",
 )
-EMPTY_TOP = Assumption("top of the atmosphere", "the density at entry rho_E ~ 0")
-AT_EXIT = Assumption("edge of the atmosphere", "the density where the vehicle leaves is rho ~ 0")
+EMPTY_TOP = Assumption("top of the atmosphere", r"the density at entry $\rho_E \approx 0$")
+AT_EXIT = Assumption(
+    "edge of the atmosphere", r"the density where the vehicle leaves is $\rho \approx 0$"
+)
 
 #: The document writes L/D as a ratio of two symbols; the derivation names it LD.
 DEFINITIONS = {D: L / LD, beta: 1 / H}
@@ -86,7 +91,7 @@ skip = Derivation(
         Step("slope", Multiply(V), system((d(V) / d(gamma), -V * D / L)), note="eq. (22)"),
         Step(
             "lift-over-drag",
-            Substitute(DEFINITIONS, "LD = L/D"),
+            Substitute(DEFINITIONS, r"the lift-to-drag ratio $L/D$, and $\beta = 1/H$"),
             system((d(V) / d(gamma), -V / LD)),
         ),
         Step("separated", Separate(V, gamma), system((d(V) / V, -d(gamma) / LD)), note="eq. (23)"),
@@ -110,11 +115,11 @@ skip = Derivation(
         ),
         Step(
             "level-flight",
-            Substitute({d(h): 0}, "dh/dt = 0 at the lowest point", on=2),
+            Substitute({d(h): 0}, "$dh/dt = 0$ at the lowest point", on=2),
             system((0, V * sp.sin(gamma))),
             source="skip",
         ),
-        Step("level", Solve(gamma), system((gamma, 0)), note="4b, 4c: gamma = 0 there"),
+        Step("level", Solve(gamma), system((gamma, 0)), note=r"4b, 4c: $\gamma = 0$ there"),
         Step("hydrostatic", Given("hydrostatic equilibrium"), system((d(p) / d(h), -rho * g))),
         Step(
             "pressure-rate",
@@ -125,19 +130,19 @@ skip = Derivation(
         ),
         Step(
             "per-altitude",
-            Substitute({d(t): d(h) / (V * sp.sin(gamma))}, "dh/dt = V sin(gamma)"),
+            Substitute({d(t): d(h) / (V * sp.sin(gamma))}, r"$dh/dt = V \sin\gamma$"),
             system((V * sp.sin(gamma) * d(p) / d(h), L / (m * V) * d(p) / d(gamma))),
         ),
         Step(
             "per-pressure",
-            Substitute({d(h): -d(p) / (rho * g)}, "dp/dh = -rho g"),
+            Substitute({d(h): -d(p) / (rho * g)}, r"$dp/dh = -\rho g$"),
             system((-rho * g * V * sp.sin(gamma), L / (m * V) * d(p) / d(gamma))),
         ),
         Step(
             "per-pressure-divided",
             Divide(-rho * g),
             system((-L / (rho * g * m * V) * d(p) / d(gamma), V * sp.sin(gamma))),
-            note="eq. (26), second line; the document's 'q' is g",
+            note="eq. (26), second line; the document's $q$ is $g$",
         ),
         Step(
             "angle-separated",
@@ -147,15 +152,15 @@ skip = Derivation(
         ),
         Step(
             "lift-law",
-            Substitute({L: _LIFT_LAW}, "L = 1/2 rho C_L V^2 S"),
+            Substitute({L: _LIFT_LAW}, r"$L = \frac{1}{2} \rho C_L V^2 S$"),
             system((sp.sin(gamma) * d(gamma), -_LIFT_LAW / (rho * g * m) / V**2 * d(p))),
             note="eq. (27), second line",
         ),
         Step(
             "weight",
-            Substitute({m: W / g}, "W = m g"),
+            Substitute({m: W / g}, "$W = m g$"),
             system((sp.sin(gamma) * d(gamma), -C_L * S_ref / (2 * W) * d(p))),
-            note="eq. (27), third line; the document keeps a factor rho that cancels",
+            note=r"eq. (27), third line; the document keeps a factor $\rho$ that cancels",
         ),
         Step(
             "angle-integral",
@@ -165,7 +170,10 @@ skip = Derivation(
         ),
         Step(
             "ideal-gas",
-            Given("ideal gas at constant temperature: p = rho R T = rho g/beta, beta = g/(R T)"),
+            Given(
+                r"ideal gas at constant temperature: $p = \rho R T = \rho g/\beta$, "
+                r"$\beta = g/(R T)$"
+            ),
             system((p, g * rho / beta), (p_E, g * rho_E / beta)),
         ),
         Step(
@@ -201,7 +209,7 @@ skip = Derivation(
         ),
         Step(
             "horizontal-velocity",
-            Given("kinematics: the horizontal velocity is V cos(gamma)"),
+            Given(r"kinematics: the horizontal velocity is $V \cos\gamma$"),
             system((V_h, V * sp.cos(gamma))),
         ),
         Step(
@@ -276,7 +284,8 @@ def _exit_angle_is_minus_entry_angle() -> ClaimResult:
 CLAIMS = {
     "exit_angle_is_minus_entry_angle": Claim(
         "exit_angle_is_minus_entry_angle",
-        "the vehicle leaves the atmosphere (rho ~ 0) at the flight-path angle -gamma_E",
+        r"the vehicle leaves the atmosphere ($\rho \approx 0$) at the flight-path angle "
+        r"$-\gamma_E$",
         (NO_WEIGHT, CONSTANT_CL, ISOTHERMAL, EMPTY_TOP),
         _exit_angle_is_minus_entry_angle,
     ),

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import atexit
+import re
 import shutil
 import tempfile
 import threading
@@ -299,3 +300,20 @@ def test_serve_survives_a_half_edited_derivation(
     err = capsys.readouterr().err
     assert "NameError while building: name 'gamm' is not defined" in err
     assert "still serving the last good build" in err
+
+
+def test_the_index_lists_the_exams_with_failures_first_each_with_its_counts_and_bar(
+    write_doc, tmp_path: Path
+) -> None:  # type: ignore[no-untyped-def]
+    good = write_doc(GOOD, "a-good.md")
+    wrong = write_doc(GOOD.replace("-D - mg", "-D + mg"), "b-wrong.md")
+    build = tmp_path / "build"
+    arguments = ["build", "--root", str(ROOT), "--build-dir", str(build), "--no-pdf", "-j", "1"]
+    assert main([*arguments, "--cache-dir", str(CACHE), str(good), str(wrong)]) == 1
+    index = (build / "index.html").read_text()
+    assert index.index('href="b-wrong/index.html"') < index.index('href="a-good/index.html"')
+    failing = index.split('href="b-wrong/index.html"')[1].split("</li>")[0]
+    assert '<span class="count failed">1 failed</span>' in failing
+    assert re.search(r'<rect class="failed" x="\d+" y="0" width="1" height="1"/>', failing)
+    passing = index.split('href="a-good/index.html"')[1].split("</li>")[0]
+    assert '<span class="count verified">' in passing and "failed" not in passing

@@ -14,8 +14,11 @@ from reentry_exams.derive import Plot
 from reentry_exams.derive.registry import Registry
 from reentry_exams.document import read_document
 from reentry_exams.document.exam import Exam
+from reentry_exams.document.location import Location
 from reentry_exams.document.model import FigureBlock
-from reentry_exams.report.figures import render
+from reentry_exams.latex.text import Math
+from reentry_exams.report.figures import Drawn, render
+from reentry_exams.report.model import Entry
 
 from ..conftest import EXAM
 
@@ -125,3 +128,17 @@ def test_svg_holds_no_date(files: list[dict[str, bytes]]) -> None:
     svg = files[0]["svg"].decode()
     assert "<dc:date>" not in svg
     assert not re.search(r"\d{4}-\d{2}-\d{2}", svg)
+
+
+@pytest.mark.parametrize(
+    ("caption", "shown"),
+    [
+        ("Range of an equilibrium glide.", ""),  # the plot's caption says it already
+        ("The figure of the exam, redrawn.", "The figure of the exam, redrawn."),
+        ("", ""),
+    ],
+)
+def test_a_figure_caption_is_not_shown_twice(caption: str, shown: str) -> None:
+    block = FigureBlock("range", None, Location(Path("x.md"), 1), caption=caption)
+    plot = Drawn("range", ("Range of an  equilibrium glide, ", Math("R"), "."), "", {}, {})
+    assert Entry(block, plot=plot).own_caption == shown

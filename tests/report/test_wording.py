@@ -131,11 +131,6 @@ def test_verdicts_read_as_sentences(real_build: Path, where: str) -> None:
     assert not leaks, "\n".join(leaks)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="the derivations' claim statements, assumptions and reasons write their math as "
-    "plain text (m g sin(gamma) << D), not yet as $...$ (issue 9)",
-)
 def test_derivation_texts_read_as_sentences(real_build: Path) -> None:
     found = _json_verdicts(real_build) + _page_verdicts(real_build)
     leaks = [

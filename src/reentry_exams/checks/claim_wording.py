@@ -30,7 +30,9 @@ def claim_outcome(claim: Claim, result: ClaimResult, answer: str | None, right: 
         said = (
             f"the document answers “{answer.lower()}”, which is {'right' if right else 'wrong'}",
         )
-    assumptions = [text(authored(a.statement), f" ({a.name})") for a in claim.assumptions]
+    assumptions = [
+        text(authored(a.statement), " (", authored(a.name), ")") for a in claim.assumptions
+    ]
     return sentences(
         text(authored(claim.statement), f": {verdict}"),
         said,
@@ -58,7 +60,7 @@ def given_identity(line: int, stated: sp.Eq) -> Text:
 
 
 def step_given(source: str) -> Text:
-    return sentence(f"given: {source}")
+    return sentence("given: ", authored(source))
 
 
 def step_holds(operation: Operation) -> Text:

@@ -115,19 +115,26 @@ def how_far(claimed: float, computed: float) -> str:
 def disagrees(
     why: str | None, block: NumberBlock, corrected: str, off: str, detail: Text, agrees: Text
 ) -> Text:
-    wrong = text(Math(quoted(block)), f" should be {corrected} ({off})")
+    """Why the number is wrong and by how much; or, when only an assumed constant's last digit
+    lies between it and the recomputation (``agrees``), which value the document agrees with
+    and what the assumed one gives: that is not a mistake in the working."""
+    if agrees:
+        wrong = text(Math(quoted(block)), " ", agrees, f" it is {corrected}")
+    else:
+        wrong = text(Math(quoted(block)), f" should be {corrected} ({off})")
     if why is None:
         wrong = text(wrong, ", and no erratum is recorded")
-    return sentences(authored(why or ""), wrong, agrees, detail)
+    return sentences(authored(why or ""), wrong, detail)
 
 
 def agrees_with(notation: Notation, symbol: sp.Symbol, found: str, assumed: str) -> Text:
-    """The value of an assumed constant the document's number agrees with."""
+    """``agrees with $R_e = 6377.6$ km; with the assumed $R_e = 6378.137$ km``: the value of an
+    assumed constant the document's number agrees with (the sentence goes on with what the
+    assumed value gives)."""
     name = notation.name(symbol)
     return text(
-        "the document's number agrees with ", Math(f"{name} = {found}"),
-        ": the difference lies in the assumed ", Math(f"{name} = {assumed}"),
-        ", not in the solution's working",
+        "agrees with ", Math(f"{name} = {found}"), "; with the assumed ",
+        Math(f"{name} = {assumed}"),
     )  # fmt: skip
 
 

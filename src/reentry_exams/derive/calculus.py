@@ -9,7 +9,7 @@ import sympy as sp
 
 from ..latex.symbols import differential
 from ..latex.text import Math, Text, text
-from .operations import Operation, equation
+from .operations import Operation, Printer, equation
 
 __all__ = ("ChangeVariable", "Differentiate", "Integrate", "Limit", "Separate")
 
@@ -36,12 +36,12 @@ class Separate(Operation):
         in_y = parts["coeff"] * parts[self.independent]
         return equation(dx / in_x, in_y * dy)
 
-    def describe(self) -> Text:
+    def describe(self, latex: Printer = sp.latex) -> Text:
         return text(
             "separate ",
-            Math(sp.latex(self.dependent)),
+            Math(latex(self.dependent)),
             " and ",
-            Math(sp.latex(self.independent)),
+            Math(latex(self.independent)),
         )
 
 
@@ -70,12 +70,12 @@ class Integrate(Operation):
             sides.append(value)
         return equation(sp.simplify(sides[0]), sp.simplify(sides[1]))
 
-    def describe(self) -> Text:
+    def describe(self, latex: Printer = sp.latex) -> Text:
         (x, a, b), (y, c, d) = self.left, self.right
         return text(
-            *("integrate ", Math(sp.latex(x)), " from ", Math(sp.latex(a))),
-            *(" to ", Math(sp.latex(b)), " and ", Math(sp.latex(y))),
-            *(" from ", Math(sp.latex(c)), " to ", Math(sp.latex(d))),
+            *("integrate ", Math(latex(x)), " from ", Math(latex(a))),
+            *(" to ", Math(latex(b)), " and ", Math(latex(y))),
+            *(" from ", Math(latex(c)), " to ", Math(latex(d))),
         )
 
 
@@ -99,9 +99,9 @@ class ChangeVariable(Operation):
         lhs, rhs = (sp.simplify(side.subs(mapping)) for side in (eq.lhs, eq.rhs))
         return equation(lhs, rhs)
 
-    def describe(self) -> Text:
-        latex = f"{sp.latex(self.old)} = {sp.latex(self.old_in_new)}"
-        return text("change of variable ", Math(latex))
+    def describe(self, latex: Printer = sp.latex) -> Text:
+        shown = f"{latex(self.old)} = {latex(self.old_in_new)}"
+        return text("change of variable ", Math(shown))
 
 
 @dataclass(frozen=True)
@@ -120,8 +120,8 @@ class Limit(Operation):
             sp.limit(eq.rhs, self.symbol, self.value, self.direction),
         )
 
-    def describe(self) -> Text:
-        return text("limit ", Math(f"{sp.latex(self.symbol)} \\to {sp.latex(self.value)}"))
+    def describe(self, latex: Printer = sp.latex) -> Text:
+        return text("limit ", Math(f"{latex(self.symbol)} \\to {latex(self.value)}"))
 
 
 @dataclass(frozen=True)
@@ -139,6 +139,6 @@ class Differentiate(Operation):
 
         return equation(total(eq.lhs), total(eq.rhs))
 
-    def describe(self) -> Text:
-        shown = ", ".join(sp.latex(v) for v in self.variables)
+    def describe(self, latex: Printer = sp.latex) -> Text:
+        shown = ", ".join(latex(v) for v in self.variables)
         return text("take the differential in ", Math(shown), "; the rest is constant")

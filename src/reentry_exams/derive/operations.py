@@ -7,11 +7,12 @@ Each operation is applied by the engine itself to the previous result; its
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import sympy as sp
 
-from ..latex.text import Math, Text, text
+from ..latex.text import Math, Text, authored, text
 
 __all__ = (
     "Assumption",
@@ -50,8 +51,12 @@ def _substituted(eq: sp.Eq, mapping: dict[sp.Expr, sp.Expr]) -> sp.Eq:
     return equation(eq.lhs.subs(mapping), eq.rhs.subs(mapping))
 
 
-def _pairs(mapping: dict[sp.Expr, sp.Expr], arrow: str) -> Math:
-    return Math(", ".join(f"{sp.latex(k)} {arrow} {sp.latex(v)}" for k, v in mapping.items()))
+Printer = Callable[[sp.Basic], str]
+"""How an operation's description prints its math: SymPy's LaTeX, or a document's notation."""
+
+
+def _pairs(mapping: dict[sp.Expr, sp.Expr], arrow: str, latex: Printer) -> Math:
+    return Math(", ".join(f"{latex(k)} {arrow} {latex(v)}" for k, v in mapping.items()))
 
 
 class Operation:
@@ -67,7 +72,7 @@ class Operation:
     def apply_one(self, eq: sp.Eq) -> sp.Eq:
         raise NotImplementedError
 
-    def describe(self) -> Text:
+    def describe(self, latex: Printer = sp.latex) -> Text:
         return (self.name,)
 
 
@@ -81,8 +86,8 @@ class Given(Operation):
     def apply(self, previous: Equations) -> Equations:  # the step's own result is the start
         raise TypeError("Given starts a derivation; it has no input")
 
-    def describe(self) -> Text:
-        return (f"given ({self.source})",)
+    def describe(self, latex: Printer = sp.latex) -> Text:
+        return text("given (", authored(self.source), ")")
 
 
 @dataclass(frozen=True)
@@ -97,8 +102,10 @@ class Substitute(Operation):
     def apply_one(self, eq: sp.Eq) -> sp.Eq:
         return _substituted(eq, self.mapping)
 
-    def describe(self) -> Text:
-        return text("substitute ", _pairs(self.mapping, "\\to"), f" ({self.because})")
+    def describe(self, latex: Printer = sp.latex) -> Text:
+        return text(
+            "substitute ", _pairs(self.mapping, "\\to", latex), " (", authored(self.because), ")"
+        )
 
 
 @dataclass(frozen=True)
@@ -113,8 +120,14 @@ class Neglect(Operation):
     def apply_one(self, eq: sp.Eq) -> sp.Eq:
         return _substituted(eq, self.mapping)
 
-    def describe(self) -> Text:
-        return text("neglect: ", _pairs(self.mapping, "\\approx"), f" ({self.assumption.name})")
+    def describe(self, latex: Printer = sp.latex) -> Text:
+        return text(
+            "neglect: ",
+            _pairs(self.mapping, "\\approx", latex),
+            " (",
+            authored(self.assumption.name),
+            ")",
+        )
 
 
 @dataclass(frozen=True)
@@ -128,8 +141,8 @@ class Multiply(Operation):
     def apply_one(self, eq: sp.Eq) -> sp.Eq:
         return equation(eq.lhs * self.factor, eq.rhs * self.factor)
 
-    def describe(self) -> Text:
-        return text("multiply both sides by ", Math(sp.latex(self.factor)))
+    def describe(self, latex: Printer = sp.latex) -> Text:
+        return text("multiply both sides by ", Math(latex(self.factor)))
 
 
 @dataclass(frozen=True)
@@ -143,8 +156,8 @@ class Divide(Operation):
     def apply_one(self, eq: sp.Eq) -> sp.Eq:
         return equation(eq.lhs / self.factor, eq.rhs / self.factor)
 
-    def describe(self) -> Text:
-        return text("divide both sides by ", Math(sp.latex(self.factor)))
+    def describe(self, latex: Printer = sp.latex) -> Text:
+        return text("divide both sides by ", Math(latex(self.factor)))
 
 
 @dataclass(frozen=True)
@@ -159,7 +172,7 @@ class DivideEquations(Operation):
         top, bottom = previous[self.numerator], previous[self.denominator]
         return (equation(top.lhs / bottom.lhs, top.rhs / bottom.rhs),)
 
-    def describe(self) -> Text:
+    def describe(self, latex: Printer = sp.latex) -> Text:
         return (f"divide equation {self.numerator + 1} by equation {self.denominator + 1}",)
 
 
@@ -175,7 +188,7 @@ class SubtractEquations(Operation):
         top, bottom = previous[self.first], previous[self.second]
         return (equation(top.lhs - bottom.lhs, top.rhs - bottom.rhs),)
 
-    def describe(self) -> Text:
+    def describe(self, latex: Printer = sp.latex) -> Text:
         return (f"subtract equation {self.second + 1} from equation {self.first + 1}",)
 
 
@@ -194,8 +207,8 @@ class Solve(Operation):
             raise ValueError(f"no solution for {self.symbol}")
         return equation(self.symbol, solutions[self.pick])
 
-    def describe(self) -> Text:
-        return text("solve for ", Math(sp.latex(self.symbol)))
+    def describe(self, latex: Printer = sp.latex) -> Text:
+        return text("solve for ", Math(latex(self.symbol)))
 
 
 @dataclass(frozen=True)
@@ -218,6 +231,6 @@ class Root(Operation):
             raise ValueError(f"{self.symbol} = {self.value} is not a root: it leaves {left}")
         return equation(self.symbol, self.value)
 
-    def describe(self) -> Text:
-        latex = f"{sp.latex(self.symbol)} = {sp.latex(self.value)}"
-        return text("the root ", Math(latex), f" ({self.because})")
+    def describe(self, latex: Printer = sp.latex) -> Text:
+        root = f"{latex(self.symbol)} = {latex(self.value)}"
+        return text("the root ", Math(root), " (", authored(self.because), ")")

@@ -9,14 +9,15 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
-import sympy as sp
-
 from ..checks.summary import counts
 from ..checks.verdict import Check
 from ..derive.derivation import Derivation
 from ..derive.registry import Registry
 from ..document.exam import Exam
 from ..document.model import Block, EquationBlock, FigureBlock
+from ..latex.notation import Notation
+from ..latex.symbols import SymbolTable
+from ..latex.upright import upright_units
 from .errata import errata
 from .figures import Drawn
 from .model import DerivationView, Entry, LineView, Report, StepView
@@ -24,17 +25,19 @@ from .model import DerivationView, Entry, LineView, Report, StepView
 __all__ = ("make_report",)
 
 
-def _derivation_view(derivation: Derivation, steps: Mapping[str, Check]) -> DerivationView:
+def _derivation_view(
+    derivation: Derivation, steps: Mapping[str, Check], notation: Notation
+) -> DerivationView:
     views = []
     for step in derivation.steps:
         assumption = getattr(step.operation, "assumption", None)
         views.append(
             StepView(
                 name=step.name,
-                operation=step.operation.describe(),
-                assumption=f"{assumption.name}: {assumption.statement}" if assumption else None,
+                operation=step.operation.describe(notation),
+                assumption=assumption.statement if assumption else None,
                 note=step.note or "",
-                equations=tuple(sp.latex(eq) for eq in step.result),
+                equations=tuple(notation(eq) for eq in step.result),
                 check=steps.get(f"{derivation.name}/{step.name}"),
             )
         )
@@ -46,10 +49,20 @@ def _derivation_view(derivation: Derivation, steps: Mapping[str, Check]) -> Deri
     )
 
 
-def _entry(block: Block, checks: tuple[Check, ...], drawn: Mapping[str, Drawn]) -> Entry:
+def _entry(
+    block: Block, checks: tuple[Check, ...], drawn: Mapping[str, Drawn], symbols: SymbolTable
+) -> Entry:
     if isinstance(block, EquationBlock):
+
+        def declared(name: str) -> bool:
+            return symbols.lookup(name) is not None
+
         lines = tuple(
-            LineView(line, tuple(c for c in checks if c.line == number))
+            LineView(
+                line,
+                tuple(c for c in checks if c.line == number),
+                upright_units(line.latex, declared),
+            )
             for number, line in enumerate(block.lines, 1)
         )
         return Entry(block, checks, lines)
@@ -66,10 +79,13 @@ def make_report(
     for check in checks:
         if check.block is not None:
             by_block.setdefault(check.block, []).append(check)
-    entries = tuple(_entry(b, tuple(by_block.get(b.anchor, ())), drawn) for b in exam.blocks)
+    entries = tuple(
+        _entry(b, tuple(by_block.get(b.anchor, ())), drawn, exam.symbols) for b in exam.blocks
+    )
     steps = {c.ref: c for c in checks if c.kind == "step"}
+    notation = Notation.of(exam.symbols, registry.notation)
     derivations = tuple(
-        _derivation_view(registry.derivations[name], steps) for name in exam.derivations
+        _derivation_view(registry.derivations[name], steps, notation) for name in exam.derivations
     )
     blocks = {b.anchor: b for b in exam.blocks}
     # Every exam's document may be called "Exam Solution": the title names the exam, the

@@ -9,7 +9,7 @@ from ..checks.summary import summary
 from ..checks.verdict import Check, Status
 from ..document.exam import Exam
 from ..document.model import Block, EquationLine
-from ..latex.text import Text
+from ..latex.text import Text, dollars
 from .errata import Erratum
 from .figures import Drawn
 
@@ -20,6 +20,8 @@ __all__ = ("DerivationView", "Entry", "LineView", "Report", "StepView")
 class LineView:
     line: EquationLine
     checks: tuple[Check, ...]
+    shown: str = ""
+    """The line as the page sets it: as written, its units upright."""
 
 
 @dataclass(frozen=True)
@@ -39,6 +41,17 @@ class Entry:
     @property
     def anchor(self) -> str:
         return self.block.anchor
+
+    @property
+    def own_caption(self) -> str:
+        """A figure's caption as the document writes it, unless the plot's caption says the
+        same already (a caption is not shown twice); empty for other blocks."""
+        caption = str(getattr(self.block, "caption", "") or "")
+        if self.plot is None or not caption:
+            return caption
+        said = " ".join(dollars(self.plot.caption).split()).lower()
+        own = " ".join(caption.split()).lower().rstrip(".:;, ")
+        return "" if own in said else caption
 
 
 @dataclass(frozen=True)
@@ -76,6 +89,13 @@ class Report:
     def summary(self) -> str:
         """One line: equations and numbers verified, errata, inputs, unchecked."""
         return summary(self.checks)
+
+    @property
+    def totals(self) -> tuple[tuple[Status, int], ...]:
+        """Each status with its count over all checks, in the order of :class:`Status`
+        (statuses no check has left out)."""
+        found = [(s, sum(c.status is s for c in self.checks)) for s in Status]
+        return tuple((s, n) for s, n in found if n)
 
     @property
     def failed(self) -> bool:
