@@ -133,3 +133,10 @@ def test_each_erratum_shows_the_written_and_the_corrected_form_with_the_change_m
         # correction where something was put in: every entry marks one side at least.
         assert 'mathcolor="Red"' in written or 'mathcolor="teal"' in corrected, where
         assert "<code>" not in body, where  # both forms pass the gate and render as math
+
+
+def test_each_equation_erratum_names_its_change_in_words(real_build: Path) -> None:
+    named = {where: body for where, body in _errata_entries(real_build)}
+    assert "written for" in named["(2), line 2"]  # V_e for V_c
+    assert "missing" in named["(12), first and second ="]  # the parentheses
+    assert "too many" in named["(27), line 3"]  # the density that cancels

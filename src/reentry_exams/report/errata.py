@@ -9,6 +9,7 @@ quotes, a repeated number) is not a mistake of its own.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 
@@ -16,9 +17,10 @@ from ..checks.verdict import Check, Status
 from ..checks.wording import quantity_tex
 from ..document.model import Block, EquationBlock, NumberBlock
 from ..latex.difference import Marked, marked, pair_text
+from ..latex.text import Math, Text, joined, text
 from ..latex.tokens import split_chain
 
-__all__ = ("Erratum", "errata", "place")
+__all__ = ("Erratum", "errata", "place", "said_changes")
 
 _ORDINALS = ("first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth")
 
@@ -35,6 +37,11 @@ class Erratum:
     corrected: Marked | None = None
     also: tuple[Check, ...] = ()
 
+    @property
+    def changed(self) -> Text:
+        """The changes in words: ``$V_e$ for $V_c$; $($ and $)$ missing``."""
+        return said_changes(self.check.changes or "")
+
 
 def _ordinal(number: int) -> str:
     return _ORDINALS[number - 1] if number <= len(_ORDINALS) else f"{number}th"
@@ -49,6 +56,26 @@ def place(check: Check, lines: int = 1) -> str:
     if check.latex is not None and check.pair is not None and len(split_chain(check.latex)) > 2:
         parts.append(f"{_ordinal(check.pair)} =")
     return ", ".join(parts)
+
+
+def said_changes(changes: str) -> Text:
+    """``V_e → V_c; + \\left(; - \\rho`` as ``$V_e$ written for $V_c$; $($ missing; $\\rho$
+    too many``: what a student reads beside the two forms."""
+    parts: list[Text] = []
+    for change in filter(None, (c.strip() for c in changes.split(";"))):
+        if change.startswith("+ "):
+            parts.append(text(Math(_bare(change[2:])), " missing"))
+        elif change.startswith("- "):
+            parts.append(text(Math(_bare(change[2:])), " too many"))
+        elif "→" in change:
+            old, new = (_bare(side) for side in change.split("→", 1))
+            parts.append(text(Math(old), " written for ", Math(new)))
+    return text(*joined(parts, "; ")) if parts else ()
+
+
+def _bare(latex: str) -> str:
+    """A change's TeX on its own: a sized delimiter without its partner loses ``\\left``."""
+    return re.sub(r"\\(?:left|right)\s*", "", latex.strip())
 
 
 def _mistake(check: Check) -> str:
