@@ -24,7 +24,7 @@ def test_nothing_failed(result) -> None:  # type: ignore[no-untyped-def]
 
 def test_schema(result) -> None:  # type: ignore[no-untyped-def]
     data = result
-    assert data["schema_version"] == 2 and data["exam"] == EXAM.stem
+    assert data["schema_version"] == 3 and data["exam"] == EXAM.stem
     ids = [c["id"] for c in data["checks"]]
     assert len(ids) == len(set(ids))
     for check in data["checks"]:

@@ -130,7 +130,9 @@ def _check_line(
     for index, binding in enumerate(line.bindings):
         pair = pairs[index] if index < len(pairs) else None
         shown = None if pair is None else f"{sp.latex(pair[0])} = {sp.latex(pair[1])}"
+        dimension = reading.dimension if reading else None
         own = dict(common, id=f"{base}-{index + 1}", pair=index + 1, parsed=shown)
+        own["dimension"] = dimension
         checks.append(_check_pair(checker, line, index, binding, reading, error, own))
     return checks
 

@@ -53,6 +53,8 @@ class Check:
     """Index (1-based) of the equation within a chain ``a = b = c`` on one line."""
     latex: str | None = None
     parsed: str | None = None
+    dimension: str | None = None
+    """For an equation: the dimension its sides share, named (``a speed (m/s)``)."""
     corrected: str | None = None
     changes: str | None = None
     """For an equation erratum: what differs between the line and its correction."""

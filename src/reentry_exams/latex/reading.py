@@ -60,6 +60,9 @@ class Reading:
     """Symbols the parser produced that the table does not declare (misreads show here)."""
     quantities: tuple[Quantity, ...]
     dimension_error: str | None = None
+    dimension: str | None = None
+    """The dimension every side shares, named (``a speed (m/s)``); None where it cannot be
+    said (a side of bare numbers only, or sides that disagree)."""
     numbers: dict[sp.Symbol, Quantity] = field(default_factory=dict)
     """Each decimal or quantity of the line, held as a symbol of its own, and what it is."""
 
@@ -174,4 +177,5 @@ def read_equation(latex: str, table: SymbolTable) -> Reading:
         quantities=tuple(holders.quantities),
         numbers=dict(holders.numbers),
         dimension_error=error,
+        dimension=name_of(known[0]) if known and error is None else None,
     )
