@@ -22,6 +22,7 @@ from .derive.registry import Registry, load_registry
 from .document import read_document
 from .document.exam import Exam
 from .errors import DocumentError
+from .latex import mathml
 from .output.folder import write_build
 from .output.guard import SCRATCH, claimed, refuse_links
 from .output.verification import verification_json
@@ -29,7 +30,7 @@ from .render.pages import render_index
 from .render.pdf import PdfResult, compile_pdf
 from .render.site import site_files
 from .report.assemble import make_report
-from .report.figures import Drawn, figure_tasks
+from .report.figures import Drawn, as_record, figure_tasks, from_record
 from .report.model import Report
 
 __all__ = ("Built", "Verified", "build", "load", "verify")
@@ -88,19 +89,34 @@ def verify(
     """
     work = plan(exams, registry, root, limit, cache)
     figures = [task for exam in exams for task in figure_tasks(exam, registry)] if draw else []
+    drawn: dict[str, dict[str, Drawn]] = {exam.id: {} for exam in exams}
+    keys = {id(f): cache.figure_key(f.plot, f.values or {}) for f in figures} if cache else {}
+    to_draw = []
+    for figure in figures:
+        known = cache.get_figure(keys[id(figure)]) if cache is not None else None
+        found = from_record(known) if known is not None else None
+        if found is None:
+            to_draw.append(figure)
+        else:
+            drawn[figure.exam][figure.name] = found
     if work.cached:
         progress(f"unchanged, verdicts from the cache: {', '.join(work.cached)}")
-    doing = [f"checking {', '.join(work.names)}"] if work.names else []
-    if figures:
-        doing.append(f"drawing {len(figures)} figure{'s' * (len(figures) != 1)}")
+    doing = []
+    if work.names:
+        reused = len(work.parts) - len(work.tasks)
+        again = f" ({reused} of {len(work.parts)} parts from the cache)" if reused else ""
+        doing.append(f"checking {', '.join(work.names)}{again}")
+    if to_draw:
+        doing.append(f"drawing {len(to_draw)} figure{'s' * (len(to_draw) != 1)}")
     figure_seconds = 3 * limit
-    tasks = [*work.tasks, *(pool.Task(f.draw, figure_seconds, f.instead) for f in figures)]
+    tasks = [*work.tasks, *(pool.Task(f.draw, figure_seconds, f.instead) for f in to_draw)]
     if doing:
         progress(f"{' and '.join(doing)}{_processes(jobs, len(tasks))} ...")
     results = pool.run(tasks, jobs)
-    drawn: dict[str, dict[str, Drawn]] = {exam.id: {} for exam in exams}
-    for task, figure in zip(figures, results[len(work.tasks) :], strict=True):
+    for task, figure in zip(to_draw, results[len(work.tasks) :], strict=True):
         drawn[task.exam][task.name] = figure
+        if cache is not None and figure.error is None:
+            cache.put_figure(keys[id(task)], as_record(figure))
     return Verified(work.collect(results[: len(work.tasks)]), drawn)
 
 
@@ -140,6 +156,8 @@ def build(
 ) -> list[Built]:
     """Check and render every document into ``build_dir/<exam>/``, and the index of all."""
     refuse_links(build_dir)
+    if cache is not None:
+        mathml.remember(cache.get_mathml())
     registry, exams = load(root, documents)
     verified = verify(
         exams, registry, root, limit=limit, jobs=jobs, cache=cache, draw=True, progress=progress
@@ -166,4 +184,6 @@ def build(
             built.append(Built(report, folder, compiled[0] if compiled else None))
         write_file(build_dir / "index.html", render_index([r for r, _ in rendered], templates))
         write_file(build_dir / "style.css", stylesheet)
+    if cache is not None:
+        cache.put_mathml(mathml.known())
     return built

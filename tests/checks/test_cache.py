@@ -3,11 +3,15 @@
 from __future__ import annotations
 
 import json
+import re
+import subprocess
+import sys
 from pathlib import Path
 
+from reentry_exams.checks.cache import CheckCache
 from reentry_exams.cli import main
 
-from ..conftest import ROOT
+from ..conftest import EXAM, ROOT
 
 DOC = "```{equation} (1)\n:1: gliding/eom[0]\nm\\frac{dV}{dt} = -D - mg\\sin(\\gamma)\n```\n"
 
@@ -34,6 +38,7 @@ def test_a_second_run_reuses_the_verdicts_and_agrees(write_doc, tmp_path: Path, 
     assert _verify(path, build) == 0
     first = (build / "test-exam" / "verification.json").read_text()
     assert "from the cache" not in capsys.readouterr().err
+    _record(build).unlink()  # else the run is answered from its record, checking nothing
     assert _verify(path, build) == 0
     assert "verdicts from the cache: derivations, test-exam" in capsys.readouterr().err
     assert (build / "test-exam" / "verification.json").read_text() == first
@@ -70,3 +75,111 @@ def test_no_cache_checks_everything(write_doc, tmp_path: Path, capsys) -> None: 
     assert _verify(path, build) == 0
     assert _verify(path, build, "--no-cache") == 0
     assert "from the cache" not in capsys.readouterr().err
+
+
+TWO = DOC + "\nSome prose between the two.\n\n" + DOC.replace("(1)", "(2)")
+PARTS = re.compile(r"\((\d+) of (\d+) parts from the cache\)")
+
+
+def _record(build: Path) -> Path:
+    return build / ".cache" / "last-verify.json"
+
+
+def test_an_unchanged_run_is_answered_from_its_record_without_sympy(
+    write_doc, tmp_path: Path
+) -> None:  # type: ignore[no-untyped-def]
+    path, build = write_doc(DOC), tmp_path / "build"
+    assert _verify(path, build) == 0
+    first = (build / "test-exam" / "verification.json").read_bytes()
+    arguments = ["verify", "--quiet", "-j", "1", "--root", str(ROOT), "--build-dir", str(build)]
+    program = (
+        "import sys\nfrom reentry_exams.cli import main\n"
+        f"status = main({[*arguments, str(path)]!r})\n"
+        "print(status, *(name in sys.modules for name in ('sympy', 'matplotlib', 'jinja2')))"
+    )
+    done = subprocess.run(
+        [sys.executable, "-c", program], capture_output=True, text=True, check=True, cwd=ROOT
+    )
+    assert done.stdout.splitlines()[-1] == "0 False False False", done.stdout + done.stderr
+    assert "unchanged since the last run" in done.stderr
+    assert (build / "test-exam" / "verification.json").read_bytes() == first
+
+
+def test_an_output_changed_since_the_record_is_written_again(
+    write_doc, tmp_path: Path, capsys
+) -> None:  # type: ignore[no-untyped-def]
+    path, build = write_doc(DOC), tmp_path / "build"
+    assert _verify(path, build) == 0
+    target = build / "test-exam" / "verification.json"
+    first = target.read_bytes()
+    target.write_text("{}")
+    capsys.readouterr()
+    assert _verify(path, build) == 0
+    assert "unchanged since the last run" not in capsys.readouterr().err
+    assert target.read_bytes() == first
+
+
+def test_an_edited_equation_reruns_only_its_block(write_doc, tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    path, build = write_doc(TWO), tmp_path / "build"
+    assert _verify(path, build) == 0
+    capsys.readouterr()
+    write_doc(TWO.replace("-D - mg", "-D-mg", 1))  # the first equation, respaced
+    assert _verify(path, build) == 0
+    found = PARTS.search(capsys.readouterr().err)
+    assert found is not None and int(found[1]) == int(found[2]) - 1
+
+
+def test_a_prose_edit_reruns_no_check(write_doc, tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    path, build = write_doc(TWO), tmp_path / "build"
+    assert _verify(path, build) == 0
+    first = json.loads((build / "test-exam" / "verification.json").read_text())
+    capsys.readouterr()
+    write_doc(TWO.replace("Some prose", "Other prose"))
+    assert _verify(path, build) == 0
+    assert "verdicts from the cache: derivations, test-exam" in capsys.readouterr().err
+    assert json.loads((build / "test-exam" / "verification.json").read_text()) == first
+
+
+def test_a_corrupt_cache_entry_is_ignored_and_computed_again(
+    write_doc, tmp_path: Path, capsys
+) -> None:  # type: ignore[no-untyped-def]
+    path, build = write_doc(TWO), tmp_path / "build"
+    assert _verify(path, build) == 0
+    first = (build / "test-exam" / "verification.json").read_bytes()
+    _record(build).unlink()
+    entries = sorted((build / ".cache").glob("checks-*.json"))
+    entries[0].write_text(entries[0].read_text()[:40])  # truncated
+    entries[1].write_text('{"format": 2, "parts": [["x"]]}')  # not a record
+    capsys.readouterr()
+    assert _verify(path, build) == 0
+    assert "parts from the cache" in capsys.readouterr().err  # those two computed again
+    assert (build / "test-exam" / "verification.json").read_bytes() == first
+
+
+def test_the_real_exam_reads_the_same_from_the_cache_as_computed(tmp_path: Path, capsys) -> None:
+    folder = tmp_path / "solutions"
+    folder.mkdir()
+    for source in EXAM.parent.glob(f"{EXAM.stem}.*"):
+        (folder / source.name).write_bytes(source.read_bytes())
+    path, build = folder / EXAM.name, tmp_path / "build"
+    assert _verify(path, build, "--no-cache") == 0
+    computed = (build / EXAM.stem / "verification.json").read_bytes()
+    _record(build).unlink()
+    assert _verify(path, build) == 0  # computes again, and fills the cache
+    _record(build).unlink()
+    capsys.readouterr()
+    assert _verify(path, build) == 0
+    assert f"verdicts from the cache: derivations, {EXAM.stem}" in capsys.readouterr().err
+    assert (build / EXAM.stem / "verification.json").read_bytes() == computed
+
+
+def test_entries_no_key_reaches_are_pruned_after_a_run_over_every_document(
+    write_doc, tmp_path: Path
+) -> None:  # type: ignore[no-untyped-def]
+    cache = CheckCache(tmp_path / "cache", ROOT, 20.0)
+    cache.put("kept", [(0, [])])
+    cache.put("stale", [(0, [])])
+    fresh = CheckCache(tmp_path / "cache", ROOT, 20.0)
+    assert fresh.get("kept") == [(0, [])]
+    fresh.prune()
+    assert [p.name for p in (tmp_path / "cache").iterdir()] == ["checks-kept.json"]

@@ -17,7 +17,7 @@ from reentry_exams.document.exam import Exam
 from reentry_exams.document.location import Location
 from reentry_exams.document.model import FigureBlock
 from reentry_exams.latex.text import Math
-from reentry_exams.report.figures import Drawn, render
+from reentry_exams.report.figures import Drawn, as_record, from_record, render
 from reentry_exams.report.model import Entry
 
 from ..conftest import EXAM
@@ -142,3 +142,10 @@ def test_a_figure_caption_is_not_shown_twice(caption: str, shown: str) -> None:
     block = FigureBlock("range", None, Location(Path("x.md"), 1), caption=caption)
     plot = Drawn("range", ("Range of an  equilibrium glide, ", Math("R"), "."), "", {}, {})
     assert Entry(block, plot=plot).own_caption == shown
+
+
+def test_a_drawn_figure_survives_the_cache_and_a_broken_record_is_none() -> None:
+    drawn = Drawn("range", ("Range ", Math("R"), "."), "alt", {"x": 1.5}, {"svg": b"<svg/>"})
+    assert from_record(json.loads(json.dumps(as_record(drawn)))) == drawn
+    assert from_record({}) is None
+    assert from_record({**as_record(drawn), "files": {"svg": "not base64!"}}) is None

@@ -55,47 +55,68 @@ def _operations(block: Block) -> int:
 Owner = tuple[str, str | int]
 
 
+@dataclass(frozen=True)
+class Part:
+    """One piece of the verdicts: whose, its cache key, and the verdicts the cache knew."""
+
+    owner: Owner
+    key: str | None
+    cached: Result | None
+
+
 @dataclass
 class CheckPlan:
-    """What is left to compute (``tasks``) and what the cache already knew."""
+    """What is left to compute (``tasks``, one per part not cached) and what the cache knew."""
 
     exams: Sequence[Exam]
     derivations: list[str]
     """The derivations some exam uses, in the registry's order: only their steps are checked."""
-    keys: dict[Owner, str]
-    done: dict[Owner, list[Check]]
-    owners: list[Owner] = field(default_factory=list)
-    """For each task, whose checks it computes."""
+    parts: list[Part] = field(default_factory=list)
     tasks: list[pool.Task] = field(default_factory=list)
     cache: CheckCache | None = None
 
     @property
     def names(self) -> list[str]:
         """What the tasks check: ``derivations`` and exam ids."""
-        return list(dict.fromkeys(self._name(owner) for owner in self.owners))
+        return list(dict.fromkeys(self._name(p.owner) for p in self.parts if p.cached is None))
 
     @property
     def cached(self) -> list[str]:
+        """Whose verdicts all came from the cache."""
         computed = set(self.names)
-        return [n for n in dict.fromkeys(self._name(o) for o in self.done) if n not in computed]
+        every = dict.fromkeys(self._name(p.owner) for p in self.parts)
+        return [n for n in every if n not in computed]
 
     def _name(self, owner: Owner) -> str:
         kind, which = owner
         return "derivations" if kind == "steps" else self.exams[int(which)].id
 
     def collect(self, results: Sequence[Result]) -> Checked:
-        """Merge the tasks' results (in task order) with the cached verdicts."""
+        """Merge the tasks' results (in task order) with the cached verdicts, and store the
+        computed ones."""
+        computed = iter(results)
         merged: dict[Owner, Result] = {}
-        for owner, result in zip(self.owners, results, strict=True):
-            merged.setdefault(owner, []).extend(result)
-        done = dict(self.done)
-        for owner, parts in merged.items():
-            done[owner] = [c for _, checks in sorted(parts, key=lambda p: p[0]) for c in checks]
-            if self.cache is not None:
-                self.cache.put(self.keys[owner], done[owner])
-        steps = [c for name in self.derivations for c in done[("steps", name)]]
-        exams = {e.id: done[("exam", i)] for i, e in enumerate(self.exams)}
+        for part in self.parts:
+            result = part.cached
+            if result is None:
+                result = next(computed)
+                if self.cache is not None and part.key is not None:
+                    self.cache.put(part.key, result)
+            merged.setdefault(part.owner, []).extend(result)
+        done = {
+            owner: [c for _, checks in sorted(parts, key=lambda p: p[0]) for c in checks]
+            for owner, parts in merged.items()
+        }
+        steps = [c for name in self.derivations for c in done.get(("steps", name), [])]
+        exams = {e.id: done.get(("exam", i), []) for i, e in enumerate(self.exams)}
         return Checked(steps=steps, exams=exams)
+
+    def add(self, owner: Owner, key: str | None, task: pool.Task) -> None:
+        """A part: from the cache under ``key`` when it is there, else computed by ``task``."""
+        cached = self.cache.get(key) if self.cache is not None and key else None
+        self.parts.append(Part(owner, key, cached))
+        if cached is None:
+            self.tasks.append(task)
 
 
 def plan(
@@ -106,51 +127,45 @@ def plan(
     cache: CheckCache | None = None,
 ) -> CheckPlan:
     """The tasks of every check not in the cache: the steps of each derivation an exam uses,
-    and each exam's equations and claims."""
+    each exam's numbers, and each of its blocks with equations, relations or a claim."""
     used = {name for exam in exams for name in exam.derivations}
     derivations = [name for name in registry.derivations if name in used]
-    owners: list[Owner] = [("steps", name) for name in derivations]
-    owners += [("exam", index) for index in range(len(exams))]
-    keys: dict[Owner, str] = {}
-    done: dict[Owner, list[Check]] = {}
-    if cache is not None:
-        keys = {o: cache.key(None if o[0] == "steps" else exams[int(o[1])].path, o) for o in owners}
-        done = {o: c for o, key in keys.items() if (c := cache.get(key)) is not None}
-    result = CheckPlan(exams, derivations, keys, done, cache=cache)
+    result = CheckPlan(exams, derivations, cache=cache)
     grace = max(2.0, limit / 4)
-    for owner in owners:
-        if owner in done:
-            continue
-        kind, which = owner
-        if kind == "steps":
-            derivation = registry.derivations[str(which)]
-            result.owners.append(owner)
-            result.tasks.append(
-                pool.Task(
-                    functools.partial(_steps, derivation, limit),
-                    limit * len(derivation.steps) + grace,
-                    functools.partial(_unfinished_steps, derivation),
-                )
-            )
-            continue
-        exam = exams[int(which)]
+    for name in derivations:
+        derivation = registry.derivations[name]
+        result.add(
+            ("steps", name),
+            cache.steps_key(name) if cache is not None else None,
+            pool.Task(
+                functools.partial(_steps, derivation, limit),
+                limit * len(derivation.steps) + grace,
+                functools.partial(_unfinished_steps, derivation),
+            ),
+        )
+    for which, exam in enumerate(exams):
+        owner: Owner = ("exam", which)
+        base = cache.exam_key(exam) if cache is not None else ""
         numbers = [i for i, b in enumerate(exam.blocks) if isinstance(b, NumberBlock)]
-        result.owners.append(owner)
-        result.tasks.append(
+        result.add(
+            owner,
+            cache.task_key(base, None) if cache is not None else None,
             pool.Task(
                 functools.partial(check_numbers, exam, registry, root, limit),
                 limit * (1 + len(numbers)) + grace,
                 functools.partial(stand_in, exam, root, numbers),
-            )
+            ),
         )
         for index in checked(exam):
-            result.owners.append(owner)
-            result.tasks.append(
+            block = exam.blocks[index]
+            result.add(
+                owner,
+                cache.task_key(base, block) if cache is not None else None,
                 pool.Task(
                     functools.partial(check_block, exam, registry, root, index, limit),
-                    limit * _operations(exam.blocks[index]) + grace,
+                    limit * _operations(block) + grace,
                     functools.partial(stand_in, exam, root, [index]),
-                )
+                ),
             )
     return result
 

@@ -24,6 +24,8 @@ from dataclasses import dataclass
 from multiprocessing.connection import Connection, wait
 from typing import Any
 
+from ..defaults import default_jobs
+
 __all__ = ("Task", "default_jobs", "die_with_parent", "run")
 
 #: The tasks of the current run; set in the parent before the workers fork.
@@ -42,12 +44,6 @@ class Task:
     """Seconds the task may take before its worker is killed."""
     instead: Callable[[str], Any]
     """The result when the task could not finish, given why (computed in the parent)."""
-
-
-def default_jobs() -> int:
-    """The cores this process may use, at most 4."""
-    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
-    return max(1, min(4, cores or 1))
 
 
 def die_with_parent() -> None:

@@ -11,10 +11,12 @@ from ..atomic import write_file
 from ..checks.cache import CheckCache
 from ..checks.summary import summary
 from ..checks.verdict import Status
+from ..latex import mathml
 from ..output.console import table
 from ..output.guard import claimed, refuse_links
 from ..output.verification import verification_json
 from ..pipeline import build, load, verify
+from .unchanged import Run, record
 
 __all__ = ("run_build", "run_verify", "say")
 
@@ -31,10 +33,34 @@ def _cache(args: argparse.Namespace, root: Path) -> CheckCache | None:
     return CheckCache(folder, root, args.time_limit)
 
 
-def run_verify(args: argparse.Namespace, root: Path, documents: list[Path]) -> int:
+class _Said:
+    """What a command prints to stdout, kept to be recorded (see :mod:`.unchanged`)."""
+
+    def __init__(self) -> None:
+        self.lines: list[str] = []
+
+    def __call__(self, text: str) -> None:
+        print(text, flush=True)
+        self.lines.append(text)
+
+
+def _prune(args: argparse.Namespace, cache: CheckCache | None) -> None:
+    """After a run over every document (none named), drop the entries no key reached."""
+    if cache is not None and not getattr(args, "documents", None):
+        cache.prune()
+
+
+def run_verify(
+    args: argparse.Namespace, root: Path, documents: list[Path], run: Run | None = None
+) -> int:
     """Check every document, print the table and a summary line, write verification.json."""
+    run = run or Run.of(args, root, documents)
+    said, written = _Said(), []
     build_dir = args.build_dir or root / "build"
     refuse_links(build_dir)
+    cache = _cache(args, root)
+    if cache is not None:
+        mathml.remember(cache.get_mathml())
     registry, exams = load(root, documents)
     started = time.perf_counter()
     verified = verify(
@@ -43,29 +69,40 @@ def run_verify(args: argparse.Namespace, root: Path, documents: list[Path]) -> i
         root,
         limit=args.time_limit,
         jobs=args.jobs,
-        cache=_cache(args, root),
+        cache=cache,
         progress=say,
     )
+    if cache is not None:
+        cache.put_mathml(mathml.known())
+    _prune(args, cache)
     failed = False
     with claimed(build_dir, say):
         for exam in exams:
             checks = verified.checked.of(exam)
             failed = failed or any(c.status is Status.FAILED for c in checks)
             if not args.quiet:
-                print(table(checks))
+                said(table(checks))
             # Only this file: the rest of build/<exam>/ (the report) stays as the last build
             # left it.
             target = build_dir / exam.id / "verification.json"
             write_file(target, verification_json(exam.id, checks))
-            print(f"{exam.id}: {summary(checks)} -> {target}")
+            written.append(target)
+            said(f"{exam.id}: {summary(checks)} -> {target}")
     say(f"checked in {time.perf_counter() - started:.1f} s")
-    return 1 if failed else 0
+    status = 1 if failed else 0
+    record(run, written, said.lines, status)
+    return status
 
 
-def run_build(args: argparse.Namespace, root: Path, documents: list[Path]) -> int:
+def run_build(
+    args: argparse.Namespace, root: Path, documents: list[Path], run: Run | None = None
+) -> int:
     """One build; prints a summary line per exam. Raises DocumentError on a malformed document."""
+    run = run or Run.of(args, root, documents)
+    said = _Said()
     started = time.perf_counter()
     build_dir = args.build_dir or root / "build"
+    cache = _cache(args, root)
     built = build(
         root,
         build_dir,
@@ -73,22 +110,27 @@ def run_build(args: argparse.Namespace, root: Path, documents: list[Path]) -> in
         limit=args.time_limit,
         jobs=args.jobs,
         pdf=not args.no_pdf,
-        cache=_cache(args, root),
+        cache=cache,
         progress=say,
     )
+    _prune(args, cache)
     failed = False
+    written = [build_dir / "index.html", build_dir / "style.css"]
     for result in built:
         report = result.report
         failed = failed or report.failed
-        print(f"{report.exam.id}: {report.summary} -> {result.folder / 'index.html'}")
+        written += [p for p in result.folder.rglob("*") if p.is_file()]
+        said(f"{report.exam.id}: {report.summary} -> {result.folder / 'index.html'}")
         if result.pdf is not None:
             if result.pdf.status == "built":
-                print(f"{report.exam.id}: report.pdf -> {result.folder / 'report.pdf'}")
+                said(f"{report.exam.id}: report.pdf -> {result.folder / 'report.pdf'}")
             else:
-                print(f"{report.exam.id}: {result.pdf.message}")
+                said(f"{report.exam.id}: {result.pdf.message}")
                 failed = failed or result.pdf.status == "failed"
         elif args.no_pdf:
-            print(f"{report.exam.id}: PDF skipped (--no-pdf)")
-    print(f"site: {build_dir / 'index.html'}")
+            said(f"{report.exam.id}: PDF skipped (--no-pdf)")
+    said(f"site: {build_dir / 'index.html'}")
     say(f"built in {time.perf_counter() - started:.1f} s")
-    return 1 if failed else 0
+    status = 1 if failed else 0
+    record(run, written, said.lines, status)
+    return status

@@ -7,11 +7,9 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-from ..checks.pool import default_jobs
-from ..derive.timelimit import DEFAULT_LIMIT
+from ..defaults import DEFAULT_LIMIT, default_jobs
 from ..errors import DocumentError, OutputError
-from .commands import run_build, run_verify
-from .serve import serve
+from . import unchanged
 
 __all__ = ("main",)
 
@@ -102,9 +100,26 @@ def main(argv: Sequence[str] | None = None) -> int:
     if not documents:
         print(f"reentry-exams: no solution documents in {root / 'solutions'}", file=sys.stderr)
         return 2
-    commands = {"verify": run_verify, "build": run_build, "serve": serve}
     try:
-        return commands[args.command](args, root, documents)
+        return _run(args, root, documents)
     except (DocumentError, OutputError, FileNotFoundError) as error:
         print(f"reentry-exams: {error}", file=sys.stderr)
         return 2
+
+
+def _run(args: argparse.Namespace, root: Path, documents: list[Path]) -> int:
+    """Run the command; a build or verify whose inputs and outputs are as the last one left
+    them is answered from its record, before SymPy, matplotlib or Jinja is imported."""
+    if args.command == "serve":
+        from .serve import serve
+
+        return serve(args, root, documents)
+    run = unchanged.Run.of(args, root, documents)
+    if not args.no_cache:
+        done = unchanged.replay(run)
+        if done is not None:
+            return done
+    # The engine, imported only when there is work for it.
+    from .commands import run_build, run_verify
+
+    return (run_build if args.command == "build" else run_verify)(args, root, documents, run)

@@ -15,14 +15,13 @@ import threading
 from collections.abc import Callable
 from typing import TypeVar
 
+from ..defaults import DEFAULT_LIMIT
 from ..errors import CheckTimeout
 
 __all__ = ("DEFAULT_LIMIT", "within")
 
 T = TypeVar("T")
 
-#: Safety net for one SymPy operation; a real check takes well under a second.
-DEFAULT_LIMIT = 20.0
 #: After the limit, the alarm repeats this often until the computation gives up.
 _AGAIN = 0.5
 

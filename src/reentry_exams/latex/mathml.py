@@ -17,7 +17,7 @@ from latex2mathml.converter import convert
 from ..errors import MathMLError
 from .allowed import refusal
 
-__all__ = ("MARKS", "MathMLError", "marked_tex", "to_mathml")
+__all__ = ("MARKS", "MathMLError", "known", "marked_tex", "remember", "to_mathml")
 
 _NS = "{http://www.w3.org/1998/Math/MathML}"
 _ELEMENTS = frozenset(
@@ -96,12 +96,35 @@ def marked_tex(pieces: tuple[tuple[str, bool], ...], mark: str) -> str:
     return "".join(f"{{\\color{{{colour}}}{p}}}" if on else p for p, on in pieces)
 
 
+#: Conversions that passed, by ``(display, marked) + latex``: made in this process, or
+#: remembered from an earlier run of the same engine (:func:`remember`).
+_KNOWN: dict[str, str] = {}
+
+
+def known() -> dict[str, str]:
+    """Every conversion that passed in this process, to remember for the next run."""
+    return dict(_KNOWN)
+
+
+def remember(conversions: dict[str, str]) -> None:
+    """Conversions an earlier run of this same engine and latex2mathml made (its cache)."""
+    _KNOWN.update(conversions)
+
+
 def to_mathml(latex: str, display: bool = False, marked: bool = False) -> str:
     """``latex`` as a MathML ``<math>`` element, or :class:`MathMLError`.
 
     Passing here is also what lets a document's math into report.tex verbatim. TeX that
     :func:`marked_tex` made (``marked``) passed the gate before its colours went in.
     """
+    key = f"{int(display)}{int(marked)}{latex}"
+    found = _KNOWN.get(key)
+    if found is None:
+        found = _KNOWN[key] = _converted(latex, display, marked)
+    return found
+
+
+def _converted(latex: str, display: bool, marked: bool) -> str:
     if not marked:
         _gate(latex)
     try:

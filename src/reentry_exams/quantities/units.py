@@ -11,6 +11,7 @@ from __future__ import annotations
 import re
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import cache, lru_cache
 
 import sympy as sp
 from sympy.physics import units as u
@@ -99,6 +100,14 @@ MAX_POWER = 12
 """The largest power a unit may carry (``m^12``); physics needs a few, a hostile one more."""
 
 
+@cache
+def _si(name: str) -> sp.Expr:
+    """The SI value of one unit of the vocabulary, in base units stripped (``km`` -> 1000):
+    SymPy's ``convert_to`` costs milliseconds, so each name is converted once."""
+    return u.convert_to(UNITS[name], _SI_BASE).subs({q: 1 for q in _SI_BASE})
+
+
+@lru_cache(maxsize=1024)
 def parse_unit(text: str) -> Unit:
     """Parse ``"kg/m^3"``, ``"m^2/s"``, ``"km"``, ``"^\\circ"``, ``"1"`` ... into a :class:`Unit`.
 
@@ -109,6 +118,7 @@ def parse_unit(text: str) -> Unit:
     if cleaned in ("", "1", "-"):  # a pure number
         return Unit(cleaned if cleaned != "-" else "", sp.Integer(1), u.Dimension(1))
     expr: sp.Expr = sp.Integer(1)
+    scale: sp.Expr = sp.Integer(1)
     pieces = re.split(r"([*/])", cleaned.replace(" ", "*"))
     for operator, part in zip(["*", *pieces[1::2]], pieces[0::2], strict=True):
         if part == "1":  # "1/m"
@@ -122,10 +132,10 @@ def parse_unit(text: str) -> Unit:
         if abs(power) > MAX_POWER:
             shown = text if len(text) <= 40 else text[:40] + "..."
             raise UnitError(f"unit {shown!r}: a unit's power is at most {MAX_POWER}")
-        factor = UNITS[match["name"]] ** power
-        expr = expr / factor if operator == "/" else expr * factor
-    factor = u.convert_to(expr, _SI_BASE).subs({q: 1 for q in _SI_BASE})
-    return Unit(cleaned, factor, u.Dimension(u.si.SI.get_dimensional_expr(expr)))
+        unit = UNITS[match["name"]] ** power
+        si = _si(match["name"]) ** power
+        expr, scale = (expr / unit, scale / si) if operator == "/" else (expr * unit, scale * si)
+    return Unit(cleaned, scale, u.Dimension(u.si.SI.get_dimensional_expr(expr)))
 
 
 def unit_after_number(

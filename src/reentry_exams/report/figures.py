@@ -7,19 +7,31 @@ pipeline draws figures beside the checks.
 
 from __future__ import annotations
 
+import base64
+import binascii
 import functools
 import io
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
+from typing import Any
 
 from ..checks.bindings import plot_values
 from ..derive.plots import Plot, PlotFunction
 from ..derive.registry import Registry
 from ..document.exam import Exam
 from ..document.model import FigureBlock
-from ..latex.text import Text, authored, plain
+from ..latex.text import Math, Text, authored, plain
 
-__all__ = ("Drawn", "FigureTask", "draw", "failed", "figure_tasks", "render")
+__all__ = (
+    "Drawn",
+    "FigureTask",
+    "as_record",
+    "draw",
+    "failed",
+    "figure_tasks",
+    "from_record",
+    "render",
+)
 
 #: Fixed metadata: no dates, no version strings, so two builds give the same bytes.
 _SVG_METADATA = {"Date": None, "Creator": None, "Format": None, "Type": None}
@@ -63,6 +75,28 @@ class Drawn:
     """Why it could not be drawn (its values, its time), when it could not."""
 
 
+def as_record(drawn: Drawn) -> dict[str, Any]:
+    """A drawn figure as JSON, for the cache (its files in base64)."""
+    return {
+        "name": drawn.name,
+        "caption": [s if isinstance(s, str) else {"math": s.latex} for s in drawn.caption],
+        "alt": drawn.alt,
+        "data": dict(drawn.data),
+        "files": {kind: base64.b64encode(data).decode() for kind, data in drawn.files.items()},
+    }
+
+
+def from_record(data: Mapping[str, Any]) -> Drawn | None:
+    """The inverse of :func:`as_record`; None for a record that is not one whole."""
+    try:
+        caption = tuple(s if isinstance(s, str) else Math(str(s["math"])) for s in data["caption"])
+        files = {str(k): base64.b64decode(v, validate=True) for k, v in data["files"].items()}
+        values = {str(k): float(v) for k, v in data["data"].items()}
+        return Drawn(str(data["name"]), caption, str(data["alt"]), values, files)
+    except (KeyError, TypeError, ValueError, AttributeError, binascii.Error):
+        return None
+
+
 def draw(name: str, function: PlotFunction, values: Mapping[str, float]) -> Drawn:
     """Call a plot function with its SI values and render it; a plain, picklable result.
 
@@ -90,6 +124,9 @@ class FigureTask:
     exam: str
     name: str
     draw: Callable[[], Drawn]
+    plot: str = ""
+    """``module.name`` of the plot, and the values it is drawn with: what the figure is."""
+    values: Mapping[str, float] | None = None
 
     def instead(self, reason: str) -> Drawn:
         return failed(self.name, f"the plot {reason}")
@@ -97,14 +134,10 @@ class FigureTask:
 
 def figure_tasks(exam: Exam, registry: Registry) -> list[FigureTask]:
     """Every plotted figure of ``exam`` (the reader has resolved each plot and its values)."""
-    return [
-        FigureTask(
-            exam.id,
-            block.name,
-            functools.partial(
-                draw, block.name, registry.plots[block.plot], plot_values(exam, block.arguments)
-            ),
-        )
-        for block in exam.blocks
-        if isinstance(block, FigureBlock) and block.plot is not None
-    ]
+    tasks = []
+    for block in exam.blocks:
+        if isinstance(block, FigureBlock) and block.plot is not None:
+            values = plot_values(exam, block.arguments)
+            drawing = functools.partial(draw, block.name, registry.plots[block.plot], values)
+            tasks.append(FigureTask(exam.id, block.name, drawing, block.plot, values))
+    return tasks

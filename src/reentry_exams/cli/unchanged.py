@@ -1,0 +1,145 @@
+"""A run whose inputs and outputs are as the last run left them: answered from hashes alone.
+
+After a ``build`` or ``verify`` that ends with nothing failed, the run is recorded in
+``BUILD_DIR/.cache/last-<command>.json``: a digest of everything the run read (the
+documents and their folders, ``derivations/``, ``templates/``, the engine's own source,
+the installed packages, the options and whether TeX is installed), the hash of every file it
+wrote, and the lines it printed. The next run with the same digest, whose files are all
+still there byte for byte, prints those lines again and stops, before SymPy, matplotlib or
+Jinja is imported. Anything else (an edit, a deleted or changed output, an unreadable or
+foreign record) is a full run. A record is never trusted beyond what it can show: it is
+only ever a shortcut to a result the full run gave for the same bytes.
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import os
+import shutil
+import sys
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+from ..atomic import write_file
+
+__all__ = ("Run", "record", "replay")
+
+FORMAT = 1
+"""The record's format: a record of another format is not read."""
+
+_ENGINE = Path(__file__).resolve().parent.parent
+
+
+def _files(folder: Path, outside: Path | None = None) -> list[Path]:
+    """Every file under ``folder``, in a fixed order; hidden folders, caches and the build
+    folder ``outside`` (a run's own output is not its input) left out."""
+    if not folder.is_dir():
+        return []
+    found = []
+    for path in folder.rglob("*"):
+        parts = path.relative_to(folder).parts
+        if any(p.startswith(".") or p == "__pycache__" for p in parts) or not path.is_file():
+            continue
+        if outside is not None and path.is_relative_to(outside):
+            continue
+        found.append(path)
+    return sorted(found)
+
+
+def _packages() -> list[str]:
+    """The installed distributions, by their metadata folders' names (name and version)."""
+    names = []
+    for entry in sys.path:
+        try:
+            with os.scandir(entry or ".") as scan:
+                names += [e.name for e in scan if e.name.endswith((".dist-info", ".egg-info"))]
+        except OSError:
+            continue
+    return sorted(names)
+
+
+def _digest(parts: Iterable[bytes]) -> str:
+    sha = hashlib.sha256()
+    for part in parts:
+        sha.update(len(part).to_bytes(8, "little"))
+        sha.update(part)
+    return sha.hexdigest()
+
+
+def _hash(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+@dataclass(frozen=True)
+class Run:
+    """One ``build`` or ``verify``: where it records itself, and the digest of its inputs."""
+
+    command: str
+    build_dir: Path
+    inputs: str
+
+    @property
+    def path(self) -> Path:
+        return self.build_dir / ".cache" / f"last-{self.command}.json"
+
+    @classmethod
+    def of(cls, args: argparse.Namespace, root: Path, documents: Sequence[Path]) -> Run:
+        # serve builds: its runs are builds, recorded as such.
+        command = "verify" if getattr(args, "command", "build") == "verify" else "build"
+        build_dir = (args.build_dir or root / "build").absolute()
+        folders = {root / "solutions", *(d.absolute().parent for d in documents)}
+        read = [
+            *(_files(folder, build_dir) for folder in sorted(folders)),
+            _files(root / "derivations"),
+            _files(root / "templates"),
+            _files(_ENGINE),
+        ]
+        options = {
+            "command": command,
+            "root": str(root),
+            "documents": [str(d.absolute()) for d in documents],
+            "time_limit": args.time_limit,
+            "quiet": args.quiet,
+            "no_pdf": getattr(args, "no_pdf", None),
+            "tex": [shutil.which(tool) for tool in ("latexmk", "pdflatex")],
+            "python": sys.version,
+        }
+        parts = [json.dumps(options, sort_keys=True).encode(), *map(str.encode, _packages())]
+        for path in (p for group in read for p in group):
+            parts += [str(path).encode(), path.read_bytes()]
+        return cls(command, build_dir, _digest(parts))
+
+
+def replay(run: Run) -> int | None:
+    """The exit status of the recorded run, its lines printed again; None when the record
+    does not match the inputs or a file it wrote has changed or gone."""
+    try:
+        data = json.loads(run.path.read_text(encoding="utf-8"))
+        if data["format"] != FORMAT or data["inputs"] != run.inputs:
+            return None
+        outputs: dict[str, str] = data["outputs"]
+        if any(_hash(run.build_dir / name) != sha for name, sha in outputs.items()):
+            return None
+        lines, status = list(data["lines"]), int(data["status"])
+    except (OSError, ValueError, KeyError, TypeError):
+        return None
+    for line in lines:
+        print(line)
+    print("unchanged since the last run: nothing to check or build again", file=sys.stderr)
+    return status
+
+
+def record(run: Run, written: Iterable[Path], lines: Sequence[str], status: int) -> None:
+    """Record a run that ended with nothing failed; a failure (perhaps a time limit on a busy
+    machine) is never replayed, but run again."""
+    if status != 0:
+        return
+    outputs = {
+        p.absolute().relative_to(run.build_dir).as_posix(): _hash(p) for p in written if p.is_file()
+    }
+    data = {"format": FORMAT, "inputs": run.inputs, "outputs": outputs}
+    data.update(lines=list(lines), status=status)
+    write_file(run.path, json.dumps(data, indent=1))
