@@ -38,8 +38,7 @@ serve: $(STAMP)
 	$(BIN)/reentry-exams serve
 
 bench: $(STAMP)
-	$(BIN)/python benchmarks/verify_cold.py
-	$(BIN)/python benchmarks/build_times.py
+	$(BIN)/python benchmarks/feedback.py
 
 clean:
 	rm -rf build $(VENV)

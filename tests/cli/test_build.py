@@ -6,8 +6,12 @@ import argparse
 import atexit
 import re
 import shutil
+import socket
+import subprocess
+import sys
 import tempfile
 import threading
+import time
 import urllib.request
 from pathlib import Path
 
@@ -317,3 +321,56 @@ def test_the_index_lists_the_exams_with_failures_first_each_with_its_counts_and_
     assert re.search(r'<rect class="failed" x="\d+" y="0" width="1" height="1"/>', failing)
     passing = index.split('href="a-good/index.html"')[1].split("</li>")[0]
     assert '<span class="count verified">' in passing and "failed" not in passing
+
+
+def test_serve_watches_a_document_outside_the_project_but_not_its_build(
+    write_doc, tmp_path: Path
+) -> None:  # type: ignore[no-untyped-def]
+    from reentry_exams.cli.serve import Preview
+
+    path = write_doc(GOOD)  # in a temporary folder, not under ROOT/solutions
+    build = path.parent / "build"  # a build folder inside the document's folder
+    build.mkdir()
+    args = argparse.Namespace(build_dir=build, time_limit=20.0, jobs=1, no_pdf=True, quiet=True)
+    preview = Preview(args, ROOT, [path])
+    rebuilt = threading.Event()
+    preview.rebuild = lambda: rebuilt.set()  # type: ignore[method-assign]
+    stop = threading.Event()
+    watcher = threading.Thread(target=preview.watch, args=(stop,), daemon=True)
+    watcher.start()
+    try:
+        for _ in range(10):  # writes to the build folder are the build's own: no rebuild
+            (build / "index.html").write_text("written by a build")
+            assert not rebuilt.wait(0.1)
+        for _ in range(50):
+            path.write_text(path.read_text() + "\n")
+            if rebuilt.wait(0.2):
+                break
+        assert rebuilt.is_set()
+    finally:
+        stop.set()
+        watcher.join(5)
+
+
+def test_a_terminated_serve_stops_its_server(write_doc, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        port = probe.getsockname()[1]
+    command = [sys.executable, "-m", "reentry_exams", "serve", "--no-pdf", "--port", str(port)]
+    command += ["--root", str(ROOT), "--build-dir", str(tmp_path / "build"), "-j", "1"]
+    server = subprocess.Popen([*command, str(write_doc(GOOD))], stderr=subprocess.DEVNULL)
+    url = f"http://127.0.0.1:{port}/"
+    try:
+        for _ in range(600):
+            try:
+                urllib.request.urlopen(url, timeout=1).close()
+                break
+            except OSError:
+                time.sleep(0.1)
+        server.terminate()  # SIGTERM, as a task runner stops it
+        server.wait(30)
+        time.sleep(0.5)
+        with pytest.raises(OSError):  # nothing left holding the port
+            urllib.request.urlopen(url, timeout=1)
+    finally:
+        server.kill()

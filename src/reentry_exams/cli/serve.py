@@ -11,6 +11,7 @@ import argparse
 import functools
 import http.server
 import multiprocessing
+import signal
 import sys
 import threading
 from collections.abc import Sequence
@@ -60,13 +61,39 @@ class Preview:
 
     def watch(self, stop: threading.Event | None = None) -> None:
         """Rebuild after every change, until ``stop`` is set or Ctrl-C."""
-        paths = [self.root / name for name in WATCHED if (self.root / name).is_dir()]
+        # The project's folders, and the folder of each document named outside them.
+        folders = {self.root / name for name in WATCHED if (self.root / name).is_dir()}
+        folders |= {d.absolute().parent for d in self.documents}
+        paths = [
+            f for f in sorted(folders) if not any(f.is_relative_to(o) and f != o for o in folders)
+        ]
         for changes in watchfiles.watch(
-            *paths, stop_event=stop, raise_interrupt=False, watch_filter=watchfiles.DefaultFilter()
+            *paths, stop_event=stop, raise_interrupt=False, watch_filter=_Changes(self.build_dir)
         ):
-            changed = sorted({Path(p).relative_to(self.root).as_posix() for _, p in changes})
+            changed = sorted({_shown(Path(p), self.root) for _, p in changes})
             print(f"changed: {', '.join(changed)}; rebuilding ...", file=sys.stderr, flush=True)
             self.rebuild()
+
+
+class _Changes(watchfiles.DefaultFilter):
+    """The default filter, and nothing in the build folder (a document's folder may hold it)."""
+
+    def __init__(self, build_dir: Path) -> None:
+        super().__init__()
+        self.build_dir = build_dir.absolute()
+
+    def __call__(self, change: watchfiles.Change, path: str) -> bool:
+        return bool(super().__call__(change, path)) and not Path(path).is_relative_to(
+            self.build_dir
+        )
+
+
+def _stop(signum: int, frame: object) -> None:
+    raise SystemExit(0)
+
+
+def _shown(path: Path, root: Path) -> str:
+    return path.relative_to(root).as_posix() if path.is_relative_to(root) else str(path)
 
 
 def serve(args: argparse.Namespace, root: Path, documents: Sequence[Path]) -> int:
@@ -88,6 +115,9 @@ def serve(args: argparse.Namespace, root: Path, documents: Sequence[Path]) -> in
     # process with a server thread could copy a lock that thread holds.
     server = multiprocessing.get_context("fork").Process(target=httpd.serve_forever, daemon=True)
     server.start()
+    # A terminated preview (a benchmark, an editor's task runner) stops its server too: the
+    # default SIGTERM would leave the forked server running, holding the port.
+    signal.signal(signal.SIGTERM, _stop)
     print(f"serving http://127.0.0.1:{httpd.server_address[1]}/ (Ctrl-C stops)", flush=True)
     try:
         preview.watch()

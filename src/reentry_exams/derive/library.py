@@ -54,8 +54,18 @@ class Formula:
         """The formula a step states: its line ``line``, solved for ``solve_for``."""
         equation = derivation.step(step).result[line]
         target = solve_for if solve_for is not None else equation.lhs
-        solutions = sp.solve(equation, target) if solve_for is not None else [equation.rhs]
-        return cls(name, target, solutions[0], unit, f"{derivation.name}/{step}")
+        solved = _solved(equation, target) if solve_for is not None else equation.rhs
+        return cls(name, target, solved, unit, f"{derivation.name}/{step}")
+
+
+def _solved(equation: sp.Eq, target: sp.Symbol) -> sp.Expr:
+    """``equation`` solved for ``target``: directly where it is linear in it (as a stated
+    law mostly is), else by ``sp.solve`` (whose first use costs a fifth of a second)."""
+    residual = equation.lhs - equation.rhs
+    slope = sp.diff(residual, target)
+    if slope != 0 and not slope.has(target):
+        return -residual.subs(target, 0) / slope
+    return sp.solve(equation, target)[0]
 
 
 @dataclass(frozen=True, slots=True)

@@ -8,10 +8,11 @@ naming the offending part.
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import cast
 
 import sympy as sp
-from sympy.physics.units import Dimension
 
+from ..quantities.dimension import Dimension
 from ..quantities.named import dimension_name
 from ..quantities.units import same_dimension
 
@@ -32,7 +33,7 @@ def name_of(dimension: object) -> str:
 
 def dimension_of(expr: sp.Expr, dims: Dimensions, show: Callable[[sp.Expr], object]) -> object:
     """Dimension of ``expr`` given the dimension of each symbol; raises ValueError on a clash."""
-    one = Dimension(1)
+    one = Dimension()
     if expr.is_zero:
         return None
     if expr.is_Symbol:
@@ -55,7 +56,7 @@ def dimension_of(expr: sp.Expr, dims: Dimensions, show: Callable[[sp.Expr], obje
             dimension = dimension_of(factor, dims, show)
             if dimension is None:
                 return None
-            total = total * dimension
+            total = total * cast(Dimension, dimension)
         return total
     if expr.is_Pow:
         return _power(expr, dims, show)
@@ -70,7 +71,7 @@ def dimension_of(expr: sp.Expr, dims: Dimensions, show: Callable[[sp.Expr], obje
 
 
 def _power(expr: sp.Pow, dims: Dimensions, show: Callable[[sp.Expr], object]) -> object:
-    one = Dimension(1)
+    one = Dimension()
     base, exponent = expr.args
     if not agree(dimension_of(exponent, dims, show), one):
         raise ValueError(f"the exponent of {show(expr)} has a dimension")

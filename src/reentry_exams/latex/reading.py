@@ -76,7 +76,10 @@ class Reading:
         return list(zip(self.sides, self.sides[1:], strict=False))
 
 
+@lru_cache(maxsize=4096)
 def _parse(text: str) -> sp.Expr:
+    """The parser's reading of one normalised side (remembered: the sides of a chain, and
+    the same side on several lines, are read once; an ANTLR parse costs about 10 ms)."""
     if _TRAILING_OPERATOR.search(text):
         raise ReadingError(f"ends on an operator, which the parser would drop: {text.strip()!r}")
     if not text.strip():

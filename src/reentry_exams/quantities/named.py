@@ -6,12 +6,10 @@ density is the same density.
 
 from __future__ import annotations
 
-from sympy.physics.units import Dimension
-from sympy.physics.units.systems.si import dimsys_SI
+from .dimension import BASE, Dimension
 
 __all__ = ("dimension_name",)
 
-_BASE = ("mass", "length", "time", "temperature", "amount_of_substance", "current")
 _SYMBOL = {"mass": "kg", "length": "m", "time": "s", "temperature": "K"}
 _SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
 
@@ -39,30 +37,29 @@ _NAMES: dict[tuple[int, ...], tuple[str, str]] = {
 }
 
 
-def _exponents(dimension: Dimension) -> tuple[int, ...]:
-    found = dimsys_SI.get_dimensional_dependencies(dimension, mark_dimensionless=False)
-    by_name = {str(d.name): int(p) for d, p in found.items()}
-    return tuple(by_name.get(name, 0) for name in _BASE)
-
-
-def _si(exponents: tuple[int, ...]) -> str:
-    """kg m⁻³ for exponents with no name of their own."""
+def _si(dimension: Dimension) -> str:
+    """kg m⁻³ for exponents with no name of their own (m^(1/2) for a fractional one)."""
     parts = []
-    for name, power in zip(_BASE, exponents, strict=False):
+    for name, power in zip(BASE, dimension.exponents, strict=True):
         if power:
-            symbol = _SYMBOL.get(name, name)
-            parts.append(symbol if power == 1 else f"{symbol}{str(power).translate(_SUPERSCRIPT)}")
+            symbol = _SYMBOL[name]
+            if power.denominator != 1:
+                parts.append(f"{symbol}^({power})")
+            else:
+                shown = str(power).translate(_SUPERSCRIPT)
+                parts.append(symbol if power == 1 else f"{symbol}{shown}")
     return " ".join(parts)
 
 
-def dimension_name(dimension: Dimension | None) -> str:
+def dimension_name(dimension: object) -> str:
     """``"dimensionless"``, ``"a density (kg/m³)"``, or ``"of dimension kg m⁻¹ s"``."""
-    if dimension is None:
+    if not isinstance(dimension, Dimension):
         return "a bare number"
-    exponents = _exponents(dimension)
-    if not any(exponents):
+    if dimension.dimensionless:
         return "dimensionless"
-    named = _NAMES.get(exponents[:4]) if not any(exponents[4:]) else None
+    exponents = dimension.exponents
+    whole = all(e.denominator == 1 for e in exponents)
+    named = _NAMES.get(tuple(int(e) for e in exponents)) if whole else None
     if named is not None:
         return f"{named[0]} ({named[1]})"
-    return f"of dimension {_si(exponents)}"
+    return f"of dimension {_si(dimension)}"

@@ -11,13 +11,12 @@ from __future__ import annotations
 import re
 from collections.abc import Callable
 from dataclasses import dataclass
-from functools import cache, lru_cache
+from functools import lru_cache
 
 import sympy as sp
-from sympy.physics import units as u
-from sympy.physics.units.systems.si import dimsys_SI
 
 from ..errors import UnitError
+from .dimension import Dimension
 
 __all__ = (
     "DIMENSIONLESS",
@@ -29,26 +28,27 @@ __all__ = (
     "unit_after_number",
 )
 
-#: Every unit a document may write, with its SymPy quantity.
-UNITS: dict[str, sp.Expr] = {
-    "m": u.meter,
-    "km": u.kilometer,
-    "cm": u.centimeter,
-    "s": u.second,
-    "min": u.minute,
-    "kg": u.kilogram,
-    "g": u.gram,
-    "N": u.newton,
-    "kN": u.kilo * u.newton,
-    "Pa": u.pascal,
-    "kPa": u.kilo * u.pascal,
-    "J": u.joule,
-    "W": u.watt,
-    "K": u.kelvin,
-    "rad": u.radian,
-    "deg": u.degree,
+_LENGTH, _MASS, _TIME = Dimension.of(length=1), Dimension.of(mass=1), Dimension.of(time=1)
+_FORCE = Dimension.of(mass=1, length=1, time=-2)
+#: Every unit a document may write: its value in SI and its dimension.
+UNITS: dict[str, tuple[sp.Expr, Dimension]] = {
+    "m": (sp.Integer(1), _LENGTH),
+    "km": (sp.Integer(1000), _LENGTH),
+    "cm": (sp.Rational(1, 100), _LENGTH),
+    "s": (sp.Integer(1), _TIME),
+    "min": (sp.Integer(60), _TIME),
+    "kg": (sp.Integer(1), _MASS),
+    "g": (sp.Rational(1, 1000), _MASS),
+    "N": (sp.Integer(1), _FORCE),
+    "kN": (sp.Integer(1000), _FORCE),
+    "Pa": (sp.Integer(1), Dimension.of(mass=1, length=-1, time=-2)),
+    "kPa": (sp.Integer(1000), Dimension.of(mass=1, length=-1, time=-2)),
+    "J": (sp.Integer(1), Dimension.of(mass=1, length=2, time=-2)),
+    "W": (sp.Integer(1), Dimension.of(mass=1, length=2, time=-3)),
+    "K": (sp.Integer(1), Dimension.of(temperature=1)),
+    "rad": (sp.Integer(1), Dimension()),
+    "deg": (sp.pi / 180, Dimension()),
 }
-_SI_BASE = [u.meter, u.kilogram, u.second, u.kelvin, u.radian]
 _FACTOR = re.compile(r"^(?P<name>[A-Za-z]+)(?:\^(?P<power>-?\d+))?$")
 _NAMES = "|".join(sorted(UNITS, key=len, reverse=True))
 _POWER = r"(?:\^\{?-?\d\}?)?"
@@ -75,7 +75,7 @@ class Unit:
     """The unit in the plain grammar, e.g. ``"m/s"``; ``""`` for a pure number."""
     factor: sp.Rational | sp.Expr
     """Multiply a value in this unit by ``factor`` to get SI (exact, e.g. pi/180 for deg)."""
-    dimension: u.Dimension
+    dimension: Dimension
     """Its physical dimension (angles are dimensionless)."""
 
 
@@ -100,13 +100,6 @@ MAX_POWER = 12
 """The largest power a unit may carry (``m^12``); physics needs a few, a hostile one more."""
 
 
-@cache
-def _si(name: str) -> sp.Expr:
-    """The SI value of one unit of the vocabulary, in base units stripped (``km`` -> 1000):
-    SymPy's ``convert_to`` costs milliseconds, so each name is converted once."""
-    return u.convert_to(UNITS[name], _SI_BASE).subs({q: 1 for q in _SI_BASE})
-
-
 @lru_cache(maxsize=1024)
 def parse_unit(text: str) -> Unit:
     """Parse ``"kg/m^3"``, ``"m^2/s"``, ``"km"``, ``"^\\circ"``, ``"1"`` ... into a :class:`Unit`.
@@ -116,8 +109,8 @@ def parse_unit(text: str) -> Unit:
     """
     cleaned = _plain(text).strip()
     if cleaned in ("", "1", "-"):  # a pure number
-        return Unit(cleaned if cleaned != "-" else "", sp.Integer(1), u.Dimension(1))
-    expr: sp.Expr = sp.Integer(1)
+        return Unit(cleaned if cleaned != "-" else "", sp.Integer(1), Dimension())
+    dimension = Dimension()
     scale: sp.Expr = sp.Integer(1)
     pieces = re.split(r"([*/])", cleaned.replace(" ", "*"))
     for operator, part in zip(["*", *pieces[1::2]], pieces[0::2], strict=True):
@@ -132,10 +125,12 @@ def parse_unit(text: str) -> Unit:
         if abs(power) > MAX_POWER:
             shown = text if len(text) <= 40 else text[:40] + "..."
             raise UnitError(f"unit {shown!r}: a unit's power is at most {MAX_POWER}")
-        unit = UNITS[match["name"]] ** power
-        si = _si(match["name"]) ** power
-        expr, scale = (expr / unit, scale / si) if operator == "/" else (expr * unit, scale * si)
-    return Unit(cleaned, scale, u.Dimension(u.si.SI.get_dimensional_expr(expr)))
+        si, of = UNITS[match["name"]]
+        si, of = si**power, of**power
+        scale, dimension = (
+            (scale / si, dimension / of) if operator == "/" else (scale * si, dimension * of)
+        )
+    return Unit(cleaned, scale, dimension)
 
 
 def unit_after_number(
@@ -162,9 +157,9 @@ def unit_after_number(
     return _plain(plain), match.end()
 
 
-def same_dimension(a: u.Dimension, b: u.Dimension) -> bool:
+def same_dimension(a: object, b: object) -> bool:
     """Whether two dimensions are the same in the SI (angle counts as dimensionless)."""
-    return bool(dimsys_SI.equivalent_dims(a, b))
+    return isinstance(a, Dimension) and a == b
 
 
 DIMENSIONLESS = parse_unit("1")
