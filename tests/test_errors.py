@@ -17,6 +17,7 @@ INSTANCES = [
     errors.MathMLError("latex2mathml left the TeX command \\foo untranslated"),
     errors.CheckTimeout(20.0),
     errors.OutputError("build is a symbolic link: the build folder must be a folder of its own"),
+    errors.NewExamError("solutions/exam-1.md exists already; nothing was written"),
 ]
 
 

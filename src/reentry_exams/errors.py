@@ -14,6 +14,7 @@ __all__ = (
     "CheckTimeout",
     "DocumentError",
     "MathMLError",
+    "NewExamError",
     "NumberError",
     "OutputError",
     "ReadingError",
@@ -85,6 +86,10 @@ class MathMLError(ValueError, ReentryExamsError):
 
 class OutputError(OSError, ReentryExamsError):
     """The build folder cannot be written safely: a link where a folder of its own should be."""
+
+
+class NewExamError(ValueError, ReentryExamsError):
+    """A new exam's skeleton cannot be written: its id is not one, or its files exist."""
 
 
 class CheckTimeout(TimeoutError, ReentryExamsError):

@@ -164,7 +164,7 @@ def test_the_real_exam_reads_the_same_from_the_cache_as_computed(tmp_path: Path,
     path, build = folder / EXAM.name, tmp_path / "build"
     assert _verify(path, build, "--no-cache") == 0
     computed = (build / EXAM.stem / "verification.json").read_bytes()
-    _record(build).unlink()
+    assert not _record(build).exists()  # --no-cache neither reads nor writes records
     assert _verify(path, build) == 0  # computes again, and fills the cache
     _record(build).unlink()
     capsys.readouterr()

@@ -55,7 +55,9 @@ def build(project: Path, documents: list[Path], *extra: str, build_dir: Path | N
     folder = build_dir or project / "build"
     env = {**os.environ, "TMPDIR": str(scratch), "PYTHONDONTWRITEBYTECODE": "1", MARKER: token}
     command = [sys.executable, "-m", "reentry_exams", "build", "--quiet", "--no-cache"]
-    command += ["--time-limit", "1", "--root", str(ROOT), "--build-dir", str(folder)]
+    # 3 s an operation: a hang ends soon, and a right check does not run out of time while
+    # the sweep's two workers each build on two processes of a 2-core machine.
+    command += ["--time-limit", "3", "--root", str(ROOT), "--build-dir", str(folder)]
     done = subprocess.run(
         [*command, *extra, *map(str, documents)],
         cwd=project,

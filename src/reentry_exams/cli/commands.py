@@ -90,7 +90,8 @@ def run_verify(
             said(f"{exam.id}: {summary(checks)} -> {target}")
     say(f"checked in {time.perf_counter() - started:.1f} s")
     status = 1 if failed else 0
-    record(run, written, said.lines, status)
+    if not getattr(args, "no_cache", False):  # --no-cache neither reads nor writes records
+        record(run, written, said.lines, status)
     return status
 
 
@@ -132,5 +133,6 @@ def run_build(
     said(f"site: {build_dir / 'index.html'}")
     say(f"built in {time.perf_counter() - started:.1f} s")
     status = 1 if failed else 0
-    record(run, written, said.lines, status)
+    if not getattr(args, "no_cache", False):  # --no-cache neither reads nor writes records
+        record(run, written, said.lines, status)
     return status

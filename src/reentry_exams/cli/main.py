@@ -8,7 +8,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from ..defaults import DEFAULT_LIMIT, default_jobs
-from ..errors import DocumentError, OutputError
+from ..errors import DocumentError, NewExamError, OutputError
 from . import unchanged
 
 __all__ = ("main",)
@@ -89,6 +89,16 @@ def _parser() -> argparse.ArgumentParser:
             )
         if name == "serve":
             command.add_argument("--port", type=int, default=8000, help="port (default 8000)")
+    new = sub.add_parser(
+        "new",
+        help="write the skeleton of a new solution document, solutions/EXAM-ID.md and its "
+        ".bib, that builds as it is",
+        description="Write solutions/EXAM-ID.md (the exam, symbols and inputs directives, one "
+        "part with an equation checked against a derivation and a substituted number) and "
+        "solutions/EXAM-ID.bib (the source it cites). Nothing is overwritten.",
+    )
+    new.add_argument("exam_id", metavar="EXAM-ID", help="e.g. ae4870b-2014-01-30")
+    new.add_argument("--root", type=Path, default=Path.cwd(), help="project folder (default: .)")
     return parser
 
 
@@ -96,6 +106,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Exit 0 when nothing failed, 1 when a check failed, 2 on a malformed document."""
     args = _parser().parse_args(argv)
     root = args.root.resolve()
+    if args.command == "new":
+        return _new(root, args.exam_id)
     documents = args.documents or sorted((root / "solutions").glob("*.md"))
     if not documents:
         print(f"reentry-exams: no solution documents in {root / 'solutions'}", file=sys.stderr)
@@ -123,3 +135,17 @@ def _run(args: argparse.Namespace, root: Path, documents: list[Path]) -> int:
     from .commands import run_build, run_verify
 
     return (run_build if args.command == "build" else run_verify)(args, root, documents, run)
+
+
+def _new(root: Path, exam_id: str) -> int:
+    from .new import new_exam
+
+    try:
+        written = new_exam(root, exam_id)
+    except NewExamError as error:
+        print(f"reentry-exams: {error}", file=sys.stderr)
+        return 2
+    for path in written:
+        print(f"wrote {path}")
+    print(f"next: reentry-exams build {written[0].relative_to(root)}")
+    return 0
