@@ -2,14 +2,16 @@ from __future__ import annotations
 
 from decimal import Decimal
 
+import mpmath
 import pytest
 import sympy as sp
 from hypothesis import given
 from hypothesis import strategies as st
+from mpmath import iv
 
 from reentry_exams.errors import NumberError, UnitError
 from reentry_exams.latex.allowed import refusal
-from reentry_exams.quantities.evaluate import evaluate_interval
+from reentry_exams.quantities.evaluate import evaluate_interval, evaluate_point
 from reentry_exams.quantities.numbers import Number, meets
 from reentry_exams.quantities.units import parse_unit
 
@@ -63,3 +65,14 @@ def test_tex_that_cannot_set_a_script_in_text_is_refused_at_the_gate() -> None:
     # latex2mathml shows \text{ m/s^2}; TeX stops with "Missing $ inserted" in the PDF.
     assert "write a unit as \\mathrm{m/s^2}" in (refusal(r"g = 516\text{ m/s^2}") or "")
     assert refusal(r"g = 516\mathrm{m/s^2}") is None
+
+
+def test_an_absolute_value_evaluates_as_a_point_and_as_a_sure_enclosure() -> None:
+    # sin|gamma_E| of a formula written for a negative entry angle (issue: authoring).
+    gamma = sp.Symbol("gamma", real=True)
+    expr = sp.sin(sp.Abs(gamma))
+    point = evaluate_point(expr, {gamma: mpmath.mpf("-0.262")})
+    assert abs(point - mpmath.sin(mpmath.mpf("0.262"))) < 1e-15
+    given = iv.mpf(["-0.1", "0.2"])
+    around = evaluate_interval(sp.Abs(gamma), {gamma: given})
+    assert around.a == 0 and around.b == given.b  # [-0.1, 0.2] -> [0, 0.2], not [0.1, 0.2]

@@ -16,13 +16,21 @@ from ..errors import NumberError
 
 __all__ = ("evaluate_interval", "evaluate_point", "to_interval", "to_point")
 
-_FUNCTIONS_IV = {sp.exp: iv.exp, sp.log: iv.log, sp.sin: iv.sin, sp.cos: iv.cos, sp.tan: iv.tan}
+_FUNCTIONS_IV = {
+    sp.exp: iv.exp,
+    sp.log: iv.log,
+    sp.sin: iv.sin,
+    sp.cos: iv.cos,
+    sp.tan: iv.tan,
+    sp.Abs: abs,  # [-1, 2] -> [0, 2]: the enclosure of |x| over the interval
+}
 _FUNCTIONS_MP = {
     sp.exp: mpmath.exp,
     sp.log: mpmath.log,
     sp.sin: mpmath.sin,
     sp.cos: mpmath.cos,
     sp.tan: mpmath.tan,
+    sp.Abs: mpmath.fabs,
 }
 
 
