@@ -194,3 +194,14 @@ def test_a_factor_that_might_be_zero_is_named() -> None:
 )
 def test_no_factor_is_named_where_none_is_in_doubt(a: tuple, b: tuple) -> None:  # type: ignore[type-arg]
     assert doubtful_factor(a, b) is None
+
+
+def test_a_factor_the_derivation_declares_positive_is_never_zero() -> None:
+    # sin(gamma_E) < 0 for an entry below the horizon: declared once as -sin(gamma_E) > 0,
+    # the line divided by it is equivalent, and no factor is left in doubt.
+    gamma_E = sp.Symbol("gamma_E", real=True)
+    line = (x * sp.sin(gamma_E), y * sp.sin(gamma_E))
+    declared = (-sp.sin(gamma_E),)
+    assert equivalent(line, (x, y), positive=declared)
+    assert doubtful_factor(line, (x, y), positive=declared) is None
+    assert not equivalent((x * sp.cos(gamma), y * sp.cos(gamma)), (x, y), positive=declared)

@@ -128,8 +128,26 @@ def _stationary(expr: sp.Expr) -> tuple[frozenset[sp.Symbol], sp.Expr] | None:
     return frozenset((f.base if f.is_Pow else f) for f in bare), sp.Mul(*rest)
 
 
-def _never_zero(factor: sp.Expr) -> bool:
-    return bool(factor.is_zero is False and factor.is_finite)
+def _declared(base: sp.Expr, positive: Positive) -> bool:
+    """Whether ``base`` or its negative is one of the expressions the derivation declares
+    positive (``-gamma_E`` for an entry below the horizon, ``1 - x``): it is never zero."""
+    return any(sp.expand(base - p) == 0 or sp.expand(base + p) == 0 for p in positive)
+
+
+def _never_zero(factor: sp.Expr, positive: Positive = ()) -> bool:
+    """Whether ``factor`` is finite and nonzero wherever the symbols' assumptions and the
+    derivation's declared positive expressions hold: by SymPy's assumptions, or factor by
+    factor of its numerator and denominator."""
+    if factor.is_zero is False and factor.is_finite:
+        return True
+    if not positive:
+        return False
+    numerator, denominator = sp.fraction(sp.factor(factor))
+    for part in (*sp.Mul.make_args(numerator), *sp.Mul.make_args(denominator)):
+        base = part.base if part.is_Pow and part.exp.is_Integer else part
+        if not ((base.is_zero is False and base.is_finite) or _declared(base, positive)):
+            return False
+    return True
 
 
 @lru_cache(maxsize=_MEMO)
@@ -164,13 +182,13 @@ def equivalent(
         if one is not None or other is not None:
             if one is None or other is None:
                 return False
-            return one[0] == other[0] and _never_zero(_cheap(one[1] / other[1], positive))
-        if _never_zero(_cheap(first / second, positive)):
+            return one[0] == other[0] and _never_zero(_cheap(one[1] / other[1], positive), positive)
+        if _never_zero(_cheap(first / second, positive), positive):
             return True
         if refuted(first, second, positive):
             return False
         ratio = sp.simplify(_split_logs(sp.expand_log(first / second), positive))
-        return _never_zero(ratio)
+        return _never_zero(ratio, positive)
 
     return within(limit, compute)
 
@@ -220,7 +238,7 @@ def doubtful_factor(
         doubtful = []
         for factor in (*sp.Mul.make_args(numerator), *sp.Mul.make_args(denominator)):
             base = factor.base if factor.is_Pow and factor.exp.is_number else factor
-            if base.is_number or _never_zero(base):
+            if base.is_number or _never_zero(base, positive):
                 continue
             if differentials(base) or len(base.free_symbols) != 1:
                 return None
