@@ -29,8 +29,8 @@ hostile: $(STAMP)
 	$(BIN)/python -m pytest tests/hostile -m hostile --dist=load
 
 lint: $(STAMP)
-	$(BIN)/ruff check src tests derivations benchmarks
-	$(BIN)/ruff format --check src tests derivations benchmarks
+	$(BIN)/ruff check src tests derivations benchmarks examples
+	$(BIN)/ruff format --check src tests derivations benchmarks examples
 	$(BIN)/mypy
 	$(BIN)/lint-imports
 

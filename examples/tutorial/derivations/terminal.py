@@ -1,0 +1,40 @@
+"""Terminal velocity of a capsule under its parachute: the tutorial's derivation."""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from derivations.symbols import SYMBOLS as S
+from reentry_exams.derive import (
+    Assumption,
+    Derivation,
+    Formula,
+    Given,
+    Solve,
+    Step,
+    Substitute,
+    system,
+)
+
+m, g, V, rho, D, C_D, S_ref = (S[n] for n in ["m", "g", "V", "rho", "D", "C_D", "S"])
+
+STEADY = Assumption("steady descent", "the drag balances the weight, $D = m g$")
+DRAG = sp.Rational(1, 2) * rho * V**2 * C_D * S_ref
+
+fall = Derivation(
+    name="terminal",
+    title="Terminal velocity of a falling capsule",
+    assumptions=(STEADY,),
+    steps=(
+        Step("balance", Given("a steady vertical descent"), system((D, m * g))),
+        Step(
+            "drag-law",
+            Substitute({D: DRAG}, r"the drag law, $D = \frac{1}{2} \rho V^2 C_d S$"),
+            system((DRAG, m * g)),
+        ),
+        Step("speed", Solve(V), system((V, sp.sqrt(2 * m * g / (rho * C_D * S_ref))))),
+    ),
+)
+
+DERIVATIONS = (fall,)
+FORMULAS = {"speed": Formula.from_step("speed", fall, "speed", "m/s")}
