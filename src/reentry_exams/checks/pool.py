@@ -55,9 +55,11 @@ def die_with_parent() -> None:
         pass
 
 
-def _work(connection: Connection) -> None:
+def _work(connection: Connection, parent: int) -> None:
     """A worker: run the tasks the parent sends, send back each result or error."""
     die_with_parent()
+    if os.getppid() != parent:  # the parent died before the kernel was asked to tell
+        os._exit(0)
     _, hard = resource.getrlimit(resource.RLIMIT_DATA)
     if hard == resource.RLIM_INFINITY or hard > MEMORY_BYTES:
         resource.setrlimit(resource.RLIMIT_DATA, (MEMORY_BYTES, hard))
@@ -96,7 +98,7 @@ class _Worker:
 
 def _start(context: Any) -> _Worker:
     parent, child = context.Pipe()
-    process = context.Process(target=_work, args=(child,), daemon=True)
+    process = context.Process(target=_work, args=(child, os.getpid()), daemon=True)
     process.start()
     child.close()
     return _Worker(process, parent)

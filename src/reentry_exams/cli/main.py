@@ -89,6 +89,17 @@ def _parser() -> argparse.ArgumentParser:
             )
         if name == "serve":
             command.add_argument("--port", type=int, default=8000, help="port (default 8000)")
+    lint = sub.add_parser(
+        "lint",
+        help="check the course's citation rules (section 0.1 of a solution): every equation "
+        "taken from a source cites it, with the source's name, author, place and page",
+        description="Print one line per finding (file:line: warning: ...). A document that "
+        "breaks these rules still builds; with --strict each finding is an error and the exit "
+        "status is 1, for CI.",
+    )
+    lint.add_argument("documents", nargs="*", type=Path, help="default: every solutions/*.md")
+    lint.add_argument("--root", type=Path, default=Path.cwd(), help="project folder (default: .)")
+    lint.add_argument("--strict", action="store_true", help="a finding fails the run (exit 1)")
     new = sub.add_parser(
         "new",
         help="write the skeleton of a new solution document, solutions/EXAM-ID.md and its "
@@ -126,6 +137,10 @@ def _run(args: argparse.Namespace, root: Path, documents: list[Path]) -> int:
         from .serve import serve
 
         return serve(args, root, documents)
+    if args.command == "lint":
+        from .lint import run_lint
+
+        return run_lint(args, root, documents)
     run = unchanged.Run.of(args, root, documents)
     if not args.no_cache:
         done = unchanged.replay(run)

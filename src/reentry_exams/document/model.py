@@ -142,6 +142,9 @@ class EquationBlock(_Writes):
     lines: tuple[EquationLine, ...]
     cite: str | None
     location: Location
+    taken_from: str | None = None
+    """Where the equation is copied from (``:taken-from: slides of lecture 3``), when the
+    document says so: the course's rules then ask for a citation (``reentry-exams lint``)."""
 
     @property
     def anchor(self) -> str:

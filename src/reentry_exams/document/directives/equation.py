@@ -26,7 +26,7 @@ def read(directive: Directive, context: Context) -> None:
     body = [(latex, row) for latex, row in directive.body if latex.strip()]
     if not body:
         raise context.error(directive.line, f"equation {label} has no LaTeX lines")
-    used = {"cite"}
+    used = {"cite", "taken-from"}
     lines = []
     for number, (latex, row) in enumerate(body, 1):
         binding = directive.options.get(str(number))
@@ -72,14 +72,20 @@ def read(directive: Directive, context: Context) -> None:
         if key not in used:
             raise context.error(option.line, f"option :{key}: of {label} matches no line")
     context.blocks.append(
-        EquationBlock(label, tuple(lines), directive.get("cite"), context.at(directive.line))
+        EquationBlock(
+            label,
+            tuple(lines),
+            directive.get("cite"),
+            context.at(directive.line),
+            directive.get("taken-from"),
+        )
     )
 
 
 SPEC = Spec(
     "equation",
     read,
-    options={"cite": name},
+    options={"cite": name, "taken-from": text},
     patterns={
         r"\d+": text,
         r"correct-\d+-\d+": text,

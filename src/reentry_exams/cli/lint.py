@@ -1,0 +1,36 @@
+"""``reentry-exams lint``: the course's rules a document may break and still build.
+
+Each finding is one line, ``file:line: warning: ...`` (``error`` with ``--strict``), in the
+form editors and CI logs link to; the exit status is 1 only with ``--strict`` and a finding.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from pybtex.database import BibliographyData
+
+from ..derive.registry import load_registry
+from ..document import read_document
+from ..document.bibliography import read_bibliography
+from ..document.citations import citation_findings
+
+__all__ = ("run_lint",)
+
+
+def run_lint(args: argparse.Namespace, root: Path, documents: list[Path]) -> int:
+    """Read every document (a malformed one is DocumentError) and print its findings."""
+    registry = load_registry(root)
+    level = "error" if args.strict else "warning"
+    count = 0
+    for path in documents:
+        exam = read_document(path.absolute(), registry)
+        bib = read_bibliography(exam.bibliography) if exam.bibliography else BibliographyData()
+        for finding in citation_findings(exam, bib):
+            print(f"{finding.location.where(root)}: {level}: {finding.message}")
+            count += 1
+    noun = "finding" if count == 1 else "findings"
+    print(f"{count} {noun} in {len(documents)} documents", file=sys.stderr)
+    return 1 if args.strict and count else 0

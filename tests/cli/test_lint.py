@@ -1,0 +1,72 @@
+"""`reentry-exams lint`: the course's citation rules, as warnings or, with --strict, errors."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from reentry_exams.cli import main
+
+from ..conftest import ROOT
+
+EQUATION = (
+    "```{{equation}} (1)\n{options}:1: gliding/eom[0]\n"
+    "m\\frac{{dV}}{{dt}} = -D - mg\\sin(\\gamma)\n```\n"
+)
+COMPLETE = (
+    "@misc{notes, author={A. Lecturer}, title={Planar motion},\n"
+    "  howpublished={lecture 2 of AE4870B, slide 12}}\n"
+)
+
+
+def _lint(path: Path, *extra: str) -> int:
+    return main(["lint", "--root", str(ROOT), *extra, str(path)])
+
+
+def test_a_complete_citation_has_no_finding(write_doc, capsys) -> None:  # type: ignore[no-untyped-def]
+    path = write_doc(EQUATION.format(options=":cite: notes\n"))
+    path.with_suffix(".bib").write_text(COMPLETE)
+    assert _lint(path, "--strict") == 0
+    captured = capsys.readouterr()
+    assert captured.out == "" and "0 findings in 1 documents" in captured.err
+
+
+def test_an_entry_that_does_not_say_where_the_equation_is_is_named(write_doc, capsys) -> None:  # type: ignore[no-untyped-def]
+    path = write_doc(EQUATION.format(options=":cite: notes\n"))
+    path.with_suffix(".bib").write_text("@misc{notes, title={Planar motion}}\n")
+    assert _lint(path) == 0  # a warning by default
+    line = capsys.readouterr().out.strip()
+    assert line.endswith(
+        ": warning: (1) cites 'notes', whose entry lacks its author (author); where it is "
+        "(url or howpublished); the page or slide (pages, or 'page 15' / 'slide 12' in "
+        "howpublished)"
+    )
+    assert line.startswith(f"{path}:") and line.split(":")[1].isdigit()
+    assert _lint(path, "--strict") == 1
+    assert ": error: (1) cites 'notes'" in capsys.readouterr().out
+
+
+def test_an_equation_taken_from_a_source_without_a_citation_is_named(write_doc, capsys) -> None:  # type: ignore[no-untyped-def]
+    path = write_doc(EQUATION.format(options=":taken-from: the slides of lecture 3\n"))
+    assert _lint(path, "--strict") == 1
+    assert (
+        "(1) is taken from the slides of lecture 3 but cites nothing: add :cite: with its "
+        "entry in the .bib" in capsys.readouterr().out
+    )
+
+
+@pytest.mark.parametrize("bib", [None, "@misc{other, title={x}}\n"])
+def test_a_citation_of_an_undefined_key_is_a_malformed_document(
+    write_doc, capsys, bib: str | None
+) -> None:  # type: ignore[no-untyped-def]
+    path = write_doc(EQUATION.format(options=":cite: notes\n"))
+    if bib is not None:
+        path.with_suffix(".bib").write_text(bib)
+    assert _lint(path) == 2
+    assert "cites 'notes', which test-exam.bib does not define" in capsys.readouterr().err
+
+
+def test_the_real_exam_follows_its_own_citation_rules(capsys) -> None:  # type: ignore[no-untyped-def]
+    assert main(["lint", "--strict", "--root", str(ROOT)]) == 0
+    assert capsys.readouterr().out == ""
