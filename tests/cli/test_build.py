@@ -374,3 +374,19 @@ def test_a_terminated_serve_stops_its_server(write_doc, tmp_path: Path) -> None:
             urllib.request.urlopen(url, timeout=1)
     finally:
         server.kill()
+
+
+def test_a_tex_error_of_the_pdf_names_the_document_line(write_doc, tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    # x__1 passes the math gate and MathML, but TeX stops at it ("Double subscript").
+    if not pdf.tex_available():
+        pytest.skip("no latexmk/pdflatex here")
+    path = write_doc(GOOD + "\nA subscript written twice, $x__1$, in the prose.\n")
+    line = path.read_text().splitlines().index("A subscript written twice, $x__1$, in the prose.")
+    build = tmp_path / "build"
+    arguments = ["build", "--root", str(ROOT), "--build-dir", str(build), "-j", "1"]
+    assert main([*arguments, "--cache-dir", str(CACHE), str(path)]) == 1
+    out = capsys.readouterr().out
+    said = next(o for o in out.splitlines() if "PDF failed" in o)
+    assert said.startswith(f"{path}:{line + 1}: PDF failed: ")
+    assert re.search(r"\(report\.tex:\d+\)$", said)
+    assert "    A subscript written twice, $x__1$, in the prose." in out

@@ -16,6 +16,7 @@ from ..output.console import table
 from ..output.guard import claimed, refuse_links
 from ..output.verification import verification_json
 from ..pipeline import build, load, verify
+from ..render.pdf import PdfResult
 from .unchanged import Run, record
 
 __all__ = ("run_build", "run_verify", "say")
@@ -95,6 +96,18 @@ def run_verify(
     return status
 
 
+def _pdf_failure(document: Path, root: Path, pdf: PdfResult) -> str:
+    """A PDF that failed, said in the document's terms: its file and line, the line's text,
+    and report.tex's line as a second hint."""
+    if pdf.source_line is None:
+        return f"{document.stem}: {pdf.message}"
+    where = document.relative_to(root) if document.is_relative_to(root) else document
+    lines = document.read_text(encoding="utf-8", errors="replace").splitlines()
+    text = lines[pdf.source_line - 1].strip() if pdf.source_line <= len(lines) else ""
+    hint = f" (report.tex:{pdf.tex_line})" if pdf.tex_line else ""
+    return f"{where}:{pdf.source_line}: {pdf.message}{hint}\n    {text}"
+
+
 def run_build(
     args: argparse.Namespace, root: Path, documents: list[Path], run: Run | None = None
 ) -> int:
@@ -126,7 +139,7 @@ def run_build(
             if result.pdf.status == "built":
                 said(f"{report.exam.id}: report.pdf -> {result.folder / 'report.pdf'}")
             else:
-                said(f"{report.exam.id}: {result.pdf.message}")
+                said(_pdf_failure(report.exam.path, root, result.pdf))
                 failed = failed or result.pdf.status == "failed"
         elif args.no_pdf:
             said(f"{report.exam.id}: PDF skipped (--no-pdf)")

@@ -33,6 +33,25 @@ class PdfResult:
     status: str
     """``built``, ``skipped`` (no TeX here) or ``failed``."""
     message: str
+    source_line: int | None = None
+    """For a TeX error: the line of the document whose rendering TeX stopped at (report.tex
+    marks each block's and equation line's origin with a ``% reentry-exams line N``)."""
+    tex_line: int | None = None
+    """For a TeX error: the line of report.tex, a secondary hint."""
+
+
+_TEX_LINE = re.compile(r"^\./report\.tex:(?P<line>\d+): (?P<message>.*)$")
+_ORIGIN = re.compile(r"^% reentry-exams line (\d+)$")
+
+
+def _origin(tex: str, line: int) -> int | None:
+    """The document line whose rendering report.tex line ``line`` belongs to: the last mark
+    at or before it."""
+    for text in reversed(tex.splitlines()[:line]):
+        found = _ORIGIN.match(text)
+        if found:
+            return int(found[1])
+    return None
 
 
 def tex_available() -> bool:
@@ -107,7 +126,13 @@ def _latexmk(work: Path, epoch: int, timeout: float) -> PdfResult:
             for line in log_text.splitlines()
             if line.startswith("./report.tex:") or line.startswith("!")
         )
-        return PdfResult("failed", f"PDF failed: {next(errors, 'see report.log').strip()}")
+        first = next(errors, "see report.log").strip()
+        at = _TEX_LINE.match(first)
+        if at is None:
+            return PdfResult("failed", f"PDF failed: {first}")
+        tex_line = int(at["line"])
+        source = _origin((work / "report.tex").read_text(encoding="utf-8"), tex_line)
+        return PdfResult("failed", f"PDF failed: {at['message']}", source, tex_line)
     undefined = _UNDEFINED.search(log_text)
     if undefined:
         return PdfResult("failed", f"PDF has undefined references: {undefined.group()}")
