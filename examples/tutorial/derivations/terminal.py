@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import sympy as sp
 
-from derivations.symbols import SYMBOLS as S
+from derivations.symbols import C_D, D, V, g, m, rho
+from derivations.symbols import S as S_ref
 from reentry_exams.derive import (
     Assumption,
     Derivation,
@@ -15,8 +16,6 @@ from reentry_exams.derive import (
     Substitute,
     system,
 )
-
-m, g, V, rho, D, C_D, S_ref = (S[n] for n in ["m", "g", "V", "rho", "D", "C_D", "S"])
 
 STEADY = Assumption("steady descent", "the drag balances the weight, $D = m g$")
 DRAG = sp.Rational(1, 2) * rho * V**2 * C_D * S_ref
