@@ -8,6 +8,7 @@ stays as it was.
 from __future__ import annotations
 
 import calendar
+import dataclasses
 import functools
 import time
 from collections.abc import Callable, Sequence
@@ -97,8 +98,8 @@ def verify(
         found = from_record(known) if known is not None else None
         if found is None:
             to_draw.append(figure)
-        else:
-            drawn[figure.exam][figure.name] = found
+        else:  # the same plot and values under another figure's name draw the same
+            drawn[figure.exam][figure.name] = dataclasses.replace(found, name=figure.name)
     if work.cached:
         progress(f"unchanged, verdicts from the cache: {', '.join(work.cached)}")
     doing = []

@@ -10,6 +10,7 @@ from pathlib import Path
 
 from reentry_exams.checks.cache import CheckCache
 from reentry_exams.cli import main
+from reentry_exams.cli.unchanged import Run, record
 
 from ..conftest import EXAM, ROOT
 
@@ -183,3 +184,23 @@ def test_entries_no_key_reaches_are_pruned_after_a_run_over_every_document(
     assert fresh.get("kept") == [(0, [])]
     fresh.prune()
     assert [p.name for p in (tmp_path / "cache").iterdir()] == ["checks-kept.json"]
+
+
+def test_a_record_that_is_not_one_is_a_full_run(write_doc, tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    path, build = write_doc(DOC), tmp_path / "build"
+    assert _verify(path, build) == 0
+    record = json.loads(_record(build).read_text())
+    for outputs in ([], {"/etc/passwd": "x"}, {"../elsewhere": "x"}):
+        _record(build).write_text(json.dumps({**record, "outputs": outputs}))
+        capsys.readouterr()
+        assert _verify(path, build) == 0
+        assert "unchanged since the last run" not in capsys.readouterr().err
+
+
+def test_a_run_whose_inputs_changed_while_it_ran_is_not_recorded(tmp_path: Path) -> None:
+    build = tmp_path / "build"
+    before, after = Run("verify", build, "old bytes"), Run("verify", build, "new bytes")
+    record(before, [], ["a line"], 0, after)
+    assert not before.path.exists()
+    record(before, [], ["a line"], 0, before)
+    assert before.path.exists()

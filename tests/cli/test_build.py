@@ -390,3 +390,20 @@ def test_a_tex_error_of_the_pdf_names_the_document_line(write_doc, tmp_path: Pat
     assert said.startswith(f"{path}:{line + 1}: PDF failed: ")
     assert re.search(r"\(report\.tex:\d+\)$", said)
     assert "    A subscript written twice, $x__1$, in the prose." in out
+
+
+def test_a_renamed_figure_is_drawn_under_its_new_name_from_the_cache(
+    write_doc, tmp_path: Path
+) -> None:  # type: ignore[no-untyped-def]
+    figure = (
+        "```{{figure}} {name}\n:plot: figures.parachute_radius\n"
+        ":with: K=45.16 m^2/s, V_1=8 m/s, V_2=10 m/s, V_3=12 m/s\n```\n"
+    )
+    build, cache = tmp_path / "build", tmp_path / "cache"
+    arguments = ["build", "--root", str(ROOT), "--build-dir", str(build), "--no-pdf", "-j", "1"]
+    path = write_doc(GOOD + figure.format(name="radius"))
+    assert main([*arguments, "--cache-dir", str(cache), str(path)]) == 0
+    write_doc(GOOD + figure.format(name="radius-plot"))  # same plot, same values
+    assert main([*arguments, "--cache-dir", str(cache), str(path)]) == 0
+    page = (build / "test-exam" / "index.html").read_text()
+    assert 'id="figure-radius-plot"' in page and "figures/radius-plot.svg" in page

@@ -48,3 +48,24 @@ def test_a_colour_in_a_document_is_still_refused() -> None:
         to_mathml(r"{\color{red}x}")
     with pytest.raises(MathMLError):
         marked_tex(((r"{\color{red}x}", False),), "written")
+
+
+@pytest.mark.parametrize(
+    ("written", "corrected", "marks"),
+    [
+        ("x^2 = y", "x_2 = y", ("{\\color{Red}x^2}=y", "{\\color{teal}x_2}=y")),  # the script
+        ("V_{e} = 1", "V_{c} = 1", ("{\\color{Red}V_{e}}=1", "{\\color{teal}V_{c}}=1")),
+        # A command and its arguments are not split: left unmarked rather than broken.
+        (r"\frac{a}{b}", r"\dfrac{a}{b}", (r"\frac{a}{b}", r"\dfrac{a}{b}")),
+        (r"\mathrm{d}x", r"\text{d}x", (r"\mathrm{d}x", r"\text{d}x")),
+        (r"\sqrt{x}", r"\sqrt[3]{x}", (r"\sqrt{x}", r"\sqrt[3]{x}")),
+    ],
+)
+def test_a_mark_never_splits_a_command_from_its_arguments(
+    written: str, corrected: str, marks: tuple[str, str]
+) -> None:
+    pieces = marked(written, corrected)
+    shown = tuple(marked_tex(p, m) for p, m in zip(pieces, ("written", "corrected"), strict=True))
+    assert shown == marks
+    for tex in shown:
+        to_mathml(tex, marked=True)

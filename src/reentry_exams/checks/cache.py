@@ -118,12 +118,12 @@ class CheckCache:
             self.folder / f"checks-{key}.json", json.dumps({"format": FORMAT, "parts": parts})
         )
 
-    def prune(self) -> None:
+    def prune(self, kinds: Iterable[str] = ("checks", "figure", "mathml")) -> None:
         """Remove the entries this run neither read nor wrote: no key reaches them any more.
 
         Only for a run over every document the cache serves (a build of one exam keeps the
         others' entries)."""
-        for pattern in ("checks-*.json", "figure-*.json", "mathml-*.json"):
+        for pattern in (f"{kind}-*.json" for kind in kinds):
             for path in self.folder.glob(pattern):
                 if path.name not in self._read:
                     path.unlink(missing_ok=True)

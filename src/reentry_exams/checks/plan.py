@@ -46,9 +46,10 @@ def _steps(derivation: Derivation, limit: float) -> Result:
 
 
 def _operations(block: Block) -> int:
-    """How many SymPy proofs a block's check makes, about: one per ``=``, and one more."""
+    """How many SymPy proofs a block's check may make, about: one more, and two per ``=``
+    (a wrong one is tried again for a misreading and a factor that might be zero)."""
     lines = block.lines if isinstance(block, EquationBlock) else getattr(block, "relations", ())
-    return 1 + sum(len(line.bindings) for line in lines)
+    return 1 + 2 * sum(len(line.bindings) for line in lines)
 
 
 #: Whose checks a task computes: ("steps", derivation name) or ("exam", exam index).

@@ -45,10 +45,11 @@ class _Said:
         self.lines.append(text)
 
 
-def _prune(args: argparse.Namespace, cache: CheckCache | None) -> None:
-    """After a run over every document (none named), drop the entries no key reached."""
+def _prune(args: argparse.Namespace, cache: CheckCache | None, *kinds: str) -> None:
+    """After a run over every document (none named), drop the entries of ``kinds`` no key
+    reached (a verify reads no figure: it keeps them)."""
     if cache is not None and not getattr(args, "documents", None):
-        cache.prune()
+        cache.prune(kinds)
 
 
 def run_verify(
@@ -75,7 +76,7 @@ def run_verify(
     )
     if cache is not None:
         cache.put_mathml(mathml.known())
-    _prune(args, cache)
+    _prune(args, cache, "checks", "mathml")
     failed = False
     with claimed(build_dir, say):
         for exam in exams:
@@ -92,7 +93,7 @@ def run_verify(
     say(f"checked in {time.perf_counter() - started:.1f} s")
     status = 1 if failed else 0
     if not getattr(args, "no_cache", False):  # --no-cache neither reads nor writes records
-        record(run, written, said.lines, status)
+        record(run, written, said.lines, status, Run.of(args, root, documents))
     return status
 
 
@@ -127,7 +128,7 @@ def run_build(
         cache=cache,
         progress=say,
     )
-    _prune(args, cache)
+    _prune(args, cache, "checks", "mathml", "figure")
     failed = False
     written = [build_dir / "index.html", build_dir / "style.css"]
     for result in built:
@@ -147,5 +148,5 @@ def run_build(
     say(f"built in {time.perf_counter() - started:.1f} s")
     status = 1 if failed else 0
     if not getattr(args, "no_cache", False):  # --no-cache neither reads nor writes records
-        record(run, written, said.lines, status)
+        record(run, written, said.lines, status, Run.of(args, root, documents))
     return status

@@ -90,9 +90,13 @@ class Run:
         # serve builds: its runs are builds, recorded as such.
         command = "verify" if getattr(args, "command", "build") == "verify" else "build"
         build_dir = (args.build_dir or root / "build").absolute()
-        folders = {root / "solutions", *(d.absolute().parent for d in documents)}
+        # The project's solutions, and each document named with its .bib (not the whole
+        # folder it stands in: that may be a home folder).
+        named = [d.absolute() for d in documents]
+        named += [b for d in named if (b := d.with_suffix(".bib")).is_file()]
         read = [
-            *(_files(folder, build_dir) for folder in sorted(folders)),
+            _files(root / "solutions", build_dir),
+            sorted(named),
             _files(root / "derivations"),
             _files(root / "templates"),
             _files(_ENGINE),
@@ -120,11 +124,13 @@ def replay(run: Run) -> int | None:
         data = json.loads(run.path.read_text(encoding="utf-8"))
         if data["format"] != FORMAT or data["inputs"] != run.inputs:
             return None
-        outputs: dict[str, str] = data["outputs"]
+        outputs = data["outputs"]
+        if not isinstance(outputs, dict) or not all(_inside(name) for name in outputs):
+            return None
         if any(_hash(run.build_dir / name) != sha for name, sha in outputs.items()):
             return None
-        lines, status = list(data["lines"]), int(data["status"])
-    except (OSError, ValueError, KeyError, TypeError):
+        lines, status = [str(line) for line in data["lines"]], int(data["status"])
+    except (OSError, ValueError, KeyError, TypeError, AttributeError):
         return None
     for line in lines:
         print(line)
@@ -132,10 +138,21 @@ def replay(run: Run) -> int | None:
     return status
 
 
-def record(run: Run, written: Iterable[Path], lines: Sequence[str], status: int) -> None:
-    """Record a run that ended with nothing failed; a failure (perhaps a time limit on a busy
+def _inside(name: object) -> bool:
+    """Whether a recorded output names a file inside the build folder (a record is only
+    ever read, never trusted to point elsewhere)."""
+    if not isinstance(name, str) or not name:
+        return False
+    path = Path(name)
+    return not path.is_absolute() and ".." not in path.parts
+
+
+def record(run: Run, written: Iterable[Path], lines: Sequence[str], status: int, now: Run) -> None:
+    """Record a run that ended with nothing failed, if its inputs are still those it started
+    from (``now``, hashed again at its end: a file saved during the run would otherwise be
+    paired with the result of its old bytes). A failure (perhaps a time limit on a busy
     machine) is never replayed, but run again."""
-    if status != 0:
+    if status != 0 or now.inputs != run.inputs:
         return
     outputs = {
         p.absolute().relative_to(run.build_dir).as_posix(): _hash(p) for p in written if p.is_file()

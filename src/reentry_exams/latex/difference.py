@@ -53,9 +53,8 @@ def _widened(a: list[str], b: list[str], i: int, j: int) -> tuple[int, int]:
     return i, j
 
 
-def changes(written: str, corrected: str) -> tuple[Change, ...]:
-    """The changes that turn ``written`` into ``corrected``, in the order they occur."""
-    a, b = _significant(written), _significant(corrected)
+def _runs(a: list[str], b: list[str]) -> list[tuple[int, int, int, int]]:
+    """The spans ``a[i1:i2]`` -> ``b[j1:j2]`` that differ, each widened to whole symbols."""
     found = []
     matcher = difflib.SequenceMatcher(a=a, b=b, autojunk=False)
     for tag, i1, i2, j1, j2 in matcher.get_opcodes():
@@ -70,8 +69,14 @@ def changes(written: str, corrected: str) -> tuple[Change, ...]:
             and a[i1:i2].count("{") > a[i1:i2].count("}")
         ):
             i2, j2 = i2 + 1, j2 + 1
-        found.append(Change("".join(a[i1:i2]), "".join(b[j1:j2])))
-    return tuple(found)
+        found.append((i1, i2, j1, j2))
+    return found
+
+
+def changes(written: str, corrected: str) -> tuple[Change, ...]:
+    """The changes that turn ``written`` into ``corrected``, in the order they occur."""
+    a, b = _significant(written), _significant(corrected)
+    return tuple(Change("".join(a[i1:i2]), "".join(b[j1:j2])) for i1, i2, j1, j2 in _runs(a, b))
 
 
 Marked = tuple[tuple[str, bool], ...]
@@ -120,15 +125,56 @@ def marked(written: str, corrected: str) -> tuple[Marked, Marked]:
     a = _significant(_SIZED.sub(lambda m: m.group(1).removesuffix("."), written))
     b = _significant(_SIZED.sub(lambda m: m.group(1).removesuffix("."), corrected))
     runs_a, runs_b = [], []
-    matcher = difflib.SequenceMatcher(a=a, b=b, autojunk=False)
-    for tag, i1, i2, j1, j2 in matcher.get_opcodes():
-        if tag == "equal":
-            continue
-        i1, j1 = _widened(a, b, i1, j1)
-        if _balanced(a[i1:i2]) and _balanced(b[j1:j2]):
+    for i1, i2, j1, j2 in _runs(a, b):
+        i2, j2 = _with_script(a, i2), _with_script(b, j2)
+        if _markable(a, i1, i2) and _markable(b, j1, j2):
             runs_a.append((i1, i2))
             runs_b.append((j1, j2))
     return _pieces(a, _merged(runs_a)), _pieces(b, _merged(runs_b))
+
+
+#: Commands whose arguments follow them: a mark around the command alone would take the
+#: command from its arguments (``{\color{Red}\frac}{a}{b}`` does not compile).
+_TAKES_ARGUMENTS = frozenset(
+    [
+        r"\frac", r"\dfrac", r"\tfrac", r"\sqrt", r"\text", r"\textrm", r"\mathrm",
+        r"\mathit", r"\mathbf", r"\mathsf", r"\mathcal", r"\mathbb", r"\boldsymbol",
+        r"\operatorname", r"\vec", r"\hat", r"\bar", r"\dot", r"\ddot", r"\tilde",
+        r"\overline", r"\underline", r"\overset", r"\underset", r"\left", r"\right",
+        r"\big", r"\Big", r"\bigl", r"\bigr", r"\Bigl", r"\Bigr",
+    ]
+)  # fmt: skip
+
+
+def _with_script(tokens: list[str], end: int) -> int:
+    """A span that ends on ``^`` or ``_`` takes the script's argument with it."""
+    while 0 < end < len(tokens) and tokens[end - 1] in ("^", "_"):
+        if tokens[end] != "{":
+            end += 1
+            continue
+        depth = 0
+        for index in range(end, len(tokens)):
+            depth += (tokens[index] == "{") - (tokens[index] == "}")
+            if depth == 0:
+                end = index + 1
+                break
+        else:
+            return end
+    return end
+
+
+def _markable(tokens: list[str], start: int, end: int) -> bool:
+    """Whether a span can be coloured on its own: its braces balanced, no command in it
+    that takes arguments, not an optional argument or just after such a command."""
+    span = tokens[start:end]
+    before = tokens[start - 1] if start > 0 else ""
+    return (
+        _balanced(span)
+        and not any(token in _TAKES_ARGUMENTS for token in span)
+        and before not in _TAKES_ARGUMENTS
+        and span[:1] != ["["]
+        and span[-1:] not in (["^"], ["_"])
+    )
 
 
 def _merged(runs: list[tuple[int, int]]) -> list[tuple[int, int]]:

@@ -51,7 +51,7 @@ UNITS: dict[str, tuple[sp.Expr, Dimension]] = {
 }
 _FACTOR = re.compile(r"^(?P<name>[A-Za-z]+)(?:\^(?P<power>-?\d+))?$")
 _NAMES = "|".join(sorted(UNITS, key=len, reverse=True))
-_POWER = r"(?:\^\{?-?\d\}?)?"
+_POWER = r"(?:\^(?:\{-?\d+\}|-?\d))?"
 #: A unit written after a number in an equation: TeX's spellings, or factors of the vocabulary
 #: joined by ``/`` that no letter follows (``6157m/s``, ``0.262rad``, ``5000 N``).
 _AFTER_NUMBER = re.compile(

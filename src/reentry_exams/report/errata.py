@@ -136,7 +136,8 @@ def errata(checks: Iterable[Check], blocks: Mapping[str, Block]) -> tuple[Erratu
             continue
         key: tuple[str, ...] = (check.id,)
         if check.kind == "equation" and check.status is Status.ERRATUM:
-            key = ("equation", check.block or "", str(check.line), _mistake(check))
+            mistake = _mistake(check)  # only numbers changed: each = is its own mistake
+            key = ("equation", check.block or "", str(check.line), mistake or str(check.pair))
         groups.setdefault(key, []).append(check)
     return tuple(_entry(g, blocks) for g in groups.values()) + tuple(
         Erratum(c, c.ref) for c in steps
