@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 import re
 import subprocess
 import sys
@@ -204,3 +205,16 @@ def test_a_run_whose_inputs_changed_while_it_ran_is_not_recorded(tmp_path: Path)
     assert not before.path.exists()
     record(before, [], ["a line"], 0, before)
     assert before.path.exists()
+
+
+def test_a_recorded_output_that_is_no_longer_a_file_is_a_full_run(
+    write_doc, tmp_path: Path, capsys
+) -> None:  # type: ignore[no-untyped-def]
+    path, build = write_doc(DOC), tmp_path / "build"
+    assert _verify(path, build) == 0
+    target = build / "test-exam" / "verification.json"
+    target.unlink()
+    os.mkfifo(target)  # reading it would block: it is not read
+    capsys.readouterr()
+    assert _verify(path, build) == 0
+    assert "unchanged since the last run" not in capsys.readouterr().err

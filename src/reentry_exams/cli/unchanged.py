@@ -69,6 +69,18 @@ def _digest(parts: Iterable[bytes]) -> str:
     return sha.hexdigest()
 
 
+_LARGEST = 8 * 1024**2
+"""A file larger than this (the reader refuses a document of 2 MB) is known by its size and
+modification time, not read whole."""
+
+
+def _content(path: Path) -> bytes:
+    status = path.stat()
+    if status.st_size > _LARGEST:
+        return f"{status.st_size} {status.st_mtime_ns}".encode()
+    return path.read_bytes()
+
+
 def _hash(path: Path) -> str:
     return hashlib.sha256(path.read_bytes()).hexdigest()
 
@@ -92,7 +104,9 @@ class Run:
         build_dir = (args.build_dir or root / "build").absolute()
         # The project's solutions, and each document named with its .bib (not the whole
         # folder it stands in: that may be a home folder).
-        named = [d.absolute() for d in documents]
+        # Regular files only: a FIFO named as a document would block the read (the reader
+        # refuses it; a run that fails is never recorded).
+        named = [d.absolute() for d in documents if d.is_file()]
         named += [b for d in named if (b := d.with_suffix(".bib")).is_file()]
         read = [
             _files(root / "solutions", build_dir),
@@ -113,7 +127,7 @@ class Run:
         }
         parts = [json.dumps(options, sort_keys=True).encode(), *map(str.encode, _packages())]
         for path in (p for group in read for p in group):
-            parts += [str(path).encode(), path.read_bytes()]
+            parts += [str(path).encode(), _content(path)]
         return cls(command, build_dir, _digest(parts))
 
 
@@ -127,8 +141,10 @@ def replay(run: Run) -> int | None:
         outputs = data["outputs"]
         if not isinstance(outputs, dict) or not all(_inside(name) for name in outputs):
             return None
-        if any(_hash(run.build_dir / name) != sha for name, sha in outputs.items()):
-            return None
+        for name, sha in outputs.items():
+            path = run.build_dir / name
+            if not path.is_file() or path.stat().st_size > _LARGEST or _hash(path) != sha:
+                return None
         lines, status = [str(line) for line in data["lines"]], int(data["status"])
     except (OSError, ValueError, KeyError, TypeError, AttributeError):
         return None
