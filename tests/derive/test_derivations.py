@@ -12,7 +12,16 @@ from functools import cache
 import pytest
 import sympy as sp
 
-from reentry_exams.derive import Derivation, Divide, Given, Multiply, Step, system
+from reentry_exams.derive import (
+    Derivation,
+    Divide,
+    Given,
+    Multiply,
+    Solve,
+    Step,
+    Substitute,
+    system,
+)
 from reentry_exams.derive import differential as d
 from reentry_exams.derive.equivalence import equivalent
 from reentry_exams.derive.operations import Equations
@@ -98,3 +107,25 @@ def test_a_given_step_that_states_an_identity_is_refused() -> None:
     )
     outcome = chain.check_step(0, 20)
     assert not outcome.holds and outcome.identity and outcome.line == 1
+
+
+def test_a_step_whose_operation_determines_it_may_leave_its_result_to_the_engine() -> None:
+    m, g, V, D = sp.symbols("m g V D", positive=True)
+    fall = Derivation(
+        "fall",
+        "a fall",
+        (),
+        (
+            Step("balance", Given("a steady descent"), system((D, m * g))),
+            Step("drag", Substitute({D: V**2}, "a drag law")),
+            Step("speed", Solve(V)),
+        ),
+    )
+    assert [s.computed for s in fall.steps] == [False, True, True]
+    assert fall.step("speed").result == system((V, sp.sqrt(g * m)))
+    assert all(fall.check_step(index, 20).holds for index in range(3))
+
+
+def test_a_given_step_must_state_its_equations() -> None:
+    with pytest.raises(ValueError, match="a given step states its equations"):
+        Derivation("empty", "empty", (), (Step("start", Given("nothing")),))

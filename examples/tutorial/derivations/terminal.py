@@ -31,7 +31,7 @@ fall = Derivation(
             Substitute({D: DRAG}, r"the drag law, $D = \frac{1}{2} \rho V^2 C_d S$"),
             system((DRAG, m * g)),
         ),
-        Step("speed", Solve(V), system((V, sp.sqrt(2 * m * g / (rho * C_D * S_ref))))),
+        Step("speed", Solve(V)),  # the result is computed: Solve(V) determines it
     ),
 )
 

@@ -7,7 +7,7 @@ that says more than its operation gives is a broken step.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import sympy as sp
 
@@ -19,14 +19,21 @@ __all__ = ("Derivation", "Step", "StepOutcome", "system")
 
 @dataclass(frozen=True)
 class Step:
-    """One step: its operation, the result as written, and where it comes from."""
+    """One step: its operation, the result as written, and where it comes from.
+
+    A step whose operation determines its result may leave it out (``Step("speed",
+    Solve(V))``): the derivation computes it from the step before, and a document's line
+    bound to it is checked against what was computed. A given step states its equations.
+    """
 
     name: str
     operation: Operation
-    result: Equations
+    result: Equations = ()
     source: str | None = None
     """The name of the step whose result this one works on; the previous step if None."""
     note: str = ""
+    computed: bool = field(default=False, init=False)
+    """Whether the derivation computed the result (the step did not write it)."""
 
     def __post_init__(self) -> None:
         if not isinstance(self.result, tuple):
@@ -57,6 +64,18 @@ class Derivation:
     positive: tuple[sp.Expr, ...] = ()
     """Expressions positive on the physical domain (``1 - x`` below circular velocity), which
     lets ``log(a/b)`` split; one of :attr:`assumptions` must say why."""
+
+    def __post_init__(self) -> None:
+        for index, step in enumerate(self.steps):
+            if step.result:
+                continue
+            if isinstance(step.operation, Given) or index == 0:
+                raise ValueError(
+                    f"derivation {self.name!r}, step {step.name!r}: a given step states its "
+                    "equations (only an operation's result can be computed)"
+                )
+            object.__setattr__(step, "result", step.operation.apply(self.input_of(index)))
+            object.__setattr__(step, "computed", True)
 
     def step(self, name: str) -> Step:
         for step in self.steps:

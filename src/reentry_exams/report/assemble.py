@@ -36,7 +36,8 @@ def _derivation_view(
                 name=step.name,
                 operation=step.operation.describe(notation),
                 assumption=assumption.statement if assumption else None,
-                note=step.note or "",
+                note=step.note
+                or ("the result computed from the step before" if step.computed else ""),
                 equations=tuple(notation(eq) for eq in step.result),
                 check=steps.get(f"{derivation.name}/{step.name}"),
             )
