@@ -12,6 +12,7 @@ from typing import Any
 
 __all__ = (
     "CheckTimeout",
+    "DerivationError",
     "DocumentError",
     "MathMLError",
     "NewExamError",
@@ -86,6 +87,11 @@ class MathMLError(ValueError, ReentryExamsError):
 
 class OutputError(OSError, ReentryExamsError):
     """The build folder cannot be written safely: a link where a folder of its own should be."""
+
+
+class DerivationError(ValueError, ReentryExamsError):
+    """A derivation module says something the engine can check is wrong when it loads: a
+    step that works on a step that is not there, a formula from a step that is not there."""
 
 
 class NewExamError(ValueError, ReentryExamsError):

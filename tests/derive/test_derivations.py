@@ -7,6 +7,9 @@ the stated result and a mutated one are then compared with what it gave.
 from __future__ import annotations
 
 import dataclasses
+import shutil
+import subprocess
+import sys
 from functools import cache
 
 import pytest
@@ -129,3 +132,39 @@ def test_a_step_whose_operation_determines_it_may_leave_its_result_to_the_engine
 def test_a_given_step_must_state_its_equations() -> None:
     with pytest.raises(ValueError, match="a given step states its equations"):
         Derivation("empty", "empty", (), (Step("start", Given("nothing")),))
+
+
+def test_a_step_that_works_on_a_step_that_is_not_there_fails_when_the_module_loads() -> None:
+    m, g = sp.symbols("m g", positive=True)
+    with pytest.raises(ValueError, match=r"source='balanse' names no earlier step"):
+        Derivation(
+            "fall",
+            "a fall",
+            (),
+            (
+                Step("balance", Given("a steady descent"), system((m, g))),
+                Step("twice", Multiply(2), system((2 * m, 2 * g)), source="balanse"),
+            ),
+        )
+
+
+def test_a_formula_whose_source_names_no_step_is_refused_at_load(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    project = tmp_path / "course"
+    shutil.copytree(ROOT / "derivations", project / "derivations")
+    extra = project / "derivations" / "typo.py"
+    extra.write_text(
+        "import sympy as sp\nfrom reentry_exams.derive import Formula\n"
+        "FORMULAS = {'x': Formula('x', sp.Symbol('x'), sp.Integer(1), '1', 'skipping/velocty')}\n"
+    )
+    # In a process of its own (this one has imported the project's derivations), as an
+    # author runs it: one line naming the formula, exit 2, no traceback.
+    command = [sys.executable, "-m", "reentry_exams", "verify", "--root", str(project)]
+    done = subprocess.run(
+        [*command, str(ROOT / "solutions" / "ae4870b-2013-04-18.md")],
+        capture_output=True,
+        text=True,
+    )
+    assert done.returncode == 2 and "Traceback" not in done.stderr
+    assert done.stderr.strip() == (
+        "reentry-exams: formula typo.x: its source 'skipping/velocty' names no derivation step"
+    )

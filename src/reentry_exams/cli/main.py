@@ -8,7 +8,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from ..defaults import DEFAULT_LIMIT, default_jobs
-from ..errors import DocumentError, NewExamError, OutputError
+from ..errors import DerivationError, DocumentError, NewExamError, OutputError
 from . import unchanged
 
 __all__ = ("main",)
@@ -125,7 +125,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     try:
         return _run(args, root, documents)
-    except (DocumentError, OutputError, FileNotFoundError) as error:
+    except (DocumentError, DerivationError, OutputError, FileNotFoundError) as error:
         print(f"reentry-exams: {error}", file=sys.stderr)
         return 2
 

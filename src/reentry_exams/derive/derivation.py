@@ -11,6 +11,7 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
+from ..errors import DerivationError
 from .equivalence import identical, residual, vanishes
 from .operations import Assumption, Equations, Given, Operation, equation
 
@@ -66,11 +67,17 @@ class Derivation:
     lets ``log(a/b)`` split; one of :attr:`assumptions` must say why."""
 
     def __post_init__(self) -> None:
+        names = [step.name for step in self.steps]
         for index, step in enumerate(self.steps):
+            if step.source is not None and step.source not in names[:index]:
+                raise DerivationError(
+                    f"derivation {self.name!r}, step {step.name!r}: source={step.source!r} "
+                    f"names no earlier step (earlier: {', '.join(names[:index]) or 'none'})"
+                )
             if step.result:
                 continue
             if isinstance(step.operation, Given) or index == 0:
-                raise ValueError(
+                raise DerivationError(
                     f"derivation {self.name!r}, step {step.name!r}: a given step states its "
                     "equations (only an operation's result can be computed)"
                 )

@@ -17,6 +17,7 @@ from types import ModuleType
 
 import sympy as sp
 
+from ..errors import DerivationError
 from .derivation import Derivation
 from .library import Claim, Formula
 from .plots import PlotFunction
@@ -64,6 +65,15 @@ def _modules(root: Path) -> list[ModuleType]:
     return [importlib.import_module(f"derivations.{name}") for name in names]
 
 
+def _check_source(registry: Registry, name: str, source: str) -> None:
+    """A formula says which step it comes from; that step must exist (a typo in a free-text
+    source would otherwise show only as a wrong name in verification.json)."""
+    derivation, _, step = source.partition("/")
+    known = registry.derivations.get(derivation)
+    if known is None or step not in {s.name for s in known.steps}:
+        raise DerivationError(f"formula {name}: its source {source!r} names no derivation step")
+
+
 def load_registry(root: Path) -> Registry:
     """Import every module of ``root/derivations`` and index what they define."""
     registry = Registry({}, {}, {}, {}, {}, {}, {}, {})
@@ -82,4 +92,6 @@ def load_registry(root: Path) -> Registry:
             registry.plots[f"{short}.{name}"] = plot
         for name in [*getattr(module, "CLAIMS", {}), *getattr(module, "PLOTS", {})]:
             registry.owners[f"{short}.{name}"] = own
+    for name, formula in registry.formulas.items():  # after every module: any may be named
+        _check_source(registry, name, formula.source)
     return registry
