@@ -15,7 +15,6 @@ entry is ignored and computed again, and entries not read by a run are pruned
 
 from __future__ import annotations
 
-import hashlib
 import json
 from collections.abc import Iterable, Mapping
 from importlib import metadata
@@ -23,6 +22,7 @@ from pathlib import Path
 from typing import Any
 
 from ..atomic import write_file
+from ..digest import digest
 from ..document.exam import Exam
 from ..document.model import Block, NumberBlock
 from .verdict import Check, Status
@@ -46,11 +46,8 @@ def _version(name: str) -> str:
 
 
 def _digest(parts: Iterable[bytes]) -> str:
-    sha = hashlib.sha256()
-    for part in parts:
-        sha.update(len(part).to_bytes(8, "little"))
-        sha.update(part)
-    return sha.hexdigest()[:32]
+    """A key: 32 hex digits of the package's digest."""
+    return digest(parts, 32)
 
 
 def _files(folder: Path) -> list[bytes]:

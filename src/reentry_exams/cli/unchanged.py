@@ -24,6 +24,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..atomic import write_file
+from ..digest import digest
 
 __all__ = ("Run", "record", "replay")
 
@@ -59,14 +60,6 @@ def _packages() -> list[str]:
         except OSError:
             continue
     return sorted(names)
-
-
-def _digest(parts: Iterable[bytes]) -> str:
-    sha = hashlib.sha256()
-    for part in parts:
-        sha.update(len(part).to_bytes(8, "little"))
-        sha.update(part)
-    return sha.hexdigest()
 
 
 _LARGEST = 8 * 1024**2
@@ -128,7 +121,7 @@ class Run:
         parts = [json.dumps(options, sort_keys=True).encode(), *map(str.encode, _packages())]
         for path in (p for group in read for p in group):
             parts += [str(path).encode(), _content(path)]
-        return cls(command, build_dir, _digest(parts))
+        return cls(command, build_dir, digest(parts))
 
 
 def replay(run: Run) -> int | None:
