@@ -128,6 +128,12 @@ def _stationary(expr: sp.Expr) -> tuple[frozenset[sp.Symbol], sp.Expr] | None:
     return frozenset((f.base if f.is_Pow else f) for f in bare), sp.Mul(*rest)
 
 
+def _factors(expr: sp.Expr) -> tuple[sp.Expr, ...]:
+    """The factors of ``expr``'s numerator and of its denominator, once it is factored."""
+    numerator, denominator = sp.fraction(sp.factor(expr))
+    return (*sp.Mul.make_args(numerator), *sp.Mul.make_args(denominator))
+
+
 def _declared(base: sp.Expr, positive: Positive) -> bool:
     """Whether ``base`` or its negative is one of the expressions the derivation declares
     positive (``-gamma_E`` for an entry below the horizon, ``1 - x``): it is never zero."""
@@ -142,8 +148,7 @@ def _never_zero(factor: sp.Expr, positive: Positive = ()) -> bool:
         return True
     if not positive:
         return False
-    numerator, denominator = sp.fraction(sp.factor(factor))
-    for part in (*sp.Mul.make_args(numerator), *sp.Mul.make_args(denominator)):
+    for part in _factors(factor):
         base = part.base if part.is_Pow and part.exp.is_Integer else part
         if not ((base.is_zero is False and base.is_finite) or _declared(base, positive)):
             return False
@@ -234,9 +239,8 @@ def doubtful_factor(
         first, second = residual(a), residual(b)
         if vanishes(first, limit, positive) or vanishes(second, limit, positive):
             return None
-        numerator, denominator = sp.fraction(sp.factor(_cheap(first / second, positive)))
         doubtful = []
-        for factor in (*sp.Mul.make_args(numerator), *sp.Mul.make_args(denominator)):
+        for factor in _factors(_cheap(first / second, positive)):
             base = factor.base if factor.is_Pow and factor.exp.is_number else factor
             if base.is_number or _never_zero(base, positive):
                 continue
