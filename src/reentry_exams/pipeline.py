@@ -23,7 +23,6 @@ from .derive.registry import Registry, load_registry
 from .document import read_document
 from .document.exam import Exam
 from .errors import DocumentError
-from .latex import mathml
 from .output.folder import write_build
 from .output.guard import SCRATCH, claimed, refuse_links
 from .output.verification import verification_json
@@ -157,8 +156,6 @@ def build(
 ) -> list[Built]:
     """Check and render every document into ``build_dir/<exam>/``, and the index of all."""
     refuse_links(build_dir)
-    if cache is not None:
-        mathml.remember(cache.get_mathml())
     registry, exams = load(root, documents)
     verified = verify(
         exams, registry, root, limit=limit, jobs=jobs, cache=cache, draw=True, progress=progress
@@ -185,6 +182,4 @@ def build(
             built.append(Built(report, folder, compiled[0] if compiled else None))
         write_file(build_dir / "index.html", render_index([r for r, _ in rendered], templates))
         write_file(build_dir / "style.css", stylesheet)
-    if cache is not None:
-        cache.put_mathml(mathml.known())
     return built

@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import sys
 import time
+from collections.abc import Iterator
 from pathlib import Path
 
 from ..atomic import write_file
@@ -45,6 +47,17 @@ class _Said:
         self.lines.append(text)
 
 
+@contextlib.contextmanager
+def _conversions(cache: CheckCache | None) -> Iterator[None]:
+    """The TeX-to-MathML conversions earlier runs of this engine made, and after a run that
+    ends, this run's, kept in the cache beside the verdicts."""
+    if cache is not None:
+        mathml.remember(cache.get_mathml())
+    yield
+    if cache is not None:
+        cache.put_mathml(mathml.known())
+
+
 def _prune(args: argparse.Namespace, cache: CheckCache | None, *kinds: str) -> None:
     """After a run over every document (none named), drop the entries of ``kinds`` no key
     reached (a verify reads no figure: it keeps them)."""
@@ -61,21 +74,18 @@ def run_verify(
     build_dir = args.build_dir or root / "build"
     refuse_links(build_dir)
     cache = _cache(args, root)
-    if cache is not None:
-        mathml.remember(cache.get_mathml())
-    registry, exams = load(root, documents)
-    started = time.perf_counter()
-    verified = verify(
-        exams,
-        registry,
-        root,
-        limit=args.time_limit,
-        jobs=args.jobs,
-        cache=cache,
-        progress=say,
-    )
-    if cache is not None:
-        cache.put_mathml(mathml.known())
+    with _conversions(cache):
+        registry, exams = load(root, documents)
+        started = time.perf_counter()
+        verified = verify(
+            exams,
+            registry,
+            root,
+            limit=args.time_limit,
+            jobs=args.jobs,
+            cache=cache,
+            progress=say,
+        )
     _prune(args, cache, "checks", "mathml")
     failed = False
     with claimed(build_dir, say):
@@ -118,16 +128,17 @@ def run_build(
     started = time.perf_counter()
     build_dir = args.build_dir or root / "build"
     cache = _cache(args, root)
-    built = build(
-        root,
-        build_dir,
-        documents,
-        limit=args.time_limit,
-        jobs=args.jobs,
-        pdf=not args.no_pdf,
-        cache=cache,
-        progress=say,
-    )
+    with _conversions(cache):
+        built = build(
+            root,
+            build_dir,
+            documents,
+            limit=args.time_limit,
+            jobs=args.jobs,
+            pdf=not args.no_pdf,
+            cache=cache,
+            progress=say,
+        )
     _prune(args, cache, "checks", "mathml", "figure")
     failed = False
     written = [build_dir / "index.html", build_dir / "style.css"]
