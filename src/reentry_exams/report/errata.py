@@ -10,7 +10,7 @@ quotes, a repeated number) is not a mistake of its own.
 from __future__ import annotations
 
 import re
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 
 from ..checks.verdict import Check, Status
@@ -47,14 +47,18 @@ def _ordinal(number: int) -> str:
     return _ORDINALS[number - 1] if number <= len(_ORDINALS) else f"{number}th"
 
 
-def place(check: Check, lines: int = 1) -> str:
+def place(check: Check, lines: int = 1, pairs: Sequence[int] = ()) -> str:
     """Where on its block an equation's check is: ``line 2``, ``second =``, ``line 2,
-    first =``; nothing for the only equation of a one-line block."""
+    first and third =`` (for the same mistake at ``pairs``, the check's own by default);
+    nothing for the only equation of a one-line block."""
     parts = []
     if lines > 1 and check.line is not None:
         parts.append(f"line {check.line}")
-    if check.latex is not None and check.pair is not None and len(split_chain(check.latex)) > 2:
-        parts.append(f"{_ordinal(check.pair)} =")
+    at = list(pairs) or ([check.pair] if check.pair is not None else [])
+    if check.latex is not None and at and len(split_chain(check.latex)) > 2:
+        ordinals = [_ordinal(pair) for pair in at]
+        listed = ", ".join(ordinals[:-1]) + " and " if len(ordinals) > 1 else ""
+        parts.append(f"{listed}{ordinals[-1]} =")
     return ", ".join(parts)
 
 
@@ -105,12 +109,7 @@ def _entry(checks: list[Check], blocks: Mapping[str, Block]) -> Erratum:
     block = blocks.get(lead.block or "")
     lines = len(block.lines) if isinstance(block, EquationBlock) else 1
     if lead.kind in ("equation", "relation") and lead.latex is not None:
-        pairs = [c.pair for c in checks if c.pair is not None]
-        at = place(lead, lines)
-        if len(pairs) > 1 and at.endswith(" ="):
-            ordinals = [_ordinal(p) for p in pairs]
-            head = at.rsplit(", ", 1)[0] + ", " if ", " in at else ""
-            at = head + ", ".join(ordinals[:-1]) + f" and {ordinals[-1]} ="
+        at = place(lead, lines, [c.pair for c in checks if c.pair is not None])
         where = f"{lead.ref}, {at}" if at else lead.ref
         if lead.corrected and lead.pair is not None:
             written, corrected = marked(pair_text(lead.latex, lead.pair - 1), lead.corrected)
