@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import atexit
+import contextlib
 import re
 import shutil
 import socket
@@ -13,11 +14,13 @@ import tempfile
 import threading
 import time
 import urllib.request
+from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
 
 from reentry_exams.cli import main
+from reentry_exams.cli.serve import Preview
 from reentry_exams.render import pdf
 from reentry_exams.render.escape import latex_escape
 from reentry_exams.render.prose import prose_latex
@@ -137,8 +140,6 @@ def test_without_tex_the_pdf_is_skipped_with_the_way_to_install_it(
 
 
 def test_serve_rebuilds_and_keeps_the_last_good_build(write_doc, tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
-    from reentry_exams.cli.serve import Preview
-
     path = write_doc(GOOD)
     args = argparse.Namespace(
         build_dir=tmp_path / "build", time_limit=20.0, jobs=1, no_pdf=True, quiet=True
@@ -161,30 +162,35 @@ def test_serve_rebuilds_and_keeps_the_last_good_build(write_doc, tmp_path: Path,
         httpd.shutdown()
 
 
-def test_serve_watches_the_documents(write_doc, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
-    from reentry_exams.cli.serve import Preview
+@contextlib.contextmanager
+def _watching(preview: Preview) -> Iterator[threading.Event]:
+    """``preview`` watching on a thread of its own; the event is set at each rebuild."""
+    rebuilt = threading.Event()
+    preview.rebuild = lambda: rebuilt.set()  # type: ignore[method-assign]
+    stop = threading.Event()
+    watcher = threading.Thread(target=preview.watch, args=(stop,), daemon=True)
+    watcher.start()
+    try:
+        yield rebuilt
+    finally:
+        stop.set()
+        watcher.join(5)
 
+
+def test_serve_watches_the_documents(write_doc, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
     path = write_doc(GOOD)
     args = argparse.Namespace(
         build_dir=tmp_path / "build", time_limit=20.0, jobs=1, no_pdf=True, quiet=True
     )
     preview = Preview(args, ROOT, [path])
-    rebuilt = threading.Event()
-    preview.rebuild = lambda: rebuilt.set()  # type: ignore[method-assign]
     preview.root = path.parent  # watch the temporary folder, not the project's
     (path.parent / "solutions").mkdir()
-    stop = threading.Event()
-    watcher = threading.Thread(target=preview.watch, args=(stop,), daemon=True)
-    watcher.start()
-    try:
+    with _watching(preview) as rebuilt:
         for _ in range(50):
             (path.parent / "solutions" / "x.md").write_text("changed")
             if rebuilt.wait(0.2):
                 break
         assert rebuilt.is_set()
-    finally:
-        stop.set()
-        watcher.join(5)
 
 
 @pytest.mark.parametrize("option", ["--help"])
@@ -293,7 +299,6 @@ def test_serve_survives_a_half_edited_derivation(
     write_doc, tmp_path: Path, monkeypatch, capsys
 ) -> None:  # type: ignore[no-untyped-def]
     from reentry_exams.cli import serve
-    from reentry_exams.cli.serve import Preview
 
     def broken(*args: object) -> int:
         raise NameError("name 'gamm' is not defined")
@@ -326,19 +331,12 @@ def test_the_index_lists_the_exams_with_failures_first_each_with_its_counts_and_
 def test_serve_watches_a_document_outside_the_project_but_not_its_build(
     write_doc, tmp_path: Path
 ) -> None:  # type: ignore[no-untyped-def]
-    from reentry_exams.cli.serve import Preview
-
     path = write_doc(GOOD)  # in a temporary folder, not under ROOT/solutions
     build = path.parent / "build"  # a build folder inside the document's folder
     build.mkdir()
     args = argparse.Namespace(build_dir=build, time_limit=20.0, jobs=1, no_pdf=True, quiet=True)
     preview = Preview(args, ROOT, [path])
-    rebuilt = threading.Event()
-    preview.rebuild = lambda: rebuilt.set()  # type: ignore[method-assign]
-    stop = threading.Event()
-    watcher = threading.Thread(target=preview.watch, args=(stop,), daemon=True)
-    watcher.start()
-    try:
+    with _watching(preview) as rebuilt:
         for _ in range(10):  # writes to the build folder are the build's own: no rebuild
             (build / "index.html").write_text("written by a build")
             assert not rebuilt.wait(0.1)
@@ -347,9 +345,6 @@ def test_serve_watches_a_document_outside_the_project_but_not_its_build(
             if rebuilt.wait(0.2):
                 break
         assert rebuilt.is_set()
-    finally:
-        stop.set()
-        watcher.join(5)
 
 
 def test_a_terminated_serve_stops_its_server(write_doc, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
