@@ -8,12 +8,8 @@ from __future__ import annotations
 
 import sympy as sp
 
-from derivations.symbols import SYMBOLS as S
+from derivations.symbols import R_e, R_gas, T, g, g_0, h, rho_0
 from reentry_exams.derive import Assumption, Claim, ClaimResult
-
-g, g_0, h, rho_0, T, R_gas, R_e, H = (
-    S[n] for n in ["g", "g_0", "h", "rho_0", "T", "R_gas", "R_e", "H"]
-)
 
 HYDROSTATIC = Assumption("hydrostatic equilibrium", r"$dp/dh = -\rho g$")
 IDEAL_GAS = Assumption("ideal gas", r"$p = \rho R T$")

@@ -11,7 +11,27 @@ from __future__ import annotations
 import sympy as sp
 
 from derivations import eom
-from derivations.symbols import SYMBOLS as S
+from derivations.symbols import (
+    C_D,
+    V_E,
+    B,
+    D,
+    L,
+    V,
+    V_c,
+    beta,
+    g,
+    gamma,
+    gamma_E,
+    h,
+    m,
+    r,
+    rho,
+    rho_0,
+    rho_E,
+    t,
+)
+from derivations.symbols import S as S_ref
 from reentry_exams.derive import (
     Assumption,
     ChangeVariable,
@@ -28,13 +48,6 @@ from reentry_exams.derive import (
     system,
 )
 from reentry_exams.derive import differential as d
-
-m, g, V, V_c, V_E, gamma, gamma_E, L, D = (
-    S[n] for n in ["m", "g", "V", "V_c", "V_E", "gamma", "gamma_E", "L", "D"]
-)
-h, r, t, rho, rho_E, rho_0, beta, C_D, S_ref, B = (
-    S[n] for n in ["h", "r", "t", "rho", "rho_E", "rho_0", "beta", "C_D", "S", "B"]
-)
 
 NO_LIFT = Assumption("ballistic flight", "no lift: $L = 0$")
 NO_GRAVITY = Assumption(
@@ -61,7 +74,7 @@ ballistic = Derivation(
     assumptions=(NO_LIFT, NO_GRAVITY, STRAIGHT, EXPONENTIAL, EMPTY_TOP),
     steps=(
         eom.start(),
-        Step(
+        no_lift := Step(
             "no-lift",
             Neglect({L: 0}, NO_LIFT),
             system(
@@ -71,8 +84,8 @@ ballistic = Derivation(
                 eom.EQUATIONS[3],
             ),
         ),
-        Step("ballistic", Neglect({g: 0}, NO_GRAVITY), _BALLISTIC),
-        Step(
+        without_gravity := Step("ballistic", Neglect({g: 0}, NO_GRAVITY), _BALLISTIC),
+        straight_line := Step(
             "straight-line",
             Substitute({gamma: gamma_E}, STRAIGHT.statement),
             system(
@@ -87,7 +100,7 @@ ballistic = Derivation(
             Substitute(
                 {D: sp.Rational(1, 2) * rho * V**2 * C_D * S_ref},
                 r"$D = \frac{1}{2} \rho V^2 C_d S$",
-                on=0,
+                on=1,
             ),
             system(
                 (m * d(V) / d(t), -sp.Rational(1, 2) * rho * V**2 * C_D * S_ref),
@@ -100,10 +113,16 @@ ballistic = Derivation(
                 (B * C_D * S_ref * d(V) / d(t), -sp.Rational(1, 2) * rho * V**2 * C_D * S_ref),
             ),
         ),
-        Step("deceleration", Divide(C_D * S_ref), system((B * d(V) / d(t), -rho * V**2 / 2))),
+        deceleration_law := Step(
+            "deceleration", Divide(C_D * S_ref), system((B * d(V) / d(t), -rho * V**2 / 2))
+        ),
         Step(
             "per-altitude",
-            Substitute({d(t): d(h) / (V * sp.sin(gamma_E))}, r"$dh/dt = V \sin\gamma_E$"),
+            Substitute(
+                {d(t): d(h) / (V * sp.sin(gamma_E))},
+                r"$dh/dt = V \sin\gamma_E$",
+                using=straight_line,
+            ),
             system(
                 (B * V * sp.sin(gamma_E) * d(V) / d(h), -rho * V**2 / 2),
             ),
@@ -137,7 +156,7 @@ ballistic = Derivation(
                 (sp.log(V / V_E), rho / (2 * B * beta * sp.sin(gamma_E))),
             ),
         ),
-        Step(
+        velocity_law := Step(
             "velocity-law",
             Solve(V),
             system(
@@ -164,8 +183,8 @@ sigma = sp.Symbol("sigma", positive=True)
 
 
 def _max_deceleration_depends_on_drag_coefficient() -> ClaimResult:
-    deceleration = -_rate(ballistic.step("deceleration").result[0], V, t)
-    velocity = ballistic.step("velocity-law").result[0].rhs
+    deceleration = -_rate(deceleration_law.result[0], V, t)
+    velocity = velocity_law.result[0].rhs
     along = deceleration.subs(V, velocity).subs(B, m / (C_D * S_ref)).subs(sp.sin(gamma_E), -sigma)
     along = sp.simplify(along)
     critical = sp.solve(sp.diff(along, rho), rho)
@@ -187,8 +206,8 @@ def _max_deceleration_depends_on_drag_coefficient() -> ClaimResult:
 
 
 def _flight_path_angle_changes() -> ClaimResult:
-    ballistic_rate = _rate(ballistic.step("ballistic").result[1], gamma, t)
-    lift_only = _rate(ballistic.step("no-lift").result[1], gamma, t)
+    ballistic_rate = _rate(without_gravity.result[1], gamma, t)
+    lift_only = _rate(no_lift.result[1], gamma, t)
     return ClaimResult(
         ballistic_rate != 0,
         f"with $L = 0$ (ballistic) alone $\\frac{{d\\gamma}}{{dt}} = {sp.latex(lift_only)}$; "

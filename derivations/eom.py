@@ -13,13 +13,9 @@ from __future__ import annotations
 
 import sympy as sp
 
-from derivations.symbols import SYMBOLS as S
+from derivations.symbols import D, L, V, V_c, g, gamma, h, m, r, t
 from reentry_exams.derive import Given, Step, system
 from reentry_exams.derive import differential as d
-
-m, g, V, V_c, gamma, L, D, h, r, t = (
-    S[n] for n in ["m", "g", "V", "V_c", "gamma", "L", "D", "h", "r", "t"]
-)
 
 EQUATIONS = system(
     (m * d(V) / d(t), -D - m * g * sp.sin(gamma)),

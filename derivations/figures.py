@@ -15,11 +15,9 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from derivations import gliding, parachute, skip_trajectory
-from derivations.symbols import SYMBOLS as S
+from derivations import gliding, parachute, skip_trajectory, symbols
+from derivations.symbols import LD, V_E, V, V_c
 from reentry_exams.derive import Plot
-
-V, V_E, V_c, LD = (S[n] for n in ["V", "V_E", "V_c", "LD"])
 
 #: Sample points per curve: enough for smooth lines, few enough for small SVGs.
 _SAMPLES = skip_trajectory.SAMPLES
@@ -138,7 +136,7 @@ def parachute_radius(*, K: float, V_1: float, V_2: float, V_3: float) -> Plot:
     """R_p = K/V against the impact speed, with the three speeds of 3f marked."""
     from matplotlib.figure import Figure
 
-    radius = sp.lambdify((S["K"], V), parachute.FORMULAS["radius"].expression, "numpy")
+    radius = sp.lambdify((symbols.K, V), parachute.FORMULAS["radius"].expression, "numpy")
     cases = (V_1, V_2, V_3)
     speeds = np.linspace(0.5 * min(cases), 1.5 * max(cases), _SAMPLES)
     data = {f"radius-at-{speed:g}": float(radius(K, speed)) for speed in cases}
@@ -182,11 +180,11 @@ def gliding_range(*, R_e: float, R: float, k: float, x: float, quoted: float) ->
     """
     from matplotlib.figure import Figure
 
-    ratio = gliding.glide.step("range-ratio-divided").result[0].rhs
-    ratio = ratio.subs(V_E, sp.sqrt(S["x"]) * V_c)  # as lift_to_drag_needed substitutes
-    range_of = sp.lambdify((S["R_e"], LD, S["x"]), S["R_e"] * ratio, "numpy")
+    ratio = gliding.range_ratio_divided.result[0].rhs
+    ratio = ratio.subs(V_E, sp.sqrt(symbols.x) * V_c)  # as lift_to_drag_needed substitutes
+    range_of = sp.lambdify((symbols.R_e, LD, symbols.x), symbols.R_e * ratio, "numpy")
     needed_formula = gliding.FORMULAS["lift_to_drag_needed"].expression
-    needed = float(sp.lambdify((gliding.k, S["x"]), needed_formula)(k, x))
+    needed = float(sp.lambdify((gliding.k, symbols.x), needed_formula)(k, x))
     data = {
         "needed-lift-to-drag": needed,
         "range-at-needed": float(range_of(R_e, needed, x)),

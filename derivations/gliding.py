@@ -9,7 +9,28 @@ from __future__ import annotations
 import sympy as sp
 
 from derivations import eom
-from derivations.symbols import SYMBOLS as S
+from derivations.symbols import (
+    LD,
+    V_E,
+    V_F,
+    D,
+    L,
+    R,
+    R_e,
+    R_f,
+    V,
+    V_c,
+    g,
+    gamma,
+    h,
+    m,
+    r,
+    s,
+    t,
+    x,
+    x_1,
+    x_2,
+)
 from reentry_exams.derive import (
     Assumption,
     ChangeVariable,
@@ -29,13 +50,6 @@ from reentry_exams.derive import (
     system,
 )
 from reentry_exams.derive import differential as d
-
-m, g, V, V_c, V_E, V_F, gamma, L, D, LD = (
-    S[n] for n in ["m", "g", "V", "V_c", "V_E", "V_F", "gamma", "L", "D", "LD"]
-)
-h, r, s, t, x, x_1, x_2, R_f, R, R_e = (
-    S[n] for n in ["h", "r", "s", "t", "x", "x_1", "x_2", "R_f", "R", "R_e"]
-)
 
 SHALLOW = Assumption(
     "shallow glide",
@@ -89,7 +103,7 @@ glide = Derivation(
                 eom.EQUATIONS[3],
             ),
         ),
-        Step(
+        equilibrium_glide := Step(
             "glide",
             Neglect({sp.sin(gamma): 0, sp.cos(gamma): 1, d(gamma): 0}, SHALLOW),
             system(
@@ -99,42 +113,48 @@ glide = Derivation(
                 (d(r) / d(t), d(h) / d(t)),
             ),
         ),
-        Step(
+        ground_speed := Step(
             "ground-speed",
             Given(r"kinematics, $ds/dt = V \cos\gamma \approx V$"),
             system((d(s) / d(t), V)),
         ),
         Step(
             "per-distance",
-            Substitute({d(t): d(s) / V}, "$ds/dt = V$", on=0),
+            Substitute({d(t): d(s) / V}, "$ds/dt = V$", on=1, using=ground_speed),
             system(
                 (m * V * d(V) / d(s), -L / LD),
             ),
-            source="glide",
+            source=equilibrium_glide,
             note="first equation of the glide",
         ),
-        Step("per-distance-divided", Divide(m), system((V * d(V) / d(s), -L / (LD * m)))),
-        Step(
+        per_distance := Step(
+            "per-distance-divided", Divide(m), system((V * d(V) / d(s), -L / (LD * m)))
+        ),
+        equilibrium_lift := Step(
             "equilibrium-lift",
-            Solve(L, on=1),
+            Solve(L, on=2),
             system((L, m * g * (1 - V**2 / V_c**2))),
-            source="glide",
+            source=equilibrium_glide,
         ),
         Step(
             "slope",
-            Substitute({L: m * g * (1 - V**2 / V_c**2)}, "equilibrium glide, eq. (2)"),
+            Substitute(
+                {L: m * g * (1 - V**2 / V_c**2)},
+                "equilibrium glide, eq. (2)",
+                using=equilibrium_lift,
+            ),
             system((V * d(V) / d(s), -g * (1 - V**2 / V_c**2) / LD)),
-            source="per-distance-divided",
+            source=per_distance,
         ),
         Step(
             "slope-divided", Divide(V), system((d(V) / d(s), -g * (1 - V**2 / V_c**2) / (LD * V)))
         ),
-        Step(
+        separated := Step(
             "separated",
             Multiply(V * d(s)),
             system((V * d(V), -g * (1 - V**2 / V_c**2) * d(s) / LD)),
         ),
-        Step(
+        x_variable := Step(
             "x-variable",
             Given("the integration variable of 2b, defined"),
             system((x, V**2 / V_c**2)),
@@ -147,7 +167,7 @@ glide = Derivation(
             system(
                 (V_c**2 / 2 * d(x), -g * (1 - x) * d(s) / LD),
             ),
-            source="separated",
+            source=separated,
         ),
         Step(
             "ds",
@@ -156,35 +176,36 @@ glide = Derivation(
                 (-LD / g * V_c**2 / 2 / (1 - x) * d(x), d(s)),
             ),
         ),
-        Step(
+        range_integral := Step(
             "range-integral",
             Integrate((x, x_1, x_2), (s, 0, R_f)),
             system(
                 (LD / g * V_c**2 / 2 * sp.log((1 - x_2) / (1 - x_1)), R_f),
             ),
         ),
-        Step(
+        x_at_entry := Step(
             "x-at-entry",
             Substitute({x: x_1, V: V_E}, "$x$ at entry, where $V = V_E$"),
             system((x_1, V_E**2 / V_c**2)),
-            source="x-variable",
+            source=x_variable,
         ),
-        Step(
+        x_at_end := Step(
             "x-at-end",
             Substitute({x: x_2, V: V_F}, "$x$ at the end, where $V = V_F$"),
             system((x_2, V_F**2 / V_c**2)),
-            source="x-variable",
+            source=x_variable,
         ),
-        Step(
+        range_velocities := Step(
             "range-velocities",
             Substitute(
                 {x_1: V_E**2 / V_c**2, x_2: V_F**2 / V_c**2},
                 "$x_1 = V_E^2/V_c^2$, $x_2 = V_F^2/V_c^2$",
+                using=(x_at_entry, x_at_end),
             ),
             system(
                 (LD / g * V_c**2 / 2 * sp.log((1 - V_F**2 / V_c**2) / (1 - V_E**2 / V_c**2)), R_f),
             ),
-            source="range-integral",
+            source=range_integral,
         ),
         Step(
             "range-at-rest",
@@ -193,21 +214,21 @@ glide = Derivation(
                 (-LD / g * V_c**2 / 2 * sp.log(1 - V_E**2 / V_c**2), R_f),
             ),
         ),
-        Step(
+        range_ratio := Step(
             "range-ratio",
             Substitute({g: V_c**2 / R_e, R_f: R}, SURFACE_ORBIT.statement),
             system(
                 (-LD * R_e / 2 * sp.log(1 - V_E**2 / V_c**2), R),
             ),
         ),
-        Step(
+        range_ratio_divided := Step(
             "range-ratio-divided",
             Divide(R_e),
             system(
                 (R / R_e, -LD / 2 * sp.log(1 - V_E**2 / V_c**2)),
             ),
         ),
-        Step(
+        lift_to_drag_needed := Step(
             "lift-to-drag-needed",
             Solve(LD),
             system(
@@ -224,27 +245,25 @@ k, v = sp.Symbol("k", real=True), sp.Symbol("v", positive=True)
 R_over_R_e = sp.Symbol("R_over_R_e", positive=True)
 
 FORMULAS = {
-    "range_ratio": Formula("range_ratio", sp.Symbol("R/R_e"), R / R_e, "1", "gliding/range-ratio"),
+    "range_ratio": Formula("range_ratio", sp.Symbol("R/R_e"), R / R_e, "1", range_ratio),
     # Eq. (12) doubles the quoted R/R_e of eq. (11).
     "minus_two_range_ratio": Formula(
         "minus_two_range_ratio",
         sp.Symbol("-2R/R_e"),
         -2 * R_over_R_e,
         "1",
-        "gliding/lift-to-drag-needed",
+        lift_to_drag_needed,
     ),
     "velocity_ratio_squared": Formula(
-        "velocity_ratio_squared", sp.Symbol("V_E^2/V_c^2"), v**2, "1", "gliding/range-velocities"
+        "velocity_ratio_squared", sp.Symbol("V_E^2/V_c^2"), v**2, "1", range_velocities
     ),
     # Eq. (12) substitutes -2R/R_e = k and V_E^2/V_c^2 = x into the solved range formula.
     "lift_to_drag_needed": Formula(
         "lift_to_drag_needed",
         LD,
-        glide.step("lift-to-drag-needed")
-        .result[0]
-        .rhs.subs({R: -k * R_e / 2, V_E: sp.sqrt(x) * V_c}),
+        lift_to_drag_needed.result[0].rhs.subs({R: -k * R_e / 2, V_E: sp.sqrt(x) * V_c}),
         "1",
-        "gliding/lift-to-drag-needed",
+        lift_to_drag_needed,
     ),
 }
 
@@ -261,7 +280,7 @@ NOTATION = {
 
 
 def _range_grows_without_bound() -> ClaimResult:
-    ratio = glide.step("range-ratio-divided").result[0].rhs
+    ratio = range_ratio_divided.result[0].rhs
     limit = sp.limit(ratio, V_E, V_c, "-")
     return ClaimResult(limit is sp.oo, f"$\\lim_{{V_E \\to V_c^-}} R/R_e = {sp.latex(limit)}$")
 

@@ -8,7 +8,8 @@ from __future__ import annotations
 
 import sympy as sp
 
-from derivations.symbols import SYMBOLS as S
+from derivations.symbols import C_D, C_DEV, D_EV, S_EV, C_Dp, D, D_p, K, R_p, S_p, V, g, m, rho
+from derivations.symbols import S as S_ref
 from reentry_exams.derive import (
     Assumption,
     Claim,
@@ -20,11 +21,6 @@ from reentry_exams.derive import (
     Step,
     Substitute,
     system,
-)
-
-m, g, V, rho, D, S_ref, C_D = (S[n] for n in ["m", "g", "V", "rho", "D", "S", "C_D"])
-D_p, D_EV, S_p, C_Dp, S_EV, C_DEV, R_p, K = (
-    S[n] for n in ["D_p", "D_EV", "S_p", "C_Dp", "S_EV", "C_DEV", "R_p", "K"]
 )
 
 STEADY = Assumption("steady vertical descent", "drag balances weight: $D_p + D_{EV} = m g$")
@@ -46,7 +42,7 @@ chute = Derivation(
     title="Parachute radius for a given descent velocity",
     assumptions=(STEADY, CAPSULE_DRAG, CIRCULAR),
     steps=(
-        Step(
+        equilibrium := Step(
             "equilibrium",
             Given("vertical equilibrium of a steady descent"),
             system(
@@ -60,7 +56,7 @@ chute = Derivation(
             system((D, _drag(S_ref, C_D))),
             note="3e: the general formula for drag",
         ),
-        Step(
+        drag_law := Step(
             "drag-law",
             Substitute(
                 {D_p: _drag(S_p, C_Dp), D_EV: _drag(S_EV, C_DEV)},
@@ -69,7 +65,7 @@ chute = Derivation(
             system(
                 (sp.Rational(1, 2) * rho * V**2 * (S_p * C_Dp + S_EV * C_DEV), m * g),
             ),
-            source="equilibrium",
+            source=equilibrium,
             note="eq. (14)",
         ),
         Step(
@@ -86,7 +82,7 @@ chute = Derivation(
             system(
                 (sp.Rational(1, 2) * rho * V**2 * S_p * C_Dp, m * g),
             ),
-            source="drag-law",
+            source=drag_law,
             note="eq. (16)",
         ),
         Step("area", Solve(S_p), system((S_p, 2 * m * g / (rho * V**2 * C_Dp))), note="eq. (17)"),
@@ -97,7 +93,7 @@ chute = Derivation(
                 (sp.pi * R_p**2, 2 * m * g / (rho * V**2 * C_Dp)),
             ),
         ),
-        Step(
+        radius := Step(
             "radius",
             Solve(R_p),
             system(
@@ -105,20 +101,22 @@ chute = Derivation(
             ),
             note="eq. (18), first form",
         ),
-        Step(
+        radius_constant := Step(
             "radius-constant",
             Given("definition of $K$, the velocity-independent factor of eq. (18)"),
             system((K, sp.sqrt(_K_SQUARED))),
         ),
-        Step(
+        radius_over_velocity := Step(
             "radius-over-velocity",
             Substitute(
-                {m: K**2 * rho * C_Dp * sp.pi / (2 * g)}, r"$K^2 = 2 m g/(\rho C_{D_p} \pi)$"
+                {m: K**2 * rho * C_Dp * sp.pi / (2 * g)},
+                r"$K^2 = 2 m g/(\rho C_{D_p} \pi)$",
+                using=radius_constant,
             ),
             system(
                 (R_p, K / V),
             ),
-            source="radius",
+            source=radius,
             note="eq. (18), second form; the document quotes $K = 45.16$ m$^2$/s",
         ),
     ),
@@ -127,8 +125,8 @@ chute = Derivation(
 DERIVATIONS = (chute,)
 
 FORMULAS = {
-    "radius": Formula.from_step("radius", chute, "radius-over-velocity", "m"),
-    "radius_constant": Formula.from_step("radius_constant", chute, "radius-constant", "m^2/s"),
+    "radius": Formula.from_step("radius", radius_over_velocity, "m"),
+    "radius_constant": Formula.from_step("radius_constant", radius_constant, "m^2/s"),
 }
 
 CLAIMS: dict[str, Claim] = {}

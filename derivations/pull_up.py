@@ -10,7 +10,8 @@ from __future__ import annotations
 import sympy as sp
 
 from derivations import skipping
-from derivations.symbols import SYMBOLS as S
+from derivations.symbols import C_L, V_E, H, W, beta, g, gamma, gamma_E, h, h_p, rho, rho_0, rho_p
+from derivations.symbols import S as S_ref
 from reentry_exams.derive import (
     Claim,
     ClaimResult,
@@ -23,11 +24,6 @@ from reentry_exams.derive import (
     system,
 )
 
-V_E, gamma, gamma_E, g, h, rho, rho_0, rho_p, beta, H = (
-    S[n] for n in ["V_E", "gamma", "gamma_E", "g", "h", "rho", "rho_0", "rho_p", "beta", "H"]
-)
-C_L, S_ref, W, h_p = (S[n] for n in ["C_L", "S", "W", "h_p"])
-
 #: beta is 1/H, as in the skip.
 DEFINITIONS = dict(skipping.DEFINITIONS)
 
@@ -39,7 +35,7 @@ pull_up = Derivation(
         Step(
             "angle-law",
             Given("the angle law of the skip, eq. (29)"),
-            skipping.skip.step("angle-law").result,
+            skipping.angle_law.result,
             note="eq. (29)",
         ),
         Step(
@@ -53,12 +49,12 @@ pull_up = Derivation(
             Substitute({rho: rho_p}, r"$\rho_p$ is the density at the lowest point"),
             system((1 - sp.cos(gamma_E), g / (2 * beta) * rho_p / ((W / S_ref) / C_L))),
         ),
-        Step(
+        solved := Step(
             "solved",
             Solve(rho_p),
             system((rho_p, (1 - sp.cos(gamma_E)) * 2 * beta / g * (W / S_ref) / C_L)),
         ),
-        Step(
+        density_law := Step(
             "density",
             Substitute(
                 {sp.cos(gamma_E): 1 - 2 * sp.sin(gamma_E / 2) ** 2},
@@ -68,7 +64,7 @@ pull_up = Derivation(
             note=r"eq. (33): $2 \sin^2(\gamma_E/2) \frac{2\beta}{g} \frac{W/S}{C_L} "
             r"= \sin^2(\gamma_E/2) \frac{4\beta}{g} \frac{W/S}{C_L}$",
         ),
-        Step(
+        exponential_atmosphere := Step(
             "exponential-atmosphere",
             Given(r"isothermal exponential atmosphere, $\beta = 1/H$"),
             system(
@@ -77,9 +73,9 @@ pull_up = Derivation(
             ),
             note="eq. (34)",
         ),
-        Step(
+        scale_height := Step(
             "scale-height",
-            Substitute({beta: 1 / H}, r"$\beta = 1/H$", on=0),
+            Substitute({beta: 1 / H}, r"$\beta = 1/H$", on=1, using=exponential_atmosphere),
             system((rho, rho_0 * sp.exp(-h / H))),
             note="eq. (34), second form",
         ),
@@ -88,7 +84,7 @@ pull_up = Derivation(
             Substitute({rho: rho_p, h: h_p}, "at the lowest point"),
             system((rho_p, rho_0 * sp.exp(-h_p / H))),
         ),
-        Step(
+        altitude_law := Step(
             "altitude",
             Solve(h_p),
             system((h_p, -H * sp.log(rho_p / rho_0))),
@@ -100,13 +96,13 @@ pull_up = Derivation(
 DERIVATIONS = (pull_up,)
 
 FORMULAS = {
-    "density": Formula.from_step("density", pull_up, "density", "kg/m^3"),
-    "altitude": Formula.from_step("altitude", pull_up, "altitude", "m"),
+    "density": Formula.from_step("density", density_law, "kg/m^3"),
+    "altitude": Formula.from_step("altitude", altitude_law, "m"),
 }
 
 
 def _density_free_of_entry_velocity() -> ClaimResult:
-    density = pull_up.step("density").result[0].rhs
+    density = density_law.result[0].rhs
     derivative = sp.simplify(sp.diff(density, V_E))
     free = V_E not in density.free_symbols
     return ClaimResult(

@@ -17,12 +17,9 @@ import numpy as np
 import sympy as sp
 
 from derivations import pull_up, skipping
-from derivations.symbols import SYMBOLS as S
+from derivations.symbols import LD, V_E, H, V, W, gamma, gamma_E, h, rho, rho_0, rho_p, t
 from reentry_exams.derive import Substitute
 from reentry_exams.derive import differential as d
-
-V, V_E, gamma, gamma_E, LD = (S[n] for n in ["V", "V_E", "gamma", "gamma_E", "LD"])
-rho, rho_0, rho_p, H, h, W, t = (S[n] for n in ["rho", "rho_0", "rho_p", "H", "h", "W", "t"])
 
 #: Sample points per curve: enough for smooth lines, few enough for small SVGs.
 SAMPLES = 300
@@ -36,18 +33,17 @@ def skip_laws() -> dict[str, Callable[..., Any]]:
 
     Built on first use, not on import: ``verify`` imports every derivation module.
     """
-    skip = skipping.skip
     # Path curvature d(gamma)/ds = L/(m V^2), from m V d(gamma)/dt = L with ds = V dt.
-    turn = skip.step("skip").result[1]
+    turn = skipping.weightless.result[1]
     curvature = sp.solve(turn, d(gamma))[0] / (V * d(t))
-    for name in ("lift-law", "weight"):
-        substitution = skip.step(name).operation
+    for step in (skipping.lift_law, skipping.weight):
+        substitution = step.operation
         if not isinstance(substitution, Substitute):
-            raise TypeError(f"skipping/{name} is no longer a substitution")
+            raise TypeError(f"{step.ref} is no longer a substitution")
         curvature = curvature.subs(substitution.mapping)
     # rho(gamma) from the angle law, with W/S C_L eliminated by the pull-up density.
-    angle_law = sp.solve(skip.step("angle-law").result[0], rho)[0]
-    weight = sp.solve(pull_up.pull_up.step("solved").result[0], W)[0]
+    angle_law = sp.solve(skipping.angle_law.result[0], rho)[0]
+    weight = sp.solve(pull_up.solved.result[0], W)[0]
     density = sp.simplify(angle_law.subs(W, weight))
     # W/S and C_L cancel: d(gamma)/ds = beta (cos(gamma) - cos(gamma_E)), beta = 1/H.
     curvature = sp.simplify(curvature.subs(rho, angle_law)).subs(skipping.DEFINITIONS)
@@ -55,7 +51,7 @@ def skip_laws() -> dict[str, Callable[..., Any]]:
     angle = sp.acos(sp.solve(sp.Eq(rho, density.subs(sp.cos(gamma), cosine)), cosine)[0])
     altitude = pull_up.FORMULAS["altitude"].expression
     velocity = skipping.FORMULAS["velocity"].expression
-    scale = pull_up.pull_up.step("scale-height").result[0].rhs
+    scale = pull_up.scale_height.result[0].rhs
     return {
         "velocity": sp.lambdify((V_E, gamma, gamma_E, LD), velocity, "numpy"),
         "density": sp.lambdify((rho_p, gamma, gamma_E), density, "numpy"),

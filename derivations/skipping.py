@@ -12,7 +12,34 @@ from __future__ import annotations
 import sympy as sp
 
 from derivations import eom
-from derivations.symbols import SYMBOLS as S
+from derivations.symbols import (
+    C_L,
+    LD,
+    V_E,
+    V_E2,
+    V_F1,
+    D,
+    H,
+    L,
+    V,
+    V_h,
+    W,
+    beta,
+    g,
+    gamma,
+    gamma_E,
+    gamma_E2,
+    gamma_F1,
+    h,
+    m,
+    p,
+    p_E,
+    r,
+    rho,
+    rho_E,
+    t,
+)
+from derivations.symbols import S as S_ref
 from reentry_exams.derive import (
     Assumption,
     Claim,
@@ -34,15 +61,6 @@ from reentry_exams.derive import (
     system,
 )
 from reentry_exams.derive import differential as d
-
-m, g, V, V_c, V_E, V_h, gamma, gamma_E, L, D, LD = (
-    S[n] for n in ["m", "g", "V", "V_c", "V_E", "V_h", "gamma", "gamma_E", "L", "D", "LD"]
-)
-h, r, t, p, p_E, rho, rho_E, rho_0, rho_p, beta, H = (
-    S[n] for n in ["h", "r", "t", "p", "p_E", "rho", "rho_E", "rho_0", "rho_p", "beta", "H"]
-)
-C_L, S_ref, W, V_F1, gamma_F1 = (S[n] for n in ["C_L", "S", "W", "V_F1", "gamma_F1"])
-V_E2, gamma_E2 = S["V_E2"], S["gamma_E2"]
 
 NO_WEIGHT = Assumption(
     "weight negligible",
@@ -81,10 +99,10 @@ skip = Derivation(
     assumptions=(NO_WEIGHT, CONSTANT_LD, CONSTANT_CL, ISOTHERMAL, EMPTY_TOP, AT_EXIT),
     steps=(
         eom.start(),
-        Step("skip", Neglect({g: 0}, NO_WEIGHT), _SKIP, note="eq. (20)"),
+        weightless := Step("skip", Neglect({g: 0}, NO_WEIGHT), _SKIP, note="eq. (20)"),
         Step(
             "ratio",
-            DivideEquations(0, 1),
+            DivideEquations(1, 2),
             system((d(V) / d(t) / (V * d(gamma) / d(t)), -D / L)),
             note="eq. (21)",
         ),
@@ -102,40 +120,44 @@ skip = Derivation(
             note="eq. (24), second line",
         ),
         Step("velocity", Solve(V), system((V, V_E * sp.exp(-(gamma - gamma_E) / LD)))),
-        Step(
+        velocity_law := Step(
             "velocity-law",
             Divide(V_E),
             system((V / V_E, sp.exp(-(gamma - gamma_E) / LD))),
             note="eq. (24), third line",
         ),
-        Step(
+        lowest_point := Step(
             "lowest-point-condition",
             Given("at the lowest point of a skip the altitude is stationary"),
             system((d(h) / d(t), 0)),
         ),
         Step(
             "level-flight",
-            Substitute({d(h): 0}, "$dh/dt = 0$ at the lowest point", on=2),
+            Substitute({d(h): 0}, "$dh/dt = 0$ at the lowest point", on=3, using=lowest_point),
             system((0, V * sp.sin(gamma))),
-            source="skip",
+            source=weightless,
         ),
         Step("level", Solve(gamma), system((gamma, 0)), note=r"4b, 4c: $\gamma = 0$ there"),
-        Step("hydrostatic", Given("hydrostatic equilibrium"), system((d(p) / d(h), -rho * g))),
+        hydrostatic := Step(
+            "hydrostatic", Given("hydrostatic equilibrium"), system((d(p) / d(h), -rho * g))
+        ),
         Step(
             "pressure-rate",
-            Multiply(d(p) / (m * V * d(gamma)), on=1),
+            Multiply(d(p) / (m * V * d(gamma)), on=2),
             system((d(p) / d(t), L / (m * V) * d(p) / d(gamma))),
-            source="skip",
+            source=weightless,
             note="eq. (26), first line, from the second equation of (20)",
         ),
         Step(
             "per-altitude",
-            Substitute({d(t): d(h) / (V * sp.sin(gamma))}, r"$dh/dt = V \sin\gamma$"),
+            Substitute(
+                {d(t): d(h) / (V * sp.sin(gamma))}, r"$dh/dt = V \sin\gamma$", using=weightless
+            ),
             system((V * sp.sin(gamma) * d(p) / d(h), L / (m * V) * d(p) / d(gamma))),
         ),
         Step(
             "per-pressure",
-            Substitute({d(h): -d(p) / (rho * g)}, r"$dp/dh = -\rho g$"),
+            Substitute({d(h): -d(p) / (rho * g)}, r"$dp/dh = -\rho g$", using=hydrostatic),
             system((-rho * g * V * sp.sin(gamma), L / (m * V) * d(p) / d(gamma))),
         ),
         Step(
@@ -150,25 +172,25 @@ skip = Derivation(
             system((sp.sin(gamma) * d(gamma), -L / (rho * g * m) / V**2 * d(p))),
             note="eq. (27), first line",
         ),
-        Step(
+        lift_law := Step(
             "lift-law",
             Substitute({L: _LIFT_LAW}, r"$L = \frac{1}{2} \rho C_L V^2 S$"),
             system((sp.sin(gamma) * d(gamma), -_LIFT_LAW / (rho * g * m) / V**2 * d(p))),
             note="eq. (27), second line",
         ),
-        Step(
+        weight := Step(
             "weight",
             Substitute({m: W / g}, "$W = m g$"),
             system((sp.sin(gamma) * d(gamma), -C_L * S_ref / (2 * W) * d(p))),
             note=r"eq. (27), third line; the document keeps a factor $\rho$ that cancels",
         ),
-        Step(
+        angle_integral := Step(
             "angle-integral",
             Integrate((gamma, gamma_E, gamma), (p, p_E, p)),
             system((sp.cos(gamma) - sp.cos(gamma_E), C_L * S_ref / (2 * W) * (p - p_E))),
             note="eq. (28)",
         ),
-        Step(
+        ideal_gas := Step(
             "ideal-gas",
             Given(
                 r"ideal gas at constant temperature: $p = \rho R T = \rho g/\beta$, "
@@ -178,19 +200,23 @@ skip = Derivation(
         ),
         Step(
             "pressure-difference",
-            SubtractEquations(0, 1),
+            SubtractEquations(1, 2),
             system((p - p_E, g / beta * (rho - rho_E))),
             note="4a, the text before (29)",
         ),
         Step(
             "density",
-            Substitute({p: g * rho / beta, p_E: g * rho_E / beta}, ISOTHERMAL.statement),
+            Substitute(
+                {p: g * rho / beta, p_E: g * rho_E / beta},
+                ISOTHERMAL.statement,
+                using=ideal_gas,
+            ),
             system(
                 (sp.cos(gamma) - sp.cos(gamma_E), C_L * S_ref / (2 * W) * g / beta * (rho - rho_E))
             ),
-            source="angle-integral",
+            source=angle_integral,
         ),
-        Step(
+        angle_law := Step(
             "angle-law",
             Neglect({rho_E: 0}, EMPTY_TOP),
             system((sp.cos(gamma) - sp.cos(gamma_E), g / (2 * beta) * rho / ((W / S_ref) / C_L))),
@@ -207,7 +233,7 @@ skip = Derivation(
             Root(gamma, -gamma_E, "the root other than the entry angle itself"),
             system((gamma, -gamma_E)),
         ),
-        Step(
+        horizontal_velocity := Step(
             "horizontal-velocity",
             Given(r"kinematics: the horizontal velocity is $V \cos\gamma$"),
             system((V_h, V * sp.cos(gamma))),
@@ -222,26 +248,24 @@ skip = Derivation(
             "horizontal-at-exit",
             Substitute({V: V_F1, gamma: gamma_F1}, "at the exit of skip 1"),
             system((V_h, V_F1 * sp.cos(gamma_F1))),
-            source="horizontal-velocity",
+            source=horizontal_velocity,
         ),
     ),
 )
 
 DERIVATIONS = (skip,)
 
-_HORIZONTAL = skip.step("horizontal-velocity").result[0].rhs
+_HORIZONTAL = horizontal_velocity.result[0].rhs
 
 FORMULAS = {
-    "velocity": Formula.from_step("velocity", skip, "velocity-law", "m/s", solve_for=V),
-    "horizontal_velocity": Formula.from_step(
-        "horizontal_velocity", skip, "horizontal-velocity", "m/s"
-    ),
+    "velocity": Formula.from_step("velocity", velocity_law, "m/s", solve_for=V),
+    "horizontal_velocity": Formula.from_step("horizontal_velocity", horizontal_velocity, "m/s"),
     "cosine": Formula(
         "cosine",
         sp.Symbol("cos(gamma)"),
         sp.simplify(_HORIZONTAL / V),
         "1",
-        "skipping/horizontal-velocity",
+        horizontal_velocity,
     ),
     # The document multiplies by the rounded cosine it quotes (4737 * 0.966), so the
     # check takes that cosine, with its interval, as the argument.
@@ -250,7 +274,7 @@ FORMULAS = {
         V_h,
         _HORIZONTAL.subs(sp.cos(gamma), sp.Symbol("cos_gamma", positive=True)),
         "m/s",
-        "skipping/horizontal-velocity",
+        horizontal_velocity,
     ),
 }
 
@@ -263,7 +287,7 @@ NOTATION = {
 
 
 def _exit_angle_is_minus_entry_angle() -> ClaimResult:
-    law = skip.step("angle-law").result[0]
+    law = angle_law.result[0]
     outside = law.lhs.subs(rho, 0) - law.rhs.subs(rho, 0)
     # cos a - cos b = -2 sin((a+b)/2) sin((a-b)/2): solve gives the angles, not acos(cos).
     product = -2 * sp.sin((gamma + gamma_E) / 2) * sp.sin((gamma - gamma_E) / 2)

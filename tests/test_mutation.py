@@ -15,12 +15,12 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 import mutation  # noqa: E402
 
 BODY = """```{equation} (1)
-:1: gliding/eom[0]
+:1: gliding/eom[1]
 m\\frac{dV}{dt} = -D - mg\\sin(\\gamma)
 ```
 
 The lowest point of the skip: $V = 6157m/s${=@v-low},
-where $\\frac{dh}{dt} = V\\sin\\gamma${=gliding/eom[2]}.
+where $\\frac{dh}{dt} = V\\sin\\gamma${=gliding/eom[3]}.
 
 ```{number} 6157m/s
 :id: v-low

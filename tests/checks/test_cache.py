@@ -15,7 +15,7 @@ from reentry_exams.cli.unchanged import Run, record
 
 from ..conftest import EXAM, ROOT
 
-DOC = "```{equation} (1)\n:1: gliding/eom[0]\nm\\frac{dV}{dt} = -D - mg\\sin(\\gamma)\n```\n"
+DOC = "```{equation} (1)\n:1: gliding/eom[1]\nm\\frac{dV}{dt} = -D - mg\\sin(\\gamma)\n```\n"
 
 
 def _verify(path: Path, build: Path, *extra: str) -> int:

@@ -19,7 +19,7 @@ V = 9^{9^{9^9}}
 ```
 
 ```{equation} (2)
-:1: gliding/eom[0]
+:1: gliding/eom[1]
 m\\frac{dV}{dt} = -D - mg\\sin(\\gamma)
 ```
 """

@@ -11,7 +11,7 @@ from ..conftest import ROOT
 
 #: A document with checks of every kind, so that every kind of task runs on the pool.
 BODY = (
-    "```{equation} (1)\n:1: gliding/eom[0]\nm\\frac{dV}{dt} = -D - mg\\sin(\\gamma)\n```\n\n"
+    "```{equation} (1)\n:1: gliding/eom[1]\nm\\frac{dV}{dt} = -D - mg\\sin(\\gamma)\n```\n\n"
     "The skip's lowest point: $V = 6157m/s${=@v-low}.\n\n"
     "```{number} 6157m/s\n:id: v-low\n:formula: skipping.velocity\n"
     ":with: V_E=V_E, gamma=0 rad, gamma_E=gamma_E_rad, LD=LD\n```\n\n"

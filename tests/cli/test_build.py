@@ -29,7 +29,7 @@ from ..conftest import ROOT
 
 GOOD = (
     "## a. {#1a}\n\nThe velocity law *of the skip*:\n\n"
-    "```{equation} (1)\n:1: gliding/eom[0]\n"
+    "```{equation} (1)\n:1: gliding/eom[1]\n"
     "m\\frac{dV}{dt} = -D - mg\\sin(\\gamma)\n```\n"
 )
 
@@ -205,8 +205,8 @@ def test_a_correction_that_is_not_clean_tex_is_refused(write_doc, tmp_path: Path
     from ..conftest import HEADER
 
     wrong = GOOD.replace("-D - mg", "-D + mg").replace(
-        ":1: gliding/eom[0]\n",
-        ":1: gliding/eom[0]\n"
+        ":1: gliding/eom[1]\n",
+        ":1: gliding/eom[1]\n"
         ":correct-1-1: \\input{secret} m\\frac{dV}{dt} = -D - mg\\sin(\\gamma)\n"
         ":erratum-1-1: the sign\n",
     )

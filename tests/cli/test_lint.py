@@ -11,7 +11,7 @@ from reentry_exams.cli import main
 from ..conftest import ROOT
 
 EQUATION = (
-    "```{{equation}} (1)\n{options}:1: gliding/eom[0]\n"
+    "```{{equation}} (1)\n{options}:1: gliding/eom[1]\n"
     "m\\frac{{dV}}{{dt}} = -D - mg\\sin(\\gamma)\n```\n"
 )
 COMPLETE = (

@@ -15,20 +15,27 @@ from functools import cache
 import pytest
 import sympy as sp
 
+from reentry_exams.checks.steps import check_derivation
+from reentry_exams.checks.verdict import Status
 from reentry_exams.derive import (
     Derivation,
     Divide,
+    DivideEquations,
     Given,
     Multiply,
     Solve,
     Step,
     Substitute,
+    positive,
     system,
+    vocabulary,
 )
 from reentry_exams.derive import differential as d
 from reentry_exams.derive.equivalence import equivalent
 from reentry_exams.derive.operations import Equations
 from reentry_exams.derive.registry import load_registry
+from reentry_exams.errors import DerivationError
+from reentry_exams.latex.text import plain
 
 from ..conftest import ROOT
 
@@ -71,8 +78,10 @@ def test_check_step_reports_the_line_that_differs() -> None:
     index = next(i for i, s in enumerate(derivation.steps) if s.name == "glide")
     step = derivation.steps[index]
     broken = (step.result[0], sp.Eq(step.result[1].lhs, step.result[1].rhs + 1, evaluate=False))
-    steps = list(derivation.steps)
-    steps[index] = dataclasses.replace(step, result=(*broken, *step.result[2:]))
+    steps = [
+        *derivation.steps[:index],
+        dataclasses.replace(step, result=(*broken, *step.result[2:])),
+    ]
     outcome = dataclasses.replace(derivation, steps=tuple(steps)).check_step(index, 20)
     assert not outcome.holds and outcome.line == 2
 
@@ -134,37 +143,122 @@ def test_a_given_step_must_state_its_equations() -> None:
         Derivation("empty", "empty", (), (Step("start", Given("nothing")),))
 
 
-def test_a_step_that_works_on_a_step_that_is_not_there_fails_when_the_module_loads() -> None:
+def test_a_step_works_on_an_earlier_step_of_its_own_derivation_only() -> None:
     m, g = sp.symbols("m g", positive=True)
-    with pytest.raises(ValueError, match=r"source='balanse' names no earlier step"):
+    elsewhere = Derivation("other", "other", (), (Step("start", Given("x"), system((m, g))),))
+    with pytest.raises(DerivationError, match=r"source='start' is no earlier step of it"):
         Derivation(
             "fall",
             "a fall",
             (),
             (
                 Step("balance", Given("a steady descent"), system((m, g))),
-                Step("twice", Multiply(2), system((2 * m, 2 * g)), source="balanse"),
+                Step("twice", Multiply(2), system((2 * m, 2 * g)), source=elsewhere.steps[0]),
             ),
         )
+    with pytest.raises(DerivationError, match=r"source= takes the step object, not 'balance'"):
+        Step("twice", Multiply(2), system((2 * m, 2 * g)), source="balance")  # type: ignore[arg-type]
 
 
-def test_a_formula_whose_source_names_no_step_is_refused_at_load(tmp_path) -> None:  # type: ignore[no-untyped-def]
+def test_lines_are_numbered_from_1_in_python_as_in_the_document() -> None:
+    with pytest.raises(DerivationError, match=r"Solve\(on=0\): lines are numbered from 1"):
+        Solve(sp.Symbol("V"), on=0)
+    with pytest.raises(DerivationError, match=r"numerator=0"):
+        DivideEquations(0, 1)
+
+
+def _load(tmp_path, module: str) -> subprocess.CompletedProcess[str]:  # type: ignore[no-untyped-def]
+    """``verify`` of the real exam in a copy of the project with ``module`` added to its
+    derivations, in a process of its own, as an author runs it."""
     project = tmp_path / "course"
     shutil.copytree(ROOT / "derivations", project / "derivations")
-    extra = project / "derivations" / "typo.py"
-    extra.write_text(
-        "import sympy as sp\nfrom reentry_exams.derive import Formula\n"
-        "FORMULAS = {'x': Formula('x', sp.Symbol('x'), sp.Integer(1), '1', 'skipping/velocty')}\n"
-    )
-    # In a process of its own (this one has imported the project's derivations), as an
-    # author runs it: one line naming the formula, exit 2, no traceback.
+    (project / "derivations" / "added.py").write_text(module)
     command = [sys.executable, "-m", "reentry_exams", "verify", "--root", str(project)]
-    done = subprocess.run(
+    return subprocess.run(
         [*command, str(ROOT / "solutions" / "ae4870b-2013-04-18.md")],
         capture_output=True,
         text=True,
     )
+
+
+def test_a_typo_in_a_step_reference_is_named_with_its_file_and_line(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    done = _load(
+        tmp_path,
+        "import sympy as sp\n"
+        "from reentry_exams.derive import Derivation, Given, Multiply, Step, system\n"
+        "m, g = sp.symbols('m g', positive=True)\n"
+        "balance = Step('balance', Given('a steady descent'), system((m, g)))\n"
+        "twice = Step('twice', Multiply(2), system((2 * m, 2 * g)), source=balanse)\n",
+    )
+    assert done.returncode == 2 and "Traceback" not in done.stderr
+    added = tmp_path / "course" / "derivations" / "added.py"
+    assert done.stderr.strip() == (
+        f"reentry-exams: {added}:5: NameError: name 'balanse' is not defined"
+    )
+
+
+def test_a_formula_from_free_text_or_an_unlisted_derivation_is_refused_at_load(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    done = _load(
+        tmp_path,
+        "import sympy as sp\nfrom reentry_exams.derive import Formula\n"
+        "FORMULAS = {'x': Formula('x', sp.Symbol('x'), sp.Integer(1), '1', 'skipping/velocty')}\n",
+    )
     assert done.returncode == 2 and "Traceback" not in done.stderr
     assert done.stderr.strip() == (
-        "reentry-exams: formula typo.x: its source 'skipping/velocty' names no derivation step"
+        "reentry-exams: formula x: its step is the step object a derivation lists, "
+        "not 'skipping/velocty'"
     )
+    done = _load(
+        tmp_path / "unlisted",
+        "import sympy as sp\n"
+        "from reentry_exams.derive import Derivation, Formula, Given, Step, system\n"
+        "m, g = sp.symbols('m g', positive=True)\n"
+        "start = Step('start', Given('a steady descent'), system((m, g)))\n"
+        "fall = Derivation('fall', 'a fall', (), (start,))\n"
+        "FORMULAS = {'x': Formula.from_step('x', start, 'kg')}\n",
+    )
+    assert done.returncode == 2 and "Traceback" not in done.stderr
+    assert done.stderr.strip() == (
+        "reentry-exams: formula added.x: its step 'start' belongs to no derivation listed "
+        "in a module's DERIVATIONS"
+    )
+
+
+def _resting_on(law: sp.Eq, mapping: dict[sp.Expr, sp.Expr], result: sp.Eq) -> Derivation:
+    """A derivation whose second step substitutes ``mapping`` into its first, ``using`` a
+    given ``law``."""
+    m, g, D = sp.symbols("m g D", positive=True)
+    given = Step("law", Given("a law"), system(law))
+    start = Step("balance", Given("a steady descent"), system((D, m * g)))
+    step = Step("drag", Substitute(mapping, using=given), system(result), source=start)
+    return Derivation("rest", "rest", (), (given, start, step))
+
+
+def test_a_substitution_rests_on_the_step_it_names() -> None:
+    m, g, D, V = sp.symbols("m g D V", positive=True)
+    holds = _resting_on(sp.Eq(D, V**2), {D: V**2}, sp.Eq(V**2, m * g))
+    assert holds.check_step(2, 20).holds
+    # The replacement is not what the law says: the line computes, but it does not follow.
+    unbacked = _resting_on(sp.Eq(D, V**2), {D: 2 * V**2}, sp.Eq(2 * V**2, m * g))
+    outcome = unbacked.check_step(2, 20)
+    assert not outcome.holds and outcome.unbacked == (D, 2 * V**2, "rest/law")
+    failed = list(check_derivation(unbacked))[2]
+    assert failed.status is Status.FAILED and "does not follow from that step" in plain(
+        failed.detail
+    )
+    # The law it names says nothing (a given identity): the substitution does not hold.
+    empty = _resting_on(sp.Eq(D, D, evaluate=False), {D: V**2}, sp.Eq(V**2, m * g))
+    assert empty.check_step(2, 20).failing_use == "rest/law"
+    failed = list(check_derivation(empty))[2]
+    assert "rests on step rest/law, which does not hold" in plain(failed.detail)
+
+
+def test_a_substitution_needs_a_reason_or_a_step() -> None:
+    with pytest.raises(DerivationError, match="because= .* or using="):
+        Substitute({sp.Symbol("D"): 1})
+
+
+def test_a_symbol_bound_to_another_name_is_refused() -> None:
+    assert vocabulary({"m": positive("m"), "two": 2}) == {"m": positive("m")}
+    with pytest.raises(DerivationError, match="symbol 'm' is bound to the name 'n'"):
+        vocabulary({"n": positive("m")})

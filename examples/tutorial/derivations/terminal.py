@@ -31,9 +31,9 @@ fall = Derivation(
             Substitute({D: DRAG}, r"the drag law, $D = \frac{1}{2} \rho V^2 C_d S$"),
             system((DRAG, m * g)),
         ),
-        Step("speed", Solve(V)),  # the result is computed: Solve(V) determines it
+        speed := Step("speed", Solve(V)),  # the result is computed: Solve(V) determines it
     ),
 )
 
 DERIVATIONS = (fall,)
-FORMULAS = {"speed": Formula.from_step("speed", fall, "speed", "m/s")}
+FORMULAS = {"speed": Formula.from_step("speed", speed, "m/s")}

@@ -67,6 +67,17 @@ def step_holds(operation: Operation) -> Text:
     return sentence(operation.describe())
 
 
+def step_use_fails(used: str) -> Text:
+    return sentence(f"the substitution rests on step {used}, which does not hold")
+
+
+def step_unbacked(old: sp.Expr, new: sp.Expr, used: str) -> Text:
+    return sentence(
+        "the replacement ", Math(f"{sp.latex(old)} \\to {sp.latex(new)}"),
+        f" makes no line of step {used} an identity: it does not follow from that step",
+    )  # fmt: skip
+
+
 def step_count(produced: Equations, stated: Equations) -> Text:
     return sentence(f"the operation gives {len(produced)} equations, the step states {len(stated)}")
 

@@ -82,7 +82,7 @@ def _bound_step(checker: Checker, binding: str) -> tuple[Derivation, sp.Eq]:
     if match is None:
         raise KeyError(binding)
     derivation = checker.registry.derivations[match["derivation"]]
-    return derivation, derivation.step(match["step"]).result[int(match["line"] or 0)]
+    return derivation, derivation.step(match["step"]).result[int(match["line"] or 1) - 1]
 
 
 def expected_symbols(checker: Checker, binding: str) -> frozenset[sp.Symbol]:

@@ -24,6 +24,10 @@ def _detail(derivation: Derivation, index: int, limit: float) -> tuple[bool, Tex
     outcome = within(limit, partial(derivation.check_step, index, limit))
     if outcome.identity and outcome.line is not None:
         return False, wording.given_identity(outcome.line, step.result[outcome.line - 1])
+    if outcome.failing_use is not None:
+        return False, wording.step_use_fails(outcome.failing_use)
+    if outcome.unbacked is not None:
+        return False, wording.step_unbacked(*outcome.unbacked)
     if outcome.holds and isinstance(step.operation, Given):
         return True, wording.step_given(step.operation.source)
     if outcome.holds:

@@ -55,7 +55,7 @@ LD | 1 | exact | exam data
 Along the flight path, drag and the weight's component slow the vehicle down:
 
 ```{equation} (1)
-:1: gliding/eom[0]
+:1: gliding/eom[1]
 :cite: lecture-notes
 m\\frac{dV}{dt} = -D - mg\\sin(\\gamma)
 ```

@@ -14,6 +14,7 @@ from ..latex.symbols import differential
 from .calculus import ChangeVariable, Differentiate, Integrate, Limit, Separate
 from .derivation import Derivation, Step, system
 from .library import Claim, ClaimResult, Formula
+from .names import positive, real, vocabulary
 from .operations import (
     Assumption,
     Divide,
@@ -54,5 +55,8 @@ __all__ = (
     "Substitute",
     "SubtractEquations",
     "differential",
+    "positive",
+    "real",
     "system",
+    "vocabulary",
 )

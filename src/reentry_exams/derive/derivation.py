@@ -13,32 +13,48 @@ import sympy as sp
 
 from ..errors import DerivationError
 from .equivalence import identical, residual, vanishes
-from .operations import Assumption, Equations, Given, Operation, equation
+from .operations import Assumption, Equations, Given, Operation, Substitute, equation
 
 __all__ = ("Derivation", "Step", "StepOutcome", "system")
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Step:
     """One step: its operation, the result as written, and where it comes from.
 
     A step whose operation determines its result may leave it out (``Step("speed",
     Solve(V))``): the derivation computes it from the step before, and a document's line
     bound to it is checked against what was computed. A given step states its equations.
+    Steps are compared by identity: another module refers to a step by the object, so a
+    typo is a ``NameError`` or ``AttributeError`` when the module loads.
     """
 
     name: str
     operation: Operation
     result: Equations = ()
-    source: str | None = None
-    """The name of the step whose result this one works on; the previous step if None."""
+    source: Step | None = None
+    """The earlier step of the same derivation whose result this one works on; the
+    previous step if None."""
     note: str = ""
     computed: bool = field(default=False, init=False)
     """Whether the derivation computed the result (the step did not write it)."""
+    owner: Derivation | None = field(default=None, init=False, repr=False)
+    """The derivation the step belongs to, set when that derivation is made."""
 
     def __post_init__(self) -> None:
         if not isinstance(self.result, tuple):
             object.__setattr__(self, "result", (self.result,))
+        if self.source is not None and not isinstance(self.source, Step):
+            raise DerivationError(
+                f"step {self.name!r}: source= takes the step object, not {self.source!r}"
+            )
+
+    @property
+    def ref(self) -> str:
+        """``derivation/step``, as a document's binding names it."""
+        if self.owner is None:
+            raise DerivationError(f"step {self.name!r} belongs to no derivation")
+        return f"{self.owner.name}/{self.name}"
 
 
 @dataclass(frozen=True)
@@ -52,6 +68,10 @@ class StepOutcome:
     """The first (1-based) line whose result differs from the step's, if any."""
     identity: bool = False
     """Whether that line states an identity (which a given step may not: it says nothing)."""
+    failing_use: str | None = None
+    """The step a substitution uses (``derivation/step``) when that step does not hold."""
+    unbacked: tuple[sp.Expr, sp.Expr, str] | None = None
+    """A replacement of a substitution that no line of the step it uses (named last) gives."""
 
 
 @dataclass(frozen=True)
@@ -69,10 +89,19 @@ class Derivation:
     def __post_init__(self) -> None:
         names = [step.name for step in self.steps]
         for index, step in enumerate(self.steps):
-            if step.source is not None and step.source not in names[:index]:
+            if step.name in names[:index]:
+                raise DerivationError(f"derivation {self.name!r} has two steps {step.name!r}")
+            if step.owner is not None and step.owner.name != self.name:
                 raise DerivationError(
-                    f"derivation {self.name!r}, step {step.name!r}: source={step.source!r} "
-                    f"names no earlier step (earlier: {', '.join(names[:index]) or 'none'})"
+                    f"derivation {self.name!r}, step {step.name!r}: the step already belongs "
+                    f"to derivation {step.owner.name!r}"
+                )
+            if step.owner is None:  # a copy under the same name (a test's) keeps the first
+                object.__setattr__(step, "owner", self)
+            if step.source is not None and not any(s is step.source for s in self.steps[:index]):
+                raise DerivationError(
+                    f"derivation {self.name!r}, step {step.name!r}: source={step.source.name!r} "
+                    f"is no earlier step of it (earlier: {', '.join(names[:index]) or 'none'})"
                 )
             if step.result:
                 continue
@@ -94,7 +123,7 @@ class Derivation:
         """The equations step ``index`` works on."""
         step = self.steps[index]
         if step.source is not None:
-            return self.step(step.source).result
+            return step.source.result
         return self.steps[index - 1].result
 
     def check_step(self, index: int, limit: float) -> StepOutcome:
@@ -106,6 +135,10 @@ class Derivation:
                 if vanishes(residual(stated), limit, self.positive):
                     return StepOutcome(False, (), number, identity=True)
             return StepOutcome(True)
+        if isinstance(step.operation, Substitute) and step.operation.uses:
+            problem = self._use_problem(step.operation, limit)
+            if problem is not None:
+                return problem
         produced = step.operation.apply(self.input_of(index))
         if len(produced) != len(step.result):
             return StepOutcome(False, produced)
@@ -113,6 +146,26 @@ class Derivation:
             if not identical(got, stated, limit, self.positive):
                 return StepOutcome(False, produced, number)
         return StepOutcome(True, produced)
+
+    def _use_problem(self, substitute: Substitute, limit: float) -> StepOutcome | None:
+        """Why ``substitute`` may not rest on the steps it uses: one fails, or a replacement
+        makes none of their lines an identity; None if it may."""
+        positive = list(self.positive)
+        for used in substitute.uses:
+            owner = used.owner
+            if owner is None:
+                raise DerivationError(f"step {used.name!r} belongs to no derivation")
+            if not owner.check_step(owner.steps.index(used), limit).holds:
+                return StepOutcome(False, failing_use=used.ref)
+            positive.extend(owner.positive)
+        lines = [line for used in substitute.uses for line in used.result]
+        for old, new in substitute.mapping.items():
+            if not any(
+                vanishes(residual(line).subs(old, new), limit, (*positive,)) for line in lines
+            ):
+                named = ", ".join(used.ref for used in substitute.uses)
+                return StepOutcome(False, unbacked=(old, new, named))
+        return None
 
 
 def system(*equations: sp.Eq | tuple[sp.Expr, sp.Expr]) -> Equations:

@@ -11,8 +11,9 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
-from .derivation import Derivation
-from .operations import Assumption
+from ..errors import DerivationError
+from .derivation import Step
+from .operations import Assumption, line_of
 
 __all__ = ("Claim", "ClaimResult", "Formula")
 
@@ -22,15 +23,27 @@ class Formula:
     """An expression the derivations produced, evaluated to check quoted numbers.
 
     ``result`` is what it computes; ``arguments`` the symbols it takes, each
-    bound by a document to an input, a quoted number or a literal value.
+    bound by a document to an input, a quoted number or a literal value. ``step`` is the
+    derivation step it comes from: an object, never a free-text name.
     """
 
     name: str
     result: sp.Symbol
     expression: sp.Expr
     unit: str
-    source: str
-    """The derivation step this expression comes from, e.g. ``skipping/velocity-law``."""
+    step: Step
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.step, Step):
+            raise DerivationError(
+                f"formula {self.name}: its step is the step object a derivation lists, "
+                f"not {self.step!r}"
+            )
+
+    @property
+    def source(self) -> str:
+        """The step it comes from as ``derivation/step``, e.g. ``skipping/velocity-law``."""
+        return self.step.ref
 
     @property
     def arguments(self) -> tuple[sp.Symbol, ...]:
@@ -45,17 +58,16 @@ class Formula:
     def from_step(
         cls,
         name: str,
-        derivation: Derivation,
-        step: str,
+        step: Step,
         unit: str,
-        line: int = 0,
+        line: int = 1,
         solve_for: sp.Symbol | None = None,
     ) -> Formula:
-        """The formula a step states: its line ``line``, solved for ``solve_for``."""
-        equation = derivation.step(step).result[line]
+        """The formula a step states: its line ``line`` (from 1), solved for ``solve_for``."""
+        equation = line_of(step.result, line)
         target = solve_for if solve_for is not None else equation.lhs
         solved = _solved(equation, target) if solve_for is not None else equation.rhs
-        return cls(name, target, solved, unit, f"{derivation.name}/{step}")
+        return cls(name, target, solved, unit, step)
 
 
 def _solved(equation: sp.Eq, target: sp.Symbol) -> sp.Expr:

@@ -9,10 +9,15 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import sympy as sp
 
+from ..errors import DerivationError
 from ..latex.text import Math, Text, authored, text
+
+if TYPE_CHECKING:
+    from .derivation import Step
 
 __all__ = (
     "Assumption",
@@ -59,14 +64,34 @@ def _pairs(mapping: dict[sp.Expr, sp.Expr], arrow: str, latex: Printer) -> Math:
     return Math(", ".join(f"{latex(k)} {arrow} {latex(v)}" for k, v in mapping.items()))
 
 
+_NUMBERED = ("on", "numerator", "denominator", "first", "second", "pick")
+"""The fields that number lines (or solutions): from 1, as the document numbers them."""
+
+
+def line_of(equations: Equations, number: int) -> sp.Eq:
+    """Line ``number`` (from 1) of ``equations``."""
+    if not 1 <= number <= len(equations):
+        raise ValueError(f"there is no line {number}: the step has {len(equations)}")
+    return equations[number - 1]
+
+
 class Operation:
-    """One operation of the closed set. ``on`` picks one line of the previous result."""
+    """One operation of the closed set. ``on`` picks one line (from 1) of the previous result."""
 
     name = "operation"
     on: int | None = None
 
+    def __post_init__(self) -> None:
+        for numbered in _NUMBERED:
+            value = getattr(self, numbered, None)
+            if value is not None and (not isinstance(value, int) or value < 1):
+                raise DerivationError(
+                    f"{type(self).__name__}({numbered}={value!r}): lines are numbered from 1, "
+                    "as in the document"
+                )
+
     def apply(self, previous: Equations) -> Equations:
-        lines = previous if self.on is None else (previous[self.on],)
+        lines = previous if self.on is None else (line_of(previous, self.on),)
         return tuple(self.apply_one(eq) for eq in lines)
 
     def apply_one(self, eq: sp.Eq) -> sp.Eq:
@@ -92,20 +117,40 @@ class Given(Operation):
 
 @dataclass(frozen=True)
 class Substitute(Operation):
-    """Replace expressions by equal ones, because of a definition or an earlier result."""
+    """Replace expressions by equal ones, because of a definition (``because``) or an
+    earlier step (``using``).
+
+    The steps named by ``using`` (one or a tuple) must hold, and each replacement must
+    follow from one of their lines (the line becomes an identity under it); the engine checks
+    both.
+    """
 
     mapping: dict[sp.Expr, sp.Expr]
-    because: str
+    because: str = ""
     on: int | None = None
+    using: Step | tuple[Step, ...] = ()
     name = "substitute"
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        if not isinstance(self.using, tuple):
+            object.__setattr__(self, "using", (self.using,))
+        if not self.because and not self.using:
+            raise DerivationError("Substitute needs because= (a reason) or using= (a step)")
+
+    @property
+    def uses(self) -> tuple[Step, ...]:
+        """The steps the replacements follow from."""
+        return self.using if isinstance(self.using, tuple) else (self.using,)
 
     def apply_one(self, eq: sp.Eq) -> sp.Eq:
         return _substituted(eq, self.mapping)
 
     def describe(self, latex: Printer = sp.latex) -> Text:
-        return text(
-            "substitute ", _pairs(self.mapping, "\\to", latex), " (", authored(self.because), ")"
-        )
+        pairs = _pairs(self.mapping, "\\to", latex)
+        if self.because:
+            return text("substitute ", pairs, " (", authored(self.because), ")")
+        return text("substitute ", pairs, f" (step {', '.join(s.ref for s in self.uses)})")
 
 
 @dataclass(frozen=True)
@@ -169,11 +214,11 @@ class DivideEquations(Operation):
     name = "divide equations"
 
     def apply(self, previous: Equations) -> Equations:
-        top, bottom = previous[self.numerator], previous[self.denominator]
+        top, bottom = line_of(previous, self.numerator), line_of(previous, self.denominator)
         return (equation(top.lhs / bottom.lhs, top.rhs / bottom.rhs),)
 
     def describe(self, latex: Printer = sp.latex) -> Text:
-        return (f"divide equation {self.numerator + 1} by equation {self.denominator + 1}",)
+        return (f"divide equation {self.numerator} by equation {self.denominator}",)
 
 
 @dataclass(frozen=True)
@@ -185,19 +230,19 @@ class SubtractEquations(Operation):
     name = "subtract equations"
 
     def apply(self, previous: Equations) -> Equations:
-        top, bottom = previous[self.first], previous[self.second]
+        top, bottom = line_of(previous, self.first), line_of(previous, self.second)
         return (equation(top.lhs - bottom.lhs, top.rhs - bottom.rhs),)
 
     def describe(self, latex: Printer = sp.latex) -> Text:
-        return (f"subtract equation {self.second + 1} from equation {self.first + 1}",)
+        return (f"subtract equation {self.second} from equation {self.first}",)
 
 
 @dataclass(frozen=True)
 class Solve(Operation):
-    """Solve for a symbol (the one solution, or the one named by ``pick``)."""
+    """Solve for a symbol (the one solution, or the ``pick``-th, from 1)."""
 
     symbol: sp.Expr
-    pick: int = 0
+    pick: int = 1
     on: int | None = None
     name = "solve"
 
@@ -205,7 +250,9 @@ class Solve(Operation):
         solutions = sp.solve(eq, self.symbol)
         if not solutions:
             raise ValueError(f"no solution for {self.symbol}")
-        return equation(self.symbol, solutions[self.pick])
+        if self.pick > len(solutions):
+            raise ValueError(f"{len(solutions)} solutions for {self.symbol}, not {self.pick}")
+        return equation(self.symbol, solutions[self.pick - 1])
 
     def describe(self, latex: Printer = sp.latex) -> Text:
         return text("solve for ", Math(latex(self.symbol)))

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import importlib
 import sys
+import traceback
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import ModuleType
@@ -62,16 +63,35 @@ def _modules(root: Path) -> list[ModuleType]:
     if str(root) not in sys.path:
         sys.path.insert(0, str(root))
     names = sorted(p.stem for p in folder.glob("*.py") if not p.stem.startswith("_"))
-    return [importlib.import_module(f"derivations.{name}") for name in names]
+    return [_imported(folder, name) for name in names]
 
 
-def _check_source(registry: Registry, name: str, source: str) -> None:
-    """A formula says which step it comes from; that step must exist (a typo in a free-text
-    source would otherwise show only as a wrong name in verification.json)."""
-    derivation, _, step = source.partition("/")
-    known = registry.derivations.get(derivation)
-    if known is None or step not in {s.name for s in known.steps}:
-        raise DerivationError(f"formula {name}: its source {source!r} names no derivation step")
+def _imported(folder: Path, name: str) -> ModuleType:
+    """``derivations.name``; a module that fails to load is named with the file and line
+    where it failed (a typo in a step's name is a ``NameError`` there), not a traceback."""
+    try:
+        return importlib.import_module(f"derivations.{name}")
+    except DerivationError:
+        raise
+    except Exception as error:  # an author's module may raise anything while it loads
+        frames = [f for f in traceback.extract_tb(error.__traceback__) if _within(f, folder)]
+        where = f"{frames[-1].filename}:{frames[-1].lineno}" if frames else f"{folder}/{name}.py"
+        raise DerivationError(f"{where}: {type(error).__name__}: {error}") from error
+
+
+def _within(frame: traceback.FrameSummary, folder: Path) -> bool:
+    return Path(frame.filename).resolve().is_relative_to(folder.resolve())
+
+
+def _check_source(registry: Registry, name: str, formula: Formula) -> None:
+    """A formula comes from a step of a derivation that a module lists in ``DERIVATIONS``
+    (a derivation left out of it would be checked by nothing)."""
+    owner = formula.step.owner
+    if owner is None or registry.derivations.get(owner.name) is not owner:
+        raise DerivationError(
+            f"formula {name}: its step {formula.step.name!r} belongs to no derivation "
+            "listed in a module's DERIVATIONS"
+        )
 
 
 def load_registry(root: Path) -> Registry:
@@ -93,5 +113,5 @@ def load_registry(root: Path) -> Registry:
         for name in [*getattr(module, "CLAIMS", {}), *getattr(module, "PLOTS", {})]:
             registry.owners[f"{short}.{name}"] = own
     for name, formula in registry.formulas.items():  # after every module: any may be named
-        _check_source(registry, name, formula.source)
+        _check_source(registry, name, formula)
     return registry

@@ -117,7 +117,10 @@ def _step_problem(registry: Registry, binding: str) -> str | None:
     if all(step.name != match["step"] for step in derivation.steps):
         return f"derivation {derivation.name!r} has no step {match['step']!r}"
     count = len(derivation.step(match["step"]).result)
-    if int(match["line"] or 0) >= count:
+    line = int(match["line"] or 1)
+    if line < 1:
+        return f"binding {binding!r}: a step's lines are numbered from 1, as the document's are"
+    if line > count:
         return f"step {binding} has {count} equations"
     return None
 
