@@ -184,15 +184,21 @@ def _equation_lines(exam: Exam) -> Iterator[tuple[str, int, tuple[str, ...]]]:
 
 def _checked(original: str, variant: str, bindings: tuple[str, ...]) -> bool:
     """Whether a change touches an equation of the chain the document has checked: a change
-    inside what it leaves unchecked, with its reason, is no mistake the checker could see."""
+    inside what it leaves unchecked, with its reason, is no mistake the checker could see;
+    nor is one in an equation bound to ``input <name>``, which checks its number only (a
+    changed input is the input class's)."""
     old, new = split_chain(original), split_chain(variant)
     if len(old) != len(new):
         return True
     changed = [i for i, (a, b) in enumerate(zip(old, new, strict=True)) if a != b]
     if len(bindings) == 1:
-        return not bindings[0].startswith("unchecked")
+        return not bindings[0].startswith(_ALGEBRA_UNCHECKED)
     pairs = {p for i in changed for p in (i - 1, i) if 0 <= p < len(bindings)}
-    return any(not bindings[p].startswith("unchecked") for p in pairs)
+    return any(not bindings[p].startswith(_ALGEBRA_UNCHECKED) for p in pairs)
+
+
+#: Bindings that leave an equation's algebra unchecked.
+_ALGEBRA_UNCHECKED = ("unchecked", "input ")
 
 
 def _mutate_lines(exam: Exam, text: str, kind: str) -> Iterator[Mutant]:
@@ -239,6 +245,10 @@ def _used_inputs(exam: Exam) -> set[str]:
     for block in exam.blocks:
         if isinstance(block, NumberBlock):
             used |= {block.input or ""} | {bound for _, bound in block.arguments}
+        lines = block.lines if isinstance(block, EquationBlock) else ()
+        relations = block.relations if isinstance(block, Prose | ClaimBlock) else ()
+        for bindings in [line.bindings for line in lines] + [r.bindings for r in relations]:
+            used |= {b.removeprefix("input ").strip() for b in bindings if b.startswith("input ")}
     return used
 
 

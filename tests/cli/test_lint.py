@@ -24,8 +24,15 @@ def _lint(path: Path, *extra: str) -> int:
     return main(["lint", "--root", str(ROOT), *extra, str(path)])
 
 
+#: The test document's rounded input, quoted once so that its rounding is checked.
+ROUNDING = (
+    "\nThe entry angle, rounded: $-0.262 rad$.\n\n"
+    "```{number} -0.262rad\n:id: g\n:input: gamma_E_rad\n```\n"
+)
+
+
 def test_a_complete_citation_has_no_finding(write_doc, capsys) -> None:  # type: ignore[no-untyped-def]
-    path = write_doc(EQUATION.format(options=":cite: notes\n"))
+    path = write_doc(EQUATION.format(options=":cite: notes\n") + ROUNDING)
     path.with_suffix(".bib").write_text(COMPLETE)
     assert _lint(path, "--strict") == 0
     captured = capsys.readouterr()
@@ -33,7 +40,7 @@ def test_a_complete_citation_has_no_finding(write_doc, capsys) -> None:  # type:
 
 
 def test_an_entry_that_does_not_say_where_the_equation_is_is_named(write_doc, capsys) -> None:  # type: ignore[no-untyped-def]
-    path = write_doc(EQUATION.format(options=":cite: notes\n"))
+    path = write_doc(EQUATION.format(options=":cite: notes\n") + ROUNDING)
     path.with_suffix(".bib").write_text("@misc{notes, title={Planar motion}}\n")
     assert _lint(path) == 0  # a warning by default
     line = capsys.readouterr().out.strip()
@@ -70,3 +77,15 @@ def test_a_citation_of_an_undefined_key_is_a_malformed_document(
 def test_the_real_exam_follows_its_own_citation_rules(capsys) -> None:  # type: ignore[no-untyped-def]
     assert main(["lint", "--strict", "--root", str(ROOT)]) == 0
     assert capsys.readouterr().out == ""
+
+
+def test_a_rounded_input_that_no_number_quotes_is_named(write_doc, capsys) -> None:  # type: ignore[no-untyped-def]
+    path = write_doc(EQUATION.format(options=""))
+    assert _lint(path, "--strict") == 1
+    out = capsys.readouterr().out
+    assert (
+        ": error: input gamma_E_rad is the solution's rounding of -15 deg, but no {number} "
+        "quotes it, so the rounding is not checked: quote it once, ```{number} -0.262 rad "
+        "with :input: gamma_E_rad"
+    ) in out
+    assert out.startswith(f"{path}:")

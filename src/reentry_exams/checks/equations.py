@@ -20,7 +20,7 @@ from ..latex.text import Text
 from . import wording
 from .context import Checker
 from .numbers import number_verdict
-from .relations import Outcome, bound_to, expected_symbols, pair_holds
+from .relations import Outcome, bound_to, expected_symbols, pair_holds, quotes_input
 from .verdict import Check, Status
 
 __all__ = ("check_equation", "check_relations", "unfinished")
@@ -208,6 +208,11 @@ def _check_pair(
     if binding.startswith("unchecked"):
         reason = binding.removeprefix("unchecked").strip()
         return Check(status=Status.UNCHECKED, detail=wording.unchecked(reason), **common)
+    if binding.startswith("input "):
+        if reading is None:
+            return Check(status=Status.FAILED, detail=(error or wording.unreadable(),), **common)
+        same, detail = quotes_input(checker, reading, index, binding.removeprefix("input "))
+        return Check(status=Status.INPUT if same else Status.FAILED, detail=detail, **common)
     common = dict(common, **bound_to(checker, binding))
     status, detail, corrected = _with_number(
         checker, _verdict(checker, reading, index, binding, error)

@@ -23,7 +23,7 @@ from . import wording
 from .bindings import value_of
 from .context import Checker
 
-__all__ = ("Outcome", "bound_to", "expected_symbols", "pair_holds")
+__all__ = ("Outcome", "bound_to", "expected_symbols", "pair_holds", "quotes_input")
 
 _STEP = re.compile(r"^(?P<derivation>[\w-]+)/(?P<step>[\w-]+)(?:\[(?P<line>\d+)\])?$")
 
@@ -59,6 +59,31 @@ def pair_holds(
     holds = equivalent(mine, goal, checker.limit, derivation.positive)
     factor = None if holds else _doubtful(checker, mine, goal, derivation)
     return Outcome(holds, wording.follows(checker.notation, target, holds, factor))
+
+
+def quotes_input(checker: Checker, reading: Reading, index: int, name: str) -> tuple[bool, Text]:
+    """Whether equation ``index`` of the line, bound to ``input name``, writes that input:
+    its one number is the value the inputs table gives, in any unit of the same dimension
+    (a side that is the number alone counts with its sign: ``-15^o``; a number without a
+    unit is taken in the input's). The rest of the equation is not checked."""
+    inp = checker.exam.input(name)
+    if inp is None:
+        raise KeyError(name)
+    pair = reading.held_pairs()[index]
+    written = [s for s in reading.numbers if any(s in side.free_symbols for side in pair)]
+    if len(written) != 1:
+        return False, wording.quotes_count(inp, len(written))
+    (symbol,) = written
+    quantity = reading.numbers[symbol]
+    alone = next((side for side in pair if side.free_symbols == {symbol}), symbol)
+    if quantity.unit.text:
+        value = alone.xreplace({symbol: quantity.si})
+        same = same_dimension(quantity.unit.dimension, inp.unit.dimension) and (
+            value == inp.number.rational() * inp.unit.factor
+        )
+    else:
+        same = alone.xreplace({symbol: quantity.number.rational()}) == inp.number.rational()
+    return same, wording.quotes_input(inp, quantity, same)
 
 
 def _doubtful(

@@ -17,6 +17,7 @@ import mpmath
 import sympy as sp
 
 from ..derive.library import Formula
+from ..document.exam import Input
 from ..document.model import NumberBlock
 from ..latex.misreading import Rewrite
 from ..latex.normalise import Quantity
@@ -238,3 +239,24 @@ def equation_erratum(why: str, detail: Text, fixed: Text) -> Text:
     repeated = any(isinstance(s, Math) and s in shown for s in fixed)
     correction = ("the correction holds",) if repeated else text("the correction ", fixed)
     return sentences(authored(why), text("as written, the line ", detail), correction)
+
+
+def quotes_input(inp: Input, quantity: Quantity, same: bool) -> Text:
+    """``writes the input $R_{min}$ ...``, or how the number differs from the table."""
+    given = Math(quantity_tex(inp.number.text, inp.unit.text))
+    if not same:
+        return sentence(
+            "the inputs table gives ", given, f" for {inp.name}, but the line writes ",
+            Math(quantity_tex(quantity.number.text, quantity.unit.text)),
+        )  # fmt: skip
+    return sentence(
+        "quotes ", given, " from the inputs table (", authored(inp.provenance), "); what the "
+        "equation says beyond that number is not checked",
+    )  # fmt: skip
+
+
+def quotes_count(inp: Input, count: int) -> Text:
+    return sentence(
+        f"an equation bound to input {inp.name} writes one number, its value; this one writes "
+        f"{count}"
+    )

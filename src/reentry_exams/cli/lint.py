@@ -1,4 +1,5 @@
-"""``reentry-exams lint``: the course's rules a document may break and still build.
+"""``reentry-exams lint``: the course's rules a document may break and still build (its
+citations), and what it leaves unchecked without saying so (a rounding nothing quotes).
 
 Each finding is one line, ``file:line: warning: ...`` (``error`` with ``--strict``), in the
 form editors and CI logs link to; the exit status is 1 only with ``--strict`` and a finding.
@@ -16,6 +17,7 @@ from ..derive.registry import load_registry
 from ..document import read_document
 from ..document.bibliography import read_bibliography
 from ..document.citations import citation_findings
+from ..document.roundings import rounding_findings
 
 __all__ = ("run_lint",)
 
@@ -28,7 +30,7 @@ def run_lint(args: argparse.Namespace, root: Path, documents: list[Path]) -> int
     for path in documents:
         exam = read_document(path.absolute(), registry)
         bib = read_bibliography(exam.bibliography) if exam.bibliography else BibliographyData()
-        for finding in citation_findings(exam, bib):
+        for finding in [*citation_findings(exam, bib), *rounding_findings(exam)]:
             print(f"{finding.location.where(root)}: {level}: {finding.message}")
             count += 1
     noun = "finding" if count == 1 else "findings"

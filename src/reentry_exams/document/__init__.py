@@ -39,7 +39,8 @@ def read_document(path: Path, registry: Registry) -> Exam:
     check_math(context)  # first: a command TeX must not see is the first thing to say
     check_references(context)
     check_dimensions(context)
-    for quoted, line in unaccounted_numbers(context.blocks):
+    inputs = frozenset(i.name for i in context.inputs)
+    for quoted, line in unaccounted_numbers(context.blocks, inputs):
         raise context.error(
             line,
             f"{quoted} is quoted without a {{number}} directive after its block "

@@ -1,7 +1,10 @@
 """Every number a document quotes is accounted for by a ``{number}`` directive.
 
 A number in prose or in an equation line that no directive after its block
-names would pass unchecked and unseen. Not quoted numbers, and so exempt:
+names would pass unchecked and unseen. Accounted for without a directive: the numbers
+of an equation bound to ``@id`` (the substitution check tests each one, and a repeat of
+``id``'s result takes its verdict) or to ``input <name>`` (its one number is that input,
+checked against the inputs table). Not quoted numbers, and so exempt:
 single-digit integers (exponents, coefficients, list markers), labels of
 equations such as ``(28)`` or ``(10.32[1])``, markdown list markers, and the
 text under the ``references`` heading (publication data, typeset from the
@@ -13,7 +16,8 @@ from __future__ import annotations
 import re
 from collections.abc import Iterator, Sequence
 
-from .model import Block, Heading, NumberBlock
+from ..latex.tokens import split_chain
+from .model import Block, ClaimBlock, EquationBlock, Heading, NumberBlock, Prose, Relation
 
 __all__ = ("block_lines", "unaccounted_numbers")
 
@@ -38,12 +42,54 @@ def block_lines(block: Block) -> Iterator[tuple[str, int]]:
     return block.quoting()
 
 
+def _quotes_input(binding: str, inputs: frozenset[str]) -> bool:
+    return binding.startswith("input ") and binding.removeprefix("input ").strip() in inputs
+
+
+def _checked_sides(latex: str, bindings: tuple[str, ...], inputs: frozenset[str]) -> str:
+    """``latex`` with each side of an equation bound to ``@id`` or an input blanked: its
+    numbers are that binding's to check."""
+    sides = split_chain(latex)
+    covered = {
+        side
+        for index, binding in enumerate(bindings[: len(sides) - 1])
+        if binding.startswith("@") or _quotes_input(binding, inputs)
+        for side in (index, index + 1)
+    }
+    return "=".join(" " * len(side) if i in covered else side for i, side in enumerate(sides))
+
+
+def _relations_checked(
+    text: str, line: int, relations: tuple[Relation, ...], inputs: frozenset[str]
+) -> str:
+    for relation in relations:
+        if relation.location.line == line and relation.latex in text:
+            text = text.replace(
+                relation.latex, _checked_sides(relation.latex, relation.bindings, inputs), 1
+            )
+    return text
+
+
+def _quoting(block: Block, inputs: frozenset[str]) -> Iterator[tuple[str, int]]:
+    """What :func:`block_lines` gives, less what the bindings of its equations check."""
+    if isinstance(block, EquationBlock):
+        for written in block.lines:
+            yield _checked_sides(written.latex, written.bindings, inputs), written.location.line
+        return
+    relations = block.relations if isinstance(block, Prose | ClaimBlock) else ()
+    for text, line in block_lines(block):
+        yield _relations_checked(text, line, relations, inputs), line
+
+
 def _digits(text: str) -> str:
     return text.lstrip("+-")
 
 
-def unaccounted_numbers(blocks: Sequence[Block]) -> Iterator[tuple[str, int]]:
-    """(number as written, line) of each quoted number that no ``{number}`` directive names."""
+def unaccounted_numbers(
+    blocks: Sequence[Block], inputs: frozenset[str] = frozenset()
+) -> Iterator[tuple[str, int]]:
+    """(number as written, line) of each quoted number that no ``{number}`` directive names
+    and no binding checks (``inputs`` are the names of the exam's inputs)."""
     part = ""
     for index, block in enumerate(blocks):
         if isinstance(block, Heading):
@@ -56,7 +102,7 @@ def unaccounted_numbers(blocks: Sequence[Block]) -> Iterator[tuple[str, int]]:
             if not isinstance(following, NumberBlock):
                 break
             named.append(_digits(following.number.text))
-        for text, line in block_lines(block):
+        for text, line in _quoting(block, inputs):
             cleaned = _blank(_BINDING, _blank(_URL, _blank(_LIST_MARKER, _blank(_LABEL, text))))
             for match in _NUMBER.finditer(cleaned):
                 digits = _digits(match.group())

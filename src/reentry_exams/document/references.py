@@ -154,6 +154,7 @@ def _bound(context: Context) -> Iterator[tuple[tuple[str, ...], int]]:
 
 def _check_bindings(context: Context) -> None:
     formulas = {b.id for b in of_kind(context.blocks, NumberBlock) if b.formula}
+    inputs = {i.name for i in context.inputs}
     for bindings, line in _bound(context):
         for binding in bindings:
             if binding == "identity" or binding.startswith("unchecked "):
@@ -161,6 +162,12 @@ def _check_bindings(context: Context) -> None:
             problem: str | None
             if binding == "unchecked":
                 problem = "unchecked needs its reason: unchecked <why it is not checked>"
+            elif binding.startswith("input "):
+                name = binding.removeprefix("input ").strip()
+                known = ", ".join(sorted(inputs)) or "none"
+                problem = (
+                    None if name in inputs else f"{binding}: no input {name!r} (known: {known})"
+                )
             elif not binding.startswith("@"):
                 problem = _step_problem(context.registry, binding)
             elif binding[1:] not in formulas:
