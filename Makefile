@@ -38,6 +38,7 @@ serve: $(STAMP)
 	$(BIN)/reentry-exams serve
 
 bench: $(STAMP)
+	$(BIN)/python benchmarks/bookkeeping.py
 	$(BIN)/python benchmarks/feedback.py
 
 clean:

@@ -70,12 +70,6 @@ flight-path angle is zero, follows from the velocity law of the skip:
 V = 8000 \\cdot \\exp\\left(-\\frac{(0 - -0.262rad)}{1}\\right) = 6157m/s
 ```
 
-```{number} 8000
-:id: v-entry
-:unit: m/s
-:input: V_E
-```
-
 ```{number} -0.262rad
 :id: gamma-entry
 :input: gamma_E_rad

@@ -1,0 +1,61 @@
+"""How much of a solution document is bookkeeping: its directive lines, per directive.
+
+A directive line is a fence (```` ```{number} ````, the closing ```` ``` ````) or an option
+(``:id:``, ``:1:``, ``:with:`` ...): what the document says to the checker, as against what
+it says to a student (prose, the LaTeX lines of an equation, the rows of a table, a claim's
+reason). Run with ``make bench`` or ``python benchmarks/bookkeeping.py [DOCUMENT ...]``
+(default: every ``solutions/*.md``); the before/after counts in the README come from it.
+"""
+
+from __future__ import annotations
+
+import re
+import sys
+from collections import Counter
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+_FENCE = re.compile(r"^(`{3,})\{(\w+)\}")
+_OPTION = re.compile(r"^:[\w-]+:")
+
+
+def count(text: str) -> tuple[Counter[str], Counter[str], Counter[str]]:
+    """Per directive kind: its blocks, its directive lines, its other lines."""
+    blocks: Counter[str] = Counter()
+    directive: Counter[str] = Counter()
+    content: Counter[str] = Counter()
+    fence, kind = "", ""
+    for line in text.splitlines():
+        if not fence:
+            opened = _FENCE.match(line)
+            if opened:
+                fence, kind = opened.group(1), opened.group(2)
+                blocks[kind] += 1
+                directive[kind] += 1
+            continue
+        if line.strip() == fence:
+            directive[kind] += 1
+            fence = ""
+        elif _OPTION.match(line):
+            directive[kind] += 1
+        else:
+            content[kind] += 1
+    return blocks, directive, content
+
+
+def main(paths: list[str]) -> int:
+    documents = [Path(p) for p in paths] or sorted((ROOT / "solutions").glob("*.md"))
+    for document in documents:
+        blocks, directive, content = count(document.read_text(encoding="utf-8"))
+        total = sum(directive.values())
+        print(f"{document.name}: {total} directive lines in {sum(blocks.values())} blocks")
+        for kind in sorted(blocks, key=lambda k: -directive[k]):
+            print(
+                f"  {kind:<9} {blocks[kind]:>3} blocks {directive[kind]:>4} directive lines "
+                f"{content[kind]:>4} other lines"
+            )
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
