@@ -47,6 +47,7 @@ from reentry_exams.derive import (
     Solve,
     Step,
     Substitute,
+    assuming,
     system,
 )
 from reentry_exams.derive import differential as d
@@ -81,15 +82,15 @@ glide = Derivation(
         SURFACE_ORBIT,
     ),
     # BELOW_CIRCULAR: what lets log((1 - x_2)/(1 - x_1)) split into two logarithms.
-    positive=(
-        1 - x,
-        1 - x_1,
-        1 - x_2,
-        V_c**2 - V**2,
-        V_c**2 - V_E**2,
-        V_c**2 - V_F**2,
-        1 - V_E**2 / V_c**2,
-        1 - V_F**2 / V_c**2,
+    positive=assuming(
+        x < 1,
+        x_1 < 1,
+        x_2 < 1,
+        V_c**2 > V**2,
+        V_c**2 > V_E**2,
+        V_c**2 > V_F**2,
+        V_E**2 / V_c**2 < 1,
+        V_F**2 / V_c**2 < 1,
     ),
     steps=(
         eom.start(),

@@ -26,6 +26,7 @@ from reentry_exams.derive import (
     Solve,
     Step,
     Substitute,
+    assuming,
     positive,
     system,
     vocabulary,
@@ -204,9 +205,10 @@ def test_a_formula_from_free_text_or_an_unlisted_derivation_is_refused_at_load(t
         "FORMULAS = {'x': Formula('x', sp.Symbol('x'), sp.Integer(1), '1', 'skipping/velocty')}\n",
     )
     assert done.returncode == 2 and "Traceback" not in done.stderr
+    added = tmp_path / "course" / "derivations" / "added.py"
     assert done.stderr.strip() == (
-        "reentry-exams: formula x: its step is the step object a derivation lists, "
-        "not 'skipping/velocty'"
+        f"reentry-exams: {added}:3: formula x: its step is the step object a derivation "
+        "lists, not 'skipping/velocty'"
     )
     done = _load(
         tmp_path / "unlisted",
@@ -246,6 +248,12 @@ def test_a_substitution_rests_on_the_step_it_names() -> None:
     assert failed.status is Status.FAILED and "does not follow from that step" in plain(
         failed.detail
     )
+    # A replacement that satisfies the law but is not its solution for a positive V.
+    g, h = sp.symbols("g h", positive=True)
+    wrong_root = _resting_on(sp.Eq(V**2, 2 * g * h), {V: -sp.sqrt(2 * g * h)}, sp.Eq(D, m * g))
+    assert wrong_root.check_step(2, 20).unbacked is not None
+    right_root = _resting_on(sp.Eq(V**2, 2 * g * h), {V: sp.sqrt(2 * g * h)}, sp.Eq(D, m * g))
+    assert right_root.check_step(2, 20).holds
     # The law it names says nothing (a given identity): the substitution does not hold.
     empty = _resting_on(sp.Eq(D, D, evaluate=False), {D: V**2}, sp.Eq(V**2, m * g))
     assert empty.check_step(2, 20).failing_use == "rest/law"
@@ -262,3 +270,14 @@ def test_a_symbol_bound_to_another_name_is_refused() -> None:
     assert vocabulary({"m": positive("m"), "two": 2}) == {"m": positive("m")}
     with pytest.raises(DerivationError, match="symbol 'm' is bound to the name 'n'"):
         vocabulary({"n": positive("m")})
+
+
+def test_sign_and_range_assumptions_become_what_is_positive() -> None:
+    x, gamma_E = sp.Symbol("x", positive=True), sp.Symbol("gamma_E", real=True)
+    assert assuming(gamma_E < 0, x > 0, x < 1) == (-gamma_E, 1 - x)  # x > 0 it knows
+    with pytest.raises(DerivationError, match="strict inequality"):
+        assuming(x <= 1)
+    with pytest.raises(DerivationError, match="is false for its symbols' own assumptions"):
+        assuming(x < 0)
+    with pytest.raises(DerivationError, match="an =="):
+        assuming(x == 1)  # type: ignore[arg-type]

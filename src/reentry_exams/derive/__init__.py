@@ -14,7 +14,7 @@ from ..latex.symbols import differential
 from .calculus import ChangeVariable, Differentiate, Integrate, Limit, Separate
 from .derivation import Derivation, Step, system
 from .library import Claim, ClaimResult, Formula
-from .names import positive, real, vocabulary
+from .names import assuming, positive, real, vocabulary
 from .operations import (
     Assumption,
     Divide,
@@ -32,6 +32,7 @@ from .plots import Plot, PlotFunction
 
 __all__ = (
     "Assumption",
+    "assuming",
     "ChangeVariable",
     "Claim",
     "ClaimResult",

@@ -8,11 +8,12 @@ that says more than its operation gives is a broken step.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 import sympy as sp
 
 from ..errors import DerivationError
-from .equivalence import identical, residual, vanishes
+from .equivalence import Positive, identical, residual, vanishes
 from .operations import Assumption, Equations, Given, Operation, Substitute, equation
 
 __all__ = ("Derivation", "Step", "StepOutcome", "system")
@@ -149,23 +150,44 @@ class Derivation:
 
     def _use_problem(self, substitute: Substitute, limit: float) -> StepOutcome | None:
         """Why ``substitute`` may not rest on the steps it uses: one fails, or a replacement
-        makes none of their lines an identity; None if it may."""
-        positive = list(self.positive)
+        is no solution of any of their lines for what it replaces; None if it may."""
         for used in substitute.uses:
-            owner = used.owner
-            if owner is None:
+            if used.owner is None:
                 raise DerivationError(f"step {used.name!r} belongs to no derivation")
-            if not owner.check_step(owner.steps.index(used), limit).holds:
+            if not _holds(used.owner, used.owner.steps.index(used), limit):
                 return StepOutcome(False, failing_use=used.ref)
-            positive.extend(owner.positive)
         lines = [line for used in substitute.uses for line in used.result]
         for old, new in substitute.mapping.items():
-            if not any(
-                vanishes(residual(line).subs(old, new), limit, (*positive,)) for line in lines
-            ):
+            if not any(_solves(line, old, new, limit, self.positive) for line in lines):
                 named = ", ".join(used.ref for used in substitute.uses)
                 return StepOutcome(False, unbacked=(old, new, named))
         return None
+
+
+@lru_cache(maxsize=256)
+def _holds(derivation: Derivation, index: int, limit: float) -> bool:
+    """Whether step ``index`` of ``derivation`` holds: once per process, however many
+    substitutions rest on it."""
+    return derivation.check_step(index, limit).holds
+
+
+def _solves(line: sp.Eq, old: sp.Expr, new: sp.Expr, limit: float, positive: Positive) -> bool:
+    """Whether ``old = new`` is what ``line`` says of ``old``: ``new`` is one of its solutions
+    for ``old`` (so ``V = -\\sqrt{2 g h}`` does not follow from ``V^2 = 2 g h`` with ``V``
+    positive). Where ``old``'s own assumptions admit no solution (``dh/dt = 0`` for the
+    differential ``dh``, nonzero), the solutions without them count. A line that is an
+    identity says nothing, and backs nothing."""
+    difference = residual(line)
+    if vanishes(difference, limit, positive):
+        return False
+    try:
+        solutions = sp.solve(difference, old)
+        if not solutions:
+            free = sp.Dummy()
+            solutions = sp.solve(difference.subs(old, free), free)
+    except (NotImplementedError, ValueError):
+        return False
+    return any(vanishes(new - solution, limit, positive) for solution in solutions)
 
 
 def system(*equations: sp.Eq | tuple[sp.Expr, sp.Expr]) -> Equations:

@@ -52,7 +52,9 @@ class Formula:
     @property
     def derivation(self) -> str:
         """The name of the derivation it comes from."""
-        return self.source.split("/")[0]
+        if self.step.owner is None:
+            raise DerivationError(f"formula {self.name}: its step belongs to no derivation")
+        return self.step.owner.name
 
     @classmethod
     def from_step(

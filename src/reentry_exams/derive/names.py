@@ -18,7 +18,7 @@ import sympy as sp
 
 from ..errors import DerivationError
 
-__all__ = ("positive", "real", "vocabulary")
+__all__ = ("assuming", "positive", "real", "vocabulary")
 
 
 def positive(name: str) -> sp.Symbol:
@@ -45,3 +45,26 @@ def vocabulary(namespace: Mapping[str, object]) -> dict[str, sp.Symbol]:
             raise DerivationError(f"symbol {value.name!r} is bound to the name {bound!r}")
         table[bound] = value
     return table
+
+
+def assuming(*relations: sp.Rel) -> tuple[sp.Expr, ...]:
+    """A derivation's ``positive=`` from the sign and range assumptions it rests on:
+    ``assuming(gamma_E < 0, x < 1)`` is ``(-gamma_E, 1 - x)``. A range ``0 < x < 1`` is two
+    relations (Python cannot chain SymPy's). One the symbols' own assumptions already decide
+    before it gets here (``x > 0`` or ``x >= 0`` of a positive ``x``) adds nothing if true and
+    is refused if false, as is ``==`` (Python's, which is False) and an inequality that is
+    not strict: ``positive`` means greater than zero."""
+    out: list[sp.Expr] = []
+    for relation in relations:
+        if relation is sp.true or relation is True:
+            continue
+        if relation is sp.false or relation is False:
+            raise DerivationError(
+                "assuming(...): a relation is false for its symbols' own assumptions (or is "
+                "an ==, which Python decides): write a strict inequality that can hold"
+            )
+        if isinstance(relation, sp.StrictGreaterThan | sp.StrictLessThan):
+            out.append(relation.gts - relation.lts)
+        else:
+            raise DerivationError(f"assuming({relation}): write a strict inequality, < or >")
+    return tuple(out)

@@ -140,8 +140,9 @@ class Substitute(Operation):
 
     @property
     def uses(self) -> tuple[Step, ...]:
-        """The steps the replacements follow from."""
-        return self.using if isinstance(self.using, tuple) else (self.using,)
+        """The steps the replacements follow from (``using``, made a tuple when made)."""
+        assert isinstance(self.using, tuple)
+        return self.using
 
     def apply_one(self, eq: sp.Eq) -> sp.Eq:
         return _substituted(eq, self.mapping)

@@ -71,12 +71,13 @@ def _imported(folder: Path, name: str) -> ModuleType:
     where it failed (a typo in a step's name is a ``NameError`` there), not a traceback."""
     try:
         return importlib.import_module(f"derivations.{name}")
-    except DerivationError:
-        raise
     except Exception as error:  # an author's module may raise anything while it loads
         frames = [f for f in traceback.extract_tb(error.__traceback__) if _within(f, folder)]
         where = f"{frames[-1].filename}:{frames[-1].lineno}" if frames else f"{folder}/{name}.py"
-        raise DerivationError(f"{where}: {type(error).__name__}: {error}") from error
+        said = (
+            str(error) if isinstance(error, DerivationError) else f"{type(error).__name__}: {error}"
+        )
+        raise DerivationError(f"{where}: {said}") from error
 
 
 def _within(frame: traceback.FrameSummary, folder: Path) -> bool:
