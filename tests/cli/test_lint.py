@@ -85,7 +85,7 @@ def test_a_rounded_input_that_no_number_quotes_is_named(write_doc, capsys) -> No
     out = capsys.readouterr().out
     assert (
         ": error: input gamma_E_rad is the solution's rounding of -15 deg, but no {number} "
-        "quotes it, so the rounding is not checked: quote it once, ```{number} -0.262 rad "
-        "with :input: gamma_E_rad"
+        "quotes it, so the rounding is not checked: quote it once, with a {number} -0.262 rad "
+        "that has :input: gamma_E_rad"
     ) in out
     assert out.startswith(f"{path}:")

@@ -10,7 +10,7 @@ from typing import Any
 import sympy as sp
 
 from ..derive.timelimit import within
-from ..document.model import ClaimBlock, EquationBlock, EquationLine, Prose, slug
+from ..document.model import ClaimBlock, EquationBlock, EquationLine, Prose, input_named, slug
 from ..errors import CheckTimeout, ReadingError
 from ..latex.difference import changes, pair_text, same_changes, shown
 from ..latex.misreading import rewrites
@@ -147,13 +147,9 @@ def _verdict(
 ) -> Outcome:
     if error is not None or reading is None or index >= len(reading.pairs()):
         return Outcome(False, (error or wording.unreadable(),))
-    if reading.undeclared:
-        expected = expected_symbols(checker, binding)
-        table = checker.exam.symbols
-        near = [(name, nearest(name, table, expected)) for name in reading.undeclared]
-        return Outcome(False, wording.undeclared(near))
-    if reading.dimension_error:
-        return Outcome(False, wording.inconsistent(reading.dimension_error))
+    problem = _misreading(checker, reading, binding)
+    if problem is not None:
+        return problem
     try:
         outcome = pair_holds(checker, reading, index, binding, correction)
         if outcome.holds or correction:
@@ -161,6 +157,19 @@ def _verdict(
         return _misread(checker, reading, index, binding) or outcome
     except CheckTimeout as timeout:
         return Outcome(False, wording.equivalence_timed_out(timeout))
+
+
+def _misreading(checker: Checker, reading: Reading, binding: str) -> Outcome | None:
+    """What keeps a line from being checked as read: a symbol the nomenclature does not
+    declare, or sides of different dimensions; None if nothing does."""
+    if reading.undeclared:
+        expected = expected_symbols(checker, binding)
+        table = checker.exam.symbols
+        near = [(name, nearest(name, table, expected)) for name in reading.undeclared]
+        return Outcome(False, wording.undeclared(near))
+    if reading.dimension_error:
+        return Outcome(False, wording.inconsistent(reading.dimension_error))
+    return None
 
 
 def _misread(checker: Checker, reading: Reading, index: int, binding: str) -> Outcome | None:
@@ -208,10 +217,16 @@ def _check_pair(
     if binding.startswith("unchecked"):
         reason = binding.removeprefix("unchecked").strip()
         return Check(status=Status.UNCHECKED, detail=wording.unchecked(reason), **common)
-    if binding.startswith("input "):
+    name = input_named(binding)
+    if name is not None:
         if reading is None:
             return Check(status=Status.FAILED, detail=(error or wording.unreadable(),), **common)
-        same, detail = quotes_input(checker, reading, index, binding.removeprefix("input "))
+        problem = _misreading(checker, reading, binding)
+        if problem is not None:
+            return Check(
+                status=Status.FAILED, detail=wording.line(common["kind"], problem.detail), **common
+            )
+        same, detail = quotes_input(checker, reading, index, name)
         return Check(status=Status.INPUT if same else Status.FAILED, detail=detail, **common)
     common = dict(common, **bound_to(checker, binding))
     status, detail, corrected = _with_number(

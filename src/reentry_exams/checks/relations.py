@@ -75,7 +75,12 @@ def quotes_input(checker: Checker, reading: Reading, index: int, name: str) -> t
         return False, wording.quotes_count(inp, len(written))
     (symbol,) = written
     quantity = reading.numbers[symbol]
-    alone = next((side for side in pair if side.free_symbols == {symbol}), symbol)
+    alone = next((side for side in pair if side.free_symbols == {symbol}), None)
+    if alone is None:  # a factor of its side: 0.8V_c, or -0.8V_c with its sign
+        side = next(side for side in pair if symbol in side.free_symbols)
+        if not side.is_Mul or symbol not in side.args:
+            return False, wording.quotes_factor(inp)
+        alone = -symbol if side.could_extract_minus_sign() else symbol
     if quantity.unit.text:
         value = alone.xreplace({symbol: quantity.si})
         same = same_dimension(quantity.unit.dimension, inp.unit.dimension) and (
@@ -83,7 +88,8 @@ def quotes_input(checker: Checker, reading: Reading, index: int, name: str) -> t
         )
     else:
         same = alone.xreplace({symbol: quantity.number.rational()}) == inp.number.rational()
-    return same, wording.quotes_input(inp, quantity, same)
+    sign = "-" if alone.could_extract_minus_sign() else ""
+    return same, wording.quotes_input(inp, sign + quantity.number.text, quantity.unit.text, same)
 
 
 def _doubtful(

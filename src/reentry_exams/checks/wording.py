@@ -241,13 +241,13 @@ def equation_erratum(why: str, detail: Text, fixed: Text) -> Text:
     return sentences(authored(why), text("as written, the line ", detail), correction)
 
 
-def quotes_input(inp: Input, quantity: Quantity, same: bool) -> Text:
-    """``writes the input $R_{min}$ ...``, or how the number differs from the table."""
+def quotes_input(inp: Input, number: str, unit: str, same: bool) -> Text:
+    """``quotes 0.8 from the inputs table (...)``, or how the number written differs."""
     given = Math(quantity_tex(inp.number.text, inp.unit.text))
     if not same:
         return sentence(
             "the inputs table gives ", given, f" for {inp.name}, but the line writes ",
-            Math(quantity_tex(quantity.number.text, quantity.unit.text)),
+            Math(quantity_tex(number, unit)),
         )  # fmt: skip
     return sentence(
         "quotes ", given, " from the inputs table (", authored(inp.provenance), "); what the "
@@ -259,4 +259,11 @@ def quotes_count(inp: Input, count: int) -> Text:
     return sentence(
         f"an equation bound to input {inp.name} writes one number, its value; this one writes "
         f"{count}"
+    )
+
+
+def quotes_factor(inp: Input) -> Text:
+    return sentence(
+        f"an equation bound to input {inp.name} writes its number alone on a side, or as a "
+        "factor of one; this one has it inside a sum or a function"
     )

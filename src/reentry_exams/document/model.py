@@ -27,6 +27,7 @@ __all__ = (
     "NumberBlock",
     "Prose",
     "Relation",
+    "input_named",
     "of_kind",
     "slug",
 )
@@ -280,3 +281,8 @@ B = TypeVar("B", Heading, Prose, EquationBlock, NumberBlock, ClaimBlock, Missing
 def of_kind(blocks: Iterable[Block], kind: type[B]) -> list[B]:
     """The blocks of one kind, in document order."""
     return [block for block in blocks if isinstance(block, kind)]
+
+
+def input_named(binding: str) -> str | None:
+    """The input an ``input <name>`` binding names, or None for another binding."""
+    return binding.removeprefix("input").strip() if binding.startswith("input ") else None

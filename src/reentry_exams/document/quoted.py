@@ -17,7 +17,16 @@ import re
 from collections.abc import Iterator, Sequence
 
 from ..latex.tokens import split_chain
-from .model import Block, ClaimBlock, EquationBlock, Heading, NumberBlock, Prose, Relation
+from .model import (
+    Block,
+    ClaimBlock,
+    EquationBlock,
+    Heading,
+    NumberBlock,
+    Prose,
+    Relation,
+    input_named,
+)
 
 __all__ = ("block_lines", "unaccounted_numbers")
 
@@ -26,7 +35,7 @@ _LABEL = re.compile(r"\(\d+(?:\.\d+)?(?:\[\d+\])?\)")
 _LIST_MARKER = re.compile(r"^[ \t]*\d+[.)]\s", re.MULTILINE)
 #: An address: a scheme of a few letters before ://, so the pattern cannot backtrack long.
 _URL = re.compile(r"[A-Za-z][A-Za-z0-9+.-]{0,15}://\S*")
-#: The binding of an inline relation, ``{=gliding/eom[0]}``: names, not numbers.
+#: The binding of an inline relation, ``{=gliding/eom[1]}``: names, not numbers.
 _BINDING = re.compile(r"\{=[^}]*\}")
 #: The heading id whose prose is the reference list.
 REFERENCES = "references"
@@ -42,10 +51,6 @@ def block_lines(block: Block) -> Iterator[tuple[str, int]]:
     return block.quoting()
 
 
-def _quotes_input(binding: str, inputs: frozenset[str]) -> bool:
-    return binding.startswith("input ") and binding.removeprefix("input ").strip() in inputs
-
-
 def _checked_sides(latex: str, bindings: tuple[str, ...], inputs: frozenset[str]) -> str:
     """``latex`` with each side of an equation bound to ``@id`` or an input blanked: its
     numbers are that binding's to check."""
@@ -53,7 +58,7 @@ def _checked_sides(latex: str, bindings: tuple[str, ...], inputs: frozenset[str]
     covered = {
         side
         for index, binding in enumerate(bindings[: len(sides) - 1])
-        if binding.startswith("@") or _quotes_input(binding, inputs)
+        if binding.startswith("@") or input_named(binding) in inputs
         for side in (index, index + 1)
     }
     return "=".join(" " * len(side) if i in covered else side for i, side in enumerate(sides))

@@ -15,7 +15,16 @@ from collections.abc import Iterator
 from ..derive.registry import Registry
 from ..latex.tokens import canonical, split_chain
 from .context import Context
-from .model import Block, ClaimBlock, EquationBlock, FigureBlock, NumberBlock, Prose, of_kind
+from .model import (
+    Block,
+    ClaimBlock,
+    EquationBlock,
+    FigureBlock,
+    NumberBlock,
+    Prose,
+    input_named,
+    of_kind,
+)
 
 __all__ = ("check_references", "derivations_used")
 
@@ -162,8 +171,7 @@ def _check_bindings(context: Context) -> None:
             problem: str | None
             if binding == "unchecked":
                 problem = "unchecked needs its reason: unchecked <why it is not checked>"
-            elif binding.startswith("input "):
-                name = binding.removeprefix("input ").strip()
+            elif (name := input_named(binding)) is not None:
                 known = ", ".join(sorted(inputs)) or "none"
                 problem = (
                     None if name in inputs else f"{binding}: no input {name!r} (known: {known})"

@@ -27,6 +27,6 @@ def rounding_findings(exam: Exam) -> Iterator[Finding]:
         yield Finding(
             inp.location,
             f"input {inp.name} is the solution's rounding of {number.text} {unit.text}, but no "
-            f"{{number}} quotes it, so the rounding is not checked: quote it once, "
-            f"```{{number}} {inp.number.text} {inp.unit.text} with :input: {inp.name}",
+            f"{{number}} quotes it, so the rounding is not checked: quote it once, with a "
+            f"{{number}} {inp.number.text} {inp.unit.text} that has :input: {inp.name}",
         )

@@ -52,6 +52,15 @@ def read(directive: Directive, context: Context) -> None:
                 )
             kinds[match[1]][pair - 1] = option.value
             used.add(match[0])
+        for pair in sorted(corrections):
+            said = bindings[pair] if len(bindings) > 1 else bindings[0]
+            if said.startswith(("unchecked", "input ")):
+                raise context.error(
+                    row,
+                    f"line {number} of {label}: equation {pair + 1} is bound '{said}', which "
+                    "checks no algebra, so its correction could not be checked: bind it to "
+                    "what it is checked against",
+                )
         if set(corrections) != set(errata):
             raise context.error(
                 row, f"line {number} of {label}: every :correct-: needs its :erratum-: explanation"
