@@ -23,6 +23,7 @@ from .derive.registry import Registry, load_registry
 from .document import read_document
 from .document.exam import Exam
 from .errors import DocumentError
+from .output.dynamics import dynamics_json
 from .output.folder import write_build
 from .output.guard import SCRATCH, claimed, refuse_links
 from .output.verification import verification_json
@@ -32,6 +33,7 @@ from .render.site import site_files
 from .report.assemble import make_report
 from .report.figures import Drawn, as_record, figure_tasks, from_record
 from .report.model import Report
+from .simulate import simulate
 
 __all__ = ("Built", "Verified", "build", "load", "verify")
 
@@ -165,9 +167,12 @@ def build(
     rendered = []
     for exam in exams:
         checks = verified.checked.of(exam)
-        report = make_report(exam, checks, registry, verified.drawn[exam.id])
+        simulated = simulate(exam, registry, limit)
+        report = make_report(exam, checks, registry, verified.drawn[exam.id], simulated)
         files = site_files(report, templates, stylesheet)
         files["verification.json"] = verification_json(exam.id, checks)
+        if simulated:
+            files["dynamics.json"] = dynamics_json(exam.id, simulated)
         rendered.append((report, files))
     built = []
     with claimed(build_dir, progress):

@@ -18,6 +18,7 @@ from types import ModuleType
 
 import sympy as sp
 
+from ..dynamics.simulation import Simulation
 from ..errors import DerivationError
 from .derivation import Derivation
 from .library import Claim, Formula
@@ -39,6 +40,9 @@ class Registry:
     notation: dict[sp.Symbol, str] = field(default_factory=dict)
     """How a document writes the symbols the derivations name for themselves (``LD`` is
     ``L/D``), from each module's ``NOTATION``; a document's nomenclature comes first."""
+    simulations: dict[str, Simulation] = field(default_factory=dict)
+    """The cases integrated with the full equations of motion, from each module's
+    ``SIMULATIONS`` (``module.name``)."""
     owners: dict[str, tuple[str, ...]] = field(default_factory=dict)
     """Per claim and plot (``module.name``), the derivations its module defines: what it
     rests on."""
@@ -111,6 +115,8 @@ def load_registry(root: Path) -> Registry:
         registry.notation.update(getattr(module, "NOTATION", {}))
         for name, plot in getattr(module, "PLOTS", {}).items():
             registry.plots[f"{short}.{name}"] = plot
+        for name, simulation in getattr(module, "SIMULATIONS", {}).items():
+            registry.simulations[f"{short}.{name}"] = simulation
         for name in [*getattr(module, "CLAIMS", {}), *getattr(module, "PLOTS", {})]:
             registry.owners[f"{short}.{name}"] = own
     for name, formula in registry.formulas.items():  # after every module: any may be named

@@ -16,11 +16,12 @@ def site_files(report: Report, templates: Path, stylesheet: str) -> dict[str, st
     refs = references(report.exam)
     files: dict[str, str | bytes] = {}
     svg, pdf = {}, {}
-    for entry in report.entries:
-        if entry.plot is not None and entry.plot.error is None:
-            name = entry.plot.name
+    plots = [e.plot for e in report.entries] + [d.plot for e in report.entries for d in e.dynamics]
+    for plot in plots:
+        if plot is not None and plot.error is None:
+            name = plot.name
             svg[name], pdf[name] = f"figures/{name}.svg", f"figures/{name}.pdf"
-            files[svg[name]], files[pdf[name]] = entry.plot.files["svg"], entry.plot.files["pdf"]
+            files[svg[name]], files[pdf[name]] = plot.files["svg"], plot.files["pdf"]
     files["index.html"] = render_html(report, refs, templates, svg)
     files["style.css"] = stylesheet
     files["report.tex"] = render_tex(report, refs, templates, pdf)

@@ -7,20 +7,22 @@ found again by parsing strings.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+import dataclasses
+from collections.abc import Mapping, Sequence
 
 from ..checks.summary import counts
 from ..checks.verdict import Check
 from ..derive.derivation import Derivation
 from ..derive.registry import Registry
 from ..document.exam import Exam
-from ..document.model import Block, EquationBlock, FigureBlock
+from ..document.model import Block, EquationBlock, FigureBlock, Heading
 from ..latex.notation import Notation
 from ..latex.symbols import SymbolTable
 from ..latex.upright import upright_units
+from ..simulate import Simulated
 from .errata import errata
-from .figures import Drawn
-from .model import DerivationView, Entry, LineView, Report, StepView
+from .figures import Drawn, dynamics_figure
+from .model import DerivationView, DynamicsView, Entry, LineView, Report, StepView
 
 __all__ = ("make_report",)
 
@@ -72,10 +74,35 @@ def _entry(
     return Entry(block, checks)
 
 
+def _with_dynamics(
+    entries: tuple[Entry, ...], simulated: Sequence[Simulated], drawn: Mapping[str, Drawn]
+) -> tuple[Entry, ...]:
+    """``entries`` with each simulated case on the last entry of the part it tests."""
+    last: dict[str, int] = {}
+    part = ""
+    for index, entry in enumerate(entries):
+        if isinstance(entry.block, Heading):
+            part = entry.block.id
+        last[part] = index
+    out = list(entries)
+    for case in simulated:
+        at = last.get(case.simulation.ref)
+        if at is None:  # no such part: shown at the end
+            at = len(out) - 1
+        view = DynamicsView(case, drawn.get(dynamics_figure(case.simulation.id)))
+        out[at] = dataclasses.replace(out[at], dynamics=(*out[at].dynamics, view))
+    return tuple(out)
+
+
 def make_report(
-    exam: Exam, checks: list[Check], registry: Registry, drawn: Mapping[str, Drawn]
+    exam: Exam,
+    checks: list[Check],
+    registry: Registry,
+    drawn: Mapping[str, Drawn],
+    simulated: Sequence[Simulated] = (),
 ) -> Report:
-    """Attach ``checks`` and the ``drawn`` figures to the blocks of ``exam``."""
+    """Attach ``checks``, the ``drawn`` figures and the ``simulated`` cases to the blocks of
+    ``exam``."""
     by_block: dict[str, list[Check]] = {}
     for check in checks:
         if check.block is not None:
@@ -83,6 +110,7 @@ def make_report(
     entries = tuple(
         _entry(b, tuple(by_block.get(b.anchor, ())), drawn, exam.symbols) for b in exam.blocks
     )
+    entries = _with_dynamics(entries, simulated, drawn)
     steps = {c.ref: c for c in checks if c.kind == "step"}
     notation = Notation.of(exam.symbols, registry.notation)
     derivations = tuple(

@@ -21,6 +21,7 @@ from ..derive.registry import Registry
 from ..document.exam import Exam
 from ..document.model import FigureBlock
 from ..latex.text import Math, Text, authored, plain
+from ..simulate import cases
 
 __all__ = (
     "Drawn",
@@ -140,4 +141,14 @@ def figure_tasks(exam: Exam, registry: Registry) -> list[FigureTask]:
             values = plot_values(exam, block.arguments)
             drawing = functools.partial(draw, block.name, registry.plots[block.plot], values)
             tasks.append(FigureTask(exam.id, block.name, drawing, block.plot, values))
+    for case in cases(exam, registry):  # the full dynamics beside the analytic answers
+        if case.simulation.plot is not None:
+            name = dynamics_figure(case.simulation.id)
+            drawing = functools.partial(draw, name, case.simulation.plot, case.values)
+            tasks.append(FigureTask(exam.id, name, drawing, case.name, case.values))
     return tasks
+
+
+def dynamics_figure(case: str) -> str:
+    """The name of the figure of simulated case ``case``."""
+    return f"dynamics-{case}"

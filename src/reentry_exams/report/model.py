@@ -10,10 +10,11 @@ from ..checks.verdict import Check, Status
 from ..document.exam import Exam
 from ..document.model import Block, EquationLine
 from ..latex.text import Text, dollars
+from ..simulate import Simulated
 from .errata import Erratum
 from .figures import Drawn
 
-__all__ = ("DerivationView", "Entry", "LineView", "Report", "StepView")
+__all__ = ("DerivationView", "DynamicsView", "Entry", "LineView", "Report", "StepView")
 
 
 @dataclass(frozen=True)
@@ -25,6 +26,14 @@ class LineView:
 
 
 @dataclass(frozen=True)
+class DynamicsView:
+    """A simulated case in the part it tests: "How good is the approximation?"."""
+
+    case: Simulated
+    plot: Drawn | None
+
+
+@dataclass(frozen=True)
 class Entry:
     """One block of the document, in order, with what the checks say about it."""
 
@@ -32,6 +41,8 @@ class Entry:
     checks: tuple[Check, ...] = ()
     lines: tuple[LineView, ...] = ()
     plot: Drawn | None = None
+    dynamics: tuple[DynamicsView, ...] = ()
+    """The simulated cases of the part this block ends, shown after it."""
 
     @property
     def kind(self) -> str:
@@ -100,7 +111,12 @@ class Report:
     @property
     def failed(self) -> bool:
         """Whether a check failed, or a figure could not be drawn."""
-        figures = (e.plot for e in self.entries if e.plot is not None)
-        return any(c.status is Status.FAILED for c in self.checks) or any(
-            f.error is not None for f in figures
+        figures = [e.plot for e in self.entries if e.plot is not None] + [
+            d.plot for e in self.entries for d in e.dynamics if d.plot is not None
+        ]
+        cases = (d.case.outcome for e in self.entries for d in e.dynamics)
+        return (
+            any(c.status is Status.FAILED for c in self.checks)
+            or any(f.error is not None for f in figures)
+            or any(o.error is not None for o in cases)
         )

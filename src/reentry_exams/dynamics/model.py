@@ -1,0 +1,165 @@
+"""The planar point-mass equations of motion over a spherical, non-rotating Earth.
+
+The state is the speed V, the flight-path angle gamma, the altitude h and the distance s
+flown along the surface::
+
+    dV/dt     = -D/m - g sin(gamma)
+    V dgamma/dt = L/m - (g - V^2/r) cos(gamma)
+    dh/dt     = V sin(gamma)
+    ds/dt     = V cos(gamma) R_e / r
+
+with g = mu/r^2, r = R_e + h, mu = g_0 R_e^2 and rho = rho_0 exp(-h/H), the document's
+eqs. (1)/(19) with V_c^2 = g r. Earth rotation is not modelled. The analytic answers
+neglect terms of these equations; :class:`Terms` switches them off, so that a difference
+can be traced to the term that causes it.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+__all__ = ("Earth", "Flight", "Terms", "Vehicle", "fly")
+
+#: Relative tolerance of every integration; the absolute one is per state component.
+RTOL = 1e-10
+_ATOL = (1e-6, 1e-12, 1e-5, 1e-5)
+
+
+@dataclass(frozen=True, slots=True)
+class Earth:
+    """The planet and its isothermal exponential atmosphere, SI units."""
+
+    radius: float
+    g_0: float
+    rho_0: float
+    scale_height: float
+
+    def density(self, h: float) -> float:
+        return self.rho_0 * math.exp(-h / self.scale_height)
+
+
+@dataclass(frozen=True, slots=True)
+class Vehicle:
+    """What the equations need of a vehicle: its ballistic coefficient ``m/(C_D S)`` in
+    kg/m^2 and its lift-to-drag ratio."""
+
+    ballistic: float
+    lift_to_drag: float = 0.0
+
+
+@dataclass(frozen=True, slots=True)
+class Terms:
+    """Which terms of the equations are kept. ``weight`` is every term in g (the
+    component along the path and the one across it); ``curvature`` is the Earth's: the
+    centrifugal V^2/r cos(gamma) and r in place of R_e in ds/dt (off, the Earth is flat)."""
+
+    weight: bool = True
+    curvature: bool = True
+
+    def off(self) -> str:
+        """What is switched off, in words (``"nothing"`` for the full equations)."""
+        names = [
+            n for n, kept in (("weight", self.weight), ("curvature", self.curvature)) if not kept
+        ]
+        return " and ".join(names) or "nothing"
+
+
+@dataclass(frozen=True)
+class Flight:
+    """An integrated trajectory: the states at its events, and its samples."""
+
+    t: np.ndarray
+    states: np.ndarray
+    """Shape (4, n): V, gamma, h, s at each sample."""
+    events: dict[str, list[np.ndarray]]
+    """Per event name, the state (V, gamma, h, s) each time it happened."""
+    ended: str | None
+    """The event that ended the flight, if one did."""
+
+    def at(self, event: str, occurrence: int = 0) -> np.ndarray:
+        found = self.events.get(event, [])
+        if len(found) <= occurrence:
+            raise ValueError(f"the flight never reached {event} (occurrence {occurrence + 1})")
+        return found[occurrence]
+
+
+Event = tuple[str, Callable[[float, np.ndarray], float], int, int]
+"""(name, function of (t, state) whose zero is the event, direction, how many times it
+happens before the flight ends: 0 for never)."""
+
+
+def _rates(
+    earth: Earth, vehicle: Vehicle, terms: Terms
+) -> Callable[[float, np.ndarray], list[float]]:
+    mu = earth.g_0 * earth.radius**2
+
+    def rates(t: float, y: np.ndarray) -> list[float]:
+        speed, angle, h = float(y[0]), float(y[1]), float(y[2])
+        r = earth.radius + h if terms.curvature else earth.radius
+        drag = earth.density(h) * speed**2 / (2 * vehicle.ballistic)
+        lift = vehicle.lift_to_drag * drag
+        g = mu / (earth.radius + h) ** 2 if terms.weight else 0.0
+        centrifugal = speed**2 / r if terms.curvature else 0.0
+        return [
+            -drag - g * math.sin(angle),
+            (lift - (g - centrifugal) * math.cos(angle)) / speed,
+            speed * math.sin(angle),
+            speed * math.cos(angle) * earth.radius / r,
+        ]
+
+    return rates
+
+
+def fly(
+    earth: Earth,
+    vehicle: Vehicle,
+    start: Sequence[float],
+    events: Sequence[Event],
+    terms: Terms = Terms(),
+    duration: float = 20_000.0,
+) -> Flight:
+    """Integrate from ``start`` (V, gamma, h, s) until a terminal event or ``duration`` s.
+
+    ``solve_ivp`` with DOP853 at rtol 1e-10; each event is located by its root finder.
+    """
+    functions = []
+    for name, function, direction, terminal in events:
+
+        def event(t: float, y: np.ndarray, f: Callable[..., float] = function) -> float:
+            return f(t, y)
+
+        event.direction = direction  # type: ignore[attr-defined]
+        event.terminal = terminal or False  # type: ignore[attr-defined]
+        event.__name__ = name
+        functions.append(event)
+    solution = solve_ivp(
+        _rates(earth, vehicle, terms),
+        (0.0, duration),
+        list(start),
+        method="DOP853",
+        rtol=RTOL,
+        atol=_ATOL,
+        events=functions,
+        dense_output=False,
+        max_step=5.0,
+    )
+    if solution.status < 0:
+        raise ValueError(f"the integration failed: {solution.message}")
+    found = {
+        name: [np.asarray(state) for state in states]
+        for (name, *_), states in zip(events, solution.y_events, strict=True)
+    }
+    ended = next(
+        (
+            name
+            for (name, _, _, terminal), states in zip(events, solution.y_events, strict=True)
+            if terminal and len(states) >= terminal
+        ),
+        None,
+    )
+    return Flight(solution.t, solution.y, found, ended)

@@ -1,0 +1,91 @@
+"""A simulated case: what it integrates, from which inputs, and what it compares.
+
+A derivation module names its cases in ``SIMULATIONS``. A case reads its values from the
+document's inputs table (by name, in SI units), integrates, and returns one
+:class:`Comparison` per analytic result it tests, each with the term whose neglect
+explains the difference and the integration with that term switched off.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from typing import Any
+
+__all__ = ("Comparison", "Derived", "Simulation", "SimulationInput")
+
+
+@dataclass(frozen=True, slots=True)
+class SimulationInput:
+    """An input of the document that a case uses: its name in the inputs table, and how
+    the page writes it."""
+
+    name: str
+    symbol: str
+    """LaTeX, as the document writes the quantity (``V_E``)."""
+
+
+@dataclass(frozen=True, slots=True)
+class Derived:
+    """A value a case derives from its inputs before it integrates (the lift loading from
+    the document's own density at the lowest point), with how."""
+
+    symbol: str
+    value: float
+    unit: str
+    how: str
+    """A sentence with its math between ``$``."""
+
+
+@dataclass(frozen=True, slots=True)
+class Comparison:
+    """One analytic result beside the full dynamics."""
+
+    quantity: str
+    unit: str
+    analytic: float
+    simulated: float | None
+    """None where the full dynamics never gets there (:attr:`note` says why)."""
+    cause: str
+    """The neglected term that explains the difference, and how it acts."""
+    without: float
+    """The full dynamics rerun with that term switched off: the difference should vanish."""
+    note: str = ""
+
+    @property
+    def relative_difference(self) -> float | None:
+        if self.simulated is None:
+            return None
+        return (self.simulated - self.analytic) / self.analytic
+
+    @property
+    def residual(self) -> float:
+        """What is left of the difference with the term switched off, relative."""
+        return (self.without - self.analytic) / self.analytic
+
+
+@dataclass(frozen=True, slots=True)
+class Outcome:
+    """What a case computed: the values it derived, and its comparisons."""
+
+    derived: tuple[Derived, ...]
+    comparisons: tuple[Comparison, ...]
+    error: str | None = None
+    """Why the case could not be integrated with the document's values, when it could not."""
+
+
+@dataclass(frozen=True)
+class Simulation:
+    """A case of the exam integrated with the full equations of motion."""
+
+    id: str
+    ref: str
+    """The part of the exam whose analytic answers it tests, e.g. ``4b``."""
+    title: str
+    inputs: tuple[SimulationInput, ...]
+    end_condition: str
+    run: Callable[[Mapping[str, float]], Outcome]
+    """From the SI values of :attr:`inputs` by name, the outcome."""
+    plot: Callable[..., Any] | None = None
+    """A plot function (as in ``PLOTS``) of the same values by keyword: the analytic and
+    the full trajectories on one figure."""

@@ -1,0 +1,71 @@
+"""The dynamics stage: each simulated case of the derivations, run on an exam's inputs.
+
+A case applies to an exam whose inputs table declares every input it uses (by name); it
+reads their values in SI units, as the table writes them, and integrates.
+"""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass
+
+from .defaults import DEFAULT_LIMIT
+from .derive.registry import Registry
+from .derive.timelimit import within
+from .document.exam import Exam, Input
+from .dynamics.simulation import Outcome, Simulation
+from .errors import CheckTimeout
+
+__all__ = ("Case", "Simulated", "cases", "simulate")
+
+
+@dataclass(frozen=True)
+class Simulated:
+    """One case run on one exam: the inputs it took, and what it found."""
+
+    name: str
+    """``module.name`` of the case."""
+    simulation: Simulation
+    inputs: tuple[tuple[str, Input], ...]
+    """(symbol as the page writes it, the exam's input) of each value the case used."""
+    outcome: Outcome
+
+
+@dataclass(frozen=True)
+class Case:
+    """A case that applies to an exam, with the exam's values for it."""
+
+    name: str
+    simulation: Simulation
+    inputs: tuple[tuple[str, Input], ...]
+    values: dict[str, float]
+    """Each input's value in SI units, by its name in the inputs table."""
+
+
+def cases(exam: Exam, registry: Registry) -> list[Case]:
+    """Every case whose inputs ``exam`` declares."""
+    found = []
+    for name, simulation in sorted(registry.simulations.items()):
+        used = [(i.symbol, exam.input(i.name)) for i in simulation.inputs]
+        declared = tuple((symbol, inp) for symbol, inp in used if inp is not None)
+        if len(declared) == len(used):
+            values = {i.name: float(i.number.rational() * i.unit.factor) for _, i in declared}
+            found.append(Case(name, simulation, declared, values))
+    return found
+
+
+def simulate(exam: Exam, registry: Registry, limit: float = DEFAULT_LIMIT) -> list[Simulated]:
+    """Every case of ``exam``, run; one that cannot run with the document's values (or not
+    within ``limit`` seconds) is a failed case, not a crashed build."""
+    return [
+        Simulated(c.name, c.simulation, c.inputs, _run(c, limit)) for c in cases(exam, registry)
+    ]
+
+
+def _run(case: Case, limit: float) -> Outcome:
+    try:
+        return within(limit, functools.partial(case.simulation.run, case.values))
+    except CheckTimeout as timeout:
+        return Outcome((), (), f"the integration {timeout}")
+    except (ArithmeticError, ValueError, TypeError, MemoryError) as error:
+        return Outcome((), (), f"the case cannot be integrated with these values: {error}")

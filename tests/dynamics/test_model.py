@@ -1,0 +1,130 @@
+"""The planar equations of motion integrated: conventions first, then the skip of 4b.
+
+Before any difference between the analytic answers and the full dynamics is blamed on
+physics, the integrator must agree with the derivations where they are exact: without
+weight (and so without the Earth's curvature) the skip's velocity law and its density at
+the lowest point come out of the integration; without air, the energy of a Kepler arc is
+conserved.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+
+import pytest
+
+from reentry_exams.document import read_document
+from reentry_exams.dynamics import Earth, Terms, Vehicle, fly
+from reentry_exams.simulate import simulate
+
+from ..conftest import EXAM
+
+EARTH = Earth(radius=6378137.0, g_0=9.80665, rho_0=1.225, scale_height=7000.0)
+WEIGHTLESS = Terms(weight=False, curvature=False)
+INTERFACE = 120e3
+ENTRY = math.radians(-15)
+
+
+def _skip(terms: Terms, loading: float = 7857.0, ld: float = 1.0):  # type: ignore[no-untyped-def]
+    events = [("lowest", lambda t, y: y[1], 1, 0), ("exit", lambda t, y: y[2] - INTERFACE, 1, 1)]
+    vehicle = Vehicle(ld * loading / EARTH.g_0, ld)
+    return fly(EARTH, vehicle, [8000.0, ENTRY, INTERFACE, 0.0], events, terms)
+
+
+@pytest.mark.parametrize("ld", [0.5, 1.0, 2.0])
+def test_without_weight_the_velocity_law_holds_to_1e_6(ld: float) -> None:
+    flight = _skip(WEIGHTLESS, ld=ld)
+    for event in ("lowest", "exit"):
+        speed, angle, _, _ = flight.at(event)
+        law = 8000.0 * math.exp(-(angle - ENTRY) / ld)
+        assert abs(speed / law - 1) < 1e-6, event
+    # and the exit angle is minus the entry angle (the angle law at the same density)
+    assert abs(flight.at("exit")[1] / -ENTRY - 1) < 1e-6
+
+
+def test_without_weight_the_lowest_point_has_the_density_of_eq_33() -> None:
+    loading = 7857.0
+    flight = _skip(WEIGHTLESS, loading)
+    density = EARTH.density(flight.at("lowest")[2])
+    # cos(gamma) - cos(gamma_E) = g/(2 beta) (rho - rho_E)/((W/S)/C_L), beta = 1/H: with
+    # the density at the interface kept, exactly; the document's eq. (33) drops it.
+    beta = 1 / EARTH.scale_height
+    at_interface = EARTH.density(INTERFACE)
+    exact = at_interface + (1 - math.cos(ENTRY)) * 2 * beta * loading / EARTH.g_0
+    assert abs(density / exact - 1) < 1e-6
+    eq_33 = math.sin(ENTRY / 2) ** 2 * 4 * beta / EARTH.g_0 * loading
+    assert abs(density / eq_33 - 1) < 1e-5  # rho_E / rho_p is 6e-6 at 120 km
+
+
+def test_the_full_dynamics_differs_and_the_weight_is_why() -> None:
+    full, weightless = _skip(Terms()), _skip(WEIGHTLESS)
+    # With its weight the vehicle turns up later, lower and slower: the signs of physics.
+    assert full.at("exit")[1] < weightless.at("exit")[1]
+    assert full.at("exit")[0] < weightless.at("exit")[0]
+
+
+def test_without_air_a_kepler_arc_keeps_its_energy() -> None:
+    vacuum = Earth(EARTH.radius, EARTH.g_0, rho_0=0.0, scale_height=EARTH.scale_height)
+    mu = EARTH.g_0 * EARTH.radius**2
+    events = [("top", lambda t, y: y[1], -1, 1)]
+    start = [7000.0, math.radians(10), 120e3, 0.0]
+    flight = fly(vacuum, Vehicle(1000.0), start, events)
+    energies = [
+        v**2 / 2 - mu / (EARTH.radius + h)
+        for v, h in zip(flight.states[0], flight.states[2], strict=True)
+    ]
+    assert max(abs(e / energies[0] - 1) for e in energies) < 1e-8
+    # angular momentum r V cos(gamma) too: the centrifugal term has its sign right
+    momenta = [
+        (EARTH.radius + h) * v * math.cos(g)
+        for v, g, h in zip(flight.states[0], flight.states[1], flight.states[2], strict=True)
+    ]
+    assert max(abs(m / momenta[0] - 1) for m in momenta) < 1e-8
+
+
+def test_every_result_of_the_exam_is_explained_by_its_switched_off_rerun(registry) -> None:  # type: ignore[no-untyped-def]
+    (case,) = simulate(read_document(EXAM, registry), registry)
+    assert case.simulation.ref == "4b" and len(case.outcome.comparisons) == 6
+    for comparison in case.outcome.comparisons:
+        assert abs(comparison.residual) < 1e-5, comparison.quantity
+        if comparison.simulated is not None:
+            assert abs(comparison.relative_difference or 0) > 100 * abs(comparison.residual)
+    missing = [c for c in case.outcome.comparisons if c.simulated is None]
+    assert [c.quantity for c in missing] == ["speed at the exit of skip 2"]
+    assert "does not leave after skip 2" in missing[0].note
+
+
+def test_dynamics_json_is_written_beside_verification_json(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    from reentry_exams.cli import main
+
+    from ..conftest import ROOT
+
+    out = tmp_path / "build"
+    code = main(
+        ["build", "--root", str(ROOT), "--no-pdf", "--build-dir", str(out), "--quiet", str(EXAM)]
+    )
+    assert code == 0
+    document = json.loads((out / "ae4870b-2013-04-18" / "dynamics.json").read_text("utf-8"))
+    assert document["schema_version"] == 1
+    (case,) = document["cases"]
+    assert {i["name"] for i in case["inputs"]} >= {"V_E", "gamma_E", "LD", "rho_p_doc", "h_i"}
+    for result in document["results"]:
+        assert set(result) == {
+            "case", "quantity", "unit", "analytic", "simulated", "relative_difference",
+            "cause", "without_cause", "residual", "note",
+        }  # fmt: skip
+        assert result["cause"].startswith("weight neglected")
+
+
+def test_a_case_that_cannot_fly_with_the_documents_values_fails_without_a_crash(
+    registry,  # type: ignore[no-untyped-def]
+    tmp_path,
+) -> None:
+    copy = tmp_path / EXAM.name
+    copy.write_text(EXAM.read_text("utf-8").replace("V_E | 8000 m/s |", "V_E | 0 m/s |"))
+    copy.with_suffix(".bib").write_text(EXAM.with_suffix(".bib").read_text("utf-8"))
+    (case,) = simulate(read_document(copy, registry), registry)
+    assert case.outcome.comparisons == ()
+    assert case.outcome.error is not None
+    assert case.outcome.error.startswith("the case cannot be integrated with these values")
