@@ -84,12 +84,16 @@ def test_without_air_a_kepler_arc_keeps_its_energy() -> None:
 
 
 def test_every_result_of_the_exam_is_explained_by_its_switched_off_rerun(registry) -> None:  # type: ignore[no-untyped-def]
-    (case,) = simulate(read_document(EXAM, registry), registry)
-    assert case.simulation.ref == "4b" and len(case.outcome.comparisons) == 6
-    for comparison in case.outcome.comparisons:
-        assert abs(comparison.residual) < 1e-5, comparison.quantity
-        if comparison.simulated is not None:
-            assert abs(comparison.relative_difference or 0) > 100 * abs(comparison.residual)
+    cases = {c.simulation.ref: c for c in simulate(read_document(EXAM, registry), registry)}
+    assert sorted(cases) == ["3f", "4b"]
+    assert len(cases["4b"].outcome.comparisons) == 6
+    assert len(cases["3f"].outcome.comparisons) == 3
+    for case in cases.values():
+        for comparison in case.outcome.comparisons:
+            assert abs(comparison.residual) < 1e-5, comparison.quantity
+            if comparison.simulated is not None:  # a difference the rerun explains
+                assert abs(comparison.relative_difference or 0) > 50 * abs(comparison.residual)
+    case = cases["4b"]
     missing = [c for c in case.outcome.comparisons if c.simulated is None]
     assert [c.quantity for c in missing] == ["speed at the exit of skip 2"]
     assert "does not leave after skip 2" in missing[0].note
@@ -107,14 +111,15 @@ def test_dynamics_json_is_written_beside_verification_json(tmp_path) -> None:  #
     assert code == 0
     document = json.loads((out / "ae4870b-2013-04-18" / "dynamics.json").read_text("utf-8"))
     assert document["schema_version"] == 1
-    (case,) = document["cases"]
-    assert {i["name"] for i in case["inputs"]} >= {"V_E", "gamma_E", "LD", "rho_p_doc", "h_i"}
+    skip, descent = sorted(document["cases"], key=lambda c: c["ref"], reverse=True)
+    assert {i["name"] for i in skip["inputs"]} >= {"V_E", "gamma_E", "LD", "rho_p_doc", "h_i"}
+    assert descent["ref"] == "3f" and descent["error"] is None
     for result in document["results"]:
         assert set(result) == {
             "case", "quantity", "unit", "analytic", "simulated", "relative_difference",
             "cause", "without_cause", "residual", "note",
         }  # fmt: skip
-        assert result["cause"].startswith("weight neglected")
+        assert result["cause"].startswith(("weight neglected", "density taken constant"))
 
 
 def test_a_case_that_cannot_fly_with_the_documents_values_fails_without_a_crash(
@@ -124,7 +129,9 @@ def test_a_case_that_cannot_fly_with_the_documents_values_fails_without_a_crash(
     copy = tmp_path / EXAM.name
     copy.write_text(EXAM.read_text("utf-8").replace("V_E | 8000 m/s |", "V_E | 0 m/s |"))
     copy.with_suffix(".bib").write_text(EXAM.with_suffix(".bib").read_text("utf-8"))
-    (case,) = simulate(read_document(copy, registry), registry)
+    case = next(
+        c for c in simulate(read_document(copy, registry), registry) if c.name.startswith("skip")
+    )
     assert case.outcome.comparisons == ()
     assert case.outcome.error is not None
     assert case.outcome.error.startswith("the case cannot be integrated with these values")

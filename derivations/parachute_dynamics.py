@@ -1,0 +1,132 @@
+"""The descent of 3f integrated: a parachute sized by eq. (15), falling through the air.
+
+Eq. (15) gives the impact speed of a steady descent at one density. The parachute of 3f
+is sized for it at sea level; on its way down it falls through thinner air, where its
+terminal speed is higher, and its speed lags that terminal speed. Integrated from the
+opening of the parachute to the ground with the exponential atmosphere, and again in air
+of constant density, which must give back eq. (15): that rerun is what names the cause.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+
+import numpy as np
+
+from reentry_exams.derive import Plot
+from reentry_exams.dynamics import (
+    Comparison,
+    Earth,
+    Flight,
+    Outcome,
+    Simulation,
+    SimulationInput,
+    Vehicle,
+    fly,
+)
+
+SPEEDS = ("V_f_8", "V_f_10", "V_f_12")
+CAUSE = (
+    "density taken constant in eq. (15): the parachute falls from thinner air, where its "
+    "terminal speed is higher, and its speed lags the terminal speed of the air it is in"
+)
+
+
+def _earth(values: Mapping[str, float], constant: bool = False) -> Earth:
+    height = math.inf if constant else values["H"]
+    return Earth(values["R_e"], values["g_0"], values["rho_0"], height)
+
+
+def _descent(values: Mapping[str, float], design: float, constant: bool = False) -> Flight:
+    """Straight down from the opening to the ground, sized for ``design`` at sea level."""
+    earth = _earth(values, constant)
+    # eq. (15) at sea level: rho_0 V_f^2 / (2 B) = g_0, B = m/(C_D S)
+    vehicle = Vehicle(values["rho_0"] * design**2 / (2 * values["g_0"]))
+    events = [
+        ("within-1%", lambda t, y: y[0] - 1.01 * design, -1, 0),
+        ("ground", lambda t, y: y[2], -1, 1),
+    ]
+    start = [values["V_open"], -math.pi / 2, values["h_open"], 0.0]
+    return fly(earth, vehicle, start, events, duration=3600.0)
+
+
+def _run(values: Mapping[str, float]) -> Outcome:
+    comparisons = []
+    for name in SPEEDS:
+        design = values[name]
+        full = _descent(values, design)
+        within = full.events["within-1%"]
+        note = (
+            f"within 1 % of (15) only below {within[-1][2]:.0f} m"
+            if within
+            else "never within 1 % of (15) before the ground"
+        )
+        comparisons.append(
+            Comparison(
+                f"impact speed, parachute sized for {design:g} m/s",
+                "m/s",
+                design,
+                float(full.at("ground")[0]),
+                CAUSE,
+                float(_descent(values, design, constant=True).at("ground")[0]),
+                note,
+            )
+        )
+    return Outcome((), tuple(comparisons))
+
+
+def descent_versus_steady(**values: float) -> Plot:
+    """Speed against altitude under the three parachutes: eq. (15), the local terminal
+    speed and the integrated descent."""
+    from matplotlib.figure import Figure
+
+    figure = Figure(figsize=(6.5, 4.5), layout="constrained")
+    axes = figure.subplots()
+    heights = np.linspace(0.0, values["h_open"], 200)
+    for index, name in enumerate(SPEEDS):
+        design = values[name]
+        full = _descent(values, design)
+        colour = f"C{index}"
+        axes.plot(full.states[0], full.states[2] / 1000, colour, label=f"sized for {design:g} m/s")
+        terminal = design * np.exp(heights / (2 * values["H"]))
+        axes.plot(terminal, heights / 1000, colour, linestyle=":", linewidth=1)
+        axes.axvline(design, color=colour, linestyle="--", linewidth=0.8)
+    axes.set_xlim(0, values["V_open"] * 1.05)
+    axes.set_xlabel("descent speed $V$ [m/s]")
+    axes.set_ylabel("altitude $h$ [km]")
+    axes.grid(alpha=0.3)
+    axes.legend(fontsize="small")
+    caption = (
+        r"The descents of 3f from the assumed opening (solid), the terminal speed of the "
+        r"air they are in, $V_f \sqrt{\rho_0/\rho(h)}$ (dotted), and eq. (15) at sea level "
+        r"(dashed), for each parachute sized by it."
+    )
+    alt = (
+        "Descent speed against altitude for the three parachutes: each slows quickly to the "
+        "terminal speed of the thin air, which falls to the eq. (15) value only near the ground."
+    )
+    return Plot(figure, caption, {}, alt)
+
+
+SIMULATIONS = {
+    "descent": Simulation(
+        id="descent",
+        ref="3f",
+        title="The parachute descents of 3f",
+        inputs=(
+            SimulationInput("V_f_8", "V_f"),
+            SimulationInput("V_f_10", "V_f"),
+            SimulationInput("V_f_12", "V_f"),
+            SimulationInput("h_open", r"h_{open}"),
+            SimulationInput("V_open", r"V_{open}"),
+            SimulationInput("rho_0", r"\rho_0"),
+            SimulationInput("H", "H"),
+            SimulationInput("R_e", "R_e"),
+            SimulationInput("g_0", "g_0"),
+        ),
+        end_condition="the ground, $h = 0$",
+        run=_run,
+        plot=descent_versus_steady,
+    ),
+}
