@@ -85,12 +85,14 @@ def test_without_air_a_kepler_arc_keeps_its_energy() -> None:
 
 def test_every_result_of_the_exam_is_explained_by_its_switched_off_rerun(registry) -> None:  # type: ignore[no-untyped-def]
     cases = {c.simulation.ref: c for c in simulate(read_document(EXAM, registry), registry)}
-    assert sorted(cases) == ["3f", "4b"]
+    assert sorted(cases) == ["1j", "3f", "4b"]
     assert len(cases["4b"].outcome.comparisons) == 6
     assert len(cases["3f"].outcome.comparisons) == 3
+    assert len(cases["1j"].outcome.comparisons) == 2
     for case in cases.values():
         for comparison in case.outcome.comparisons:
-            assert abs(comparison.residual) < 1e-5, comparison.quantity
+            # what is left: the density at the interface, which the analytic laws drop
+            assert abs(comparison.residual) < 3e-5, comparison.quantity
             if comparison.simulated is not None:  # a difference the rerun explains
                 assert abs(comparison.relative_difference or 0) > 50 * abs(comparison.residual)
     case = cases["4b"]
@@ -111,7 +113,7 @@ def test_dynamics_json_is_written_beside_verification_json(tmp_path) -> None:  #
     assert code == 0
     document = json.loads((out / "ae4870b-2013-04-18" / "dynamics.json").read_text("utf-8"))
     assert document["schema_version"] == 1
-    skip, descent = sorted(document["cases"], key=lambda c: c["ref"], reverse=True)
+    skip, descent, _ = sorted(document["cases"], key=lambda c: c["ref"], reverse=True)
     assert {i["name"] for i in skip["inputs"]} >= {"V_E", "gamma_E", "LD", "rho_p_doc", "h_i"}
     assert descent["ref"] == "3f" and descent["error"] is None
     for result in document["results"]:
@@ -120,6 +122,17 @@ def test_dynamics_json_is_written_beside_verification_json(tmp_path) -> None:  #
             "cause", "without_cause", "residual", "note",
         }  # fmt: skip
         assert result["cause"].startswith(("weight neglected", "density taken constant"))
+
+
+def test_the_claim_of_1j_holds_without_weight_and_not_quite_with_it(registry) -> None:  # type: ignore[no-untyped-def]
+    cases = {c.simulation.ref: c for c in simulate(read_document(EXAM, registry), registry)}
+    light, heavy = cases["1j"].outcome.comparisons
+    # Allen-Eggers: the same peak at both coefficients, and the integration agrees.
+    assert light.analytic == heavy.analytic
+    assert abs(light.without / heavy.without - 1) < 3e-5
+    # With the weight the peak is higher, and no longer the same at both.
+    assert light.simulated is not None and heavy.simulated is not None
+    assert light.simulated > light.analytic and heavy.simulated > light.simulated
 
 
 def test_a_case_that_cannot_fly_with_the_documents_values_fails_without_a_crash(

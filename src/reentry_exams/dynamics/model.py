@@ -23,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.integrate import solve_ivp
 
-__all__ = ("Earth", "Flight", "Terms", "Vehicle", "fly")
+__all__ = ("Earth", "Flight", "Terms", "Vehicle", "equations", "fly")
 
 #: Relative tolerance of every integration; the absolute one is per state component.
 RTOL = 1e-10
@@ -93,9 +93,10 @@ Event = tuple[str, Callable[[float, np.ndarray], float], int, int]
 happens before the flight ends: 0 for never)."""
 
 
-def _rates(
-    earth: Earth, vehicle: Vehicle, terms: Terms
+def equations(
+    earth: Earth, vehicle: Vehicle, terms: Terms = Terms()
 ) -> Callable[[float, np.ndarray], list[float]]:
+    """The right-hand side of the equations of motion: d(V, gamma, h, s)/dt at a state."""
     mu = earth.g_0 * earth.radius**2
 
     def rates(t: float, y: np.ndarray) -> list[float]:
@@ -122,10 +123,12 @@ def fly(
     events: Sequence[Event],
     terms: Terms = Terms(),
     duration: float = 20_000.0,
+    max_step: float = 5.0,
 ) -> Flight:
     """Integrate from ``start`` (V, gamma, h, s) until a terminal event or ``duration`` s.
 
     ``solve_ivp`` with DOP853 at rtol 1e-10; each event is located by its root finder.
+    ``max_step`` (s) bounds the samples' spacing: smaller for a smooth plot.
     """
     functions = []
     for name, function, direction, terminal in events:
@@ -138,7 +141,7 @@ def fly(
         event.__name__ = name
         functions.append(event)
     solution = solve_ivp(
-        _rates(earth, vehicle, terms),
+        equations(earth, vehicle, terms),
         (0.0, duration),
         list(start),
         method="DOP853",
@@ -146,7 +149,7 @@ def fly(
         atol=_ATOL,
         events=functions,
         dense_output=False,
-        max_step=5.0,
+        max_step=max_step,
     )
     if solution.status < 0:
         raise ValueError(f"the integration failed: {solution.message}")

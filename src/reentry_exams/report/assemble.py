@@ -15,7 +15,7 @@ from ..checks.verdict import Check
 from ..derive.derivation import Derivation
 from ..derive.registry import Registry
 from ..document.exam import Exam
-from ..document.model import Block, EquationBlock, FigureBlock, Heading
+from ..document.model import Block, ClaimBlock, EquationBlock, FigureBlock, Heading
 from ..latex.notation import Notation
 from ..latex.symbols import SymbolTable
 from ..latex.upright import upright_units
@@ -77,13 +77,16 @@ def _entry(
 def _with_dynamics(
     entries: tuple[Entry, ...], simulated: Sequence[Simulated], drawn: Mapping[str, Drawn]
 ) -> tuple[Entry, ...]:
-    """``entries`` with each simulated case on the last entry of the part it tests."""
+    """``entries`` with each simulated case on the last entry of the part it tests (a
+    heading's id, or a claim's part such as ``1j``)."""
     last: dict[str, int] = {}
     part = ""
     for index, entry in enumerate(entries):
         if isinstance(entry.block, Heading):
             part = entry.block.id
         last[part] = index
+        if isinstance(entry.block, ClaimBlock):
+            last[entry.block.part] = index
     out = list(entries)
     for case in simulated:
         at = last.get(case.simulation.ref)

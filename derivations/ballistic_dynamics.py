@@ -1,0 +1,135 @@
+"""The claim of 1j against two ballistic entries integrated in full.
+
+Allen and Eggers neglect the weight; then the maximum deceleration of a straight
+ballistic entry, ``V_E^2 beta |sin(gamma_E)| / (2e)``, does not depend on the drag
+coefficient, only the density at which it occurs does (``ballistic``). Integrated with
+the weight at two ballistic coefficients ten times apart, and again without it, which
+must give the analytic maximum back at both.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+
+import numpy as np
+
+from reentry_exams.derive import Plot
+from reentry_exams.dynamics import (
+    Comparison,
+    Earth,
+    Flight,
+    Outcome,
+    Simulation,
+    SimulationInput,
+    Terms,
+    Vehicle,
+    fly,
+)
+from reentry_exams.dynamics.model import equations
+
+COEFFICIENTS = ("B_1", "B_2")
+FULL = Terms()
+WEIGHTLESS = Terms(weight=False, curvature=False)
+CAUSE = (
+    "weight neglected (Allen-Eggers): gravity bends the path down, steeper into denser air, "
+    "the more so the longer the entry takes, so the peak depends on the ballistic coefficient"
+)
+
+
+def _entry(
+    values: Mapping[str, float], name: str, terms: Terms = FULL, max_step: float = 5.0
+) -> Flight:
+    """From the interface to the ground (or 2000 s), with the peak of D/m as an event."""
+    earth = Earth(values["R_e"], values["g_0"], values["rho_0"], values["H"])
+    vehicle = Vehicle(values[name])
+    rates = equations(earth, vehicle, terms)
+
+    def deceleration_rate(t: float, y: np.ndarray) -> float:
+        """d(D/m)/dt, D/m = rho(h) V^2/(2B): zero at the peak."""
+        speed_rate, _, climb, _ = rates(t, y)
+        speed, h = float(y[0]), float(y[2])
+        rho = earth.density(h)
+        return (-rho / earth.scale_height * climb * speed**2 + 2 * rho * speed * speed_rate) / (
+            2 * vehicle.ballistic
+        )
+
+    events = [
+        ("peak", deceleration_rate, -1, 0),
+        ("ground", lambda t, y: y[2], -1, 1),
+        ("slow", lambda t, y: y[0] - 50.0, -1, 1),
+    ]
+    start = [values["V_E_1j"], values["gamma_E_1j"], values["h_i"], 0.0]
+    return fly(earth, vehicle, start, events, terms, duration=2000.0, max_step=max_step)
+
+
+def _peak(values: Mapping[str, float], flight: Flight, name: str) -> float:
+    """The largest D/m, in g_0, at the first peak of the flight."""
+    speed, _, h, _ = flight.at("peak")
+    earth = Earth(values["R_e"], values["g_0"], values["rho_0"], values["H"])
+    return earth.density(h) * speed**2 / (2 * values[name]) / values["g_0"]
+
+
+def _run(values: Mapping[str, float]) -> Outcome:
+    analytic = (
+        values["V_E_1j"] ** 2 * abs(math.sin(values["gamma_E_1j"])) / (2 * math.e * values["H"])
+    ) / values["g_0"]
+    comparisons = []
+    for name in COEFFICIENTS:
+        full = _peak(values, _entry(values, name), name)
+        off = _peak(values, _entry(values, name, WEIGHTLESS), name)
+        label = f"maximum deceleration D/m, B = {values[name]:g} kg/m^2"
+        comparisons.append(Comparison(label, "g_0", analytic, full, CAUSE, off))
+    return Outcome((), tuple(comparisons))
+
+
+def peaks(**values: float) -> Plot:
+    """Deceleration against altitude for both coefficients, with and without weight."""
+    from matplotlib.figure import Figure
+
+    figure = Figure(figsize=(6.5, 4.5), layout="constrained")
+    axes = figure.subplots()
+    earth = Earth(values["R_e"], values["g_0"], values["rho_0"], values["H"])
+    for index, name in enumerate(COEFFICIENTS):
+        for terms, style in ((FULL, "-"), (WEIGHTLESS, "--")):
+            flight = _entry(values, name, terms, max_step=0.25)
+            density = np.array([earth.density(h) for h in flight.states[2]])
+            load = density * flight.states[0] ** 2 / (2 * values[name]) / values["g_0"]
+            label = f"B = {values[name]:g} kg/m$^2$" + ("" if terms.weight else ", no weight")
+            axes.plot(load, flight.states[2] / 1000, f"C{index}{style}", label=label)
+    axes.set_xlabel("deceleration $D/m$ [$g_0$]")
+    axes.set_ylabel("altitude $h$ [km]")
+    axes.set_ylim(0, values["h_i"] / 1000)
+    axes.grid(alpha=0.3)
+    axes.legend(fontsize="small")
+    caption = (
+        r"Ballistic entries from the assumed $V_E = 7500$ m/s, $\gamma_E = -20^\circ$ at two "
+        r"ballistic coefficients: the full dynamics (solid) and Allen-Eggers, weight "
+        r"neglected (dashed). Without weight both peak at the same deceleration, at "
+        r"different altitudes."
+    )
+    alt = "Deceleration against altitude for two ballistic coefficients, with and without weight."
+    return Plot(figure, caption, {}, alt)
+
+
+SIMULATIONS = {
+    "peak": Simulation(
+        id="peak",
+        ref="1j",
+        title="Two ballistic entries beside the claim of 1j",
+        inputs=(
+            SimulationInput("V_E_1j", "V_E"),
+            SimulationInput("gamma_E_1j", r"\gamma_E"),
+            SimulationInput("B_1", "B_1"),
+            SimulationInput("B_2", "B_2"),
+            SimulationInput("h_i", "h_i"),
+            SimulationInput("H", "H"),
+            SimulationInput("rho_0", r"\rho_0"),
+            SimulationInput("R_e", "R_e"),
+            SimulationInput("g_0", "g_0"),
+        ),
+        end_condition="the ground, or the speed down to 50 m/s",
+        run=_run,
+        plot=peaks,
+    ),
+}
