@@ -67,7 +67,7 @@ def _peak(values: Mapping[str, float], flight: Flight, name: str) -> float:
     """The largest D/m, in g_0, at the first peak of the flight."""
     speed, _, h, _ = flight.at("peak")
     earth = Earth(values["R_e"], values["g_0"], values["rho_0"], values["H"])
-    return earth.density(h) * speed**2 / (2 * values[name]) / values["g_0"]
+    return float(earth.density(h) * speed**2 / (2 * values[name]) / values["g_0"])
 
 
 def _run(values: Mapping[str, float]) -> Outcome:
