@@ -85,16 +85,22 @@ def test_without_air_a_kepler_arc_keeps_its_energy() -> None:
 
 def test_every_result_of_the_exam_is_explained_by_its_switched_off_rerun(registry) -> None:  # type: ignore[no-untyped-def]
     cases = {c.simulation.ref: c for c in simulate(read_document(EXAM, registry), registry)}
-    assert sorted(cases) == ["1j", "3f", "4b"]
+    assert sorted(cases) == ["1j", "2d", "3f", "4b"]
     assert len(cases["4b"].outcome.comparisons) == 6
     assert len(cases["3f"].outcome.comparisons) == 3
     assert len(cases["1j"].outcome.comparisons) == 2
-    for case in cases.values():
+    for case in (cases["1j"], cases["3f"], cases["4b"]):
         for comparison in case.outcome.comparisons:
             # what is left: the density at the interface, which the analytic laws drop
             assert abs(comparison.residual) < 3e-5, comparison.quantity
             if comparison.simulated is not None:  # a difference the rerun explains
                 assert abs(comparison.relative_difference or 0) > 50 * abs(comparison.residual)
+    # The glide: the terms explain most of the difference, not all of it; what is left is
+    # the shallow, quasi-steady glide itself (gamma, dgamma/dt near 0), no term of the
+    # equations, and it stays below a fifth of the difference.
+    for comparison in cases["2d"].outcome.comparisons:
+        assert comparison.simulated is not None
+        assert abs(comparison.residual) < 0.2 * abs(comparison.relative_difference or 0)
     case = cases["4b"]
     missing = [c for c in case.outcome.comparisons if c.simulated is None]
     assert [c.quantity for c in missing] == ["speed at the exit of skip 2"]
@@ -113,7 +119,7 @@ def test_dynamics_json_is_written_beside_verification_json(tmp_path) -> None:  #
     assert code == 0
     document = json.loads((out / "ae4870b-2013-04-18" / "dynamics.json").read_text("utf-8"))
     assert document["schema_version"] == 1
-    skip, descent, _ = sorted(document["cases"], key=lambda c: c["ref"], reverse=True)
+    skip, descent, _, _ = sorted(document["cases"], key=lambda c: c["ref"], reverse=True)
     assert {i["name"] for i in skip["inputs"]} >= {"V_E", "gamma_E", "LD", "rho_p_doc", "h_i"}
     assert descent["ref"] == "3f" and descent["error"] is None
     for result in document["results"]:
@@ -121,7 +127,9 @@ def test_dynamics_json_is_written_beside_verification_json(tmp_path) -> None:  #
             "case", "quantity", "unit", "analytic", "simulated", "relative_difference",
             "cause", "without_cause", "residual", "note",
         }  # fmt: skip
-        assert result["cause"].startswith(("weight neglected", "density taken constant"))
+        assert result["cause"].startswith(
+            ("weight neglected", "density taken constant", "weight along the path")
+        )
 
 
 def test_the_claim_of_1j_holds_without_weight_and_not_quite_with_it(registry) -> None:  # type: ignore[no-untyped-def]

@@ -54,19 +54,30 @@ class Vehicle:
 
 @dataclass(frozen=True, slots=True)
 class Terms:
-    """Which terms of the equations are kept. ``weight`` is every term in g (the
-    component along the path and the one across it); ``curvature`` is the Earth's: the
-    centrifugal V^2/r cos(gamma) and r in place of R_e in ds/dt (off, the Earth is flat)."""
+    """Which terms of the equations are kept; the analytic answers drop some of them.
+
+    - ``weight``: every term in g, along the path and across it;
+    - ``curvature``: the Earth's, the centrifugal V^2/r cos(gamma) and R_e/r in ds/dt
+      (off, the Earth is flat);
+    - ``along_path``: the weight's component along the path, g sin(gamma);
+    - ``inverse_square``: g = mu/r^2 (off, g_0 at every altitude);
+    - ``altitude``: r = R_e + h (off, r = R_e: h much smaller than R_e).
+    """
 
     weight: bool = True
     curvature: bool = True
+    along_path: bool = True
+    inverse_square: bool = True
+    altitude: bool = True
 
     def off(self) -> str:
         """What is switched off, in words (``"nothing"`` for the full equations)."""
         names = [
-            n for n, kept in (("weight", self.weight), ("curvature", self.curvature)) if not kept
+            name.replace("_", " ")
+            for name in ("weight", "curvature", "along_path", "inverse_square", "altitude")
+            if not getattr(self, name)
         ]
-        return " and ".join(names) or "nothing"
+        return ", ".join(names) or "nothing"
 
 
 @dataclass(frozen=True)
@@ -101,13 +112,14 @@ def equations(
 
     def rates(t: float, y: np.ndarray) -> list[float]:
         speed, angle, h = float(y[0]), float(y[1]), float(y[2])
-        r = earth.radius + h if terms.curvature else earth.radius
+        r = earth.radius + h if terms.curvature and terms.altitude else earth.radius
         drag = earth.density(h) * speed**2 / (2 * vehicle.ballistic)
         lift = vehicle.lift_to_drag * drag
-        g = mu / (earth.radius + h) ** 2 if terms.weight else 0.0
+        gravity = mu / (earth.radius + h) ** 2 if terms.inverse_square else earth.g_0
+        g = gravity if terms.weight else 0.0
         centrifugal = speed**2 / r if terms.curvature else 0.0
         return [
-            -drag - g * math.sin(angle),
+            -drag - (g * math.sin(angle) if terms.along_path else 0.0),
             (lift - (g - centrifugal) * math.cos(angle)) / speed,
             speed * math.sin(angle),
             speed * math.cos(angle) * earth.radius / r,

@@ -73,6 +73,11 @@ class Outcome:
     error: str | None = None
     """Why the case could not be integrated with the document's values, when it could not."""
 
+    @property
+    def worst_residual(self) -> float:
+        """The largest relative difference left with the neglected terms switched off."""
+        return max((abs(c.residual) for c in self.comparisons), default=0.0)
+
 
 @dataclass(frozen=True)
 class Simulation:
@@ -86,6 +91,9 @@ class Simulation:
     end_condition: str
     run: Callable[[Mapping[str, float]], Outcome]
     """From the SI values of :attr:`inputs` by name, the outcome."""
+    remainder: str = ""
+    """What is left of a difference with the cause's terms switched off, where that is
+    not nothing: an assumption about the solution that no term of the equations is."""
     plot: Callable[..., Any] | None = None
     """A plot function (as in ``PLOTS``) of the same values by keyword: the analytic and
     the full trajectories on one figure."""

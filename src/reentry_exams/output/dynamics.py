@@ -42,6 +42,7 @@ def dynamics_json(exam: str, simulated: Sequence[Simulated]) -> str:
                     for d in case.outcome.derived
                 ],
                 "end_condition": simulation.end_condition,
+                "remainder": simulation.remainder,
                 "error": case.outcome.error,
             }
         )
