@@ -39,6 +39,7 @@ serve: $(STAMP)
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bookkeeping.py
+	$(BIN)/python benchmarks/dynamics.py
 	$(BIN)/python benchmarks/feedback.py
 
 clean:

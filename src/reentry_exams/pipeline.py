@@ -22,6 +22,8 @@ from .checks.plan import Checked, plan
 from .derive.registry import Registry, load_registry
 from .document import read_document
 from .document.exam import Exam
+from .dynamics.simulation import as_record as outcome_record
+from .dynamics.simulation import from_record as outcome_from
 from .errors import DocumentError
 from .output.dynamics import dynamics_json
 from .output.folder import write_build
@@ -33,7 +35,7 @@ from .render.site import site_files
 from .report.assemble import make_report
 from .report.figures import Drawn, as_record, figure_tasks, from_record
 from .report.model import Report
-from .simulate import simulate
+from .simulate import Case, Simulated, cases, run_case, unfinished
 
 __all__ = ("Built", "Verified", "build", "load", "verify")
 
@@ -63,10 +65,12 @@ def load(root: Path, documents: Sequence[Path]) -> tuple[Registry, list[Exam]]:
 
 @dataclass(frozen=True)
 class Verified:
-    """The verdicts of every exam, and (for a build) the figures drawn beside them."""
+    """The verdicts of every exam, and (for a build) the figures drawn beside them and the
+    simulated cases."""
 
     checked: Checked
     drawn: dict[str, dict[str, Drawn]]
+    simulated: dict[str, list[Simulated]] = dataclasses.field(default_factory=dict)
 
 
 def _processes(jobs: int, tasks: int) -> str:
@@ -110,16 +114,55 @@ def verify(
         doing.append(f"checking {', '.join(work.names)}{again}")
     if to_draw:
         doing.append(f"drawing {len(to_draw)} figure{'s' * (len(to_draw) != 1)}")
+    runs, simulated = _simulations(exams, registry, limit, cache) if draw else ([], {})
+    if runs:
+        doing.append(f"integrating {len(runs)} case{'s' * (len(runs) != 1)}")
     figure_seconds = 3 * limit
-    tasks = [*work.tasks, *(pool.Task(f.draw, figure_seconds, f.instead) for f in to_draw)]
+    tasks = [
+        *work.tasks,
+        *(pool.Task(f.draw, figure_seconds, f.instead) for f in to_draw),
+        *(pool.Task(functools.partial(run_case, c, limit), 2 * limit, unfinished) for _, c in runs),
+    ]
     if doing:
         progress(f"{' and '.join(doing)}{_processes(jobs, len(tasks))} ...")
     results = pool.run(tasks, jobs)
-    for task, figure in zip(to_draw, results[len(work.tasks) :], strict=True):
+    figures_end = len(work.tasks) + len(to_draw)
+    for task, figure in zip(to_draw, results[len(work.tasks) : figures_end], strict=True):
         drawn[task.exam][task.name] = figure
         if cache is not None and figure.error is None:
             cache.put_figure(keys[id(task)], as_record(figure))
-    return Verified(work.collect(results[: len(work.tasks)]), drawn)
+    for (exam, case), outcome in zip(runs, results[figures_end:], strict=True):
+        simulated[exam].append(Simulated(case.name, case.simulation, case.inputs, outcome))
+        if cache is not None and outcome.error is None:
+            cache.put_simulation(
+                cache.simulation_key(case.name, case.values), outcome_record(outcome)
+            )
+    for listed in simulated.values():
+        listed.sort(key=lambda s: s.name)
+    return Verified(work.collect(results[: len(work.tasks)]), drawn, simulated)
+
+
+def _simulations(
+    exams: Sequence[Exam], registry: Registry, limit: float, cache: CheckCache | None
+) -> tuple[list[tuple[str, Case]], dict[str, list[Simulated]]]:
+    """The cases to integrate, and those the cache holds (by exam)."""
+    runs: list[tuple[str, Case]] = []
+    simulated: dict[str, list[Simulated]] = {exam.id: [] for exam in exams}
+    for exam in exams:
+        for case in cases(exam, registry):
+            record = (
+                cache.get_simulation(cache.simulation_key(case.name, case.values))
+                if cache
+                else None
+            )
+            outcome = outcome_from(record) if record is not None else None
+            if outcome is None:
+                runs.append((exam.id, case))
+            else:
+                simulated[exam.id].append(
+                    Simulated(case.name, case.simulation, case.inputs, outcome)
+                )
+    return runs, simulated
 
 
 @dataclass(frozen=True)
@@ -167,7 +210,7 @@ def build(
     rendered = []
     for exam in exams:
         checks = verified.checked.of(exam)
-        simulated = simulate(exam, registry, limit)
+        simulated = verified.simulated.get(exam.id, [])
         report = make_report(exam, checks, registry, verified.drawn[exam.id], simulated)
         files = site_files(report, templates, stylesheet)
         files["verification.json"] = verification_json(exam.id, checks)

@@ -16,7 +16,7 @@ from .document.exam import Exam, Input
 from .dynamics.simulation import Outcome, Simulation
 from .errors import CheckTimeout
 
-__all__ = ("Case", "Simulated", "cases", "simulate")
+__all__ = ("Case", "Simulated", "cases", "run_case", "simulate", "unfinished")
 
 
 @dataclass(frozen=True)
@@ -55,17 +55,24 @@ def cases(exam: Exam, registry: Registry) -> list[Case]:
 
 
 def simulate(exam: Exam, registry: Registry, limit: float = DEFAULT_LIMIT) -> list[Simulated]:
-    """Every case of ``exam``, run; one that cannot run with the document's values (or not
-    within ``limit`` seconds) is a failed case, not a crashed build."""
+    """Every case of ``exam``, run here (the build runs them in the process pool)."""
     return [
-        Simulated(c.name, c.simulation, c.inputs, _run(c, limit)) for c in cases(exam, registry)
+        Simulated(c.name, c.simulation, c.inputs, run_case(c, limit)) for c in cases(exam, registry)
     ]
 
 
-def _run(case: Case, limit: float) -> Outcome:
+def unfinished(reason: str) -> Outcome:
+    """The outcome of a case whose integration could not finish, and why."""
+    return Outcome((), (), f"the integration {reason}")
+
+
+def run_case(case: Case, limit: float) -> Outcome:
+    """The case integrated with its exam's values. One that cannot be with them (or not
+    within ``limit`` seconds) is a failed outcome, not a crashed build."""
     try:
-        return within(limit, functools.partial(case.simulation.run, case.values))
+        outcome: Outcome = within(limit, functools.partial(case.simulation.run, case.values))
     except CheckTimeout as timeout:
-        return Outcome((), (), f"the integration {timeout}")
+        return unfinished(str(timeout))
     except (ArithmeticError, ValueError, TypeError, MemoryError) as error:
         return Outcome((), (), f"the case cannot be integrated with these values: {error}")
+    return outcome

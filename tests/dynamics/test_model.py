@@ -156,3 +156,34 @@ def test_a_case_that_cannot_fly_with_the_documents_values_fails_without_a_crash(
     assert case.outcome.comparisons == ()
     assert case.outcome.error is not None
     assert case.outcome.error.startswith("the case cannot be integrated with these values")
+
+
+def test_a_rebuild_takes_the_cases_from_the_cache(tmp_path, capsys) -> None:  # type: ignore[no-untyped-def]
+    from reentry_exams.cli import main
+
+    from ..conftest import ROOT
+
+    copy = tmp_path / EXAM.name
+    copy.write_text(EXAM.read_text("utf-8"))
+    copy.with_suffix(".bib").write_text(EXAM.with_suffix(".bib").read_text("utf-8"))
+    out = tmp_path / "build"
+    command = ["build", "--root", str(ROOT), "--no-pdf", "--build-dir", str(out), str(copy)]
+    assert main(command) == 0
+    assert "integrating 4 cases" in _said(capsys)
+    first = (out / "ae4870b-2013-04-18" / "dynamics.json").read_text("utf-8")
+    # A word of prose changes: the page is rebuilt, the cases come from the cache.
+    copy.write_text(copy.read_text("utf-8").replace("initimidating", "intimidating"))
+    assert main(command) == 0
+    assert "integrating" not in _said(capsys)
+    assert (out / "ae4870b-2013-04-18" / "dynamics.json").read_text("utf-8") == first
+    # A spoiled cache entry is integrated again, not trusted.
+    for record in (out / ".cache").glob("simulation-*.json"):
+        record.write_text('{"format": 2, "derived": 1}')
+    copy.write_text(copy.read_text("utf-8").replace("intimidating", "initimidating"))
+    assert main(command) == 0
+    assert "integrating 4 cases" in _said(capsys)
+
+
+def _said(capsys) -> str:  # type: ignore[no-untyped-def]
+    captured = capsys.readouterr()
+    return str(captured.out + captured.err)

@@ -115,7 +115,7 @@ class CheckCache:
             self.folder / f"checks-{key}.json", json.dumps({"format": FORMAT, "parts": parts})
         )
 
-    def prune(self, kinds: Iterable[str] = ("checks", "figure", "mathml")) -> None:
+    def prune(self, kinds: Iterable[str] = ("checks", "figure", "simulation", "mathml")) -> None:
         """Remove the entries this run neither read nor wrote: no key reaches them any more.
 
         Only for a run over every document the cache serves (a build of one exam keeps the
@@ -157,7 +157,27 @@ class CheckCache:
 
     def get_figure(self, key: str) -> dict[str, Any] | None:
         """A drawn figure's record (see :mod:`..report.figures`), or None."""
-        path = self.folder / f"figure-{key}.json"
+        return self._get_record("figure", key)
+
+    def put_figure(self, key: str, record: dict[str, Any]) -> None:
+        self._put_record("figure", key, record)
+
+    def simulation_key(self, case: str, values: Mapping[str, float]) -> str:
+        """The key of a simulated case: its name, its SI values and SciPy's version beside
+        the base (the engine, ``derivations/``, the libraries)."""
+        shown = json.dumps(sorted((k, repr(v)) for k, v in values.items()))
+        parts = [self.base.encode(), b"simulation", case.encode(), shown.encode()]
+        return _digest([*parts, _version("scipy").encode()])
+
+    def get_simulation(self, key: str) -> dict[str, Any] | None:
+        """A simulated case's outcome as a record (see :mod:`..dynamics.simulation`), or None."""
+        return self._get_record("simulation", key)
+
+    def put_simulation(self, key: str, record: dict[str, Any]) -> None:
+        self._put_record("simulation", key, record)
+
+    def _get_record(self, kind: str, key: str) -> dict[str, Any] | None:
+        path = self.folder / f"{kind}-{key}.json"
         self._read.add(path.name)
         try:
             data = json.loads(path.read_text(encoding="utf-8"))
@@ -165,6 +185,6 @@ class CheckCache:
             return None
         return data if isinstance(data, dict) and data.get("format") == FORMAT else None
 
-    def put_figure(self, key: str, record: dict[str, Any]) -> None:
-        self._read.add(f"figure-{key}.json")
-        write_file(self.folder / f"figure-{key}.json", json.dumps({**record, "format": FORMAT}))
+    def _put_record(self, kind: str, key: str, record: dict[str, Any]) -> None:
+        self._read.add(f"{kind}-{key}.json")
+        write_file(self.folder / f"{kind}-{key}.json", json.dumps({**record, "format": FORMAT}))

@@ -139,7 +139,7 @@ def run_build(
             cache=cache,
             progress=say,
         )
-    _prune(args, cache, "checks", "mathml", "figure")
+    _prune(args, cache, "checks", "mathml", "figure", "simulation")
     failed = False
     written = [build_dir / "index.html", build_dir / "style.css"]
     for result in built:

@@ -21,7 +21,6 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 __all__ = ("Earth", "Flight", "Terms", "Vehicle", "equations", "fly")
 
@@ -140,8 +139,12 @@ def fly(
     """Integrate from ``start`` (V, gamma, h, s) until a terminal event or ``duration`` s.
 
     ``solve_ivp`` with DOP853 at rtol 1e-10; each event is located by its root finder.
-    ``max_step`` (s) bounds the samples' spacing: smaller for a smooth plot.
+    ``max_step`` (s) bounds the samples' spacing: smaller for a smooth plot. SciPy is
+    imported here, not with the module: ``verify`` loads every derivation and integrates
+    nothing.
     """
+    from scipy.integrate import solve_ivp
+
     functions = []
     for name, function, direction, terminal in events:
 

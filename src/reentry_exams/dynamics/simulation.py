@@ -8,11 +8,20 @@ explains the difference and the integration with that term switched off.
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
-__all__ = ("Comparison", "Derived", "Simulation", "SimulationInput")
+__all__ = (
+    "Comparison",
+    "Derived",
+    "Outcome",
+    "Simulation",
+    "SimulationInput",
+    "as_record",
+    "from_record",
+)
 
 
 @dataclass(frozen=True, slots=True)
@@ -97,3 +106,24 @@ class Simulation:
     plot: Callable[..., Any] | None = None
     """A plot function (as in ``PLOTS``) of the same values by keyword: the analytic and
     the full trajectories on one figure."""
+
+
+def as_record(outcome: Outcome) -> dict[str, Any]:
+    """An outcome as JSON, for the cache."""
+    return {
+        "derived": [dataclasses.asdict(d) for d in outcome.derived],
+        "comparisons": [dataclasses.asdict(c) for c in outcome.comparisons],
+        "error": outcome.error,
+    }
+
+
+def from_record(record: Mapping[str, Any]) -> Outcome | None:
+    """The outcome a record holds, or None if it is not one (a spoiled cache entry)."""
+    try:
+        return Outcome(
+            tuple(Derived(**d) for d in record["derived"]),
+            tuple(Comparison(**c) for c in record["comparisons"]),
+            record["error"],
+        )
+    except (KeyError, TypeError):
+        return None
