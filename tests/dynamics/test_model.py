@@ -9,6 +9,7 @@ conserved.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 
@@ -16,7 +17,7 @@ import pytest
 
 from reentry_exams.document import read_document
 from reentry_exams.dynamics import Earth, Terms, Vehicle, fly
-from reentry_exams.simulate import simulate
+from reentry_exams.simulate import cases, simulate
 
 from ..conftest import EXAM
 
@@ -187,3 +188,25 @@ def test_a_rebuild_takes_the_cases_from_the_cache(tmp_path, capsys) -> None:  # 
 def _said(capsys) -> str:  # type: ignore[no-untyped-def]
     captured = capsys.readouterr()
     return str(captured.out + captured.err)
+
+
+@pytest.mark.parametrize(
+    "change",
+    [
+        {"V_E": 1e30},
+        {"H": 1e-9},
+        {"rho_p_doc": 0.0},
+        {"LD": -1.0},
+        {"gamma_E": math.radians(30)},
+        {"V_E": float("nan")},
+    ],
+    ids=["huge speed", "tiny scale height", "no density", "negative L/D", "climbing", "nan"],
+)
+def test_hostile_values_give_a_failed_case_not_a_crash(registry, change) -> None:  # type: ignore[no-untyped-def]
+    from reentry_exams.simulate import run_case
+
+    (case,) = [
+        c for c in cases(read_document(EXAM, registry), registry) if c.name.startswith("skip")
+    ]
+    outcome = run_case(dataclasses.replace(case, values={**case.values, **change}), 5.0)
+    assert outcome.error is not None and outcome.comparisons == ()
