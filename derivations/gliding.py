@@ -265,6 +265,13 @@ FORMULAS = {
         lift_to_drag_needed.result[0].rhs.subs({R: -k * R_e / 2, V_E: sp.sqrt(x) * V_c}),
         "1",
         lift_to_drag_needed,
+        domain=(
+            (
+                1 - x,
+                "it needs V_E < V_c, and at V_E = V_c the range is infinite: "
+                "the orbital limit of 2e",
+            ),
+        ),
     ),
 }
 

@@ -110,6 +110,25 @@ def _parser() -> argparse.ArgumentParser:
     )
     new.add_argument("exam_id", metavar="EXAM-ID", help="e.g. ae4870b-2014-01-30")
     new.add_argument("--root", type=Path, default=Path.cwd(), help="project folder (default: .)")
+    solve = sub.add_parser(
+        "solve",
+        help="recompute an exam's answers with other inputs",
+        description="Print every quoted answer of the exam (or of one part), recomputed "
+        "through the document's chain of numbers with the inputs --set changes, beside the "
+        "original. Intermediate numbers are carried at full precision.",
+    )
+    solve.add_argument("exam", metavar="EXAM", help="an exam id (solutions/EXAM.md) or a document")
+    solve.add_argument("part", nargs="?", help="a part, e.g. 2d (default: every part)")
+    solve.add_argument(
+        "--set",
+        dest="settings",
+        action="append",
+        default=[],
+        metavar="NAME=VALUE[UNIT]",
+        help="an input of the inputs table, in any unit of its dimension: R_min=7000km",
+    )
+    solve.add_argument("--json", action="store_true", help="print JSON (see the README)")
+    solve.add_argument("--root", type=Path, default=Path.cwd(), help="project folder (default: .)")
     return parser
 
 
@@ -119,6 +138,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     root = args.root.resolve()
     if args.command == "new":
         return _new(root, args.exam_id)
+    if args.command == "solve":
+        from .solve import run_solve  # the command; ..solve is the stage
+
+        return run_solve(args, root)
     documents = args.documents or sorted((root / "solutions").glob("*.md"))
     if not documents:
         print(f"reentry-exams: no solution documents in {root / 'solutions'}", file=sys.stderr)

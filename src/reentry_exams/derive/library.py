@@ -32,6 +32,9 @@ class Formula:
     expression: sp.Expr
     unit: str
     step: Step
+    domain: tuple[tuple[sp.Expr, str], ...] = ()
+    """Expressions that must be positive for the formula to mean something, each with why
+    in words (``1 - x``: "V_E < V_c ..."); ``solve`` names the one a value breaks."""
 
     def __post_init__(self) -> None:
         if not isinstance(self.step, Step):

@@ -1,0 +1,197 @@
+"""Re-solve an exam with other inputs: the document's chain of numbers, recomputed.
+
+Every quoted number with a ``:formula:`` is recomputed in document order from its
+``:with:`` values: the inputs (as the exam gives them, or as ``--set`` changes them), the
+earlier numbers at full precision (not as the solution rounded them), and literals. The
+formulas are the ones the checks use, so a re-solved answer is the one the checker would
+accept for those inputs.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import mpmath
+import sympy as sp
+
+from .derive.library import Formula
+from .derive.registry import Registry
+from .document.exam import Exam, Input
+from .document.model import Heading, NumberBlock, of_kind
+from .errors import ReentryExamsError
+from .latex.notation import Notation
+from .quantities.named import dimension_name
+from .quantities.numbers import Number
+from .quantities.units import Unit, parse_unit, same_dimension
+
+__all__ = ("Answer", "SolveError", "Solution", "solve")
+
+_SETTING = re.compile(
+    r"^(?P<name>[^=\s]+)=(?P<number>[+-]?\d+(?:\.\d+)?(?:[eE][+-]?\d+)?)\s*(?P<unit>.*)$"
+)
+_LITERAL = re.compile(r"^(?P<n>[+-]?\d+(?:\.\d+)?)\s*(?P<u>.*)$")
+_DIGITS = 30
+
+
+class SolveError(ValueError, ReentryExamsError):
+    """An input that cannot be used: unknown, of another dimension, or outside a formula's
+    domain. One line, for the command line."""
+
+
+@dataclass(frozen=True)
+class Answer:
+    """One quoted answer, recomputed."""
+
+    id: str
+    ref: str
+    symbol_latex: str
+    value: float
+    """In the unit the document quotes it in."""
+    unit: str
+    original: str
+    """The answer as the document writes it."""
+    formula_latex: str
+    substituted: tuple[tuple[str, str], ...]
+    """(symbol, value as substituted) of each argument, in the document's notation."""
+
+
+@dataclass(frozen=True)
+class Solution:
+    exam: str
+    part: str | None
+    inputs: tuple[tuple[str, float, str], ...]
+    """(name, value, unit) of every input, the changed ones as given."""
+    answers: tuple[Answer, ...]
+
+
+def _setting(exam: Exam, text: str) -> tuple[Input, mpmath.mpf, float, str]:
+    """``NAME=VALUE[UNIT]``: the input, its SI value, and the value and unit as given."""
+    match = _SETTING.match(text.strip())
+    known = ", ".join(i.name for i in exam.inputs)
+    if match is None:
+        raise SolveError(f"--set {text!r}: write NAME=VALUE[UNIT], e.g. R_min=7000km")
+    inp = exam.input(match["name"])
+    if inp is None:
+        raise SolveError(f"--set {text}: no input {match['name']!r} (known: {known})")
+    try:
+        unit = parse_unit(match["unit"].strip()) if match["unit"].strip() else inp.unit
+    except ValueError as error:
+        raise SolveError(f"--set {text}: {error}") from error
+    if not same_dimension(unit.dimension, inp.unit.dimension):
+        raise SolveError(
+            f"--set {text}: {inp.name} is {dimension_name(inp.unit.dimension)}; "
+            f"{match['number']} {unit.text or '(no unit)'} is {dimension_name(unit.dimension)}"
+        )
+    value = mpmath.mpf(match["number"]) * mpmath.mpf(sp.N(unit.factor, _DIGITS))
+    return inp, value, float(match["number"]), unit.text or inp.unit.text
+
+
+def _si(number: Number, unit: Unit) -> mpmath.mpf:
+    return mpmath.mpf(sp.N(number.rational() * unit.factor, _DIGITS))
+
+
+def solve(
+    exam: Exam, registry: Registry, part: str | None = None, settings: Sequence[str] = ()
+) -> Solution:
+    """Every formula number of ``exam`` (of ``part`` only, if given), recomputed."""
+    mpmath.mp.dps = _DIGITS
+    inputs = {i.name: _si(i.number, i.unit) for i in exam.inputs}
+    shown = {i.name: (float(i.number.rational()), i.unit.text) for i in exam.inputs}
+    for text in settings:
+        inp, value, given, unit = _setting(exam, text)
+        inputs[inp.name], shown[inp.name] = value, (given, unit)
+    numbers = list(of_kind(exam.blocks, NumberBlock))
+    parts = _parts(exam)
+    if part is not None and not any(parts[b.anchor] == part for b in numbers if b.formula):
+        known = ", ".join(dict.fromkeys(parts[b.anchor] for b in numbers if b.formula))
+        raise SolveError(f"part {part!r} quotes no computed answer (parts that do: {known})")
+    notation = Notation.of(exam.symbols, registry.notation)
+    values: dict[str, mpmath.mpf] = {}
+    said = {name: _said(v, u) for name, (v, u) in shown.items()}
+    """How each input and each earlier number is shown where it is substituted."""
+    answers = []
+    for block in numbers:
+        if block.input is not None:
+            values[block.id] = inputs[block.input]
+        elif block.same_as is not None:
+            values[block.id] = values.get(block.same_as, _si(block.number, block.unit))
+        if block.formula is None:
+            continue
+        formula = registry.formulas[block.formula]
+        answer, values[block.id] = _answer(
+            block, formula, (inputs, values, said), notation, settings
+        )
+        said[f"@{block.id}"] = _said(answer.value, answer.unit)
+        if part is None or parts[block.anchor] == part:
+            answers.append(answer)
+    used = tuple((name, *shown[name]) for name in inputs)
+    return Solution(exam.id, part, used, tuple(answers))
+
+
+def _parts(exam: Exam) -> dict[str, str]:
+    """The part (heading id, ``2d``) each block stands in, by anchor."""
+    found, part = {}, ""
+    for block in exam.blocks:
+        if isinstance(block, Heading):
+            part = block.id
+        found[block.anchor] = part
+    return found
+
+
+def _bound(bound: str, inputs: dict[str, mpmath.mpf], values: dict[str, mpmath.mpf]) -> mpmath.mpf:
+    if bound.startswith("@"):
+        return values[bound[1:]]
+    if bound in inputs:
+        return inputs[bound]
+    match = _LITERAL.match(bound)
+    assert match is not None, bound  # the reader resolved every :with: value
+    return _si(Number(match["n"]), parse_unit(match["u"] or "1"))
+
+
+def _said(value: float, unit: str) -> str:
+    return f"{value:.10g}" + ("" if unit in ("", "1") else f" {unit}")
+
+
+Known = tuple[dict[str, mpmath.mpf], dict[str, mpmath.mpf], dict[str, str]]
+"""The inputs' SI values, the earlier numbers' SI values, and how each is shown."""
+
+
+def _answer(
+    block: NumberBlock,
+    formula: Formula,
+    known: Known,
+    notation: Notation,
+    settings: Sequence[str],
+) -> tuple[Answer, mpmath.mpf]:
+    inputs, values, said = known
+    by_name = {str(s): s for s in formula.arguments}
+    points = {by_name[n]: _bound(b, inputs, values) for n, b in block.arguments}
+    shown = {by_name[n]: said.get(b, b) for n, b in block.arguments}
+    for condition, why in formula.domain:
+        if not sp.N(condition.subs({s: sp.Float(v, _DIGITS) for s, v in points.items()})) > 0:
+            changed = " ".join(f"--set {s}" for s in settings) or "the exam's inputs"
+            raise SolveError(f"{changed}: {block.ref}'s {block.quoted} is undefined: {why}")
+    result = sp.N(
+        formula.expression.subs({s: sp.Float(v, _DIGITS) for s, v in points.items()}), _DIGITS
+    )
+    if not result.is_real or not result.is_finite:
+        changed = " ".join(f"--set {s}" for s in settings) or "the exam's inputs"
+        raise SolveError(f"{changed}: {block.ref}'s {block.quoted} is undefined for these values")
+    si = mpmath.mpf(result)
+    unit = block.unit if block.unit.text else parse_unit(formula.unit)
+    shown_value = si / mpmath.mpf(sp.N(unit.factor, _DIGITS))
+    equation = notation(sp.Eq(formula.result, formula.expression, evaluate=False))
+    substituted = tuple((notation.name(symbol), shown[symbol]) for symbol in points)
+    answer = Answer(
+        block.id,
+        block.ref,
+        notation.name(formula.result),
+        float(shown_value),
+        unit.text or "1",
+        block.quoted,
+        equation,
+        substituted,
+    )
+    return answer, si
