@@ -103,7 +103,8 @@ def peaks(**values: float) -> Plot:
     axes.grid(alpha=0.3)
     axes.legend(fontsize="small")
     caption = (
-        r"Ballistic entries from the assumed $V_E = 7500$ m/s, $\gamma_E = -20^\circ$ at two "
+        f"Ballistic entries from the assumed $V_E = {values['V_E_1j']:g}$ m/s, "
+        f"$\\gamma_E = {math.degrees(values['gamma_E_1j']):g}^\\circ$ at two "
         r"ballistic coefficients: the full dynamics (solid) and Allen-Eggers, weight "
         r"neglected (dashed). Without weight both peak at the same deceleration, at "
         r"different altitudes."
@@ -118,15 +119,15 @@ SIMULATIONS = {
         ref="1j",
         title="Two ballistic entries beside the claim of 1j",
         inputs=(
-            SimulationInput("V_E_1j", "V_E"),
-            SimulationInput("gamma_E_1j", r"\gamma_E"),
-            SimulationInput("B_1", "B_1"),
-            SimulationInput("B_2", "B_2"),
-            SimulationInput("h_i", "h_i"),
-            SimulationInput("H", "H"),
-            SimulationInput("rho_0", r"\rho_0"),
-            SimulationInput("R_e", "R_e"),
-            SimulationInput("g_0", "g_0"),
+            SimulationInput("V_E_1j", "V_E", "m/s"),
+            SimulationInput("gamma_E_1j", r"\gamma_E", "rad"),
+            SimulationInput("B_1", "B_1", "kg/m^2"),
+            SimulationInput("B_2", "B_2", "kg/m^2"),
+            SimulationInput("h_i", "h_i", "m"),
+            SimulationInput("H", "H", "m"),
+            SimulationInput("rho_0", r"\rho_0", "kg/m^3"),
+            SimulationInput("R_e", "R_e", "m"),
+            SimulationInput("g_0", "g_0", "m/s^2"),
         ),
         end_condition="the ground, or the speed down to 50 m/s",
         run=_run,

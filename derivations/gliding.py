@@ -246,7 +246,14 @@ k, v = sp.Symbol("k", real=True), sp.Symbol("v", positive=True)
 R_over_R_e = sp.Symbol("R_over_R_e", positive=True)
 
 FORMULAS = {
-    "range_ratio": Formula("range_ratio", sp.Symbol("R/R_e"), R / R_e, "1", range_ratio),
+    "range_ratio": Formula(
+        "range_ratio",
+        sp.Symbol("R/R_e"),
+        R / R_e,
+        "1",
+        range_ratio,
+        domain=((R, "a range is a positive distance"),),
+    ),
     # Eq. (12) doubles the quoted R/R_e of eq. (11).
     "minus_two_range_ratio": Formula(
         "minus_two_range_ratio",

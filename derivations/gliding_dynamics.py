@@ -70,7 +70,7 @@ def _run(values: Mapping[str, float]) -> Outcome:
     earth, vehicle, circular, x = _setting(values)
     full, shallow = _glide(values, FULL), _glide(values, SHALLOW)
     comparisons = []
-    for end in ENDS:
+    for end in (e for e in ENDS if e < values["ve_over_vc"]):  # a glide ends slower
         analytic = vehicle.lift_to_drag / 2 * values["R_e"] * math.log((1 - end**2) / (1 - x))
         reached = full.events[f"V={end}"]
         comparisons.append(
@@ -81,7 +81,7 @@ def _run(values: Mapping[str, float]) -> Outcome:
                 float(reached[0][3]) / 1000 if reached else None,
                 CAUSE,
                 float(shallow.at(f"V={end}")[3]) / 1000,
-                "" if reached else "the full glide reaches the ground first",
+                "" if reached else f"the full glide ends first ({full.ended or 'time'})",
             )
         )
     derived = (
@@ -89,7 +89,8 @@ def _run(values: Mapping[str, float]) -> Outcome:
             "L/D",
             vehicle.lift_to_drag,
             "1",
-            r"recomputed from eq. (12) for $R = 6000$ km, $L/D = -2 (R/R_e)/\ln(1 - V_E^2/V_c^2)$",
+            f"recomputed from eq. (12) for $R = {values['R_min'] / 1000:g}$ km, "
+            r"$L/D = -2 (R/R_e)/\ln(1 - V_E^2/V_c^2)$",
         ),
     )
     return Outcome(derived, tuple(comparisons))
@@ -115,9 +116,10 @@ def glide_versus_analytic(**values: float) -> Plot:
         axes.axvline(values["R_min"] / 1000, color="grey", linestyle=":", linewidth=1)
     height.legend(fontsize="small")
     caption = (
-        r"The glide of 2d from equilibrium at $V_E = 0.8 V_c$ with the recomputed $L/D$, to "
-        r"$V = 0.1 V_c$: in full (solid) and with the weight along the path dropped and $g$, "
-        r"$r$ constant (dashed). The dotted line is the 6000 km the analytic glide flies to rest."
+        f"The glide of 2d from equilibrium at $V_E = {values['ve_over_vc']:g} V_c$ with the "
+        f"recomputed $L/D$, to $V = {ENDS[-1]:g} V_c$: in full (solid) and with the weight "
+        r"along the path dropped and $g$, $r$ constant (dashed). The dotted line is the "
+        f"{values['R_min'] / 1000:g} km the analytic glide flies to rest."
     )
     alt = "Altitude and speed against range for the glide of 2d, full and analytic."
     return Plot(figure, caption, {}, alt)
@@ -129,13 +131,13 @@ SIMULATIONS = {
         ref="2d",
         title="The equilibrium glide of 2d",
         inputs=(
-            SimulationInput("ve_over_vc", "V_E/V_c"),
-            SimulationInput("R_min", "R"),
-            SimulationInput("w_glide", r"(W/S)/C_L"),
-            SimulationInput("R_e", "R_e"),
-            SimulationInput("H", "H"),
-            SimulationInput("rho_0", r"\rho_0"),
-            SimulationInput("g_0", "g_0"),
+            SimulationInput("ve_over_vc", "V_E/V_c", "1"),
+            SimulationInput("R_min", "R", "m"),
+            SimulationInput("w_glide", r"(W/S)/C_L", "N/m^2"),
+            SimulationInput("R_e", "R_e", "m"),
+            SimulationInput("H", "H", "m"),
+            SimulationInput("rho_0", r"\rho_0", "kg/m^3"),
+            SimulationInput("g_0", "g_0", "m/s^2"),
         ),
         end_condition="$V = 0.1 V_c$; the range at $0.3$ and $0.2 V_c$ shows how it depends on it",
         run=_run,

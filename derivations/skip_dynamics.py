@@ -179,15 +179,12 @@ def skip_versus_full(**values: float) -> Plot:
     data = {"skip-1-exit-angle-full": float(full.at("exit")[1])}
     caption = (
         r"Both skips of 4b: the analytic laws (dashed, weight neglected) and the full planar "
-        r"equations of motion (solid), from $V_E = 8000$ m/s, $\gamma_E = -15^\circ$, "
-        r"$L/D = 1$ at the assumed interface altitude $h_i$, with the lift loading that gives "
-        r"the document's $\rho_p$. Speed decreases to the left."
+        f"equations of motion (solid), from $V_E = {values['V_E']:g}$ m/s, "
+        f"$\\gamma_E = {math.degrees(entry):g}^\\circ$, $L/D = {ld:g}$ at the assumed "
+        r"interface altitude $h_i$, with the lift loading that gives the document's $\rho_p$. "
+        r"Speed decreases to the left."
     )
-    alt = (
-        "Altitude and flight-path angle against speed for the two skips: the full dynamics "
-        "dives slightly deeper, leaves the first skip at a shallower angle and does not leave "
-        "the atmosphere after the second."
-    )
+    alt = "Altitude and flight-path angle against speed for the two skips, analytic and full."
     return Plot(figure, caption, data, alt)
 
 
@@ -197,15 +194,15 @@ SIMULATIONS = {
         ref="4b",
         title="The dual skip of 4b",
         inputs=(
-            SimulationInput("V_E", "V_E"),
-            SimulationInput("gamma_E", r"\gamma_E"),
-            SimulationInput("LD", "L/D"),
-            SimulationInput("rho_p_doc", r"\rho_p"),
-            SimulationInput("h_i", "h_i"),
-            SimulationInput("H", "H"),
-            SimulationInput("rho_0", r"\rho_0"),
-            SimulationInput("R_e", "R_e"),
-            SimulationInput("g_0", "g_0"),
+            SimulationInput("V_E", "V_E", "m/s"),
+            SimulationInput("gamma_E", r"\gamma_E", "rad"),
+            SimulationInput("LD", "L/D", "1"),
+            SimulationInput("rho_p_doc", r"\rho_p", "kg/m^3"),
+            SimulationInput("h_i", "h_i", "m"),
+            SimulationInput("H", "H", "m"),
+            SimulationInput("rho_0", r"\rho_0", "kg/m^3"),
+            SimulationInput("R_e", "R_e", "m"),
+            SimulationInput("g_0", "g_0", "m/s^2"),
         ),
         end_condition=(
             "the second exit (the altitude back at the interface $h_i$, climbing), or the "

@@ -13,8 +13,10 @@ from .defaults import DEFAULT_LIMIT
 from .derive.registry import Registry
 from .derive.timelimit import within
 from .document.exam import Exam, Input
-from .dynamics.simulation import Outcome, Simulation
+from .dynamics.simulation import Outcome, Simulation, SimulationInput
 from .errors import CheckTimeout
+from .quantities.named import dimension_name
+from .quantities.units import parse_unit, same_dimension
 
 __all__ = ("Case", "Simulated", "cases", "run_case", "simulate", "unfinished")
 
@@ -40,18 +42,36 @@ class Case:
     inputs: tuple[tuple[str, Input], ...]
     values: dict[str, float]
     """Each input's value in SI units, by its name in the inputs table."""
+    problem: str | None = None
+    """Why the exam's inputs do not fit the case (a row of another dimension), if so."""
 
 
 def cases(exam: Exam, registry: Registry) -> list[Case]:
     """Every case whose inputs ``exam`` declares."""
     found = []
     for name, simulation in sorted(registry.simulations.items()):
-        used = [(i.symbol, exam.input(i.name)) for i in simulation.inputs]
-        declared = tuple((symbol, inp) for symbol, inp in used if inp is not None)
-        if len(declared) == len(used):
-            values = {i.name: float(i.number.rational() * i.unit.factor) for _, i in declared}
-            found.append(Case(name, simulation, declared, values))
+        used = [(i, exam.input(i.name)) for i in simulation.inputs]
+        declared = [(wanted, inp) for wanted, inp in used if inp is not None]
+        if len(declared) != len(used):
+            continue
+        values = {i.name: float(i.number.rational() * i.unit.factor) for _, i in declared}
+        problems = [p for p in (_misfit(w, i) for w, i in declared) if p is not None]
+        shown = tuple((wanted.symbol, inp) for wanted, inp in declared)
+        found.append(Case(name, simulation, shown, values, problems[0] if problems else None))
     return found
+
+
+def _misfit(wanted: SimulationInput, inp: Input) -> str | None:
+    """Why input ``inp`` cannot be used where ``wanted`` is, or None if it can."""
+    unit = parse_unit(wanted.unit)
+    if not same_dimension(unit.dimension, inp.unit.dimension):
+        return (
+            f"the input {inp.name} is {dimension_name(inp.unit.dimension)}, where the case "
+            f"needs {dimension_name(unit.dimension)}"
+        )
+    if wanted.unit == "rad" and inp.unit.text in ("", "1"):
+        return f"the input {inp.name} is an angle and needs its unit (deg or rad)"
+    return None
 
 
 def simulate(exam: Exam, registry: Registry, limit: float = DEFAULT_LIMIT) -> list[Simulated]:
@@ -69,10 +89,12 @@ def unfinished(reason: str) -> Outcome:
 def run_case(case: Case, limit: float) -> Outcome:
     """The case integrated with its exam's values. One that cannot be with them (or not
     within ``limit`` seconds) is a failed outcome, not a crashed build."""
+    if case.problem is not None:
+        return Outcome((), (), case.problem)
     try:
         outcome: Outcome = within(limit, functools.partial(case.simulation.run, case.values))
     except CheckTimeout as timeout:
         return unfinished(str(timeout))
-    except (ArithmeticError, ValueError, TypeError, MemoryError) as error:
+    except Exception as error:  # a case is an author's code: whatever it raises is its failure
         return Outcome((), (), f"the case cannot be integrated with these values: {error}")
     return outcome

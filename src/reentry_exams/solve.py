@@ -9,6 +9,7 @@ accept for those inputs.
 
 from __future__ import annotations
 
+import math
 import re
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -64,6 +65,8 @@ class Solution:
     inputs: tuple[tuple[str, float, str], ...]
     """(name, value, unit) of every input, the changed ones as given."""
     answers: tuple[Answer, ...]
+    notes: tuple[str, ...] = ()
+    """What a change did not reach: an input no formula of the exam uses."""
 
 
 def _setting(exam: Exam, text: str) -> tuple[Input, mpmath.mpf, float, str]:
@@ -85,6 +88,8 @@ def _setting(exam: Exam, text: str) -> tuple[Input, mpmath.mpf, float, str]:
             f"{match['number']} {unit.text or '(no unit)'} is {dimension_name(unit.dimension)}"
         )
     value = mpmath.mpf(match["number"]) * mpmath.mpf(sp.N(unit.factor, _DIGITS))
+    if not mpmath.isfinite(value) or not math.isfinite(float(match["number"])):
+        raise SolveError(f"--set {text}: {match['number']} is not a finite number")
     return inp, value, float(match["number"]), unit.text or inp.unit.text
 
 
@@ -96,7 +101,11 @@ def solve(
     exam: Exam, registry: Registry, part: str | None = None, settings: Sequence[str] = ()
 ) -> Solution:
     """Every formula number of ``exam`` (of ``part`` only, if given), recomputed."""
-    mpmath.mp.dps = _DIGITS
+    with mpmath.workdps(_DIGITS):
+        return _solve(exam, registry, part, settings)
+
+
+def _solve(exam: Exam, registry: Registry, part: str | None, settings: Sequence[str]) -> Solution:
     inputs = {i.name: _si(i.number, i.unit) for i in exam.inputs}
     shown = {i.name: (float(i.number.rational()), i.unit.text) for i in exam.inputs}
     for text in settings:
@@ -113,21 +122,49 @@ def solve(
     """How each input and each earlier number is shown where it is substituted."""
     answers = []
     for block in numbers:
-        if block.input is not None:
-            values[block.id] = inputs[block.input]
-        elif block.same_as is not None:
-            values[block.id] = values.get(block.same_as, _si(block.number, block.unit))
-        if block.formula is None:
+        if block.formula is not None:
+            formula = registry.formulas[block.formula]
+            answer, values[block.id] = _answer(
+                block, formula, (inputs, values, said), notation, settings
+            )
+            said[f"@{block.id}"] = _said(answer.value, answer.unit)
+            if part is None or parts[block.anchor] == part:
+                answers.append(answer)
             continue
-        formula = registry.formulas[block.formula]
-        answer, values[block.id] = _answer(
-            block, formula, (inputs, values, said), notation, settings
-        )
-        said[f"@{block.id}"] = _said(answer.value, answer.unit)
-        if part is None or parts[block.anchor] == part:
-            answers.append(answer)
+        if block.input is not None:  # a quotation of an input: the input, as changed
+            values[block.id] = inputs[block.input]
+            said[f"@{block.id}"] = said[block.input]
+        elif block.same_as is not None and block.same_as in values:
+            values[block.id] = values[block.same_as]
+            said[f"@{block.id}"] = said[f"@{block.same_as}"]
+        else:  # unchecked: the number as the document writes it
+            values[block.id] = _si(block.number, block.unit)
+            said[f"@{block.id}"] = block.quoted
     used = tuple((name, *shown[name]) for name in inputs)
-    return Solution(exam.id, part, used, tuple(answers))
+    return Solution(exam.id, part, used, tuple(answers), _unused(exam, numbers, settings))
+
+
+def _unused(exam: Exam, numbers: list[NumberBlock], settings: Sequence[str]) -> tuple[str, ...]:
+    """A note for each changed input that no number of the exam uses, naming the rounded
+    inputs the solution uses in its place."""
+    bound = {b for block in numbers for _, b in block.arguments} | {b.input for b in numbers}
+    notes = []
+    for text in settings:
+        name = text.split("=", 1)[0].strip()
+        if name in bound:
+            continue
+        inp = exam.input(name)
+        assert inp is not None  # _setting refused an unknown name
+        instead = [
+            i.name
+            for i in exam.inputs
+            if i.rounds is not None
+            and i.rounds[0].rational() * i.rounds[1].factor
+            == inp.number.rational() * inp.unit.factor
+        ]
+        where = f"; they use the solution's rounding of it, {', '.join(instead)}" if instead else ""
+        notes.append(f"{name} changes no answer: no number of the exam uses it{where}")
+    return tuple(notes)
 
 
 def _parts(exam: Exam) -> dict[str, str]:
@@ -176,7 +213,7 @@ def _answer(
     result = sp.N(
         formula.expression.subs({s: sp.Float(v, _DIGITS) for s, v in points.items()}), _DIGITS
     )
-    if not result.is_real or not result.is_finite:
+    if not result.is_real or not result.is_finite or not math.isfinite(float(result)):
         changed = " ".join(f"--set {s}" for s in settings) or "the exam's inputs"
         raise SolveError(f"{changed}: {block.ref}'s {block.quoted} is undefined for these values")
     si = mpmath.mpf(result)

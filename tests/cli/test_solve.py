@@ -79,3 +79,21 @@ def test_a_bad_input_is_one_line_and_exit_2(capsys, arguments, said) -> None:  #
 def test_an_unknown_exam_lists_the_known_ones(capsys) -> None:  # type: ignore[no-untyped-def]
     assert main(["solve", "--root", str(ROOT), "ae4870b-1999-01-01"]) == 2
     assert f"(known: {EXAM})" in capsys.readouterr().err
+
+
+def test_a_change_no_answer_uses_says_so_and_names_the_rounding_used(capsys) -> None:  # type: ignore[no-untyped-def]
+    assert main(["solve", "--root", str(ROOT), EXAM, "4b", "--set", "gamma_E=-20deg"]) == 0
+    err = capsys.readouterr().err
+    assert "note: gamma_E changes no answer" in err and "gamma_E_rad" in err
+
+
+@pytest.mark.parametrize(
+    ("setting", "said"),
+    [
+        ("R_min=1e400km", "is not a finite number"),
+        ("R_min=-5km", "a range is a positive distance"),
+    ],
+)
+def test_a_value_no_formula_can_take_is_refused(capsys, setting, said) -> None:  # type: ignore[no-untyped-def]
+    assert main(["solve", "--root", str(ROOT), EXAM, "2d", "--set", setting]) == 2
+    assert said in capsys.readouterr().err

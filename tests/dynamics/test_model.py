@@ -210,3 +210,35 @@ def test_hostile_values_give_a_failed_case_not_a_crash(registry, change) -> None
     ]
     outcome = run_case(dataclasses.replace(case, values={**case.values, **change}), 5.0)
     assert outcome.error is not None and outcome.comparisons == ()
+
+
+def test_a_glide_from_a_slow_entry_compares_only_the_ends_below_it(registry) -> None:  # type: ignore[no-untyped-def]
+    from reentry_exams.output.dynamics import dynamics_json
+    from reentry_exams.simulate import Simulated, run_case
+
+    (case,) = [
+        c for c in cases(read_document(EXAM, registry), registry) if c.name.startswith("gliding")
+    ]
+    slow = dataclasses.replace(case, values={**case.values, "ve_over_vc": 0.3})
+    outcome = run_case(slow, 20.0)
+    assert outcome.error is None
+    assert [c.quantity for c in outcome.comparisons] == [
+        "range to V = 0.2 V_c",
+        "range to V = 0.1 V_c",
+    ]
+    json.loads(dynamics_json("x", [Simulated(case.name, case.simulation, case.inputs, outcome)]))
+
+
+def test_an_input_row_of_another_dimension_fails_the_case(registry, tmp_path) -> None:  # type: ignore[no-untyped-def]
+    copy = tmp_path / EXAM.name
+    text = EXAM.read_text("utf-8")
+    copy.write_text(text.replace("gamma_E_1j | -20 deg |", "gamma_E_1j | -20 |").replace(
+        "h_open | 3 km |", "h_open | 3 km/s |"))  # fmt: skip
+    copy.with_suffix(".bib").write_text(EXAM.with_suffix(".bib").read_text("utf-8"))
+    found = {c.simulation.ref: c for c in simulate(read_document(copy, registry), registry)}
+    assert (
+        found["1j"].outcome.error
+        == "the input gamma_E_1j is an angle and needs its unit (deg or rad)"
+    )
+    assert found["3f"].outcome.error is not None
+    assert found["3f"].outcome.error.startswith("the input h_open is a speed (m/s)")

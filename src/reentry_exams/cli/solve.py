@@ -36,6 +36,8 @@ def run_solve(args: argparse.Namespace, root: Path) -> int:
     except (SolveError, DocumentError, DerivationError) as error:
         print(f"reentry-exams: {error}", file=sys.stderr)
         return 2
+    for note in solution.notes:
+        print(f"reentry-exams: note: {note}", file=sys.stderr)
     print(as_json(solution) if args.json else as_text(solution))
     return 0
 
@@ -70,4 +72,4 @@ def as_json(solution: Solution) -> str:
             for a in solution.answers
         ],
     }
-    return json.dumps(document, indent=2, ensure_ascii=False)
+    return json.dumps(document, indent=2, ensure_ascii=False, allow_nan=False)

@@ -60,7 +60,8 @@ class Terms:
       (off, the Earth is flat);
     - ``along_path``: the weight's component along the path, g sin(gamma);
     - ``inverse_square``: g = mu/r^2 (off, g_0 at every altitude);
-    - ``altitude``: r = R_e + h (off, r = R_e: h much smaller than R_e).
+    - ``altitude``: r = R_e + h in the centrifugal term and in ds/dt (off, r = R_e: h much
+      smaller than R_e); gravity follows ``inverse_square``.
     """
 
     weight: bool = True

@@ -26,12 +26,15 @@ __all__ = (
 
 @dataclass(frozen=True, slots=True)
 class SimulationInput:
-    """An input of the document that a case uses: its name in the inputs table, and how
-    the page writes it."""
+    """An input of the document that a case uses: its name in the inputs table, how the
+    page writes it, and the SI unit of its dimension (a row of another dimension, such as
+    an angle without a unit, is refused)."""
 
     name: str
     symbol: str
     """LaTeX, as the document writes the quantity (``V_E``)."""
+    unit: str = "1"
+    """The SI unit it is used in: ``m/s``, ``m``, ``rad``, ``kg/m^3``, ``1``."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -63,13 +66,17 @@ class Comparison:
 
     @property
     def relative_difference(self) -> float | None:
-        if self.simulated is None:
+        """None where the full dynamics never gets there, or the analytic value is 0."""
+        if self.simulated is None or self.analytic == 0:
             return None
         return (self.simulated - self.analytic) / self.analytic
 
     @property
     def residual(self) -> float:
-        """What is left of the difference with the term switched off, relative."""
+        """What is left of the difference with the term switched off, relative (absolute
+        where the analytic value is 0)."""
+        if self.analytic == 0:
+            return self.without
         return (self.without - self.analytic) / self.analytic
 
 
@@ -86,6 +93,15 @@ class Outcome:
     def worst_residual(self) -> float:
         """The largest relative difference left with the neglected terms switched off."""
         return max((abs(c.residual) for c in self.comparisons), default=0.0)
+
+    @property
+    def explained(self) -> bool:
+        """Whether switching the terms off shrinks every difference it can be told from."""
+        return all(
+            abs(c.residual) < abs(c.relative_difference)
+            for c in self.comparisons
+            if c.relative_difference is not None
+        )
 
 
 @dataclass(frozen=True)
