@@ -27,7 +27,7 @@ from .quantities.named import dimension_name
 from .quantities.numbers import Number
 from .quantities.units import Unit, parse_unit, same_dimension
 
-__all__ = ("Answer", "SolveError", "Solution", "solve")
+__all__ = ("Answer", "SolveError", "Solution", "literal_si", "solve")
 
 _SETTING = re.compile(
     r"^(?P<name>[^=\s]+)=(?P<number>[+-]?\d+(?:\.\d+)?(?:[eE][+-]?\d+)?)\s*(?P<unit>.*)$"
@@ -177,14 +177,20 @@ def _parts(exam: Exam) -> dict[str, str]:
     return found
 
 
+def literal_si(bound: str) -> mpmath.mpf:
+    """A literal ``:with:`` value (``0 rad``, ``15 deg``) in SI units."""
+    match = _LITERAL.match(bound)
+    if match is None:
+        raise ValueError(f"not a literal: {bound!r}")
+    return _si(Number(match["n"]), parse_unit(match["u"] or "1"))
+
+
 def _bound(bound: str, inputs: dict[str, mpmath.mpf], values: dict[str, mpmath.mpf]) -> mpmath.mpf:
     if bound.startswith("@"):
         return values[bound[1:]]
     if bound in inputs:
         return inputs[bound]
-    match = _LITERAL.match(bound)
-    assert match is not None, bound  # the reader resolved every :with: value
-    return _si(Number(match["n"]), parse_unit(match["u"] or "1"))
+    return literal_si(bound)  # the reader resolved every :with: value
 
 
 def _said(value: float, unit: str) -> str:

@@ -22,6 +22,8 @@ def site_files(report: Report, templates: Path, stylesheet: str) -> dict[str, st
             name = plot.name
             svg[name], pdf[name] = f"figures/{name}.svg", f"figures/{name}.pdf"
             files[svg[name]], files[pdf[name]] = plot.files["svg"], plot.files["pdf"]
+    if report.script is not None:
+        files["calculators.js"] = report.script
     files["index.html"] = render_html(report, refs, templates, svg)
     files["style.css"] = stylesheet
     files["report.tex"] = render_tex(report, refs, templates, pdf)

@@ -20,6 +20,7 @@ from ..latex.notation import Notation
 from ..latex.symbols import SymbolTable
 from ..latex.upright import upright_units
 from ..simulate import Simulated
+from .calculators import Calculator, calculators
 from .errata import errata
 from .figures import Drawn, dynamics_figure
 from .model import DerivationView, DynamicsView, Entry, LineView, Report, StepView
@@ -79,6 +80,19 @@ def _with_dynamics(
 ) -> tuple[Entry, ...]:
     """``entries`` with each simulated case on the last entry of the part it tests (a
     heading's id, or a claim's part such as ``1j``)."""
+    last = _last_of_parts(entries)
+    out = list(entries)
+    for case in simulated:
+        at = last.get(case.simulation.ref)
+        if at is None:  # no such part: shown at the end
+            at = len(out) - 1
+        view = DynamicsView(case, drawn.get(dynamics_figure(case.simulation.id)))
+        out[at] = dataclasses.replace(out[at], dynamics=(*out[at].dynamics, view))
+    return tuple(out)
+
+
+def _last_of_parts(entries: tuple[Entry, ...]) -> dict[str, int]:
+    """The index of the last entry of each part (a heading's id, or a claim's part)."""
     last: dict[str, int] = {}
     part = ""
     for index, entry in enumerate(entries):
@@ -87,13 +101,15 @@ def _with_dynamics(
         last[part] = index
         if isinstance(entry.block, ClaimBlock):
             last[entry.block.part] = index
+    return last
+
+
+def _with_calculators(entries: tuple[Entry, ...], found: Sequence[Calculator]) -> tuple[Entry, ...]:
+    last = _last_of_parts(entries)
     out = list(entries)
-    for case in simulated:
-        at = last.get(case.simulation.ref)
-        if at is None:  # no such part: shown at the end
-            at = len(out) - 1
-        view = DynamicsView(case, drawn.get(dynamics_figure(case.simulation.id)))
-        out[at] = dataclasses.replace(out[at], dynamics=(*out[at].dynamics, view))
+    for calculator in found:
+        at = last.get(calculator.part, len(out) - 1)
+        out[at] = dataclasses.replace(out[at], calculator=calculator)
     return tuple(out)
 
 
@@ -114,6 +130,8 @@ def make_report(
         _entry(b, tuple(by_block.get(b.anchor, ())), drawn, exam.symbols) for b in exam.blocks
     )
     entries = _with_dynamics(entries, simulated, drawn)
+    found, script = calculators(exam, registry)
+    entries = _with_calculators(entries, found)
     steps = {c.ref: c for c in checks if c.kind == "step"}
     notation = Notation.of(exam.symbols, registry.notation)
     derivations = tuple(
@@ -131,4 +149,5 @@ def make_report(
         derivations=derivations,
         counts=counts(checks),
         checks=tuple(checks),
+        script=script,
     )

@@ -11,6 +11,7 @@ from ..document.exam import Exam
 from ..document.model import Block, EquationLine
 from ..latex.text import Text, dollars
 from ..simulate import Simulated
+from .calculators import Calculator
 from .errata import Erratum
 from .figures import Drawn
 
@@ -43,6 +44,8 @@ class Entry:
     plot: Drawn | None = None
     dynamics: tuple[DynamicsView, ...] = ()
     """The simulated cases of the part this block ends, shown after it."""
+    calculator: Calculator | None = None
+    """The calculator of the part this block ends, shown after it."""
 
     @property
     def kind(self) -> str:
@@ -95,6 +98,8 @@ class Report:
     counts: Mapping[str, Mapping[str, int]]
     """Per kind (``equation``, ``answer``, ``claim``, ``step``), the count of each status."""
     checks: tuple[Check, ...] = ()
+    script: str | None = None
+    """``calculators.js``, when a part has a calculator; a page without one loads no script."""
 
     @property
     def summary(self) -> str:
