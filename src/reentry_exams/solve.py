@@ -20,7 +20,7 @@ import sympy as sp
 from .derive.library import Formula
 from .derive.registry import Registry
 from .document.exam import Exam, Input
-from .document.model import Heading, NumberBlock, of_kind
+from .document.model import NumberBlock, of_kind
 from .errors import ReentryExamsError
 from .latex.notation import Notation
 from .quantities.named import dimension_name
@@ -112,7 +112,7 @@ def _solve(exam: Exam, registry: Registry, part: str | None, settings: Sequence[
         inp, value, given, unit = _setting(exam, text)
         inputs[inp.name], shown[inp.name] = value, (given, unit)
     numbers = list(of_kind(exam.blocks, NumberBlock))
-    parts = _parts(exam)
+    parts = exam.parts()
     if part is not None and not any(parts[b.anchor] == part for b in numbers if b.formula):
         known = ", ".join(dict.fromkeys(parts[b.anchor] for b in numbers if b.formula))
         raise SolveError(f"part {part!r} quotes no computed answer (parts that do: {known})")
@@ -165,16 +165,6 @@ def _unused(exam: Exam, numbers: list[NumberBlock], settings: Sequence[str]) -> 
         where = f"; they use the solution's rounding of it, {', '.join(instead)}" if instead else ""
         notes.append(f"{name} changes no answer: no number of the exam uses it{where}")
     return tuple(notes)
-
-
-def _parts(exam: Exam) -> dict[str, str]:
-    """The part (heading id, ``2d``) each block stands in, by anchor."""
-    found, part = {}, ""
-    for block in exam.blocks:
-        if isinstance(block, Heading):
-            part = block.id
-        found[block.anchor] = part
-    return found
 
 
 def literal_si(bound: str) -> mpmath.mpf:

@@ -9,7 +9,7 @@ from ..latex.symbols import SymbolTable
 from ..quantities.numbers import Number
 from ..quantities.units import Unit
 from .location import Location
-from .model import Block, NumberBlock, of_kind
+from .model import Block, Heading, NumberBlock, of_kind
 
 __all__ = ("Exam", "Input")
 
@@ -52,3 +52,12 @@ class Exam:
 
     def number(self, id: str) -> NumberBlock | None:
         return next((b for b in of_kind(self.blocks, NumberBlock) if b.id == id), None)
+
+    def parts(self) -> dict[str, str]:
+        """The part (the id of the heading above it, ``2d``) each block stands in, by anchor."""
+        found, part = {}, ""
+        for block in self.blocks:
+            if isinstance(block, Heading):
+                part = block.id
+            found[block.anchor] = part
+        return found

@@ -16,7 +16,7 @@ from sympy.printing.jscode import jscode
 
 from ..derive.registry import Registry
 from ..document.exam import Exam
-from ..document.model import Heading, NumberBlock, of_kind
+from ..document.model import NumberBlock, of_kind
 from ..latex.notation import Notation
 from ..solve import literal_si, solve
 
@@ -49,15 +49,6 @@ class Calculator:
     part: str
     fields: tuple[Field, ...]
     results: tuple[Result, ...]
-
-
-def _parts(exam: Exam) -> dict[str, str]:
-    found, part = {}, ""
-    for block in exam.blocks:
-        if isinstance(block, Heading):
-            part = block.id
-        found[block.anchor] = part
-    return found
 
 
 def calculators(exam: Exam, registry: Registry) -> tuple[tuple[Calculator, ...], str | None]:
@@ -96,7 +87,7 @@ def calculators(exam: Exam, registry: Registry) -> tuple[tuple[Calculator, ...],
             f"n[{json.dumps(block.id)}] = finite((function ({params}) {{{body}}})"
             f"({', '.join(arguments)}));"
         )
-    parts = _parts(exam)
+    parts = exam.parts()
     built = []
     for part in dict.fromkeys(parts[b.anchor] for b in formulas):
         mine = [b for b in formulas if parts[b.anchor] == part]
