@@ -14,10 +14,10 @@ from collections.abc import Mapping
 
 import numpy as np
 
+from derivations.earth import EARTH_INPUTS, earth_of
 from reentry_exams.derive import Plot
 from reentry_exams.dynamics import (
     Comparison,
-    Earth,
     Flight,
     Outcome,
     Simulation,
@@ -41,7 +41,7 @@ def _entry(
     values: Mapping[str, float], name: str, terms: Terms = FULL, max_step: float = 5.0
 ) -> Flight:
     """From the interface to the ground (or 2000 s), with the peak of D/m as an event."""
-    earth = Earth(values["R_e"], values["g_0"], values["rho_0"], values["H"])
+    earth = earth_of(values)
     vehicle = Vehicle(values[name])
     rates = equations(earth, vehicle, terms)
 
@@ -66,8 +66,7 @@ def _entry(
 def _peak(values: Mapping[str, float], flight: Flight, name: str) -> float:
     """The largest D/m, in g_0, at the first peak of the flight."""
     speed, _, h, _ = flight.at("peak")
-    earth = Earth(values["R_e"], values["g_0"], values["rho_0"], values["H"])
-    return float(earth.density(h) * speed**2 / (2 * values[name]) / values["g_0"])
+    return float(earth_of(values).density(h) * speed**2 / (2 * values[name]) / values["g_0"])
 
 
 def _run(values: Mapping[str, float]) -> Outcome:
@@ -89,7 +88,7 @@ def peaks(**values: float) -> Plot:
 
     figure = Figure(figsize=(6.5, 4.5), layout="constrained")
     axes = figure.subplots()
-    earth = Earth(values["R_e"], values["g_0"], values["rho_0"], values["H"])
+    earth = earth_of(values)
     for index, name in enumerate(COEFFICIENTS):
         for terms, style in ((FULL, "-"), (WEIGHTLESS, "--")):
             flight = _entry(values, name, terms, max_step=0.25)
@@ -124,10 +123,7 @@ SIMULATIONS = {
             SimulationInput("B_1", "B_1", "kg/m^2"),
             SimulationInput("B_2", "B_2", "kg/m^2"),
             SimulationInput("h_i", "h_i", "m"),
-            SimulationInput("H", "H", "m"),
-            SimulationInput("rho_0", r"\rho_0", "kg/m^3"),
-            SimulationInput("R_e", "R_e", "m"),
-            SimulationInput("g_0", "g_0", "m/s^2"),
+            *EARTH_INPUTS,
         ),
         end_condition="the ground, or the speed down to 50 m/s",
         run=_run,

@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 
+from derivations.earth import EARTH_INPUTS, earth_of
 from reentry_exams.derive import Plot
 from reentry_exams.dynamics import (
     Comparison,
@@ -40,7 +41,7 @@ CAUSE = (
 
 
 def _setting(values: Mapping[str, float]) -> tuple[Earth, Vehicle, float, float]:
-    earth = Earth(values["R_e"], values["g_0"], values["rho_0"], values["H"])
+    earth = earth_of(values)
     circular = math.sqrt(values["g_0"] * values["R_e"])  # V_c^2 = g R_e, as in (11)
     x = values["ve_over_vc"] ** 2
     ld = -2 * (values["R_min"] / values["R_e"]) / math.log(1 - x)  # eq. (12), recomputed
@@ -134,10 +135,7 @@ SIMULATIONS = {
             SimulationInput("ve_over_vc", "V_E/V_c", "1"),
             SimulationInput("R_min", "R", "m"),
             SimulationInput("w_glide", r"(W/S)/C_L", "N/m^2"),
-            SimulationInput("R_e", "R_e", "m"),
-            SimulationInput("H", "H", "m"),
-            SimulationInput("rho_0", r"\rho_0", "kg/m^3"),
-            SimulationInput("g_0", "g_0", "m/s^2"),
+            *EARTH_INPUTS,
         ),
         end_condition="$V = 0.1 V_c$; the range at $0.3$ and $0.2 V_c$ shows how it depends on it",
         run=_run,

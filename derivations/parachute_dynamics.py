@@ -14,10 +14,10 @@ from collections.abc import Mapping
 
 import numpy as np
 
+from derivations.earth import EARTH_INPUTS, earth_of
 from reentry_exams.derive import Plot
 from reentry_exams.dynamics import (
     Comparison,
-    Earth,
     Flight,
     Outcome,
     Simulation,
@@ -33,14 +33,9 @@ CAUSE = (
 )
 
 
-def _earth(values: Mapping[str, float], constant: bool = False) -> Earth:
-    height = math.inf if constant else values["H"]
-    return Earth(values["R_e"], values["g_0"], values["rho_0"], height)
-
-
 def _descent(values: Mapping[str, float], design: float, constant: bool = False) -> Flight:
     """Straight down from the opening to the ground, sized for ``design`` at sea level."""
-    earth = _earth(values, constant)
+    earth = earth_of(values, math.inf) if constant else earth_of(values)
     # eq. (15) at sea level: rho_0 V_f^2 / (2 B) = g_0, B = m/(C_D S)
     vehicle = Vehicle(values["rho_0"] * design**2 / (2 * values["g_0"]))
     events = [
@@ -120,10 +115,7 @@ SIMULATIONS = {
             SimulationInput("V_f_12", "V_f", "m/s"),
             SimulationInput("h_open", r"h_{open}", "m"),
             SimulationInput("V_open", r"V_{open}", "m/s"),
-            SimulationInput("rho_0", r"\rho_0", "kg/m^3"),
-            SimulationInput("H", "H", "m"),
-            SimulationInput("R_e", "R_e", "m"),
-            SimulationInput("g_0", "g_0", "m/s^2"),
+            *EARTH_INPUTS,
         ),
         end_condition="the ground, $h = 0$",
         run=_run,

@@ -16,6 +16,7 @@ import numpy as np
 import sympy as sp
 
 from derivations import pull_up, skipping
+from derivations.earth import EARTH_INPUTS, earth_of
 from derivations.symbols import C_L, LD, V_E, W, beta, g, gamma, gamma_E, rho_p
 from derivations.symbols import S as S_ref
 from reentry_exams.derive import Plot
@@ -78,7 +79,7 @@ def _loading(values: Mapping[str, float]) -> float:
 
 def _setting(values: Mapping[str, float]) -> tuple[Earth, Vehicle, list[float]]:
     """The Earth, the vehicle and the entry state of the case, from its SI values."""
-    earth = Earth(values["R_e"], values["g_0"], values["rho_0"], values["H"])
+    earth = earth_of(values)
     # B = m/(C_D S) = (W/S)/(g C_D) = (L/D) (W/S)/(g C_L)
     vehicle = Vehicle(values["LD"] * _loading(values) / values["g_0"], values["LD"])
     return earth, vehicle, [values["V_E"], values["gamma_E"], values["h_i"], 0.0]
@@ -199,10 +200,7 @@ SIMULATIONS = {
             SimulationInput("LD", "L/D", "1"),
             SimulationInput("rho_p_doc", r"\rho_p", "kg/m^3"),
             SimulationInput("h_i", "h_i", "m"),
-            SimulationInput("H", "H", "m"),
-            SimulationInput("rho_0", r"\rho_0", "kg/m^3"),
-            SimulationInput("R_e", "R_e", "m"),
-            SimulationInput("g_0", "g_0", "m/s^2"),
+            *EARTH_INPUTS,
         ),
         end_condition=(
             "the second exit (the altitude back at the interface $h_i$, climbing), or the "
