@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import shutil
+from collections.abc import Iterator
 from pathlib import Path
+from typing import Any
 
 import pytest
 
@@ -26,3 +28,15 @@ def executable() -> str:
     if found is None:
         pytest.skip("chromium is not installed (neither /usr/bin/chromium nor chromium on PATH)")
     return found
+
+
+def launched() -> Iterator[Any]:
+    """Debian's chromium launched through Playwright, closed afterwards: the body of each
+    test module's ``browser`` fixture. Skips, saying why, without Playwright or chromium."""
+    sync_api = pytest.importorskip("playwright.sync_api", reason="playwright is not installed")
+    with sync_api.sync_playwright() as playwright:
+        browser = playwright.chromium.launch(executable_path=executable(), args=ARGUMENTS)
+        try:
+            yield browser
+        finally:
+            browser.close()

@@ -54,15 +54,7 @@ def _assert_nothing_outside(project: Path, before: dict[str, bytes], run: harnes
 
 @pytest.fixture(scope="module")
 def browser() -> Iterator[Any]:
-    sync_api = pytest.importorskip("playwright.sync_api", reason="playwright is not installed")
-    with sync_api.sync_playwright() as playwright:
-        launched = playwright.chromium.launch(
-            executable_path=chromium.executable(), args=chromium.ARGUMENTS
-        )
-        try:
-            yield launched
-        finally:
-            launched.close()
+    yield from chromium.launched()
 
 
 #: The hostile scripts of the corpus call alert() or set window.__pwned: either is reported,

@@ -19,14 +19,7 @@ from .conftest import EXAM_ID
 
 @pytest.fixture(scope="module")
 def browser(site: Path) -> Iterator[Any]:
-    sync_api = pytest.importorskip("playwright.sync_api", reason="playwright is not installed")
-    executable = chromium.executable()
-    with sync_api.sync_playwright() as playwright:
-        browser = playwright.chromium.launch(executable_path=executable, args=chromium.ARGUMENTS)
-        try:
-            yield browser
-        finally:
-            browser.close()
+    yield from chromium.launched()
 
 
 @pytest.fixture(scope="module")

@@ -20,15 +20,7 @@ from .conftest import EXAM_ID
 
 @pytest.fixture(scope="module")
 def browser() -> Iterator[Any]:
-    sync_api = pytest.importorskip("playwright.sync_api", reason="playwright is not installed")
-    with sync_api.sync_playwright() as playwright:
-        launched = playwright.chromium.launch(
-            executable_path=chromium.executable(), args=chromium.ARGUMENTS
-        )
-        try:
-            yield launched
-        finally:
-            launched.close()
+    yield from chromium.launched()
 
 
 def _page(browser: Any, site: Path, javascript: bool = True) -> Any:
