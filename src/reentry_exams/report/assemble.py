@@ -15,7 +15,7 @@ from ..checks.verdict import Check
 from ..derive.derivation import Derivation
 from ..derive.registry import Registry
 from ..document.exam import Exam
-from ..document.model import Block, ClaimBlock, EquationBlock, FigureBlock, Heading
+from ..document.model import Block, ClaimBlock, EquationBlock, FigureBlock
 from ..latex.notation import Notation
 from ..latex.symbols import SymbolTable
 from ..latex.upright import upright_units
@@ -76,41 +76,40 @@ def _entry(
 
 
 def _with_dynamics(
-    entries: tuple[Entry, ...], simulated: Sequence[Simulated], drawn: Mapping[str, Drawn]
+    entries: tuple[Entry, ...],
+    last: Mapping[str, int],
+    simulated: Sequence[Simulated],
+    drawn: Mapping[str, Drawn],
 ) -> tuple[Entry, ...]:
-    """``entries`` with each simulated case on the last entry of the part it tests (a
-    heading's id, or a claim's part such as ``1j``)."""
-    last = _last_of_parts(entries)
+    """``entries`` with each simulated case on the last entry of the part it tests."""
     out = list(entries)
     for case in simulated:
-        at = last.get(case.simulation.ref)
-        if at is None:  # no such part: shown at the end
-            at = len(out) - 1
+        at = last.get(case.simulation.ref, len(out) - 1)  # no such part: shown at the end
         view = DynamicsView(case, drawn.get(dynamics_figure(case.simulation.id)))
         out[at] = dataclasses.replace(out[at], dynamics=(*out[at].dynamics, view))
     return tuple(out)
 
 
-def _last_of_parts(entries: tuple[Entry, ...]) -> dict[str, int]:
-    """The index of the last entry of each part (a heading's id, or a claim's part)."""
-    last: dict[str, int] = {}
-    part = ""
-    for index, entry in enumerate(entries):
-        if isinstance(entry.block, Heading):
-            part = entry.block.id
-        last[part] = index
-        if isinstance(entry.block, ClaimBlock):
-            last[entry.block.part] = index
-    return last
-
-
-def _with_calculators(entries: tuple[Entry, ...], found: Sequence[Calculator]) -> tuple[Entry, ...]:
-    last = _last_of_parts(entries)
+def _with_calculators(
+    entries: tuple[Entry, ...], last: Mapping[str, int], found: Sequence[Calculator]
+) -> tuple[Entry, ...]:
+    """``entries`` with each calculator on the last entry of its part."""
     out = list(entries)
     for calculator in found:
         at = last.get(calculator.part, len(out) - 1)
         out[at] = dataclasses.replace(out[at], calculator=calculator)
     return tuple(out)
+
+
+def _last_of_parts(exam: Exam) -> dict[str, int]:
+    """The index of the last block of each part: a heading's id, or a claim's part (``1j``)."""
+    parts = exam.parts()
+    last: dict[str, int] = {}
+    for index, block in enumerate(exam.blocks):
+        last[parts[block.anchor]] = index
+        if isinstance(block, ClaimBlock):
+            last[block.part] = index
+    return last
 
 
 def make_report(
@@ -129,9 +128,10 @@ def make_report(
     entries = tuple(
         _entry(b, tuple(by_block.get(b.anchor, ())), drawn, exam.symbols) for b in exam.blocks
     )
-    entries = _with_dynamics(entries, simulated, drawn)
+    last = _last_of_parts(exam)
+    entries = _with_dynamics(entries, last, simulated, drawn)
     found, script = calculators(exam, registry)
-    entries = _with_calculators(entries, found)
+    entries = _with_calculators(entries, last, found)
     steps = {c.ref: c for c in checks if c.kind == "step"}
     notation = Notation.of(exam.symbols, registry.notation)
     derivations = tuple(
