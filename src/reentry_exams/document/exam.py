@@ -11,7 +11,30 @@ from ..quantities.units import Unit
 from .location import Location
 from .model import Block, Heading, NumberBlock, of_kind
 
-__all__ = ("Exam", "Input")
+__all__ = ("Drawn", "Exam", "Follows", "Input")
+
+
+@dataclass(frozen=True, slots=True)
+class Drawn:
+    """``:range-NAME: LOW..HIGH``: a variant draws the input between the bounds, on the grid
+    of their last written digit, in the input's unit."""
+
+    low: Number
+    high: Number
+    line: int
+
+    @property
+    def decimals(self) -> int:
+        return max(-int(n.value.as_tuple().exponent) for n in (self.low, self.high))
+
+
+@dataclass(frozen=True, slots=True)
+class Follows:
+    """``:range-NAME: follows -OTHER``: a variant sets the input to ``sign`` times OTHER."""
+
+    name: str
+    sign: int
+    line: int
 
 
 @dataclass(frozen=True, slots=True)
@@ -30,6 +53,8 @@ class Input:
     """For ``rounded``: the exact value it stands for."""
     provenance: str
     location: Location
+    varies: Drawn | Follows | None = None
+    """How a variant of the exam sets it; None: a variant keeps it."""
 
 
 @dataclass(frozen=True, slots=True)

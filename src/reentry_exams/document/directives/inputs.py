@@ -1,4 +1,5 @@
-"""``{inputs}``: the values checks start from, rows ``name | value unit | kind | provenance``."""
+"""``{inputs}``: the values checks start from, rows ``name | value unit | kind | provenance``;
+``:range-NAME:`` options say where a variant draws them (:mod:`..ranges`)."""
 
 from __future__ import annotations
 
@@ -6,9 +7,10 @@ import re
 
 from ...quantities.units import same_dimension
 from ..context import Context
-from ..converters import note, quantity
+from ..converters import note, quantity, text
 from ..exam import Input
 from ..options import Directive, Spec
+from ..ranges import read_ranges
 
 _ROUNDED = re.compile(r"rounded\((?P<of>.+)\)")
 
@@ -40,6 +42,11 @@ def read(directive: Directive, context: Context) -> None:
                 row, f"input {name!r} is in {unit.text} but rounds {rounds[1].text}: another kind"
             )
         context.inputs.append(Input(name, number, unit, kind, rounds, provenance, context.at(row)))
+    ranges = [
+        (match[1], option.text, option.line) for match, option in directive.matching(r"range-(.+)")
+    ]
+    if ranges:
+        context.inputs[:] = read_ranges(ranges, context.inputs, context.error)
 
 
-SPEC = Spec("inputs", read)
+SPEC = Spec("inputs", read, patterns={r"range-[\w.-]+": text})
