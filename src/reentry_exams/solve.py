@@ -27,7 +27,7 @@ from .quantities.named import dimension_name
 from .quantities.numbers import Number
 from .quantities.units import Unit, parse_unit, same_dimension
 
-__all__ = ("Answer", "SolveError", "Solution", "literal_si", "solve")
+__all__ = ("Answer", "SolveError", "Solution", "evaluate", "literal_si", "solve")
 
 _SETTING = re.compile(
     r"^(?P<name>[^=\s]+)=(?P<number>[+-]?\d+(?:\.\d+)?(?:[eE][+-]?\d+)?)\s*(?P<unit>.*)$"
@@ -183,6 +183,21 @@ def _bound(bound: str, inputs: dict[str, mpmath.mpf], values: dict[str, mpmath.m
     return literal_si(bound)  # the reader resolved every :with: value
 
 
+def evaluate(
+    block: NumberBlock, formula: Formula, points: dict[sp.Symbol, mpmath.mpf], changed: str
+) -> mpmath.mpf:
+    """The SI value of ``block``'s formula at ``points``, or a SolveError, led by ``changed``
+    (what made the values), when they lie outside its domain."""
+    at = {s: sp.Float(v, _DIGITS) for s, v in points.items()}
+    for condition, why in formula.domain:
+        if not sp.N(condition.subs(at)) > 0:
+            raise SolveError(f"{changed}: {block.ref}'s {block.quoted} is undefined: {why}")
+    result = sp.N(formula.expression.subs(at), _DIGITS)
+    if not result.is_real or not result.is_finite or not math.isfinite(float(result)):
+        raise SolveError(f"{changed}: {block.ref}'s {block.quoted} is undefined for these values")
+    return mpmath.mpf(result)
+
+
 def _said(value: float, unit: str) -> str:
     return f"{value:.10g}" + ("" if unit in ("", "1") else f" {unit}")
 
@@ -202,17 +217,8 @@ def _answer(
     by_name = {str(s): s for s in formula.arguments}
     points = {by_name[n]: _bound(b, inputs, values) for n, b in block.arguments}
     shown = {by_name[n]: said.get(b, b) for n, b in block.arguments}
-    for condition, why in formula.domain:
-        if not sp.N(condition.subs({s: sp.Float(v, _DIGITS) for s, v in points.items()})) > 0:
-            changed = " ".join(f"--set {s}" for s in settings) or "the exam's inputs"
-            raise SolveError(f"{changed}: {block.ref}'s {block.quoted} is undefined: {why}")
-    result = sp.N(
-        formula.expression.subs({s: sp.Float(v, _DIGITS) for s, v in points.items()}), _DIGITS
-    )
-    if not result.is_real or not result.is_finite or not math.isfinite(float(result)):
-        changed = " ".join(f"--set {s}" for s in settings) or "the exam's inputs"
-        raise SolveError(f"{changed}: {block.ref}'s {block.quoted} is undefined for these values")
-    si = mpmath.mpf(result)
+    changed = " ".join(f"--set {s}" for s in settings) or "the exam's inputs"
+    si = evaluate(block, formula, points, changed)
     unit = block.unit if block.unit.text else parse_unit(formula.unit)
     shown_value = si / mpmath.mpf(sp.N(unit.factor, _DIGITS))
     equation = notation(sp.Eq(formula.result, formula.expression, evaluate=False))

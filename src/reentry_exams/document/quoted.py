@@ -28,7 +28,7 @@ from .model import (
     input_named,
 )
 
-__all__ = ("block_lines", "unaccounted_numbers")
+__all__ = ("BINDING", "block_lines", "quoted_spans", "unaccounted_numbers")
 
 _NUMBER = re.compile(r"(?<![\w.\\])[+-]?\d+(?:\.\d+)?")
 _LABEL = re.compile(r"\(\d+(?:\.\d+)?(?:\[\d+\])?\)")
@@ -36,7 +36,7 @@ _LIST_MARKER = re.compile(r"^[ \t]*\d+[.)]\s", re.MULTILINE)
 #: An address: a scheme of a few letters before ://, so the pattern cannot backtrack long.
 _URL = re.compile(r"[A-Za-z][A-Za-z0-9+.-]{0,15}://\S*")
 #: The binding of an inline relation, ``{=gliding/eom[1]}``: names, not numbers.
-_BINDING = re.compile(r"\{=[^}]*\}")
+BINDING = re.compile(r"\{=[^}]*\}")
 #: The heading id whose prose is the reference list.
 REFERENCES = "references"
 
@@ -86,6 +86,13 @@ def _quoting(block: Block, inputs: frozenset[str]) -> Iterator[tuple[str, int]]:
         yield _relations_checked(text, line, relations, inputs), line
 
 
+def quoted_spans(text: str) -> Iterator[re.Match[str]]:
+    """Each number of ``text`` the accounting sees, as a match of ``text`` itself: labels,
+    list markers, addresses and bindings aside."""
+    cleaned = _blank(BINDING, _blank(_URL, _blank(_LIST_MARKER, _blank(_LABEL, text))))
+    return _NUMBER.finditer(cleaned)
+
+
 def _digits(text: str) -> str:
     return text.lstrip("+-")
 
@@ -108,8 +115,7 @@ def unaccounted_numbers(
                 break
             named.append(_digits(following.number.text))
         for text, line in _quoting(block, inputs):
-            cleaned = _blank(_BINDING, _blank(_URL, _blank(_LIST_MARKER, _blank(_LABEL, text))))
-            for match in _NUMBER.finditer(cleaned):
+            for match in quoted_spans(text):
                 digits = _digits(match.group())
                 if len(digits) > 1 and digits not in named:
                     yield match.group(), line
