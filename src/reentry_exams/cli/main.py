@@ -129,6 +129,29 @@ def _parser() -> argparse.ArgumentParser:
     )
     solve.add_argument("--json", action="store_true", help="print JSON (see the README)")
     solve.add_argument("--root", type=Path, default=Path.cwd(), help="project folder (default: .)")
+    variant = sub.add_parser(
+        "variant",
+        help="write a new solution document of an exam, with inputs drawn from the ranges of "
+        "its inputs table, every quoted number recomputed and the errata corrected",
+        description="Write OUT/EXAM-variant-SEED.md (and its .bib): the exam's text with the "
+        "inputs that have a :range-NAME: drawn anew, every quoted number recomputed at the "
+        "digits it is quoted at, and each erratum of the original corrected (each one is "
+        "listed). The variant is checked before it is written and is written only if it "
+        "verifies with no erratum. A seed gives the same variant on every machine.",
+    )
+    variant.add_argument(
+        "exam", metavar="EXAM", help="an exam id (solutions/EXAM.md) or a document"
+    )
+    variant.add_argument("--seed", type=int, required=True, help="which variant: 0, 1, 2, ...")
+    variant.add_argument(
+        "--out", type=Path, default=None, help="folder to write it to (default: ROOT/solutions)"
+    )
+    variant.add_argument(
+        "--force", action="store_true", help="replace a file of that name that differs"
+    )
+    variant.add_argument(
+        "--root", type=Path, default=Path.cwd(), help="project folder (default: .)"
+    )
     return parser
 
 
@@ -142,6 +165,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         from .solve import run_solve  # the command; ..solve is the stage
 
         return run_solve(args, root)
+    if args.command == "variant":
+        from .variant import run_variant
+
+        return run_variant(args, root)
     documents = args.documents or sorted((root / "solutions").glob("*.md"))
     if not documents:
         print(f"reentry-exams: no solution documents in {root / 'solutions'}", file=sys.stderr)

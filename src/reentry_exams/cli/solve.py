@@ -12,22 +12,24 @@ from ..document import read_document
 from ..errors import DerivationError, DocumentError
 from ..solve import Solution, SolveError, solve
 
-__all__ = ("run_solve",)
+__all__ = ("exam_document", "run_solve")
 
 
-def _document(root: Path, exam: str) -> Path:
-    path = Path(exam)
-    if path.suffix == ".md":
+def exam_document(root: Path, exam: str) -> Path | None:
+    """The document an EXAM argument names (an id in solutions/, or a .md file); None,
+    with one line said, when there is none."""
+    path = Path(exam) if exam.endswith(".md") else root / "solutions" / f"{exam}.md"
+    if path.is_file():
         return path
-    return root / "solutions" / f"{exam}.md"
+    known = ", ".join(p.stem for p in sorted((root / "solutions").glob("*.md"))) or "none"
+    print(f"reentry-exams: no exam {exam!r} (known: {known})", file=sys.stderr)
+    return None
 
 
 def run_solve(args: argparse.Namespace, root: Path) -> int:
     """Exit 0 with the answers; 2 with one line on a bad input or document."""
-    path = _document(root, args.exam)
-    if not path.is_file():
-        known = ", ".join(p.stem for p in sorted((root / "solutions").glob("*.md"))) or "none"
-        print(f"reentry-exams: no exam {args.exam!r} (known: {known})", file=sys.stderr)
+    path = exam_document(root, args.exam)
+    if path is None:
         return 2
     try:
         registry = load_registry(root)

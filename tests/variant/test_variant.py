@@ -1,0 +1,150 @@
+"""Variants of the real exam: they verify with no erratum, by construction, for 20 seeds;
+a seed gives the same bytes; a wrong number planted in a variant is still caught."""
+
+from __future__ import annotations
+
+import hashlib
+import shutil
+import subprocess
+import sys
+from collections import Counter
+from pathlib import Path
+
+import pytest
+
+from reentry_exams import variant as variant_module
+from reentry_exams.checks.cache import CheckCache
+from reentry_exams.checks.verdict import Status
+from reentry_exams.derive.registry import Registry
+from reentry_exams.document import read_document
+from reentry_exams.document.exam import Exam
+from reentry_exams.pipeline import load, verify
+from reentry_exams.variant import VariantError, make_variant
+
+from ..conftest import EXAM, ROOT
+
+SEEDS = range(20)
+
+
+@pytest.fixture(scope="module")
+def exam(registry: Registry) -> Exam:
+    return read_document(EXAM, registry)
+
+
+def _written(exam: Exam, registry: Registry, seeds: range, folder: Path) -> list[Path]:
+    paths = []
+    for seed in seeds:
+        variant = make_variant(exam, registry, seed)
+        path = folder / f"{variant.id}.md"
+        path.write_text(variant.text, encoding="utf-8")
+        assert exam.bibliography is not None
+        shutil.copyfile(exam.bibliography, path.with_suffix(".bib"))
+        paths.append(path)
+    return paths
+
+
+def _statuses(paths: list[Path], folder: Path) -> dict[str, Counter[Status]]:
+    registry, exams = load(ROOT, paths)
+    cache = CheckCache(folder / ".cache", ROOT, 10.0)
+    checked = verify(exams, registry, ROOT, limit=10.0, jobs=2, cache=cache).checked
+    return {e.id: Counter(c.status for c in checked.of(e)) for e in exams}
+
+
+def test_twenty_variants_verify_with_no_erratum(exam: Exam, registry: Registry, tmp_path) -> None:  # type: ignore[no-untyped-def]
+    paths = _written(exam, registry, SEEDS, tmp_path)
+    texts = {p.read_text(encoding="utf-8") for p in paths}
+    assert len(texts) == len(SEEDS)  # each seed its own exam
+    for text in texts:
+        assert ":erratum" not in text and ":correct-" not in text and ":changes" not in text
+    for exam_id, statuses in _statuses(paths, tmp_path).items():
+        assert statuses[Status.FAILED] == 0, exam_id
+        assert statuses[Status.ERRATUM] == 0, exam_id
+        assert statuses[Status.VERIFIED] > 200, exam_id
+
+
+def test_a_number_planted_wrong_in_a_variant_is_caught(
+    exam: Exam, registry: Registry, tmp_path
+) -> None:  # type: ignore[no-untyped-def]
+    """The variant's verdicts come from the checker, not from the variant: change one of
+    its recomputed numbers, in its directive and in the text, and it fails. (By 0.1: the
+    variant writes 2d's V_E^2/V_c^2 at the original's two decimals, and 0.01 more L/D lies
+    within what they leave open.)"""
+    variant = make_variant(exam, registry, 4)
+    ld = next(line for line in variant.text.splitlines() if "lift-to-drag ratio of" in line)
+    value = ld.split("ratio of ")[1].split()[0]
+    wrong = f"{float(value) + 0.1:.3f}"
+    path = tmp_path / f"{variant.id}.md"
+    path.write_text(variant.text.replace(value, wrong), encoding="utf-8")
+    assert exam.bibliography is not None
+    shutil.copyfile(exam.bibliography, path.with_suffix(".bib"))
+    (statuses,) = _statuses([path], tmp_path).values()
+    assert statuses[Status.FAILED] > 0
+
+
+def test_the_numbers_follow_the_drawn_inputs(exam: Exam, registry: Registry) -> None:
+    variant = make_variant(exam, registry, 2)
+    r_min = variant.inputs["R_min"].number.rational() * 1000
+    ratio = r_min / (6378.137 * 1000)
+    assert f"{float(ratio):.4f}" in variant.text  # 2d's R/R_e, at the original's 4 decimals
+    gamma = variant.inputs["gamma_E"].number
+    assert variant.inputs["gamma_F"].number.text == gamma.text.lstrip("-")
+    assert variant.inputs["gamma_E_rad"].rounds == gamma
+    assert 4000 <= variant.inputs["R_min"].number.rational() <= 8000
+    for name in ("R_e", "K", "H"):  # no range: kept
+        assert name not in variant.inputs
+
+
+def test_the_original_errata_are_corrected_and_listed(exam: Exam, registry: Registry) -> None:
+    variant = make_variant(exam, registry, 0)
+    corrected = "\n".join(variant.corrected)
+    for label in ("(2)", "(10)", "(11)", "(12)", "(26)", "(27)", "(28)", "claim 1f"):
+        assert label in corrected
+    assert "1.922 (ld-needed) was an erratum" in corrected
+    # (11)'s second equation shares the first's missing parentheses: both are corrected.
+    (line,) = [t for t in variant.text.splitlines() if t.startswith(r"\frac{L}{D} = -2 \cdot")]
+    assert line.count(r"\ln\left(1 - \frac{V_E^2}{V_c^2}\right)") == 2
+
+
+def test_a_seed_gives_the_same_bytes_in_another_process(exam: Exam, registry: Registry) -> None:
+    here = hashlib.sha256(make_variant(exam, registry, 11).text.encode()).hexdigest()
+    script = (
+        "import hashlib, sys; from pathlib import Path;"
+        "from reentry_exams.derive.registry import load_registry;"
+        "from reentry_exams.document import read_document;"
+        "from reentry_exams.variant import make_variant;"
+        "r = load_registry(Path(sys.argv[1])); e = read_document(Path(sys.argv[2]), r);"
+        "print(hashlib.sha256(make_variant(e, r, 11).text.encode()).hexdigest())"
+    )
+    there = subprocess.run(
+        [sys.executable, "-c", script, str(ROOT), str(EXAM)],
+        capture_output=True,
+        text=True,
+        check=True,
+        env={"PYTHONHASHSEED": "12345", "PATH": "/usr/bin:/bin"},
+    ).stdout.strip()
+    assert here == there
+
+
+def _with_range(tmp_path: Path, old: str, new: str) -> Path:
+    path = tmp_path / EXAM.name
+    text = EXAM.read_text(encoding="utf-8")
+    assert text.count(old) == 1
+    path.write_text(text.replace(old, new), encoding="utf-8")
+    shutil.copyfile(EXAM.with_suffix(".bib"), path.with_suffix(".bib"))
+    return path
+
+
+def test_a_draw_outside_a_formulas_domain_is_drawn_again(
+    registry: Registry, tmp_path, monkeypatch
+) -> None:  # type: ignore[no-untyped-def]
+    # V_E/V_c of 1 or more is the orbital limit of 2e: ln(1 - V_E^2/V_c^2) is undefined.
+    path = _with_range(tmp_path, ":range-ve_over_vc: 0.70..0.90", ":range-ve_over_vc: 0.1..9.9")
+    exam = read_document(path, registry)
+    variants = [make_variant(exam, registry, seed) for seed in range(6)]
+    assert all(v.inputs["ve_over_vc"].number.value < 1 for v in variants)
+    redrawn = [why for v in variants for why in v.redrawn]
+    assert redrawn and all("the orbital limit of 2e" in why for why in redrawn)
+    unlucky = next(seed for seed, v in enumerate(variants) if v.redrawn)
+    monkeypatch.setattr(variant_module, "ATTEMPTS", 1)
+    with pytest.raises(VariantError, match="none of 1 draws .* fits every formula"):
+        make_variant(exam, registry, unlucky)
