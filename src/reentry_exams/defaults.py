@@ -4,10 +4,13 @@ from __future__ import annotations
 
 import os
 
-__all__ = ("DEFAULT_LIMIT", "default_jobs")
+__all__ = ("DEFAULT_LIMIT", "FORMATS", "default_jobs")
 
 DEFAULT_LIMIT = 20.0
 """Seconds one SymPy operation (an equivalence, a step, a recomputation) may take."""
+
+FORMATS = ("table", "json", "github", "junit", "sarif")
+"""What ``verify --format`` writes (:mod:`.output.formats`)."""
 
 
 def default_jobs() -> int:

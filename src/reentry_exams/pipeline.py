@@ -37,9 +37,12 @@ from .report.figures import Drawn, as_record, figure_tasks, from_record
 from .report.model import Report
 from .simulate import Case, Simulated, cases, run_case, unfinished
 
-__all__ = ("Built", "Verified", "build", "load", "verify")
+__all__ = ("Built", "Tick", "Verified", "build", "load", "verify")
 
 Progress = Callable[[str], None]
+Tick = Callable[[int, int, str], None]
+"""Told, as each task of a run finishes: how many are done, of how many, and whose it was
+(an exam id, ``derivations``, ``figures`` or ``dynamics``)."""
 
 
 def _quiet(message: str) -> None:
@@ -88,6 +91,7 @@ def verify(
     cache: CheckCache | None = None,
     draw: bool = False,
     progress: Progress = _quiet,
+    tick: Tick | None = None,
 ) -> Verified:
     """Every check of every exam (cached verdicts reused) and, with ``draw``, every figure.
 
@@ -125,7 +129,15 @@ def verify(
     ]
     if doing:
         progress(f"{' and '.join(doing)}{_processes(jobs, len(tasks))} ...")
-    results = pool.run(tasks, jobs)
+    whose = [*work.whose, *(["figures"] * len(to_draw)), *(["dynamics"] * len(runs))]
+    finished = [0]
+
+    def told(index: int) -> None:
+        finished[0] += 1
+        if tick is not None:
+            tick(finished[0], len(tasks), whose[index])
+
+    results = pool.run(tasks, jobs, told)
     figures_end = len(work.tasks) + len(to_draw)
     for task, figure in zip(to_draw, results[len(work.tasks) : figures_end], strict=True):
         drawn[task.exam][task.name] = figure
@@ -198,12 +210,21 @@ def build(
     pdf: bool = True,
     cache: CheckCache | None = None,
     progress: Progress = _quiet,
+    tick: Tick | None = None,
 ) -> list[Built]:
     """Check and render every document into ``build_dir/<exam>/``, and the index of all."""
     refuse_links(build_dir)
     registry, exams = load(root, documents)
     verified = verify(
-        exams, registry, root, limit=limit, jobs=jobs, cache=cache, draw=True, progress=progress
+        exams,
+        registry,
+        root,
+        limit=limit,
+        jobs=jobs,
+        cache=cache,
+        draw=True,
+        progress=progress,
+        tick=tick,
     )
     templates = root / "templates"
     stylesheet = (templates / "html" / "style.css").read_text(encoding="utf-8")

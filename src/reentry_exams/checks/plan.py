@@ -82,6 +82,11 @@ class CheckPlan:
         return list(dict.fromkeys(self._name(p.owner) for p in self.parts if p.cached is None))
 
     @property
+    def whose(self) -> list[str]:
+        """Whose checks each task computes (``derivations`` or an exam id), in task order."""
+        return [self._name(p.owner) for p in self.parts if p.cached is None]
+
+    @property
     def cached(self) -> list[str]:
         """Whose verdicts all came from the cache."""
         computed = set(self.names)

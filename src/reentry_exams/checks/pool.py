@@ -104,13 +104,21 @@ def _start(context: Any) -> _Worker:
     return _Worker(process, parent)
 
 
-def run(tasks: Sequence[Task], jobs: int) -> list[Any]:
-    """The results of ``tasks``, in order, computed on up to ``jobs`` worker processes."""
+def run(
+    tasks: Sequence[Task], jobs: int, finished: Callable[[int], None] | None = None
+) -> list[Any]:
+    """The results of ``tasks``, in order, computed on up to ``jobs`` worker processes;
+    ``finished`` is told the index of each task as its result comes in."""
     global _TASKS
     if not tasks:
         return []
+    told = finished or (lambda index: None)
     if "fork" not in multiprocessing.get_all_start_methods():
-        return [task.run() for task in tasks]  # no worker to kill: the signal limit only
+        done = []
+        for index, task in enumerate(tasks):  # no worker to kill: the signal limit only
+            done.append(task.run())
+            told(index)
+        return done
     _TASKS = tasks
     context = multiprocessing.get_context("fork")
     results: list[Any] = [None] * len(tasks)
@@ -126,11 +134,14 @@ def run(tasks: Sequence[Task], jobs: int) -> list[Any]:
             for slot, worker in enumerate(workers):
                 if worker.task is None:
                     continue
+                index = worker.task
                 if worker.connection in ready:
-                    finished = _receive(worker, tasks, results)
+                    alive = _receive(worker, tasks, results)
                 else:
-                    finished = _expire(worker, tasks, results)
-                if not finished:  # dead or killed: a fresh worker takes its place
+                    alive = _expire(worker, tasks, results)
+                if worker.task is None:
+                    told(index)
+                if not alive:  # dead or killed: a fresh worker takes its place
                     workers[slot] = _start(context)
             _assign(workers, pending)
         return results

@@ -6,19 +6,22 @@ import argparse
 import contextlib
 import sys
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
 
 from ..atomic import write_file
 from ..checks.cache import CheckCache
 from ..checks.summary import summary
-from ..checks.verdict import Status
+from ..checks.verdict import Check, Status
 from ..latex import mathml
 from ..output.console import table
+from ..output.formats import formatted
 from ..output.guard import claimed, refuse_links
 from ..output.verification import verification_json
 from ..pipeline import build, load, verify
 from ..render.pdf import PdfResult
+from .changed import select
+from .progress import Progress
 from .unchanged import Run, record
 
 __all__ = ("run_build", "run_verify", "say")
@@ -76,35 +79,76 @@ def run_verify(
     cache = _cache(args, root)
     with _conversions(cache):
         registry, exams = load(root, documents)
+        if getattr(args, "changed", None) is not None:
+            exams, lines = select(root, exams, registry, args.changed or None)
+            for line in lines:
+                say(line)
         started = time.perf_counter()
-        verified = verify(
-            exams,
-            registry,
-            root,
-            limit=args.time_limit,
-            jobs=args.jobs,
-            cache=cache,
-            progress=say,
-        )
-    _prune(args, cache, "checks", "mathml")
+        ticks = None if args.quiet else Progress()
+        try:
+            verified = verify(
+                exams,
+                registry,
+                root,
+                limit=args.time_limit,
+                jobs=args.jobs,
+                cache=cache,
+                progress=say,
+                tick=ticks,
+            )
+        finally:
+            if ticks is not None:
+                ticks.close()
+    if getattr(args, "changed", None) is None:
+        _prune(args, cache, "checks", "mathml")
     failed = False
+    machine = getattr(args, "format", "table") != "table"
     with claimed(build_dir, say):
         for exam in exams:
             checks = verified.checked.of(exam)
             failed = failed or any(c.status is Status.FAILED for c in checks)
-            if not args.quiet:
+            if not args.quiet and not machine:
                 said(table(checks))
             # Only this file: the rest of build/<exam>/ (the report) stays as the last build
             # left it.
             target = build_dir / exam.id / "verification.json"
             write_file(target, verification_json(exam.id, checks))
             written.append(target)
-            said(f"{exam.id}: {summary(checks)} -> {target}")
+            (say if machine else said)(f"{exam.id}: {summary(checks)} -> {target}")
+    if machine:
+        _machine(args, [(e.id, verified.checked.of(e)) for e in exams], registry.modules)
     say(f"checked in {time.perf_counter() - started:.1f} s")
     status = 1 if failed else 0
-    if not getattr(args, "no_cache", False):  # --no-cache neither reads nor writes records
+    if not getattr(args, "no_cache", False) and not machine and args.changed is None:
         record(run, written, said.lines, status, Run.of(args, root, documents))
     return status
+
+
+def _machine(
+    args: argparse.Namespace,
+    verdicts: list[tuple[str, list[Check]]],
+    modules: dict[str, str],
+) -> None:
+    """The verdicts in ``--format``, to ``--output`` (written whole) or stdout."""
+    text = formatted(args.format, verdicts, modules)
+    if args.output is not None:
+        write_file(args.output, text if text.endswith("\n") or not text else text + "\n")
+        say(f"{args.format}: {args.output}")
+    elif text:
+        print(text.rstrip("\n"), flush=True)
+
+
+def _ended(say: Callable[[str], None], ticks: Progress | None) -> Callable[[str], None]:
+    """``say``, with the updating line of ``ticks`` cleared first (a build says more after
+    its tasks: writing, the PDF)."""
+    if ticks is None:
+        return say
+
+    def said(message: str) -> None:
+        ticks.close()
+        say(message)
+
+    return said
 
 
 def _pdf_failure(document: Path, root: Path, pdf: PdfResult) -> str:
@@ -128,17 +172,23 @@ def run_build(
     started = time.perf_counter()
     build_dir = args.build_dir or root / "build"
     cache = _cache(args, root)
+    ticks = None if args.quiet else Progress()
     with _conversions(cache):
-        built = build(
-            root,
-            build_dir,
-            documents,
-            limit=args.time_limit,
-            jobs=args.jobs,
-            pdf=not args.no_pdf,
-            cache=cache,
-            progress=say,
-        )
+        try:
+            built = build(
+                root,
+                build_dir,
+                documents,
+                limit=args.time_limit,
+                jobs=args.jobs,
+                pdf=not args.no_pdf,
+                cache=cache,
+                progress=_ended(say, ticks),
+                tick=ticks,
+            )
+        finally:
+            if ticks is not None:
+                ticks.close()
     _prune(args, cache, "checks", "mathml", "figure", "simulation")
     failed = False
     written = [build_dir / "index.html", build_dir / "style.css"]

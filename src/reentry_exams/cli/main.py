@@ -7,7 +7,8 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-from ..defaults import DEFAULT_LIMIT, default_jobs
+from .. import __version__
+from ..defaults import DEFAULT_LIMIT, FORMATS, default_jobs
 from ..errors import DerivationError, DocumentError, NewExamError, OutputError
 from . import unchanged
 
@@ -83,6 +84,33 @@ def _parser() -> argparse.ArgumentParser:
             help="where verdicts are cached (default: BUILD_DIR/.cache); a CI job can keep "
             "it between runs",
         )
+        if name == "verify":
+            command.add_argument(
+                "--format",
+                choices=FORMATS,
+                default="table",
+                help="table (default, for a terminal); json (every verdict); github (an "
+                "::error or ::warning workflow command per failed check and erratum, on its "
+                "line); junit (a test case per check); sarif (SARIF 2.1.0). A format other "
+                "than table prints the summary lines to stderr",
+            )
+            command.add_argument(
+                "--output",
+                type=Path,
+                default=None,
+                metavar="FILE",
+                help="write the --format output to FILE instead of stdout",
+            )
+            command.add_argument(
+                "--changed",
+                nargs="?",
+                const="",
+                default=None,
+                metavar="REF",
+                help="check only the exams whose document, .bib or derivations changed since "
+                "REF (default: the merge base with the main branch), asking git; without git "
+                "every exam is checked",
+            )
         if name in ("build", "serve"):
             command.add_argument(
                 "--no-pdf", action="store_true", help="skip report.pdf even when TeX is installed"
@@ -129,6 +157,26 @@ def _parser() -> argparse.ArgumentParser:
     )
     solve.add_argument("--json", action="store_true", help="print JSON (see the README)")
     solve.add_argument("--root", type=Path, default=Path.cwd(), help="project folder (default: .)")
+    init = sub.add_parser(
+        "init-ci",
+        help="write a GitHub Actions workflow for the course repository "
+        "(.github/workflows/solutions.yml)",
+        description="Write ROOT/.github/workflows/solutions.yml: on every pull request it "
+        "installs reentry-exams, runs lint --strict and verify --changed --format github (a "
+        "failed check is an annotation on its line), builds the site and uploads it as an "
+        "artifact. An existing file is not replaced without --force.",
+    )
+    init.add_argument(
+        "--install",
+        default=None,
+        metavar="SPEC",
+        help=f"what the workflow pip-installs (default: reentry-exams=={__version__}; e.g. "
+        "a git+https:// URL of the tool)",
+    )
+    init.add_argument("--force", action="store_true", help="replace an existing workflow")
+    init.add_argument(
+        "--root", type=Path, default=Path.cwd(), help="the course repository (default: .)"
+    )
     variant = sub.add_parser(
         "variant",
         help="write a new solution document of an exam, with inputs drawn from the ranges of "
@@ -165,6 +213,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         from .solve import run_solve  # the command; ..solve is the stage
 
         return run_solve(args, root)
+    if args.command == "init-ci":
+        from .init_ci import init_ci
+
+        return init_ci(args, root)
     if args.command == "variant":
         from .variant import run_variant
 
@@ -192,7 +244,7 @@ def _run(args: argparse.Namespace, root: Path, documents: list[Path]) -> int:
 
         return run_lint(args, root, documents)
     run = unchanged.Run.of(args, root, documents)
-    if not args.no_cache:
+    if not args.no_cache and _replayable(args):
         done = unchanged.replay(run)
         if done is not None:
             return done
@@ -200,6 +252,12 @@ def _run(args: argparse.Namespace, root: Path, documents: list[Path]) -> int:
     from .commands import run_build, run_verify
 
     return (run_build if args.command == "build" else run_verify)(args, root, documents, run)
+
+
+def _replayable(args: argparse.Namespace) -> bool:
+    """Whether a run may be answered from the record of the last: only one that prints the
+    table of every exam (another format, a file or a choice by git is always run)."""
+    return getattr(args, "format", "table") == "table" and getattr(args, "changed", None) is None
 
 
 def _new(root: Path, exam_id: str) -> int:

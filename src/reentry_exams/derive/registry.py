@@ -46,6 +46,8 @@ class Registry:
     owners: dict[str, tuple[str, ...]] = field(default_factory=dict)
     """Per claim and plot (``module.name``), the derivations its module defines: what it
     rests on."""
+    modules: dict[str, str] = field(default_factory=dict)
+    """Per derivation, the module that defines it (``pull-up``: ``pull_up``)."""
 
     @property
     def all_definitions(self) -> dict[sp.Expr, sp.Expr]:
@@ -109,6 +111,7 @@ def load_registry(root: Path) -> Registry:
         own = tuple(d.name for d in getattr(module, "DERIVATIONS", ()))
         for derivation in getattr(module, "DERIVATIONS", ()):
             registry.derivations[derivation.name] = derivation
+            registry.modules[derivation.name] = short
             registry.definitions[derivation.name] = dict(getattr(module, "DEFINITIONS", {}))
         for attribute, table in (("FORMULAS", registry.formulas), ("CLAIMS", registry.claims)):
             table.update({f"{short}.{k}": v for k, v in getattr(module, attribute, {}).items()})

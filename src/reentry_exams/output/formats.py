@@ -1,0 +1,39 @@
+"""``verify --format``: the verdicts for a machine (json) or a CI platform (github, junit,
+sarif); ``table``, for a terminal, is :mod:`.console`'s."""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Mapping, Sequence
+
+from ..checks.verdict import Check
+from ..defaults import FORMATS
+from .findings import findings
+from .github import workflow_commands
+from .junit import junit_xml
+from .sarif import sarif_json
+from .verification import SCHEMA_VERSION
+
+__all__ = ("FORMATS", "formatted")
+
+
+def formatted(
+    kind: str, verdicts: Sequence[tuple[str, Sequence[Check]]], modules: Mapping[str, str]
+) -> str:
+    """The verdicts of every exam (``(exam id, checks)``) in format ``kind`` (not table)."""
+    if kind == "json":
+        document = {
+            "schema_version": SCHEMA_VERSION,
+            "exams": [
+                {"exam": exam, "checks": [c.as_json() for c in checks]} for exam, checks in verdicts
+            ],
+        }
+        return json.dumps(document, indent=2, ensure_ascii=False) + "\n"
+    found = list(findings(verdicts, modules))
+    if kind == "github":
+        return workflow_commands(found)
+    if kind == "junit":
+        return junit_xml(found)
+    if kind == "sarif":
+        return sarif_json(found)
+    raise ValueError(f"unknown format {kind!r} (expected one of {', '.join(FORMATS)})")

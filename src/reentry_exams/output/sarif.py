@@ -1,0 +1,82 @@
+"""``--format sarif``: SARIF 2.1.0 for code-scanning views.
+
+One result per failed check (level ``error``) and per erratum (``warning``), on the
+document's line, under one rule each; a stable fingerprint (the exam and the check's id)
+lets a view follow a result across commits.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Iterable
+
+from .. import __version__
+from ..checks.verdict import Status
+from .findings import Finding
+
+__all__ = ("sarif_json",)
+
+SCHEMA = "https://json.schemastore.org/sarif-2.1.0.json"
+_RULES = {
+    Status.FAILED: (
+        "failed",
+        "error",
+        "A check of the solution failed",
+        "An equation, number or claim of the solution does not follow from its derivation "
+        "or recomputation, and the document records no erratum for it.",
+    ),
+    Status.ERRATUM: (
+        "erratum",
+        "warning",
+        "The solution is wrong here, and the document records it",
+        "The document records an erratum here, and its correction verifies.",
+    ),
+}
+
+
+def sarif_json(found: Iterable[Finding]) -> str:
+    rules = [
+        {
+            "id": rule,
+            "shortDescription": {"text": short},
+            "fullDescription": {"text": full},
+            "defaultConfiguration": {"level": level},
+        }
+        for rule, level, short, full in _RULES.values()
+    ]
+    results = []
+    for finding in found:
+        rule = _RULES.get(finding.check.status)
+        if rule is None:
+            continue
+        region = {"startLine": finding.line} if finding.line is not None else None
+        location: dict[str, object] = {"artifactLocation": {"uri": finding.file}}
+        if region:
+            location["region"] = region
+        results.append(
+            {
+                "ruleId": rule[0],
+                "ruleIndex": list(_RULES).index(finding.check.status),
+                "level": rule[1],
+                "message": {"text": f"{finding.title}: {finding.message}"},
+                "locations": [{"physicalLocation": location}],
+                "partialFingerprints": {"checkId/v1": f"{finding.exam}/{finding.check.id}"},
+            }
+        )
+    log = {
+        "$schema": SCHEMA,
+        "version": "2.1.0",
+        "runs": [
+            {
+                "tool": {
+                    "driver": {
+                        "name": "reentry-exams",
+                        "version": __version__,
+                        "rules": rules,
+                    }
+                },
+                "results": results,
+            }
+        ],
+    }
+    return json.dumps(log, indent=2, ensure_ascii=False) + "\n"

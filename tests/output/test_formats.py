@@ -1,0 +1,152 @@
+"""`verify --format json|github|junit|sarif`, for the real exam and a failing document,
+each read back as its platform reads it: JSON, workflow commands, a JUnit reader, and the
+published SARIF schema."""
+
+from __future__ import annotations
+
+import json
+import re
+from collections import Counter
+from pathlib import Path
+
+import jsonschema
+import pytest
+from junitparser import Failure, JUnitXml, Skipped
+
+from reentry_exams.cli import main
+
+from ..conftest import EXAM, ROOT
+
+FIXTURES = Path(__file__).with_name("fixtures")
+FAILING = """
+Here the document is wrong: $V = 2 V${=identity}, and so is
+
+```{equation} (1)
+:1: identity
+D = D + L
+```
+"""
+_COMMAND = re.compile(
+    r"^::(?P<level>error|warning) file=(?P<file>[^,]+)(?:,line=(?P<line>\d+))?,"
+    r"title=(?P<title>[^:]+)::(?P<message>.+)$"
+)
+
+
+@pytest.fixture(scope="module")
+def cache(tmp_path_factory) -> Path:  # type: ignore[no-untyped-def]
+    return tmp_path_factory.mktemp("cache")  # type: ignore[no-any-return]
+
+
+def _verify(capsys, cache: Path, build: Path, document: Path, *arguments: str) -> tuple[int, str]:  # type: ignore[no-untyped-def]
+    code = main(
+        [
+            "verify",
+            "--root",
+            str(ROOT),
+            "--build-dir",
+            str(build),
+            "--cache-dir",
+            str(cache),
+            str(document),
+            *arguments,
+        ]
+    )
+    return code, capsys.readouterr().out
+
+
+def _statuses(build: Path, exam: str) -> Counter[str]:
+    data = json.loads((build / exam / "verification.json").read_text(encoding="utf-8"))
+    return Counter(c["status"] for c in data["checks"])
+
+
+@pytest.fixture
+def failing(write_doc) -> Path:  # type: ignore[no-untyped-def]
+    return write_doc(FAILING)  # type: ignore[no-any-return]
+
+
+@pytest.mark.parametrize("which", ["real", "failing"])
+def test_github_gives_one_command_per_failure_and_erratum_on_its_line(
+    which, failing, cache, tmp_path, capsys
+) -> None:  # type: ignore[no-untyped-def]
+    document = EXAM if which == "real" else failing
+    code, out = _verify(capsys, cache, tmp_path, document, "--format", "github")
+    statuses = _statuses(tmp_path, document.stem)
+    assert code == (1 if statuses["failed"] else 0)
+    commands = [_COMMAND.match(line) for line in out.splitlines()]
+    assert all(commands), out
+    levels = Counter(m["level"] for m in commands if m)
+    assert levels == Counter(error=statuses["failed"], warning=statuses["erratum"])
+    lines = document.read_text(encoding="utf-8").splitlines()
+    for match in commands:
+        assert match is not None and match["line"] is not None
+        assert (ROOT / match["file"]).resolve() == document.resolve() or which == "failing"
+        assert lines[int(match["line"]) - 1].strip()  # a line of the document, not a blank
+    if which == "failing":
+        titles = {m["title"] for m in commands if m}
+        assert titles == {"1 line 1 failed (test-exam)", "(1) line 1 failed (test-exam)"}
+
+
+@pytest.mark.parametrize("which", ["real", "failing"])
+def test_junit_is_read_by_a_junit_reader_one_case_per_check(
+    which, failing, cache, tmp_path, capsys
+) -> None:  # type: ignore[no-untyped-def]
+    document = EXAM if which == "real" else failing
+    output = tmp_path / "verdicts.xml"
+    code, out = _verify(
+        capsys, cache, tmp_path, document, "--format", "junit", "--output", str(output)
+    )
+    assert out == ""  # the file is the output; the summary went to stderr
+    statuses = _statuses(tmp_path, document.stem)
+    suites = list(JUnitXml.fromfile(str(output)))
+    cases = [case for suite in suites for case in suite]
+    assert len(cases) == sum(statuses.values())
+    outcome = Counter(
+        type(result).__name__ for case in cases for result in case.result
+    )  # Failure / Skipped; a passed case has none
+    assert outcome["Failure"] == statuses["failed"] and outcome["Skipped"] == statuses["unchecked"]
+    failed = [c for c in cases if any(isinstance(r, Failure) for r in c.result)]
+    assert all(c.classname.startswith(document.stem) for c in failed)
+    assert not any(isinstance(r, Skipped) for c in failed for r in c.result)
+    assert code == (1 if statuses["failed"] else 0)
+
+
+@pytest.mark.parametrize("which", ["real", "failing"])
+def test_sarif_validates_against_the_published_schema(
+    which, failing, cache, tmp_path, capsys
+) -> None:  # type: ignore[no-untyped-def]
+    document = EXAM if which == "real" else failing
+    _, out = _verify(capsys, cache, tmp_path, document, "--format", "sarif")
+    log = json.loads(out)
+    schema = json.loads((FIXTURES / "sarif-schema-2.1.0.json").read_text(encoding="utf-8"))
+    jsonschema.Draft4Validator(schema).validate(log)
+    statuses = _statuses(tmp_path, document.stem)
+    levels = Counter(r["level"] for r in log["runs"][0]["results"])
+    assert levels == Counter(error=statuses["failed"], warning=statuses["erratum"])
+    for result in log["runs"][0]["results"]:
+        (location,) = result["locations"]
+        assert location["physicalLocation"]["region"]["startLine"] >= 1
+
+
+def test_a_broken_sarif_log_fails_the_schema() -> None:
+    """The schema check can fail: a result without its message is refused."""
+    schema = json.loads((FIXTURES / "sarif-schema-2.1.0.json").read_text(encoding="utf-8"))
+    log = {"version": "2.1.0", "runs": [{"tool": {"driver": {"name": "x"}}, "results": [{}]}]}
+    with pytest.raises(jsonschema.ValidationError):
+        jsonschema.Draft4Validator(schema).validate(log)
+
+
+def test_json_holds_every_verdict_of_verification_json(cache, tmp_path, capsys) -> None:  # type: ignore[no-untyped-def]
+    code, out = _verify(capsys, cache, tmp_path, EXAM, "--format", "json")
+    (exam,) = json.loads(out)["exams"]
+    written = json.loads((tmp_path / EXAM.stem / "verification.json").read_text(encoding="utf-8"))
+    assert code == 0 and exam["checks"] == written["checks"] and exam["exam"] == EXAM.stem
+
+
+def test_a_workflow_command_escapes_what_the_runner_reads() -> None:
+    from reentry_exams.checks.verdict import Check, Status
+    from reentry_exams.output.findings import findings
+    from reentry_exams.output.github import workflow_commands
+
+    check = Check("c", "equation", "(1)", "solutions/a,b.md:3", Status.FAILED, ("50% off\nnext",))
+    (line,) = workflow_commands(findings([("x", [check])], {})).splitlines()
+    assert line == "::error file=solutions/a%2Cb.md,line=3,title=(1) failed (x)::50%25 off next"
