@@ -1,0 +1,92 @@
+"""``reentry-exams init-ci``: a GitHub Actions workflow for the course repository.
+
+On every pull request (and push to main) it installs reentry-exams, runs ``lint --strict``
+and ``verify --changed --format github`` (each failed check an annotation on its line of
+the pull request), builds the site and uploads it as an artifact. The file is written
+whole, and an existing one is not replaced without ``--force``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from .. import __version__
+from ..atomic import write_file
+
+__all__ = ("WORKFLOW", "init_ci", "workflow")
+
+WORKFLOW = Path(".github/workflows/solutions.yml")
+
+_TEMPLATE = """\
+# Written by `reentry-exams init-ci` (reentry-exams {version}).
+# Checks the solutions a pull request changes, annotating each failed check on its line,
+# and builds the site as an artifact. See the README of reentry-exams, "CI".
+name: solutions
+
+"on":
+  pull_request:
+  push:
+    branches: [main]
+
+permissions:
+  contents: read
+
+jobs:
+  solutions:
+    runs-on: ubuntu-latest
+    timeout-minutes: 30
+    steps:
+      - uses: actions/checkout@v4
+        with:
+          fetch-depth: 0  # verify --changed asks git for the merge base with main
+      - uses: actions/setup-python@v5
+        with:
+          python-version: "3.11"
+      - name: Install reentry-exams
+        run: python -m pip install {install}
+      - name: Lint the solutions
+        run: reentry-exams lint --strict
+      - name: Verify what changed
+        run: reentry-exams verify --changed --format github
+      - name: Build the site
+        run: reentry-exams build --no-pdf --quiet
+      - name: Upload the site
+        if: always()
+        uses: actions/upload-artifact@v4
+        with:
+          name: solutions-site
+          path: build/
+          if-no-files-found: ignore
+"""
+
+
+def workflow(install: str) -> str:
+    """The workflow's text; ``install`` is what pip installs (a requirement or a URL)."""
+    return _TEMPLATE.format(version=__version__, install=_quoted(install))
+
+
+def _quoted(install: str) -> str:
+    """``install`` as one shell word (pip's requirement syntax has spaces and ``;``)."""
+    return "'" + install.replace("'", "'\"'\"'") + "'"
+
+
+def init_ci(args: argparse.Namespace, root: Path) -> int:
+    """Exit 0 with the workflow written; 2 when one is there and --force is not given."""
+    target = root / WORKFLOW
+    text = workflow(args.install or f"reentry-exams=={__version__}")
+    if target.exists() and not args.force:
+        same = target.is_file() and target.read_text(encoding="utf-8", errors="replace") == text
+        if same:
+            print(f"{target} is already this workflow")
+            return 0
+        print(
+            f"reentry-exams: {target} exists; remove it or pass --force to replace it",
+            file=sys.stderr,
+        )
+        return 2
+    write_file(target, text)
+    print(f"wrote {target}")
+    print("next: commit it; every pull request then gets its failed checks on their lines")
+    return 0

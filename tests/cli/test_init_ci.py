@@ -1,0 +1,130 @@
+"""`reentry-exams init-ci`: the workflow parses, passes the published workflow schema, and
+its commands run in a course repository as they would on a pull request."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import jsonschema
+import yaml
+
+from reentry_exams.cli import main
+
+from ..conftest import ROOT
+from .test_changed import REAL, _git
+
+SCHEMA = ROOT / "tests" / "output" / "fixtures" / "github-workflow.schema.json"
+WORKFLOW = Path(".github/workflows/solutions.yml")
+
+
+def _workflow(root: Path) -> dict:  # type: ignore[type-arg]
+    return yaml.safe_load((root / WORKFLOW).read_text(encoding="utf-8"))  # type: ignore[no-any-return]
+
+
+def test_the_workflow_passes_the_github_workflow_schema(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    assert main(["init-ci", "--root", str(tmp_path)]) == 0
+    assert f"wrote {tmp_path / WORKFLOW}" in capsys.readouterr().out
+    data = _workflow(tmp_path)
+    schema = json.loads(SCHEMA.read_text(encoding="utf-8"))
+    jsonschema.Draft7Validator(schema).validate(data)
+    runs = [step.get("run", "") for step in data["jobs"]["solutions"]["steps"]]
+    assert "reentry-exams lint --strict" in runs
+    assert "reentry-exams verify --changed --format github" in runs
+    assert any(
+        step.get("uses", "").startswith("actions/upload-artifact")
+        for step in data["jobs"]["solutions"]["steps"]
+    )
+
+
+def test_the_schema_check_can_fail() -> None:
+    schema = json.loads(SCHEMA.read_text(encoding="utf-8"))
+    broken = {"on": "push", "jobs": {"x": {"runs-on": "ubuntu-latest", "steps": "no list"}}}
+    try:
+        jsonschema.Draft7Validator(schema).validate(broken)
+    except jsonschema.ValidationError:
+        return
+    raise AssertionError("a job whose steps are no list passed the workflow schema")
+
+
+def test_an_existing_workflow_is_kept_unless_forced(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    target = tmp_path / WORKFLOW
+    target.parent.mkdir(parents=True)
+    target.write_text("name: mine\n", encoding="utf-8")
+    assert main(["init-ci", "--root", str(tmp_path)]) == 2
+    assert "exists; remove it or pass --force" in capsys.readouterr().err
+    assert target.read_text(encoding="utf-8") == "name: mine\n"
+    assert main(["init-ci", "--root", str(tmp_path), "--force"]) == 0
+    assert main(["init-ci", "--root", str(tmp_path)]) == 0  # the same workflow again
+    assert "is already this workflow" in capsys.readouterr().out
+
+
+def test_the_install_spec_is_one_shell_word(tmp_path: Path) -> None:
+    spec = "reentry-exams @ git+https://example.org/x.git ; python_version >= '3.11'"
+    assert main(["init-ci", "--root", str(tmp_path), "--install", spec]) == 0
+    (install,) = [
+        s["run"]
+        for s in _workflow(tmp_path)["jobs"]["solutions"]["steps"]
+        if s.get("name") == "Install reentry-exams"
+    ]
+    done = subprocess.run(
+        ["sh", "-c", install.replace("python -m pip install", "printf %s")],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    assert done.stdout == spec
+
+
+def test_its_commands_run_in_a_course_repository_on_a_pull_request(tmp_path: Path) -> None:
+    """Every `run:` step but the install (reentry-exams is installed here already), in a
+    fresh git repository with the pull request's edit on a branch: lint, verify of what
+    changed (annotations for the errata), build."""
+    course = tmp_path / "course"
+    for folder in ("derivations", "templates"):
+        shutil.copytree(
+            ROOT / folder, course / folder, ignore=shutil.ignore_patterns("__pycache__")
+        )
+    (course / "solutions").mkdir()
+    for suffix in (".md", ".bib"):
+        shutil.copyfile(
+            ROOT / "solutions" / f"{REAL}{suffix}", course / "solutions" / f"{REAL}{suffix}"
+        )
+    assert main(["init-ci", "--root", str(course)]) == 0
+    _git(course, "init", "-q", "-b", "main")
+    _git(course, "add", ".")
+    _git(course, "commit", "-q", "-m", "the course")
+    _git(course, "checkout", "-q", "-b", "pr")
+    document = course / "solutions" / f"{REAL}.md"
+    document.write_text(
+        document.read_text(encoding="utf-8") + "\nA contributor's line.\n", encoding="utf-8"
+    )
+    _git(course, "commit", "-q", "-am", "a contribution")
+    environment = dict(
+        os.environ, CI="true", PATH=f"{Path(sys.executable).parent}:{os.environ['PATH']}"
+    )
+    said = {}
+    for step in _workflow(course)["jobs"]["solutions"]["steps"]:
+        if "run" not in step or step["name"] == "Install reentry-exams":
+            continue
+        done = subprocess.run(
+            ["bash", "-e", "-c", step["run"]],
+            cwd=course,
+            env=environment,
+            capture_output=True,
+            text=True,
+            timeout=600,
+        )
+        assert done.returncode == 0, f"{step['name']}: {done.stderr}"
+        said[step["name"]] = done
+    verify = said["Verify what changed"]
+    assert f"checking {REAL}: changed since the merge base with the main branch" in verify.stderr
+    warnings = [
+        line for line in verify.stdout.splitlines() if line.startswith("::warning file=solutions/")
+    ]
+    assert warnings and all(line.startswith("::warning ") for line in verify.stdout.splitlines())
+    assert (course / "build" / REAL / "index.html").is_file()

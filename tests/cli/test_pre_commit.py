@@ -1,0 +1,77 @@
+"""The hooks of `.pre-commit-hooks.yaml`, run by pre-commit itself (`pre-commit try-repo`)
+on a fixture course repository: they pass on the real exam and stop a broken equation."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from ..conftest import ROOT
+from .test_changed import REAL, _git
+
+PRE_COMMIT = Path(sys.executable).parent / "pre-commit"
+
+
+@pytest.fixture(scope="module")
+def home(tmp_path_factory) -> Path:  # type: ignore[no-untyped-def]
+    """pre-commit's own folder, shared by the module: the hooks' environment is made once."""
+    return tmp_path_factory.mktemp("pre-commit-home")  # type: ignore[no-any-return]
+
+
+def _course(folder: Path) -> Path:
+    course = folder / "course"
+    for name in ("derivations", "templates"):
+        shutil.copytree(ROOT / name, course / name, ignore=shutil.ignore_patterns("__pycache__"))
+    (course / "solutions").mkdir()
+    for suffix in (".md", ".bib"):
+        shutil.copyfile(
+            ROOT / "solutions" / f"{REAL}{suffix}", course / "solutions" / f"{REAL}{suffix}"
+        )
+    _git(course, "init", "-q", "-b", "main")
+    _git(course, "add", ".")
+    _git(course, "commit", "-q", "-m", "the course")
+    return course
+
+
+def _try_repo(course: Path, home: Path) -> subprocess.CompletedProcess[str]:
+    environment = dict(os.environ, PRE_COMMIT_HOME=str(home), PRE_COMMIT_COLOR="never")
+    return subprocess.run(
+        [str(PRE_COMMIT), "try-repo", str(ROOT), "--all-files"],
+        cwd=course,
+        env=environment,
+        capture_output=True,
+        text=True,
+        timeout=900,
+    )
+
+
+def test_the_hooks_file_offers_lint_and_verify() -> None:
+    hooks = yaml.safe_load((ROOT / ".pre-commit-hooks.yaml").read_text(encoding="utf-8"))
+    assert [h["id"] for h in hooks] == ["reentry-exams-lint", "reentry-exams-verify"]
+
+
+def test_the_hooks_pass_on_the_real_exam(tmp_path: Path, home: Path) -> None:
+    done = _try_repo(_course(tmp_path), home)
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert "reentry-exams lint (the course's citation rules)" in done.stdout
+    assert done.stdout.count("Passed") == 2
+
+
+def test_the_verify_hook_stops_a_broken_equation(tmp_path: Path, home: Path) -> None:
+    course = _course(tmp_path)
+    document = course / "solutions" / f"{REAL}.md"
+    text = document.read_text(encoding="utf-8")
+    line = "\\frac{1}{2}\\rho V^2 S_p C_{D_p} = mg\n"  # (16)
+    assert text.count(line) == 1
+    document.write_text(text.replace(line, line.replace("= mg", "= 2mg")), encoding="utf-8")
+    _git(course, "commit", "-q", "-am", "a factor 2 too many")
+    done = _try_repo(course, home)
+    assert done.returncode == 1
+    verify = done.stdout[done.stdout.index("reentry-exams verify") :]
+    assert "Failed" in verify and "failed" in verify
