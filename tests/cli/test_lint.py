@@ -36,7 +36,7 @@ def test_a_complete_citation_has_no_finding(write_doc, capsys) -> None:  # type:
     path.with_suffix(".bib").write_text(COMPLETE)
     assert _lint(path, "--strict") == 0
     captured = capsys.readouterr()
-    assert captured.out == "" and "0 findings in 1 documents" in captured.err
+    assert captured.out == "" and "0 findings in 1 document" in captured.err
 
 
 def test_an_entry_that_does_not_say_where_the_equation_is_is_named(write_doc, capsys) -> None:  # type: ignore[no-untyped-def]

@@ -34,5 +34,6 @@ def run_lint(args: argparse.Namespace, root: Path, documents: list[Path]) -> int
             print(f"{finding.location.where(root)}: {level}: {finding.message}")
             count += 1
     noun = "finding" if count == 1 else "findings"
-    print(f"{count} {noun} in {len(documents)} documents", file=sys.stderr)
+    documents_said = "1 document" if len(documents) == 1 else f"{len(documents)} documents"
+    print(f"{count} {noun} in {documents_said}", file=sys.stderr)
     return 1 if args.strict and count else 0
