@@ -27,7 +27,15 @@ from .quantities.named import dimension_name
 from .quantities.numbers import Number
 from .quantities.units import Unit, parse_unit, same_dimension
 
-__all__ = ("Answer", "SolveError", "Solution", "evaluate", "literal_si", "solve")
+__all__ = (
+    "Answer",
+    "SolveError",
+    "Solution",
+    "evaluate",
+    "literal_exact",
+    "literal_si",
+    "solve",
+)
 
 _SETTING = re.compile(
     r"^(?P<name>[^=\s]+)=(?P<number>[+-]?\d+(?:\.\d+)?(?:[eE][+-]?\d+)?)\s*(?P<unit>.*)$"
@@ -169,10 +177,15 @@ def _unused(exam: Exam, numbers: list[NumberBlock], settings: Sequence[str]) -> 
 
 def literal_si(bound: str) -> mpmath.mpf:
     """A literal ``:with:`` value (``0 rad``, ``15 deg``) in SI units."""
+    return mpmath.mpf(sp.N(literal_exact(bound), _DIGITS))
+
+
+def literal_exact(bound: str) -> sp.Expr:
+    """A literal ``:with:`` value in SI units, exactly (``15 deg``: ``pi/12``)."""
     match = _LITERAL.match(bound)
     if match is None:
         raise ValueError(f"not a literal: {bound!r}")
-    return _si(Number(match["n"]), parse_unit(match["u"] or "1"))
+    return Number(match["n"]).rational() * parse_unit(match["u"] or "1").factor
 
 
 def _bound(bound: str, inputs: dict[str, mpmath.mpf], values: dict[str, mpmath.mpf]) -> mpmath.mpf:

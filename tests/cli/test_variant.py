@@ -4,6 +4,7 @@ clear refusal for what cannot be varied."""
 from __future__ import annotations
 
 import dataclasses
+import shutil
 from pathlib import Path
 
 import pytest
@@ -23,7 +24,7 @@ def _variant(out: Path, *arguments: str) -> int:
 def test_it_writes_the_variant_and_its_bib_and_says_what_it_drew(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
     assert _variant(tmp_path, "--seed", "5") == 0
     out = capsys.readouterr().out
-    assert "it verifies, with no erratum" in out
+    assert "it verifies and builds, with no erratum" in out
     assert "R_min = " in out and "(drawn from 4000..8000 km)" in out
     assert "errata of the original, corrected:" in out and "claim 1f: answered True" in out
     made = sorted(p.name for p in tmp_path.iterdir())
@@ -128,3 +129,108 @@ def test_values_a_variant_cannot_follow_are_refused_at_their_row(
     assert (
         main(["verify", "--quiet", "--root", str(ROOT), "--build-dir", str(build), str(path)]) == 0
     )
+
+
+def _copy(tmp_path: Path, old: str = "", new: str = "") -> Path:
+    """The real exam in a folder of its own, ``old`` replaced by ``new``."""
+    folder = tmp_path / "doc"
+    folder.mkdir()
+    text = (ROOT / "solutions" / f"{EXAM}.md").read_text(encoding="utf-8")
+    if old:
+        assert text.count(old) == 1, old
+        text = text.replace(old, new)
+    (folder / f"{EXAM}.md").write_text(text, encoding="utf-8")
+    shutil.copyfile(ROOT / "solutions" / f"{EXAM}.bib", folder / f"{EXAM}.bib")
+    return folder / f"{EXAM}.md"
+
+
+def _run(document: Path, out: Path, *arguments: str) -> int:
+    return main(["variant", "--root", str(ROOT), str(document), "--out", str(out), *arguments])
+
+
+def test_an_original_that_does_not_verify_is_refused(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    document = _copy(tmp_path, "= 6157m/s\n", "= 6150m/s\n")  # (30), and its directive below
+    text = document.read_text(encoding="utf-8").replace(
+        "```{number} 6157m/s", "```{number} 6150m/s"
+    )
+    document.write_text(text, encoding="utf-8")
+    assert _run(document, tmp_path / "out", "--seed", "1") == 1
+    err = capsys.readouterr().err
+    assert "the original does not verify" in err and "fix the original first" in err
+    assert not (tmp_path / "out").exists()
+
+
+def test_a_literal_that_is_a_drawn_inputs_value_is_refused(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    document = _copy(tmp_path, ":with: gamma=gamma_F\n", ":with: gamma=15 deg\n")
+    assert _run(document, tmp_path / "out", "--seed", "1") == 2
+    err = capsys.readouterr().err
+    assert "gamma=15 deg is the value of gamma_F, which the variant changes" in err
+    assert f"{document}:" in err
+
+
+def test_a_draw_whose_figures_cannot_be_computed_is_drawn_again(
+    tmp_path: Path, capsys, monkeypatch
+) -> None:  # type: ignore[no-untyped-def]
+    real, calls = command._checked, []
+
+    def first_cannot(root, bibliography, variant, out):  # type: ignore[no-untyped-def]
+        calls.append(variant.attempt)
+        if len(calls) == 1:
+            return [], ["figure dynamics-skip: the flight never reached exit"]
+        return real(root, bibliography, variant, out)
+
+    monkeypatch.setattr(command, "_checked", first_cannot)
+    assert _variant(tmp_path, "--seed", "2") == 0
+    assert "redrawn: figure dynamics-skip: the flight never reached exit" in capsys.readouterr().err
+    assert calls[1] > calls[0]  # a later draw, not the same one again
+
+
+def test_what_stands_in_the_way_of_the_variant_is_not_replaced(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    (tmp_path / f"{EXAM}-variant-3.md").mkdir()
+    assert _variant(tmp_path, "--seed", "3") == 2
+    assert "is in the way: not a regular file" in capsys.readouterr().err
+    bib = tmp_path / "other" / f"{EXAM}-variant-3.bib"
+    bib.parent.mkdir()
+    bib.write_text("% mine\n", encoding="utf-8")
+    assert _variant(bib.parent, "--seed", "3") == 2
+    assert "exists and differs" in capsys.readouterr().err
+    assert bib.read_text(encoding="utf-8") == "% mine\n"
+
+
+def test_a_seed_too_long_for_an_exam_id_is_refused(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    assert _variant(tmp_path, "--seed", "9" * 80) == 2
+    assert "too long for the exam id" in capsys.readouterr().err
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_value_written_where_no_bookkeeping_reaches_is_named(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    document = _copy(tmp_path, "## d. {#2d}", "## d. A range of 6000 km {#2d}")
+    assert _run(document, tmp_path / "out", "--seed", "1") == 0
+    out = capsys.readouterr().out
+    assert "numbers left as written (look at them):" in out
+    assert "6000 is left as written; the variant writes 6000 as" in out
+
+
+def test_an_indented_claim_without_a_reason_and_a_parenthesised_value(
+    tmp_path: Path, capsys
+) -> None:  # type: ignore[no-untyped-def]
+    """What the reader accepts, the variant writes: a fence indented by two spaces, a claim
+    whose erratum is its last line (no reason), and (0.8) in prose, which the bookkeeping
+    reads as a label and the variant names instead of guessing."""
+    claim = (
+        "```{claim} 1f\n:answer: False\n"
+        ":test: atmosphere.assumes_constant_temperature_and_gravity\n"
+        ":erratum: The exponential atmosphere assumes constant gravity as well ($H = RT/g$), "
+        "not only constant temperature.\n(it only assumes constant temperature)\n```\n"
+    )
+    indented = "".join(f"  {line}\n" for line in claim.splitlines()[:-2]) + "  ```\n"
+    document = _copy(tmp_path, claim, indented)
+    text = document.read_text(encoding="utf-8").replace(
+        "Now since $V_E", "With (0.8) squared, and since $V_E"
+    )
+    document.write_text(text, encoding="utf-8")
+    assert _run(document, tmp_path / "out", "--seed", "4") == 0
+    out = capsys.readouterr().out
+    written = (tmp_path / "out" / f"{EXAM}-variant-4.md").read_text(encoding="utf-8")
+    assert "  :answer: True\n" in written and ":erratum:" not in written
+    assert "(0.8) is left as written, as a label would be" in out

@@ -76,3 +76,9 @@ def test_an_absolute_value_evaluates_as_a_point_and_as_a_sure_enclosure() -> Non
     given = iv.mpf(["-0.1", "0.2"])
     around = evaluate_interval(sp.Abs(gamma), {gamma: given})
     assert around.a == 0 and around.b == given.b  # [-0.1, 0.2] -> [0, 0.2], not [0.1, 0.2]
+
+
+def test_round_like_writes_plain_decimals_however_small_or_large() -> None:
+    assert Number("0.00000078").round_like(mpmath.mpf("4.9e-7")) == "0.00000049"
+    with mpmath.workdps(50):
+        assert Number("35392").round_like(mpmath.mpf("1.5e40")) == "15" + "0" * 39

@@ -72,3 +72,22 @@ def test_in_a_binding_only_an_unchecked_reason_is_renumbered() -> None:
 
 def test_the_written_sign_is_kept() -> None:
     assert renumbered(r"(0.262 - -0.262rad)", {"0.262": "0.209"}) == r"(0.209 - -0.209rad)"
+
+
+def test_subscripts_and_powers_of_ten_are_not_the_exams_numbers() -> None:
+    text = r"V_{f,10} = 10 m/s and R_{p,10} = 4.52 \cdot 10^{3} m, at 10^\circ"
+    assert renumbered(text, {"10": "9", "4.52": "5.02"}) == (
+        r"V_{f,10} = 9 m/s and R_{p,10} = 5.02 \cdot 10^{3} m, at 9^\circ"
+    )
+
+
+def test_a_label_in_an_unchecked_reason_is_kept() -> None:
+    text = "$a = 12${=unchecked as in eq. (12), with 12 | @v}"
+    assert renumbered(text, {"12": "14"}) == "$a = 14${=unchecked as in eq. (12), with 14 | @v}"
+
+
+def test_a_carried_change_replaces_whole_symbols_only() -> None:
+    # Side 3 substitutes 5 for R; the corrected side 2 writes R_e, not R: nothing to carry.
+    block, line = _line("y = R a = 5 a", {0: "y = R_e a"})
+    with pytest.raises(DocumentError, match="cannot be carried over"):
+        corrected_line(EXAM, block, line)

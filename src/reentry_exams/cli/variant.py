@@ -1,9 +1,11 @@
 """``reentry-exams variant``: a new solution document of the exam, with drawn inputs.
 
-The variant is written to a scratch folder beside its destination, read and checked
-there like any document, and moved into place only when every check verifies and none
-finds an erratum: a variant that would not verify is a fault of reentry-exams, reported,
-never written.
+The original is checked first: a variant corrects the errata the original records, and an
+original with an unrecorded mistake is refused. The variant is written to a scratch folder
+beside its destination and checked there as a build checks it: every check, every figure
+and every simulated case. A draw whose figures or cases cannot be computed (a vehicle
+that never leaves the atmosphere) is drawn again. The variant is moved into place only
+when nothing failed and no erratum was found.
 """
 
 from __future__ import annotations
@@ -14,14 +16,21 @@ import sys
 import tempfile
 from pathlib import Path
 
+from ..atomic import write_file
+from ..checks.cache import CheckCache
 from ..checks.verdict import Status
 from ..defaults import DEFAULT_LIMIT, default_jobs
-from ..errors import DerivationError, DocumentError
+from ..derive.registry import Registry
+from ..document.exam import Exam
+from ..errors import DerivationError, DocumentError, NumberError
 from ..pipeline import load, verify
 from ..variant import Variant, VariantError, make_variant
 from .solve import exam_document
 
 __all__ = ("run_variant",)
+
+REDRAWS = 5
+"""Draws tried whose figures or cases cannot be computed, before giving up."""
 
 
 def _say(message: str) -> None:
@@ -29,54 +38,152 @@ def _say(message: str) -> None:
 
 
 def run_variant(args: argparse.Namespace, root: Path) -> int:
-    """Exit 0 with the variant written; 1 when it would not verify; 2 on bad input."""
+    """Exit 0 with the variant written; 1 when it (or the original) does not verify; 2 on
+    bad input."""
     path = exam_document(root, args.exam)
     if path is None:
         return 2
     out = (args.out or root / "solutions").absolute()
     try:
         registry, (exam,) = load(root, [path])
-        variant = make_variant(exam, registry, args.seed)
-    except (VariantError, DocumentError, DerivationError) as error:
+        broken = _broken_original(root, registry, exam)
+        if broken:
+            print(
+                f"reentry-exams: the original does not verify ({len(broken)} failed, the "
+                f"first: {broken[0]}); a variant corrects only the errata a document "
+                "records: fix the original first",
+                file=sys.stderr,
+            )
+            return 1
+        return _write(args, root, registry, exam, out)
+    except (VariantError, DocumentError, DerivationError, NumberError) as error:
         print(f"reentry-exams: {error}", file=sys.stderr)
         return 2
-    target = out / f"{variant.id}.md"
-    if target.exists() and target.read_text(encoding="utf-8") != variant.text and not args.force:
-        print(
-            f"reentry-exams: {target} exists and differs from the variant of seed {args.seed}; "
-            "remove it or pass --force",
-            file=sys.stderr,
-        )
+    except OSError as error:
+        print(f"reentry-exams: cannot write to {out}: {error.strerror or error}", file=sys.stderr)
         return 2
-    for why in variant.redrawn:
-        _say(f"redrawn: {why}")
-    _say(f"checking the variant of seed {args.seed} before writing it ...")
-    failed = _failures(root, exam.bibliography, variant, out)
-    if failed is None:
-        _say(f"reentry-exams: {out} is not a folder the variant can be written to")
-        return 2
-    if failed:
-        print(
-            f"reentry-exams: the variant of seed {args.seed} does not verify, so it was not "
-            "written. This is a fault of reentry-exams; please report it with these checks:",
-            file=sys.stderr,
-        )
-        for line in failed:
-            print(f"  {line}", file=sys.stderr)
-        return 1
+
+
+def _broken_original(root: Path, registry: Registry, exam: Exam) -> list[str]:
+    cache = CheckCache(root / "build" / ".cache", root, DEFAULT_LIMIT)
+    checked = verify([exam], registry, root, limit=DEFAULT_LIMIT, jobs=default_jobs(), cache=cache)
+    return [f"{c.where} {c.ref}" for c in checked.checked.of(exam) if c.status is Status.FAILED]
+
+
+def _write(args: argparse.Namespace, root: Path, registry: Registry, exam: Exam, out: Path) -> int:
+    start, unbuilt = 0, []
+    for _ in range(REDRAWS):
+        variant = make_variant(exam, registry, args.seed, start)
+        refused = _refused(out, variant, exam.bibliography, args.force)
+        if refused:
+            print(f"reentry-exams: {refused}", file=sys.stderr)
+            return 2
+        for why in variant.redrawn:
+            _say(f"redrawn: {why}")
+        _say(f"checking the variant of seed {args.seed} as a build would, before writing it ...")
+        failed, cannot = _checked(root, exam.bibliography, variant, out)
+        if failed:
+            print(
+                f"reentry-exams: the variant of seed {args.seed} does not verify, so it was "
+                "not written. This is a fault of reentry-exams; please report it with these "
+                "checks of the variant:",
+                file=sys.stderr,
+            )
+            for line in failed:
+                print(f"  {line}", file=sys.stderr)
+            return 1
+        if not cannot:
+            _report(args.seed, out / f"{variant.id}.md", exam.bibliography is not None, variant)
+            return 0
+        unbuilt += cannot
+        _say(f"redrawn: {cannot[0]}")
+        start = variant.attempt + 1
+    print(
+        f"reentry-exams: none of {REDRAWS} draws of seed {args.seed} gives figures and "
+        f"cases that can be computed; the last: {unbuilt[-1]}. Narrow the ranges",
+        file=sys.stderr,
+    )
+    return 1
+
+
+def _refused(out: Path, variant: Variant, bibliography: Path | None, force: bool) -> str | None:
+    """Why the variant may not be written to ``out``: a folder in its way, or a file of
+    its name with other content (unless ``force``)."""
+    names = [(out / f"{variant.id}.md", variant.text.encode("utf-8"))]
+    if bibliography is not None:
+        names.append((out / f"{variant.id}.bib", bibliography.read_bytes()))
+    for target, data in names:
+        if target.is_symlink() or (target.exists() and not target.is_file()):
+            return f"{target} is in the way: not a regular file"
+        if target.exists() and target.read_bytes() != data and not force:
+            return (
+                f"{target} exists and differs from the variant of this seed; remove it or "
+                "pass --force"
+            )
+    return None
+
+
+def _checked(
+    root: Path, bibliography: Path | None, variant: Variant, out: Path
+) -> tuple[list[str], list[str]]:
+    """Check the variant in a scratch folder in ``out`` and, when it verifies and builds,
+    move it (and its .bib) into ``out``: the checks that failed, and the figures and cases
+    that could not be computed."""
+    out.mkdir(parents=True, exist_ok=True)
+    scratch = Path(tempfile.mkdtemp(prefix=".variant-", dir=out))
+    try:
+        document = scratch / f"{variant.id}.md"
+        write_file(document, variant.text)
+        if bibliography is not None:
+            write_file(document.with_suffix(".bib"), bibliography.read_bytes())
+        try:
+            registry, exams = load(root, [document])
+        except DocumentError as error:  # named where the variant would have been written
+            return [str(error).replace(str(scratch), str(out))], []
+        done = verify(exams, registry, root, limit=DEFAULT_LIMIT, jobs=default_jobs(), draw=True)
+        lines = variant.text.splitlines()
+        failed = [
+            f"line {_line(c.where)}: {c.ref} {c.status}: {lines[_line(c.where) - 1].strip()}"
+            if _line(c.where)
+            else f"{c.ref} {c.status}"
+            for c in done.checked.of(exams[0])
+            if c.status in (Status.FAILED, Status.ERRATUM)
+        ]
+        cannot = [
+            *(f"figure {d.name}: {d.error}" for d in done.drawn[variant.id].values() if d.error),
+            *(
+                f"{s.simulation.title}: {s.outcome.error}"
+                for s in done.simulated.get(variant.id, [])
+                if s.outcome.error
+            ),
+        ]
+        if not failed and not cannot:
+            for made in sorted(scratch.iterdir()):
+                made.replace(out / made.name)
+        return failed, cannot
+    finally:
+        shutil.rmtree(scratch, ignore_errors=True)
+
+
+def _line(where: str) -> int:
+    tail = where.rpartition(":")[2]
+    return int(tail) if tail.isdigit() else 0
+
+
+def _report(seed: int, target: Path, bib: bool, variant: Variant) -> None:
     shown = _shown(target)
-    also = f" and {Path(shown).with_suffix('.bib').name}" if exam.bibliography else ""
-    print(f"wrote {shown}{also}; it verifies, with no erratum")
+    also = f" and {target.with_suffix('.bib').name}" if bib else ""
+    print(f"wrote {shown}{also}; it verifies and builds, with no erratum")
     for heading, notes in (
-        (f"inputs of seed {args.seed}:", variant.drawn),
+        (f"inputs of seed {seed}:", variant.drawn),
         ("errata of the original, corrected:", variant.corrected),
         ("numbers recomputed with their values unchanged:", variant.recomputed),
+        ("numbers left as written (look at them):", variant.left),
     ):
         if notes:
             print(heading)
             for note in notes:
                 print(f"  {note}")
-    return 0
 
 
 def _shown(path: Path) -> str:
@@ -85,36 +192,3 @@ def _shown(path: Path) -> str:
         return str(path.relative_to(Path.cwd()))
     except ValueError:
         return str(path)
-
-
-def _failures(
-    root: Path, bibliography: Path | None, variant: Variant, out: Path
-) -> list[str] | None:
-    """Check the variant in a scratch folder in ``out`` and, when nothing fails and no
-    erratum is found, move it (and its .bib) into ``out``: what failed, else []."""
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-        scratch = Path(tempfile.mkdtemp(prefix=".variant-", dir=out))
-    except OSError:
-        return None
-    try:
-        document = scratch / f"{variant.id}.md"
-        document.write_text(variant.text, encoding="utf-8")
-        if bibliography is not None:
-            shutil.copyfile(bibliography, document.with_suffix(".bib"))
-        try:
-            registry, exams = load(root, [document])
-        except DocumentError as error:
-            return [str(error)]
-        verified = verify(exams, registry, root, limit=DEFAULT_LIMIT, jobs=default_jobs())
-        failed = [
-            f"{check.where}: {check.ref} {check.status}: {check.latex}"
-            for check in verified.checked.of(exams[0])
-            if check.status in (Status.FAILED, Status.ERRATUM)
-        ]
-        if not failed:
-            for made in sorted(scratch.iterdir()):
-                made.replace(out / made.name)
-        return failed
-    finally:
-        shutil.rmtree(scratch, ignore_errors=True)

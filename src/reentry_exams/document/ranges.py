@@ -85,6 +85,10 @@ def _drawn(inp: Input, text: str, line: int, fail: Fail) -> Drawn | Follows:
         own = inp.unit.text if inp.unit.text not in ("", "1") else "a pure number, no unit"
         raise fail(line, f"range of {inp.name}: write it in the input's unit, {own}, not {unit}")
     low, high = Number(match["low"]), Number(match["high"])
+    if any(n.significant_digits > 15 or _decimals(n) > 12 for n in (low, high)):
+        raise fail(
+            line, f"range of {inp.name}: write its bounds with at most 15 digits, 12 decimals"
+        )
     if low.value >= high.value:
         raise fail(line, f"range of {inp.name}: {low.text} is not below {high.text}")
     if low.value <= 0 <= high.value:
@@ -93,7 +97,17 @@ def _drawn(inp: Input, text: str, line: int, fail: Fail) -> Drawn | Follows:
             f"range of {inp.name}: {low.text}..{high.text} holds 0; a variant keeps the sign "
             "of every number it writes, so a range stays on one side of 0",
         )
+    if inp.number.value != 0 and (inp.number.value < 0) != (low.value < 0):
+        raise fail(
+            line,
+            f"range of {inp.name}: {low.text}..{high.text} is on the other side of 0 from "
+            f"its value {inp.number.text}; a variant keeps the sign of every number it writes",
+        )
     return Drawn(low, high, line)
+
+
+def _decimals(number: Number) -> int:
+    return max(0, -int(number.value.as_tuple().exponent))
 
 
 def _check_follower(

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
-from decimal import ROUND_HALF_UP, Decimal
+from decimal import ROUND_HALF_UP, Decimal, localcontext
 
 import mpmath
 import sympy as sp
@@ -60,9 +60,13 @@ class Number:
         return sp.Rational(numerator, denominator)
 
     def round_like(self, value: float | mpmath.mpf) -> str:
-        """``value`` written with as many decimals as this number was."""
-        exponent = Decimal(1).scaleb(self.value.as_tuple().exponent)  # type: ignore[arg-type]
-        return str(Decimal(mpmath.nstr(value, 30)).quantize(exponent, rounding=ROUND_HALF_UP))
+        """``value`` written with as many decimals as this number was, in plain decimals
+        (never ``4.9E-7``), however large or small it is."""
+        with localcontext() as context:
+            context.prec = 120
+            exponent = Decimal(1).scaleb(self.value.as_tuple().exponent)  # type: ignore[arg-type]
+            rounded = Decimal(mpmath.nstr(value, 30)).quantize(exponent, rounding=ROUND_HALF_UP)
+            return format(rounded, "f")
 
 
 def meets(a: iv.mpf, b: iv.mpf) -> bool:

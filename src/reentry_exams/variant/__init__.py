@@ -19,8 +19,9 @@ from ..document.source import read_source
 from ..errors import ReentryExamsError
 from ..quantities.numbers import Number
 from .chain import Redraw, recompute
-from .draw import NewInput, draw
+from .draw import NewInput, check_literals, draw
 from .rewrite import rewrite
+from .stale import left_as_written
 
 __all__ = ("ATTEMPTS", "Variant", "VariantError", "make_variant")
 
@@ -46,13 +47,19 @@ class Variant:
     """Each number whose values the variant keeps that is written otherwise all the same:
     the original's was right within the rounding of its inputs, the variant's is computed
     from them as written."""
+    left: tuple[str, ...]
+    """Each number left as written whose spelling is one the variant changes elsewhere:
+    for the author to look at."""
     redrawn: tuple[str, ...]
     """Why each rejected draw was rejected, in order."""
+    attempt: int = 0
+    """The draw it was made from (``start``, then one more per rejected draw)."""
 
 
-def make_variant(exam: Exam, registry: Registry, seed: int) -> Variant:
-    """The variant of ``exam`` for ``seed`` (a DocumentError when the document's text does
-    not let a variant be written; a VariantError when its ranges do not)."""
+def make_variant(exam: Exam, registry: Registry, seed: int, start: int = 0) -> Variant:
+    """The variant of ``exam`` for ``seed``, from its draw ``start`` on (a DocumentError when
+    the document's text does not let a variant be written; a VariantError when its ranges
+    do not)."""
     if seed < 0:
         raise VariantError(f"--seed {seed}: a seed is a whole number, 0 or more")
     if not any(isinstance(i.varies, Drawn) for i in exam.inputs):
@@ -60,16 +67,19 @@ def make_variant(exam: Exam, registry: Registry, seed: int) -> Variant:
             f"{exam.path}: no input has a range to draw a variant from; add one to the "
             "inputs table, e.g. :range-R_min: 4000..8000 km (see the README)"
         )
+    identity = f"{exam.id}-variant-{seed}"
+    if len(identity) > 64:
+        raise VariantError(f"--seed {seed}: too long for the exam id {identity[:40]}...")
     redrawn = []
-    for attempt in range(ATTEMPTS):
+    for attempt in range(start, start + ATTEMPTS):
         inputs = draw(exam, seed, attempt)
+        check_literals(exam, inputs)
         try:
             numbers = recompute(exam, registry, inputs)
         except Redraw as why:
             redrawn.append(str(why))
             continue
         source = read_source(exam.path)
-        identity = f"{exam.id}-variant-{seed}"
         title = f"{exam.metadata.get('title', exam.id)} (variant {seed})"
         done = rewrite(exam, source.splitlines(), inputs, numbers, title)
         drawn = [
@@ -78,8 +88,17 @@ def make_variant(exam: Exam, registry: Registry, seed: int) -> Variant:
         ]
         text = "\n".join(done.lines) + ("\n" if source.endswith("\n") else "")
         again = tuple(_recomputed(exam, inputs, numbers))
+        left = tuple(left_as_written(exam, source.splitlines(), done.scoped))
         return Variant(
-            identity, text, inputs, tuple(drawn), tuple(done.notes), again, tuple(redrawn)
+            identity,
+            text,
+            inputs,
+            tuple(drawn),
+            tuple(done.notes),
+            again,
+            left,
+            tuple(redrawn),
+            attempt,
         )
     raise VariantError(
         f"{exam.id}: none of {ATTEMPTS} draws for seed {seed} fits every formula; the last: "

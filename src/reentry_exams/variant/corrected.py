@@ -55,21 +55,36 @@ def _one_equation(correction: str) -> tuple[str, str, str]:
 
 
 def _carried(base: str, ours: str, theirs: str) -> str | None:
-    """``ours`` with what turns ``base`` into ``theirs``, each change applied where its
-    ``base`` text stands once in ``ours``; None if one does not."""
+    """``ours`` with what turns ``base`` into ``theirs``: each change applied where its
+    ``base`` tokens stand once in ``ours`` as whole symbols (``R``, not the ``R`` of
+    ``R_e``); None if one does not."""
     if base == ours:
         return theirs
     a = [t for t, _ in latex_tokens(base)]
     b = [t for t, _ in latex_tokens(theirs)]
-    result = ours
+    result = [t for t, _ in latex_tokens(ours)]
     for tag, i1, i2, j1, j2 in difflib.SequenceMatcher(a=a, b=b, autojunk=False).get_opcodes():
         if tag == "equal":
             continue
-        old, replacement = "".join(a[i1:i2]), "".join(b[j1:j2])
-        if not old.strip() or result.count(old) != 1:
+        old = a[i1:i2]
+        if not "".join(old).strip():
             return None
-        result = result.replace(old, replacement)
-    return result
+        at = [k for k in range(len(result)) if _whole(result, k, old)]
+        if len(at) != 1:
+            return None
+        result[at[0] : at[0] + len(old)] = b[j1:j2]
+    return "".join(result)
+
+
+def _whole(tokens: list[str], start: int, old: list[str]) -> bool:
+    """Whether ``old`` stands at ``start`` of ``tokens`` as a whole symbol: not the base
+    of a subscript, and not itself a subscript or power."""
+    end = start + len(old)
+    if tokens[start:end] != old:
+        return False
+    after = tokens[end] if end < len(tokens) else ""
+    before = tokens[start - 1] if start else ""
+    return after != "_" and before not in ("_", "^")
 
 
 def _refused(exam: Exam, block: EquationBlock, line: EquationLine, why: str) -> DocumentError:

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import hashlib
 from dataclasses import dataclass
-from decimal import Decimal
+from decimal import Decimal, localcontext
 
 import mpmath
 import sympy as sp
@@ -17,8 +17,9 @@ import sympy as sp
 from ..document.exam import Drawn, Exam, Follows, Input
 from ..errors import DocumentError
 from ..quantities.numbers import Number
+from ..solve import literal_exact
 
-__all__ = ("NewInput", "draw", "exact_text")
+__all__ = ("NewInput", "check_literals", "draw", "exact_text")
 
 
 @dataclass(frozen=True, slots=True)
@@ -38,7 +39,9 @@ def exact_text(value: sp.Rational, decimals: int) -> str | None:
     for places in range(max(decimals, 0), max(decimals, 0) + 13):
         scaled = value * 10**places
         if scaled.is_integer:
-            return f"{Decimal(int(scaled)).scaleb(-places):.{places}f}"
+            with localcontext() as context:
+                context.prec = 120
+                return f"{Decimal(int(scaled)).scaleb(-places):.{places}f}"
     return None
 
 
@@ -48,11 +51,13 @@ def _decimals(number: Number) -> int:
 
 def _pick(exam: Exam, seed: int, attempt: int, inp: Input, drawn: Drawn) -> Number:
     places = drawn.decimals
-    low = int(drawn.low.value.scaleb(places))
-    high = int(drawn.high.value.scaleb(places))
-    key = f"{exam.id}\0{seed}\0{attempt}\0{inp.name}".encode()
-    step = int.from_bytes(hashlib.sha256(key).digest(), "big") % (high - low + 1)
-    return Number(f"{Decimal(low + step).scaleb(-places):.{places}f}")
+    with localcontext() as context:
+        context.prec = 60  # the reader allows 15 digits and 12 decimals
+        low = int(drawn.low.value.scaleb(places))
+        high = int(drawn.high.value.scaleb(places))
+        key = f"{exam.id}\0{seed}\0{attempt}\0{inp.name}".encode()
+        step = int.from_bytes(hashlib.sha256(key).digest(), "big") % (high - low + 1)
+        return Number(f"{Decimal(low + step).scaleb(-places):.{places}f}")
 
 
 def draw(exam: Exam, seed: int, attempt: int) -> dict[str, NewInput]:
@@ -99,6 +104,36 @@ def _agrees(exam: Exam, inp: Input, follows: Follows, leader: Input) -> None:
             f"({sign}({leader.number.text} {leader.unit.text})), which its range says it "
             "follows: a variant cannot follow it",
         )
+
+
+def check_literals(exam: Exam, changed: dict[str, NewInput]) -> None:
+    """A ``:with:`` literal that is the value of an input the variant changes (``gamma=15
+    deg`` beside ``gamma_F = 15 deg``) would keep the old value: refused, at its block."""
+    values = {
+        name: inp.number.rational() * inp.unit.factor
+        for name in changed
+        if (inp := exam.input(name)) is not None
+    }
+    for block in exam.blocks:
+        for name, bound in getattr(block, "arguments", ()):
+            if bound.startswith("@") or exam.input(bound) is not None:
+                continue
+            literal = literal_exact(bound)
+            same = [n for n, v in values.items() if v != 0 and literal == v]
+            opposite = [n for n, v in values.items() if v != 0 and literal == -v]
+            if same or opposite:
+                said = f"the value of {same[0]}" if same else f"minus the value of {opposite[0]}"
+                fix = (
+                    f"write {name}={same[0]}"
+                    if same
+                    else f"bind it to an input that follows -{opposite[0]}"
+                )
+                raise DocumentError(
+                    exam.path,
+                    block.location.line,
+                    f"{name}={bound} is {said}, which the variant changes, and would stay "
+                    f"{bound}: {fix}",
+                )
 
 
 def _rounded_of(exam: Exam, inp: Input, new: dict[str, NewInput]) -> Input | None:

@@ -28,13 +28,13 @@ from ..document.quoted import BINDING, REFERENCES, quoted_spans
 from ..errors import DocumentError
 from ..quantities.numbers import Number
 
-__all__ = ("Mapping", "renumbered", "renumbered_bindings", "scopes")
+__all__ = ("Mapping", "renumbered", "renumbered_bindings", "scopes", "written_as_number")
 
+_EXPONENT = re.compile(r"\^\s*\{?\s*[+-]?\d")
 Mapping = dict[str, str]
 """Written digits (no sign) -> the variant's digits."""
 
 _CHANGE = re.compile(r"(?P<old>[+-]?\d+(?:\.\d+)?)\s*(?:→|->)\s*(?P<new>[+-]?\d+(?:\.\d+)?)")
-_PLAIN = re.compile(r"(?<![\w.\\])\d+(?:\.\d+)?")
 
 
 def _digits(number: Number | str) -> str:
@@ -132,7 +132,7 @@ def _single_digits(exam: Exam, block: Block, scope: _Scope) -> None:
     texts = [text for text, _ in block.quoting()]
     if isinstance(block, EquationBlock):
         texts += [c for line in block.lines for c in line.corrections.values()]
-    for old in changed:
+    for old in sorted(changed):
         count = sum(1 for text in texts for m in quoted_spans(text) if _standalone(m, old, text))
         if count > 1:
             raise DocumentError(
@@ -145,9 +145,38 @@ def _single_digits(exam: Exam, block: Block, scope: _Scope) -> None:
             )
 
 
+def written_as_number(match: re.Match[str], text: str) -> bool:
+    """Whether a number the accounting sees in ``text`` is written as a number of the
+    exam (not in a subscript or power, not the 10 of a power of ten)."""
+    return _standalone(match, match.group().lstrip("+-"), text)
+
+
 def _standalone(match: re.Match[str], old: str, text: str) -> bool:
-    before = text[: match.start()].rstrip("{")
-    return match.group().lstrip("+-") == old and not before.endswith(("^", "_"))
+    """Whether ``match`` writes ``old`` as a number of the exam: not in a subscript or a
+    power (``V_{f,10}``, ``V^2``), which name and shape symbols, and not the 10 of a
+    power of ten."""
+    after = text[match.end() :].lstrip()
+    power_of_ten = old == "10" and _EXPONENT.match(after) is not None  # 10^{3}, not 10^\circ
+    return (
+        match.group().lstrip("+-") == old
+        and not power_of_ten
+        and not _scripted(text[: match.start()])
+    )
+
+
+def _scripted(before: str) -> bool:
+    """Whether what follows ``before`` stands in a subscript or superscript."""
+    if before.rstrip("{").endswith(("^", "_")):
+        return True
+    depth = 0
+    for index in range(len(before) - 1, -1, -1):
+        if before[index] == "}":
+            depth += 1
+        elif before[index] == "{":
+            if depth == 0:
+                return index > 0 and before[index - 1] in "^_"
+            depth -= 1
+    return False
 
 
 def _replace(text: str, mapping: Mapping, spans: Sequence[re.Match[str]]) -> str:
@@ -174,6 +203,6 @@ def renumbered_bindings(text: str, mapping: Mapping) -> str:
     (names such as ``step[2]`` are not numbers of the exam)."""
     pieces = text.split("|")
     for index, piece in enumerate(pieces):
-        if piece.lstrip("{= ").startswith("unchecked"):
-            pieces[index] = _replace(piece, mapping, list(_PLAIN.finditer(piece)))
+        if piece.lstrip("{= ").startswith("unchecked"):  # labels such as (12) kept
+            pieces[index] = _replace(piece, mapping, list(quoted_spans(piece)))
     return "|".join(pieces)

@@ -23,8 +23,9 @@ from .renumber import Mapping, renumbered, renumbered_bindings, scopes
 
 __all__ = ("Rewritten", "rewrite")
 
-_OPTION = re.compile(r"^:(?P<key>[\w.-]+):")
-_ARGUMENT = re.compile(r"^(?P<head>\s*```\{number\}\s*)[+-]?\d+(?:\.\d+)?")
+_OPTION = re.compile(r"^\s*:(?P<key>[\w.-]+):")
+_FENCE = re.compile(r"^\s*`{3,}\s*\{(?P<name>[\w-]+)\}")
+_ARGUMENT = re.compile(r"^(?P<head>\s*`{3,}\s*\{number\}\s*)[+-]?\d+(?:\.\d+)?")
 _LEADING = re.compile(r"^(?P<space>\s*)[+-]?\d+(?:\.\d+)?")
 _ROUNDED = re.compile(r"^(?P<head>\s*rounded\(\s*)[+-]?\d+(?:\.\d+)?")
 _MATH = re.compile(r"\$[^$]*\$")
@@ -35,6 +36,8 @@ class Rewritten:
     lines: list[str]
     notes: list[str] = field(default_factory=list)
     """What the variant corrected or kept, for its author."""
+    scoped: dict[int, Mapping] = field(default_factory=dict)
+    """The mapping each renumbered line of the original was renumbered with."""
 
 
 def rewrite(
@@ -52,7 +55,9 @@ def rewrite(
     _inputs(exam, source, inputs, edits)
     values = {name: new.number for name, new in inputs.items()}
     for block, mapping in scopes(exam, values, numbers):
+        before = set(edits)
         _block(exam, source, block, mapping, edits, done.notes)
+        done.scoped.update(dict.fromkeys(set(edits) - before, mapping))
     for block in of_kind(exam.blocks, NumberBlock):
         _number(source, block, numbers[block.id], edits, done.notes)
     done.lines = []
@@ -61,6 +66,10 @@ def rewrite(
         if edited is not None:
             done.lines.append(edited)
     return done
+
+
+def _indent(text: str) -> str:
+    return text[: len(text) - len(text.lstrip())]
 
 
 def _options(source: list[str], fence: int) -> Iterator[tuple[str, int]]:
@@ -72,10 +81,12 @@ def _options(source: list[str], fence: int) -> Iterator[tuple[str, int]]:
 
 
 def _exam_title(source: list[str], edits: dict[int, str | None], title: str) -> None:
-    fence = next(i + 1 for i, text in enumerate(source) if text.strip().startswith("```{exam}"))
+    fence = next(
+        i + 1 for i, text in enumerate(source) if (m := _FENCE.match(text)) and m["name"] == "exam"
+    )
     for key, line in _options(source, fence):
         if key == "title":
-            edits[line] = f":title: {title}"
+            edits[line] = f"{_indent(source[line - 1])}:title: {title}"
             return
     edits[fence] = f"{source[fence - 1]}\n:title: {title}"
 
@@ -129,8 +140,9 @@ def _equation(
 ) -> None:
     for number, line in enumerate(block.lines, 1):
         written = corrected_line(exam, block, line)
-        indent = source[line.location.line - 1][: -len(source[line.location.line - 1].lstrip())]
-        edits[line.location.line] = indent + renumbered(written, mapping)
+        edits[line.location.line] = _indent(source[line.location.line - 1]) + renumbered(
+            written, mapping
+        )
         for pair, erratum in sorted(line.errata.items()):
             notes.append(
                 f"{block.label} line {number}, equation {pair + 1}: written as the original's "
@@ -166,15 +178,17 @@ def _claim(
             "cannot correct a statement it would have to rewrite",
         )
     right = "False" if block.answer == "True" else "True"
-    edits[options["answer"]] = f":answer: {right}"
+    answer = options["answer"]
+    edits[answer] = f"{_indent(source[answer - 1])}:answer: {right}"
     edits[options["erratum"]] = None
     for line in body:
         edits[line] = None
     reason = renumbered(_unbound_relations(block.erratum), mapping)
     if body:
         edits[body.start] = reason
-    else:
-        edits[last] = f"{source[last - 1]}\n{reason}"
+    else:  # after the last option, whatever became of it (dropped, or rewritten)
+        prior = edits.get(last, source[last - 1])
+        edits[last] = reason if prior is None else f"{prior}\n{reason}"
     notes.append(
         f"claim {block.part}: answered {right}, not the original's {block.answer}, with the "
         f"erratum's explanation as its reason: {block.erratum}"
