@@ -74,23 +74,51 @@ def test_an_uncommitted_edit_and_a_new_bib_count(repo: Path, capsys) -> None:  #
     assert f"skipped {SMALL}" in err
 
 
-def test_a_derivation_module_counts_for_the_exams_that_rest_on_it(repo: Path, capsys) -> None:  # type: ignore[no-untyped-def]
-    _edit_module(repo / "derivations" / "parachute.py")  # only the real exam uses it
-    code, _, err = _changed(repo, capsys)
-    assert code == 0
-    assert f"checking {REAL}: changed since" in err and "derivations/parachute.py" in err
-    assert f"skipped {SMALL}" in err
-
-
-def test_a_module_every_module_imports_counts_for_every_exam(repo: Path, capsys) -> None:  # type: ignore[no-untyped-def]
-    _edit_module(repo / "derivations" / "symbols.py")
-    code, _, err = _changed(repo, capsys)
+def test_a_change_under_derivations_checks_every_exam_and_says_why(repo: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    """The modules' definitions and sign assumptions are merged for every exam's
+    identities and substitutions: no module is one exam's alone."""
+    _edit_module(repo / "derivations" / "parachute.py")
+    code, out, err = _changed(repo, capsys)
     assert code == 0 and "skipped" not in err
-    assert f"checking {REAL}" in err and f"checking {SMALL}" in err
+    assert "--changed: derivations/parachute.py changed since" in err
+    assert "derivations reach every exam, so every exam is checked" in err
+    assert f"{SMALL}: " in out and f"{REAL}: " in out
+
+
+def test_compiled_files_under_derivations_do_not_count(repo: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    (repo / "derivations" / "__pycache__").mkdir(exist_ok=True)
+    (repo / "derivations" / "__pycache__" / "x.cpython-311.pyc").write_bytes(b"\0")
+    code, _, err = _changed(repo, capsys)
+    assert code == 0 and f"skipped {REAL}" in err and f"skipped {SMALL}" in err
 
 
 def _edit_module(path: Path) -> None:
     path.write_text(path.read_text(encoding="utf-8") + "\n# edited\n", encoding="utf-8")
+
+
+def test_a_path_git_would_quote_is_still_an_exams(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    """A course in a folder with a non-ASCII name, inside a larger repository."""
+    top = tmp_path / "mono"
+    course = top / "Kurs Übung"
+    for folder in ("derivations", "templates"):
+        shutil.copytree(
+            ROOT / folder, course / folder, ignore=shutil.ignore_patterns("__pycache__")
+        )
+    assert main(["new", SMALL, "--root", str(course)]) == 0
+    _git(top, "init", "-q", "-b", "main")
+    _git(top, "add", ".")
+    _git(top, "commit", "-q", "-m", "a course in a folder")
+    _edit(course / "solutions" / f"{SMALL}.md")
+    code, _, err = _changed(course, capsys, "main")
+    assert code == 0 and f"checking {SMALL}: changed since main: {SMALL}.md" in err
+
+
+def test_a_document_after_changed_is_a_usage_error(repo: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    document = repo / "solutions" / f"{SMALL}.md"
+    with pytest.raises(SystemExit) as exited:
+        main(["verify", "--root", str(repo), "--changed", str(document)])
+    assert exited.value.code == 2
+    assert "that is a file, not a git ref; write --changed=REF" in capsys.readouterr().err
 
 
 def test_an_unknown_ref_checks_everything_and_says_so(repo: Path, capsys) -> None:  # type: ignore[no-untyped-def]

@@ -20,6 +20,7 @@ from .test_changed import REAL, _git
 
 SCHEMA = ROOT / "tests" / "output" / "fixtures" / "github-workflow.schema.json"
 WORKFLOW = Path(".github/workflows/solutions.yml")
+_EXPRESSION = "${{ github.event.pull_request.base.sha || github.event.before }}"
 
 
 def _workflow(root: Path) -> dict:  # type: ignore[type-arg]
@@ -34,7 +35,7 @@ def test_the_workflow_passes_the_github_workflow_schema(tmp_path: Path, capsys) 
     jsonschema.Draft7Validator(schema).validate(data)
     runs = [step.get("run", "") for step in data["jobs"]["solutions"]["steps"]]
     assert "reentry-exams lint --strict" in runs
-    assert "reentry-exams verify --changed --format github" in runs
+    assert 'reentry-exams verify --changed="$BASE" --format github' in runs
     assert any(
         step.get("uses", "").startswith("actions/upload-artifact")
         for step in data["jobs"]["solutions"]["steps"]
@@ -108,13 +109,18 @@ def test_its_commands_run_in_a_course_repository_on_a_pull_request(tmp_path: Pat
         os.environ, CI="true", PATH=f"{Path(sys.executable).parent}:{os.environ['PATH']}"
     )
     said = {}
+    base = subprocess.run(
+        ["git", "-C", str(course), "rev-parse", "main"], capture_output=True, text=True, check=True
+    ).stdout.strip()
     for step in _workflow(course)["jobs"]["solutions"]["steps"]:
         if "run" not in step or step["name"] == "Install reentry-exams":
             continue
+        # GitHub's expressions, as a pull request's event has them: its base is main.
+        own = {k: v.replace(_EXPRESSION, base) for k, v in step.get("env", {}).items()}
         done = subprocess.run(
             ["bash", "-e", "-c", step["run"]],
             cwd=course,
-            env=environment,
+            env={**environment, **own},
             capture_output=True,
             text=True,
             timeout=600,
@@ -122,7 +128,7 @@ def test_its_commands_run_in_a_course_repository_on_a_pull_request(tmp_path: Pat
         assert done.returncode == 0, f"{step['name']}: {done.stderr}"
         said[step["name"]] = done
     verify = said["Verify what changed"]
-    assert f"checking {REAL}: changed since the merge base with the main branch" in verify.stderr
+    assert f"checking {REAL}: changed since {base}: {REAL}.md" in verify.stderr
     warnings = [
         line for line in verify.stdout.splitlines() if line.startswith("::warning file=solutions/")
     ]

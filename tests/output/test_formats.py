@@ -150,3 +150,100 @@ def test_a_workflow_command_escapes_what_the_runner_reads() -> None:
     check = Check("c", "equation", "(1)", "solutions/a,b.md:3", Status.FAILED, ("50% off\nnext",))
     (line,) = workflow_commands(findings([("x", [check])], {})).splitlines()
     assert line == "::error file=solutions/a%2Cb.md,line=3,title=(1) failed (x)::50%25 off next"
+
+
+def test_output_without_a_machine_format_is_a_usage_error(tmp_path, capsys) -> None:  # type: ignore[no-untyped-def]
+    with pytest.raises(SystemExit) as exited:
+        main(["verify", "--root", str(ROOT), "--output", str(tmp_path / "x.xml")])
+    assert exited.value.code == 2 and "--output writes a --format" in capsys.readouterr().err
+    assert not (tmp_path / "x.xml").exists()
+
+
+def test_control_characters_in_a_note_keep_junit_readable(
+    write_doc, cache, tmp_path, capsys
+) -> None:  # type: ignore[no-untyped-def]
+    """An ESC in an author's note reaches no XML and no log raw."""
+    document = write_doc(
+        "```{equation} (1)\n:1: identity\n:correct-1-1: D = D\n"
+        ":erratum-1-1: A \x1b[31mred\x1b[0m slip.\n:changes-1-1: - + L\nD = D + L\n```\n"
+    )
+    output = tmp_path / "verdicts.xml"
+    _verify(capsys, cache, tmp_path, document, "--format", "junit", "--output", str(output))
+    JUnitXml.fromfile(str(output))  # parses
+    _, out = _verify(capsys, cache, tmp_path, document, "--format", "github")
+    assert "\x1b" not in out and "\ufffd[31mred" in out
+
+
+def test_paths_are_the_repositorys_when_the_project_is_in_a_subfolder(tmp_path, capsys) -> None:  # type: ignore[no-untyped-def]
+    import shutil
+    import subprocess
+
+    from ..conftest import HEADER
+
+    project = tmp_path / "repo" / "course"
+    for folder in ("derivations", "templates"):
+        shutil.copytree(
+            ROOT / folder, project / folder, ignore=shutil.ignore_patterns("__pycache__")
+        )
+    (project / "solutions").mkdir()
+    document = project / "solutions" / "test-exam.md"
+    document.write_text(HEADER + FAILING, encoding="utf-8")
+    subprocess.run(["git", "init", "-q", str(tmp_path / "repo")], check=True)
+    code = main(["verify", "--root", str(project), "--format", "github"])
+    out = capsys.readouterr().out
+    assert code == 1 and out.count("::error file=course/solutions/test-exam.md,line=") == 2
+
+
+def test_a_malformed_document_is_an_annotation_on_its_line(write_doc, tmp_path, capsys) -> None:  # type: ignore[no-untyped-def]
+    document = write_doc("```{equashun} (1)\n```\n")
+    code = main(
+        [
+            "verify",
+            "--root",
+            str(ROOT),
+            "--build-dir",
+            str(tmp_path),
+            str(document),
+            "--format",
+            "github",
+        ]
+    )
+    captured = capsys.readouterr()
+    assert code == 2 and "unknown directive {equashun}" in captured.err
+    (line,) = captured.out.splitlines()
+    assert (
+        line.startswith(f"::error file={document},line=") and "title=malformed document::" in line
+    )
+
+
+def test_an_output_that_is_a_folder_is_a_usage_error(tmp_path, capsys) -> None:  # type: ignore[no-untyped-def]
+    with pytest.raises(SystemExit) as exited:
+        main(["verify", "--root", str(ROOT), "--format", "junit", "--output", str(tmp_path)])
+    assert exited.value.code == 2 and "is a folder; name the file" in capsys.readouterr().err
+
+
+def test_a_step_two_exams_share_is_one_finding() -> None:
+    from reentry_exams.checks.verdict import Check, Status
+    from reentry_exams.output.findings import findings
+
+    step = Check("step-g-s", "step", "g/s", "derivations/g", Status.FAILED, ("broken",))
+    found = list(findings([("a", [step]), ("b", [step])], {"g": "gliding"}))
+    assert [(f.exam, f.file, f.line) for f in found] == [
+        ("derivations", "derivations/gliding.py", None)
+    ]
+
+
+def test_a_document_outside_the_project_is_a_file_uri_in_sarif(tmp_path, capsys) -> None:  # type: ignore[no-untyped-def]
+    from reentry_exams.checks.verdict import Check, Status
+    from reentry_exams.output.findings import findings
+    from reentry_exams.output.sarif import sarif_json
+
+    check = Check("c", "equation", "(1)", "/tmp/a b/x.md:3", Status.FAILED, ("no",))
+    log = json.loads(sarif_json(findings([("x", [check])], {})))
+    (result,) = log["runs"][0]["results"]
+    assert (
+        result["locations"][0]["physicalLocation"]["artifactLocation"]["uri"]
+        == "file:///tmp/a%20b/x.md"
+    )
+    schema = json.loads((FIXTURES / "sarif-schema-2.1.0.json").read_text(encoding="utf-8"))
+    jsonschema.Draft4Validator(schema).validate(log)

@@ -13,6 +13,7 @@ from ..atomic import write_file
 from ..checks.cache import CheckCache
 from ..checks.summary import summary
 from ..checks.verdict import Check, Status
+from ..errors import OutputError
 from ..latex import mathml
 from ..output.console import table
 from ..output.formats import formatted
@@ -20,7 +21,7 @@ from ..output.guard import claimed, refuse_links
 from ..output.verification import verification_json
 from ..pipeline import build, load, verify
 from ..render.pdf import PdfResult
-from .changed import select
+from .changed import repository_prefix, select
 from .progress import Progress
 from .unchanged import Run, record
 
@@ -80,7 +81,7 @@ def run_verify(
     with _conversions(cache):
         registry, exams = load(root, documents)
         if getattr(args, "changed", None) is not None:
-            exams, lines = select(root, exams, registry, args.changed or None)
+            exams, lines = select(root, exams, args.changed or None)
             for line in lines:
                 say(line)
         started = time.perf_counter()
@@ -116,7 +117,7 @@ def run_verify(
             written.append(target)
             (say if machine else said)(f"{exam.id}: {summary(checks)} -> {target}")
     if machine:
-        _machine(args, [(e.id, verified.checked.of(e)) for e in exams], registry.modules)
+        _machine(args, root, [(e.id, verified.checked.of(e)) for e in exams], registry.modules)
     say(f"checked in {time.perf_counter() - started:.1f} s")
     status = 1 if failed else 0
     if not getattr(args, "no_cache", False) and not machine and args.changed is None:
@@ -126,13 +127,17 @@ def run_verify(
 
 def _machine(
     args: argparse.Namespace,
+    root: Path,
     verdicts: list[tuple[str, list[Check]]],
     modules: dict[str, str],
 ) -> None:
     """The verdicts in ``--format``, to ``--output`` (written whole) or stdout."""
-    text = formatted(args.format, verdicts, modules)
+    text = formatted(args.format, verdicts, modules, repository_prefix(root))
     if args.output is not None:
-        write_file(args.output, text if text.endswith("\n") or not text else text + "\n")
+        try:
+            write_file(args.output, text if text.endswith("\n") or not text else text + "\n")
+        except OSError as error:
+            raise OutputError(f"--output {args.output}: {error.strerror or error}") from None
         say(f"{args.format}: {args.output}")
     elif text:
         print(text.rstrip("\n"), flush=True)

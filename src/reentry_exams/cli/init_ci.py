@@ -1,8 +1,9 @@
 """``reentry-exams init-ci``: a GitHub Actions workflow for the course repository.
 
 On every pull request (and push to main) it installs reentry-exams, runs ``lint --strict``
-and ``verify --changed --format github`` (each failed check an annotation on its line of
-the pull request), builds the site and uploads it as an artifact. The file is written
+and ``verify --changed=BASE --format github`` (BASE: the pull request's base, or the commit
+before the push; each failed check an annotation on its line), builds the site and
+uploads it as an artifact. The file is written
 whole, and an existing one is not replaced without ``--force``.
 """
 
@@ -49,7 +50,11 @@ jobs:
       - name: Lint the solutions
         run: reentry-exams lint --strict
       - name: Verify what changed
-        run: reentry-exams verify --changed --format github
+        run: reentry-exams verify --changed="$BASE" --format github
+        env:
+          # The pull request's base, or the commit before a push. A new branch's "before"
+          # is all zeros, which git does not know: then every exam is checked.
+          BASE: ${{{{ github.event.pull_request.base.sha || github.event.before }}}}
       - name: Build the site
         run: reentry-exams build --no-pdf --quiet
       - name: Upload the site

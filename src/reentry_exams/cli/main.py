@@ -205,7 +205,17 @@ def _parser() -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Exit 0 when nothing failed, 1 when a check failed, 2 on a malformed document."""
-    args = _parser().parse_args(argv)
+    parser = _parser()
+    args = parser.parse_args(argv)
+    if getattr(args, "output", None) is not None and args.format == "table":
+        parser.error("--output writes a --format other than table (json, github, junit, sarif)")
+    if getattr(args, "changed", None) and Path(args.changed).exists():
+        parser.error(
+            f"--changed {args.changed}: that is a file, not a git ref; write --changed=REF, "
+            "or name the documents before --changed"
+        )
+    if getattr(args, "output", None) is not None and args.output.is_dir():
+        parser.error(f"--output {args.output} is a folder; name the file to write")
     root = args.root.resolve()
     if args.command == "new":
         return _new(root, args.exam_id)
@@ -229,6 +239,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         return _run(args, root, documents)
     except (DocumentError, DerivationError, OutputError, FileNotFoundError) as error:
         print(f"reentry-exams: {error}", file=sys.stderr)
+        if isinstance(error, DocumentError) and getattr(args, "format", "") == "github":
+            print(_malformed(error, root), flush=True)  # on the contributor's line, too
         return 2
 
 
@@ -252,6 +264,18 @@ def _run(args: argparse.Namespace, root: Path, documents: list[Path]) -> int:
     from .commands import run_build, run_verify
 
     return (run_build if args.command == "build" else run_verify)(args, root, documents, run)
+
+
+def _malformed(error: DocumentError, root: Path) -> str:
+    """A malformed document as a GitHub workflow command on its line."""
+    from ..output.github import error_command  # only for this format: no engine import before
+    from .changed import repository_prefix
+
+    try:
+        shown = f"{repository_prefix(root)}{error.path.resolve().relative_to(root).as_posix()}"
+    except ValueError:
+        shown = str(error.path)
+    return error_command(shown, error.line, "malformed document", error.message)
 
 
 def _replayable(args: argparse.Namespace) -> bool:

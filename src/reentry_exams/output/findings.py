@@ -1,36 +1,58 @@
 """What the CI formats report: each check as a finding with its file, line and one-line
-message, the same for GitHub annotations, JUnit and SARIF."""
+message, the same for GitHub annotations, JUnit and SARIF.
+
+Paths are relative to the repository (``prefix`` is where the project stands in it),
+since that is what a pull request's lines are. A derivation step shared by several exams
+is one finding, not one per exam. Control characters (an ESC in an author's note) are
+replaced: XML cannot hold them, and a CI log would run them.
+"""
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
 
 from ..checks.verdict import Check, Status
 from ..latex.text import dollars
 
-__all__ = ("Finding", "findings")
+__all__ = ("Finding", "findings", "printable")
+
+_CONTROL = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f\x7f\ufffe\uffff]")
 
 
 @dataclass(frozen=True, slots=True)
 class Finding:
     exam: str
+    """The exam's id; ``derivations`` for a step, which exams share."""
     check: Check
     file: str
-    """Relative to the project root, with ``/``: ``solutions/x.md``, ``derivations/eom.py``."""
+    """Relative to the repository, with ``/`` (``solutions/x.md``), or absolute for a
+    document outside the project."""
     line: int | None
     title: str
     """``(28) failed``, ``2d erratum``: the check's label and status."""
     message: str
     """The verdict's sentence on one line, its math between ``$``."""
+    latex: str
+    """What the check read, printable."""
 
 
-def _where(check: Check, modules: Mapping[str, str]) -> tuple[str, int | None]:
+def printable(text: str) -> str:
+    """``text`` with each control character that XML 1.0 or a terminal would take badly
+    replaced by U+FFFD."""
+    return _CONTROL.sub("\ufffd", text)
+
+
+def _where(check: Check, modules: Mapping[str, str], prefix: str) -> tuple[str, int | None]:
     if check.kind == "step":  # derivations/<derivation>: the module that defines it
         name = check.where.removeprefix("derivations/")
-        return f"derivations/{modules.get(name, name)}.py", None
+        return f"{prefix}derivations/{modules.get(name, name)}.py", None
     path, _, line = check.where.rpartition(":")
-    return (path, int(line)) if line.isdigit() else (check.where, None)
+    if not line.isdigit():
+        path, line = check.where, ""
+    shown = path if path.startswith("/") else f"{prefix}{path}"
+    return shown, int(line) if line else None
 
 
 def _label(check: Check) -> str:
@@ -43,14 +65,24 @@ def _label(check: Check) -> str:
 
 
 def findings(
-    verdicts: Sequence[tuple[str, Sequence[Check]]], modules: Mapping[str, str]
+    verdicts: Sequence[tuple[str, Sequence[Check]]],
+    modules: Mapping[str, str],
+    prefix: str = "",
 ) -> Iterator[Finding]:
     """Every check of every exam (``(exam id, checks)``), as a finding; ``modules`` names
     the module of each derivation, for a step's file."""
+    steps: set[str] = set()
     for exam, checks in verdicts:
         for check in checks:
-            file, line = _where(check, modules)
-            message = " ".join(dollars(check.detail).split())
+            owner = exam
+            if check.kind == "step":
+                if check.id in steps:
+                    continue
+                steps.add(check.id)
+                owner = "derivations"
+            file, line = _where(check, modules, prefix)
+            message = " ".join(printable(dollars(check.detail)).split())
             if check.status is Status.ERRATUM and check.corrected:
-                message += f" Corrected: {check.corrected}"
-            yield Finding(exam, check, file, line, f"{_label(check)} {check.status}", message)
+                message += f" Corrected: {printable(check.corrected)}"
+            title = f"{_label(check)} {check.status}"
+            yield Finding(owner, check, file, line, title, message, printable(check.latex or ""))

@@ -18,9 +18,13 @@ __all__ = ("FORMATS", "formatted")
 
 
 def formatted(
-    kind: str, verdicts: Sequence[tuple[str, Sequence[Check]]], modules: Mapping[str, str]
+    kind: str,
+    verdicts: Sequence[tuple[str, Sequence[Check]]],
+    modules: Mapping[str, str],
+    prefix: str = "",
 ) -> str:
-    """The verdicts of every exam (``(exam id, checks)``) in format ``kind`` (not table)."""
+    """The verdicts of every exam (``(exam id, checks)``) in format ``kind`` (not table);
+    ``prefix`` is where the project stands in its repository (``course/``)."""
     if kind == "json":
         document = {
             "schema_version": SCHEMA_VERSION,
@@ -29,7 +33,7 @@ def formatted(
             ],
         }
         return json.dumps(document, indent=2, ensure_ascii=False) + "\n"
-    found = list(findings(verdicts, modules))
+    found = list(findings(verdicts, modules, prefix))
     if kind == "github":
         return workflow_commands(found)
     if kind == "junit":

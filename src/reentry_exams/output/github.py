@@ -10,9 +10,9 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 from ..checks.verdict import Status
-from .findings import Finding
+from .findings import Finding, printable
 
-__all__ = ("workflow_commands",)
+__all__ = ("error_command", "workflow_commands")
 
 _LEVEL = {Status.FAILED: "error", Status.ERRATUM: "warning"}
 
@@ -25,10 +25,18 @@ def _property(text: str) -> str:
     return _data(text).replace(":", "%3A").replace(",", "%2C")
 
 
+def error_command(file: str, line: int | None, title: str, message: str) -> str:
+    """One ``::error`` command: for a malformed document, which has no verdicts."""
+    where = f"file={_property(file)}" + (f",line={line}" if line is not None else "")
+    text = " ".join(printable(message).split())
+    return f"::error {where},title={_property(title)}::{_data(text)}"
+
+
 def workflow_commands(found: Iterable[Finding]) -> str:
     """The workflow commands, one a line (nothing for an exam where nothing failed)."""
     lines = []
-    for finding in found:
+    # Errors first: GitHub shows at most ten annotations of each level per step.
+    for finding in sorted(found, key=lambda f: f.check.status is not Status.FAILED):
         level = _LEVEL.get(finding.check.status)
         if level is None:
             continue

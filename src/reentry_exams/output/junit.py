@@ -58,7 +58,7 @@ def _case(suite: ElementTree.Element, finding: Finding) -> None:
         case.set("line", str(finding.line))
     if check.status is Status.FAILED:
         failure = ElementTree.SubElement(case, "failure", message=finding.message, type="failed")
-        failure.text = check.latex or ""
+        failure.text = finding.latex
     elif check.status is Status.UNCHECKED:
         ElementTree.SubElement(case, "skipped", message=finding.message)
     else:

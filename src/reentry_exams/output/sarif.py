@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import json
 from collections.abc import Iterable
+from pathlib import Path
+from urllib.parse import quote
 
 from .. import __version__
 from ..checks.verdict import Status
@@ -34,6 +36,13 @@ _RULES = {
 }
 
 
+def _uri(file: str) -> str:
+    """A relative path percent-encoded, an absolute one as a ``file://`` URI."""
+    if file.startswith("/"):
+        return Path(file).as_uri()
+    return quote(file)
+
+
 def sarif_json(found: Iterable[Finding]) -> str:
     rules = [
         {
@@ -50,7 +59,7 @@ def sarif_json(found: Iterable[Finding]) -> str:
         if rule is None:
             continue
         region = {"startLine": finding.line} if finding.line is not None else None
-        location: dict[str, object] = {"artifactLocation": {"uri": finding.file}}
+        location: dict[str, object] = {"artifactLocation": {"uri": _uri(finding.file)}}
         if region:
             location["region"] = region
         results.append(
