@@ -4,44 +4,26 @@ with the reason, and without git every exam is checked."""
 from __future__ import annotations
 
 import shutil
-import subprocess
 from pathlib import Path
 
 import pytest
 
 from reentry_exams.cli import main
 
-from ..conftest import ROOT
+from ..course import REAL, course_repository, git
 
-REAL = "ae4870b-2013-04-18"
 SMALL = "ae4870b-2014-01-30"
-
-
-def _git(repo: Path, *arguments: str) -> None:
-    subprocess.run(
-        ["git", "-C", str(repo), "-c", "user.name=t", "-c", "user.email=t@t", *arguments],
-        check=True,
-        capture_output=True,
-    )
 
 
 @pytest.fixture
 def repo(tmp_path: Path) -> Path:
-    """A course repository: the project's derivations and templates, the real exam and a
-    small second one, committed on main, then a branch ``pr`` to edit on."""
-    root = tmp_path / "course"
-    for folder in ("derivations", "templates"):
-        shutil.copytree(ROOT / folder, root / folder, ignore=shutil.ignore_patterns("__pycache__"))
-    (root / "solutions").mkdir()
-    for suffix in (".md", ".bib"):
-        shutil.copyfile(
-            ROOT / "solutions" / f"{REAL}{suffix}", root / "solutions" / f"{REAL}{suffix}"
-        )
+    """A course repository: the real exam and a small second one, committed on main, then
+    a branch ``pr`` to edit on."""
+    root = course_repository(tmp_path / "course")
     assert main(["new", SMALL, "--root", str(root)]) == 0
-    _git(root, "init", "-q", "-b", "main")
-    _git(root, "add", ".")
-    _git(root, "commit", "-q", "-m", "two exams")
-    _git(root, "checkout", "-q", "-b", "pr")
+    git(root, "add", ".")
+    git(root, "commit", "-q", "-m", "a second exam")
+    git(root, "checkout", "-q", "-b", "pr")
     return root
 
 
@@ -57,7 +39,7 @@ def _edit(path: Path) -> None:
 
 def test_only_the_edited_exam_is_checked(repo: Path, capsys) -> None:  # type: ignore[no-untyped-def]
     _edit(repo / "solutions" / f"{SMALL}.md")
-    _git(repo, "commit", "-q", "-am", "edit the small exam")
+    git(repo, "commit", "-q", "-am", "edit the small exam")
     code, out, err = _changed(repo, capsys)
     assert code == 0
     assert f"checking {SMALL}: changed since the merge base with the main branch" in err
@@ -100,14 +82,9 @@ def test_a_path_git_would_quote_is_still_an_exams(tmp_path: Path, capsys) -> Non
     """A course in a folder with a non-ASCII name, inside a larger repository."""
     top = tmp_path / "mono"
     course = top / "Kurs Übung"
-    for folder in ("derivations", "templates"):
-        shutil.copytree(
-            ROOT / folder, course / folder, ignore=shutil.ignore_patterns("__pycache__")
-        )
+    course.mkdir(parents=True)
     assert main(["new", SMALL, "--root", str(course)]) == 0
-    _git(top, "init", "-q", "-b", "main")
-    _git(top, "add", ".")
-    _git(top, "commit", "-q", "-m", "a course in a folder")
+    course_repository(course, top, real=False)
     _edit(course / "solutions" / f"{SMALL}.md")
     code, _, err = _changed(course, capsys, "main")
     assert code == 0 and f"checking {SMALL}: changed since main: {SMALL}.md" in err

@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import json
 import os
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -16,7 +15,7 @@ import yaml
 from reentry_exams.cli import main
 
 from ..conftest import ROOT
-from .test_changed import REAL, _git
+from ..course import REAL, course_repository, git
 
 SCHEMA = ROOT / "tests" / "output" / "fixtures" / "github-workflow.schema.json"
 WORKFLOW = Path(".github/workflows/solutions.yml")
@@ -86,25 +85,15 @@ def test_its_commands_run_in_a_course_repository_on_a_pull_request(tmp_path: Pat
     fresh git repository with the pull request's edit on a branch: lint, verify of what
     changed (annotations for the errata), build."""
     course = tmp_path / "course"
-    for folder in ("derivations", "templates"):
-        shutil.copytree(
-            ROOT / folder, course / folder, ignore=shutil.ignore_patterns("__pycache__")
-        )
-    (course / "solutions").mkdir()
-    for suffix in (".md", ".bib"):
-        shutil.copyfile(
-            ROOT / "solutions" / f"{REAL}{suffix}", course / "solutions" / f"{REAL}{suffix}"
-        )
+    course.mkdir()
     assert main(["init-ci", "--root", str(course)]) == 0
-    _git(course, "init", "-q", "-b", "main")
-    _git(course, "add", ".")
-    _git(course, "commit", "-q", "-m", "the course")
-    _git(course, "checkout", "-q", "-b", "pr")
+    course_repository(course)
+    git(course, "checkout", "-q", "-b", "pr")
     document = course / "solutions" / f"{REAL}.md"
     document.write_text(
         document.read_text(encoding="utf-8") + "\nA contributor's line.\n", encoding="utf-8"
     )
-    _git(course, "commit", "-q", "-am", "a contribution")
+    git(course, "commit", "-q", "-am", "a contribution")
     environment = dict(
         os.environ, CI="true", PATH=f"{Path(sys.executable).parent}:{os.environ['PATH']}"
     )

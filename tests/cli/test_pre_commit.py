@@ -4,7 +4,6 @@ on a fixture course repository: they pass on the real exam and stop a broken equ
 from __future__ import annotations
 
 import os
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -13,7 +12,7 @@ import pytest
 import yaml
 
 from ..conftest import ROOT
-from .test_changed import REAL, _git
+from ..course import REAL, course_repository, git
 
 PRE_COMMIT = Path(sys.executable).parent / "pre-commit"
 
@@ -25,18 +24,7 @@ def home(tmp_path_factory) -> Path:  # type: ignore[no-untyped-def]
 
 
 def _course(folder: Path) -> Path:
-    course = folder / "course"
-    for name in ("derivations", "templates"):
-        shutil.copytree(ROOT / name, course / name, ignore=shutil.ignore_patterns("__pycache__"))
-    (course / "solutions").mkdir()
-    for suffix in (".md", ".bib"):
-        shutil.copyfile(
-            ROOT / "solutions" / f"{REAL}{suffix}", course / "solutions" / f"{REAL}{suffix}"
-        )
-    _git(course, "init", "-q", "-b", "main")
-    _git(course, "add", ".")
-    _git(course, "commit", "-q", "-m", "the course")
-    return course
+    return course_repository(folder / "course")
 
 
 def _try_repo(course: Path, home: Path) -> subprocess.CompletedProcess[str]:
@@ -70,7 +58,7 @@ def test_the_verify_hook_stops_a_broken_equation(tmp_path: Path, home: Path) -> 
     line = "\\frac{1}{2}\\rho V^2 S_p C_{D_p} = mg\n"  # (16)
     assert text.count(line) == 1
     document.write_text(text.replace(line, line.replace("= mg", "= 2mg")), encoding="utf-8")
-    _git(course, "commit", "-q", "-am", "a factor 2 too many")
+    git(course, "commit", "-q", "-am", "a factor 2 too many")
     done = _try_repo(course, home)
     assert done.returncode == 1
     verify = done.stdout[done.stdout.index("reentry-exams verify") :]

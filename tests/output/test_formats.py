@@ -175,20 +175,13 @@ def test_control_characters_in_a_note_keep_junit_readable(
 
 
 def test_paths_are_the_repositorys_when_the_project_is_in_a_subfolder(tmp_path, capsys) -> None:  # type: ignore[no-untyped-def]
-    import shutil
-    import subprocess
-
     from ..conftest import HEADER
+    from ..course import course_repository
 
     project = tmp_path / "repo" / "course"
-    for folder in ("derivations", "templates"):
-        shutil.copytree(
-            ROOT / folder, project / folder, ignore=shutil.ignore_patterns("__pycache__")
-        )
-    (project / "solutions").mkdir()
-    document = project / "solutions" / "test-exam.md"
-    document.write_text(HEADER + FAILING, encoding="utf-8")
-    subprocess.run(["git", "init", "-q", str(tmp_path / "repo")], check=True)
+    (project / "solutions").mkdir(parents=True)
+    (project / "solutions" / "test-exam.md").write_text(HEADER + FAILING, encoding="utf-8")
+    course_repository(project, tmp_path / "repo", real=False)
     code = main(["verify", "--root", str(project), "--format", "github"])
     out = capsys.readouterr().out
     assert code == 1 and out.count("::error file=course/solutions/test-exam.md,line=") == 2
