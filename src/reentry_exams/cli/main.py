@@ -107,9 +107,9 @@ def _parser() -> argparse.ArgumentParser:
                 const="",
                 default=None,
                 metavar="REF",
-                help="check only the exams whose document, .bib or derivations changed since "
-                "REF (default: the merge base with the main branch), asking git; without git "
-                "every exam is checked",
+                help="check only the exams whose document or .bib changed since REF (write "
+                "--changed=REF; default: the merge base with the main branch), asking git. A "
+                "change under derivations/ checks every exam, and so does a run without git",
             )
         if name in ("build", "serve"):
             command.add_argument(
