@@ -240,3 +240,24 @@ def test_a_document_outside_the_project_is_a_file_uri_in_sarif(tmp_path, capsys)
     )
     schema = json.loads((FIXTURES / "sarif-schema-2.1.0.json").read_text(encoding="utf-8"))
     jsonschema.Draft4Validator(schema).validate(log)
+
+
+def test_a_failed_step_is_annotated_on_the_line_of_its_step(registry) -> None:  # type: ignore[no-untyped-def]
+    from reentry_exams.checks.verdict import Check, Status
+    from reentry_exams.cli.step_lines import step_lines
+    from reentry_exams.output.findings import findings
+
+    lines = step_lines(ROOT)
+    checks = [
+        Check(f"s{i}", "step", f"{name}/{step.name}", f"derivations/{name}", Status.FAILED, ("x",))
+        for i, (name, derivation) in enumerate(registry.derivations.items())
+        for step in derivation.steps
+    ]
+    found = list(findings([("x", checks)], registry.modules, "", lines))
+    placed = [f for f in found if f.line is not None]
+    for finding in placed:  # the line that names the step: Step("glide", ...) and the next
+        text = (ROOT / finding.file).read_text(encoding="utf-8").splitlines()
+        step = finding.check.ref.partition("/")[2]
+        assert f'"{step}"' in " ".join(text[finding.line - 1 : finding.line + 1])
+    # Only the equations of motion, made by eom.start() under a computed name, have none.
+    assert {f.check.ref.partition("/")[2] for f in found if f.line is None} == {"eom"}

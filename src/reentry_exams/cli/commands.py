@@ -23,6 +23,7 @@ from ..pipeline import build, load, verify
 from ..render.pdf import PdfResult
 from .changed import repository_prefix, select
 from .progress import Progress
+from .step_lines import step_lines
 from .unchanged import Run, record
 
 __all__ = ("run_build", "run_verify", "say")
@@ -132,7 +133,7 @@ def _machine(
     modules: dict[str, str],
 ) -> None:
     """The verdicts in ``--format``, to ``--output`` (written whole) or stdout."""
-    text = formatted(args.format, verdicts, modules, repository_prefix(root))
+    text = formatted(args.format, verdicts, modules, repository_prefix(root), step_lines(root))
     if args.output is not None:
         try:
             write_file(args.output, text if text.endswith("\n") or not text else text + "\n")

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from ..checks.verdict import Check, Status
 from ..latex.text import dollars
 
-__all__ = ("Finding", "findings", "printable")
+__all__ = ("Finding", "Lines", "findings", "printable")
 
 _CONTROL = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f\x7f\ufffe\uffff]")
 
@@ -44,15 +44,27 @@ def printable(text: str) -> str:
     return _CONTROL.sub("\ufffd", text)
 
 
-def _where(check: Check, modules: Mapping[str, str], prefix: str) -> tuple[str, int | None]:
+Lines = Mapping[str, Sequence[tuple[str, int]]]
+"""Per step name, the ``(module, line)`` of each ``Step`` of that name."""
+
+
+def _where(
+    check: Check, modules: Mapping[str, str], prefix: str, lines: Lines
+) -> tuple[str, int | None]:
     if check.kind == "step":  # derivations/<derivation>: the module that defines it
         name = check.where.removeprefix("derivations/")
-        return f"{prefix}derivations/{modules.get(name, name)}.py", None
-    path, _, line = check.where.rpartition(":")
-    if not line.isdigit():
-        path, line = check.where, ""
+        module = modules.get(name, name)
+        defined = lines.get(check.ref.partition("/")[2], ())
+        # Its own module's step of that name, else the one module that has one.
+        at = next((n for m, n in defined if m == module), None)
+        if at is None and len(defined) == 1:
+            module, at = defined[0]
+        return f"{prefix}derivations/{module}.py", at
+    path, _, tail = check.where.rpartition(":")
+    if not tail.isdigit():
+        path, tail = check.where, ""
     shown = path if path.startswith("/") else f"{prefix}{path}"
-    return shown, int(line) if line else None
+    return shown, int(tail) if tail else None
 
 
 def _label(check: Check) -> str:
@@ -68,9 +80,11 @@ def findings(
     verdicts: Sequence[tuple[str, Sequence[Check]]],
     modules: Mapping[str, str],
     prefix: str = "",
+    lines: Lines | None = None,
 ) -> Iterator[Finding]:
     """Every check of every exam (``(exam id, checks)``), as a finding; ``modules`` names
-    the module of each derivation, for a step's file."""
+    the module of each derivation and ``lines`` where each step is written, for a step's
+    file and line."""
     steps: set[str] = set()
     for exam, checks in verdicts:
         for check in checks:
@@ -80,7 +94,7 @@ def findings(
                     continue
                 steps.add(check.id)
                 owner = "derivations"
-            file, line = _where(check, modules, prefix)
+            file, line = _where(check, modules, prefix, lines or {})
             message = " ".join(printable(dollars(check.detail)).split())
             if check.status is Status.ERRATUM and check.corrected:
                 message += f" Corrected: {printable(check.corrected)}"

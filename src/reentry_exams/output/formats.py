@@ -8,7 +8,7 @@ from collections.abc import Mapping, Sequence
 
 from ..checks.verdict import Check
 from ..defaults import FORMATS
-from .findings import findings
+from .findings import Lines, findings
 from .github import workflow_commands
 from .junit import junit_xml
 from .sarif import sarif_json
@@ -22,9 +22,11 @@ def formatted(
     verdicts: Sequence[tuple[str, Sequence[Check]]],
     modules: Mapping[str, str],
     prefix: str = "",
+    lines: Lines | None = None,
 ) -> str:
     """The verdicts of every exam (``(exam id, checks)``) in format ``kind`` (not table);
-    ``prefix`` is where the project stands in its repository (``course/``)."""
+    ``prefix`` is where the project stands in its repository (``course/``), ``lines``
+    where each derivation step is written."""
     if kind == "json":
         document = {
             "schema_version": SCHEMA_VERSION,
@@ -33,7 +35,7 @@ def formatted(
             ],
         }
         return json.dumps(document, indent=2, ensure_ascii=False) + "\n"
-    found = list(findings(verdicts, modules, prefix))
+    found = list(findings(verdicts, modules, prefix, lines))
     if kind == "github":
         return workflow_commands(found)
     if kind == "junit":
