@@ -25,7 +25,7 @@ class Drawn:
 
     @property
     def decimals(self) -> int:
-        return max(-int(n.value.as_tuple().exponent) for n in (self.low, self.high))
+        return max(self.low.decimals, self.high.decimals)
 
 
 @dataclass(frozen=True, slots=True)

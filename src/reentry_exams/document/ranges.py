@@ -85,7 +85,7 @@ def _drawn(inp: Input, text: str, line: int, fail: Fail) -> Drawn | Follows:
         own = inp.unit.text if inp.unit.text not in ("", "1") else "a pure number, no unit"
         raise fail(line, f"range of {inp.name}: write it in the input's unit, {own}, not {unit}")
     low, high = Number(match["low"]), Number(match["high"])
-    if any(n.significant_digits > 15 or _decimals(n) > 12 for n in (low, high)):
+    if any(n.significant_digits > 15 or n.decimals > 12 for n in (low, high)):
         raise fail(
             line, f"range of {inp.name}: write its bounds with at most 15 digits, 12 decimals"
         )
@@ -104,10 +104,6 @@ def _drawn(inp: Input, text: str, line: int, fail: Fail) -> Drawn | Follows:
             f"its value {inp.number.text}; a variant keeps the sign of every number it writes",
         )
     return Drawn(low, high, line)
-
-
-def _decimals(number: Number) -> int:
-    return max(0, -int(number.value.as_tuple().exponent))
 
 
 def _check_follower(

@@ -45,6 +45,11 @@ class Number:
         return Decimal(1).scaleb(self.value.as_tuple().exponent) / 2  # type: ignore[arg-type]
 
     @property
+    def decimals(self) -> int:
+        """How many digits were written after the point (``6157`` 0, ``0.262`` 3)."""
+        return max(0, -int(self.value.as_tuple().exponent))
+
+    @property
     def significant_digits(self) -> int:
         """How many digits were written, leading zeros aside (``0.0078`` has 2)."""
         return len(self.value.as_tuple().digits)

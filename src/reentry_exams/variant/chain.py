@@ -70,7 +70,7 @@ def _recompute(exam: Exam, registry: Registry, inputs: dict[str, NewInput]) -> d
             written[block.id] = _same_sign(block, Number(rounded))
         elif block.input is not None:
             exact = value[block.input].rational() * unit[block.input].factor / block.unit.factor
-            text = exact_text(exact, _decimals(block.number)) if exact.is_Rational else None
+            text = exact_text(exact, block.number.decimals) if exact.is_Rational else None
             if text is None:
                 raise DocumentError(
                     exam.path,
@@ -84,10 +84,6 @@ def _recompute(exam: Exam, registry: Registry, inputs: dict[str, NewInput]) -> d
         else:
             written[block.id] = block.number
     return written
-
-
-def _decimals(number: Number) -> int:
-    return max(0, -int(number.value.as_tuple().exponent))
 
 
 def _same_sign(block: NumberBlock, new: Number) -> Number:

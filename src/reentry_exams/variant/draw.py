@@ -45,10 +45,6 @@ def exact_text(value: sp.Rational, decimals: int) -> str | None:
     return None
 
 
-def _decimals(number: Number) -> int:
-    return max(0, -int(number.value.as_tuple().exponent))
-
-
 def _pick(exam: Exam, seed: int, attempt: int, inp: Input, drawn: Drawn) -> Number:
     places = drawn.decimals
     with localcontext() as context:
@@ -78,13 +74,13 @@ def draw(exam: Exam, seed: int, attempt: int) -> dict[str, NewInput]:
             value = inp.varies.sign * new[leader.name].number.rational() * leader.unit.factor
             sign = "-" if inp.varies.sign < 0 else ""
             new[inp.name] = NewInput(
-                _converted(exam, inp, value / inp.unit.factor, _decimals(inp.number)),
+                _converted(exam, inp, value / inp.unit.factor, inp.number.decimals),
                 how=f"follows {sign}{leader.name}",
             )
     for inp in exam.inputs:
         if inp.rounds is not None and (of := _rounded_of(exam, inp, new)) is not None:
             exact = new[of.name].number.rational() * of.unit.factor
-            rounds = _converted(exam, inp, exact / inp.rounds[1].factor, _decimals(inp.rounds[0]))
+            rounds = _converted(exam, inp, exact / inp.rounds[1].factor, inp.rounds[0].decimals)
             with mpmath.workdps(30):
                 value = inp.number.round_like(mpmath.mpf(sp.N(exact / inp.unit.factor, 30)))
             new[inp.name] = NewInput(Number(value), rounds, how=f"rounds {of.name}")
