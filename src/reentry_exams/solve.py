@@ -19,6 +19,7 @@ import sympy as sp
 
 from .derive.library import Formula
 from .derive.registry import Registry
+from .document.converters import quantity
 from .document.exam import Exam, Input
 from .document.model import NumberBlock, of_kind
 from .errors import ReentryExamsError
@@ -34,13 +35,13 @@ __all__ = (
     "evaluate",
     "literal_exact",
     "literal_si",
+    "si_value",
     "solve",
 )
 
 _SETTING = re.compile(
     r"^(?P<name>[^=\s]+)=(?P<number>[+-]?\d+(?:\.\d+)?(?:[eE][+-]?\d+)?)\s*(?P<unit>.*)$"
 )
-_LITERAL = re.compile(r"^(?P<n>[+-]?\d+(?:\.\d+)?)\s*(?P<u>.*)$")
 _DIGITS = 30
 
 
@@ -101,7 +102,8 @@ def _setting(exam: Exam, text: str) -> tuple[Input, mpmath.mpf, float, str]:
     return inp, value, float(match["number"]), unit.text or inp.unit.text
 
 
-def _si(number: Number, unit: Unit) -> mpmath.mpf:
+def si_value(number: Number, unit: Unit) -> mpmath.mpf:
+    """A written number in SI units, at the 30 digits solve and the variants work at."""
     return mpmath.mpf(sp.N(number.rational() * unit.factor, _DIGITS))
 
 
@@ -114,7 +116,7 @@ def solve(
 
 
 def _solve(exam: Exam, registry: Registry, part: str | None, settings: Sequence[str]) -> Solution:
-    inputs = {i.name: _si(i.number, i.unit) for i in exam.inputs}
+    inputs = {i.name: si_value(i.number, i.unit) for i in exam.inputs}
     shown = {i.name: (float(i.number.rational()), i.unit.text) for i in exam.inputs}
     for text in settings:
         inp, value, given, unit = _setting(exam, text)
@@ -146,7 +148,7 @@ def _solve(exam: Exam, registry: Registry, part: str | None, settings: Sequence[
             values[block.id] = values[block.same_as]
             said[f"@{block.id}"] = said[f"@{block.same_as}"]
         else:  # unchecked: the number as the document writes it
-            values[block.id] = _si(block.number, block.unit)
+            values[block.id] = si_value(block.number, block.unit)
             said[f"@{block.id}"] = block.quoted
     used = tuple((name, *shown[name]) for name in inputs)
     return Solution(exam.id, part, used, tuple(answers), _unused(exam, numbers, settings))
@@ -182,10 +184,8 @@ def literal_si(bound: str) -> mpmath.mpf:
 
 def literal_exact(bound: str) -> sp.Expr:
     """A literal ``:with:`` value in SI units, exactly (``15 deg``: ``pi/12``)."""
-    match = _LITERAL.match(bound)
-    if match is None:
-        raise ValueError(f"not a literal: {bound!r}")
-    return Number(match["n"]).rational() * parse_unit(match["u"] or "1").factor
+    number, unit = quantity(bound)  # as the reader read it: a number, then its unit
+    return number.rational() * unit.factor
 
 
 def _bound(bound: str, inputs: dict[str, mpmath.mpf], values: dict[str, mpmath.mpf]) -> mpmath.mpf:

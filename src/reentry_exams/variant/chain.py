@@ -19,7 +19,7 @@ from ..document.model import NumberBlock, of_kind
 from ..errors import DocumentError
 from ..quantities.numbers import Number
 from ..quantities.units import Unit, parse_unit
-from ..solve import SolveError, evaluate, literal_si
+from ..solve import SolveError, evaluate, literal_si, si_value
 from .draw import NewInput, exact_text
 
 __all__ = ("Redraw", "recompute")
@@ -29,10 +29,6 @@ _DIGITS = 30
 
 class Redraw(Exception):
     """The drawn values leave a number undefined, or change its sign or make it zero."""
-
-
-def _si(number: Number, unit: Unit) -> mpmath.mpf:
-    return mpmath.mpf(sp.N(number.rational() * unit.factor, _DIGITS))
 
 
 def recompute(exam: Exam, registry: Registry, inputs: dict[str, NewInput]) -> dict[str, Number]:
@@ -50,9 +46,9 @@ def _recompute(exam: Exam, registry: Registry, inputs: dict[str, NewInput]) -> d
 
     def si(bound: str) -> mpmath.mpf:
         if bound.startswith("@"):
-            return _si(written[bound[1:]], units[bound[1:]])
+            return si_value(written[bound[1:]], units[bound[1:]])
         if bound in value:
-            return _si(value[bound], unit[bound])
+            return si_value(value[bound], unit[bound])
         return literal_si(bound)
 
     for block in of_kind(exam.blocks, NumberBlock):
