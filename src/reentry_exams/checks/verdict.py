@@ -74,6 +74,12 @@ class Check:
     inputs: tuple[dict[str, str], ...] = ()
     """What a recomputation used, one ``{symbol, value, unit, kind, source_ref}`` each."""
 
+    @property
+    def place(self) -> tuple[str, int | None]:
+        """``where`` as (file, line); no line for a derivation step."""
+        path, _, line = self.where.rpartition(":")
+        return (path, int(line)) if path and line.isdigit() else (self.where, None)
+
     def as_json(self) -> dict[str, object]:
         """The check as verification.json has it: the detail one string, math between ``$``."""
         data = {f.name: getattr(self, f.name) for f in fields(self) if f.name != "block"}

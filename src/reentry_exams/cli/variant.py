@@ -25,16 +25,13 @@ from ..document.exam import Exam
 from ..errors import DerivationError, DocumentError, NumberError
 from ..pipeline import load, verify
 from ..variant import Variant, VariantError, make_variant
+from .commands import say
 from .solve import exam_document
 
 __all__ = ("run_variant",)
 
 REDRAWS = 5
 """Draws tried whose figures or cases cannot be computed, before giving up."""
-
-
-def _say(message: str) -> None:
-    print(message, file=sys.stderr, flush=True)
 
 
 def run_variant(args: argparse.Namespace, root: Path) -> int:
@@ -79,8 +76,8 @@ def _write(args: argparse.Namespace, root: Path, registry: Registry, exam: Exam,
             print(f"reentry-exams: {refused}", file=sys.stderr)
             return 2
         for why in variant.redrawn:
-            _say(f"redrawn: {why}")
-        _say(f"checking the variant of seed {args.seed} as a build would, before writing it ...")
+            say(f"redrawn: {why}")
+        say(f"checking the variant of seed {args.seed} as a build would, before writing it ...")
         failed, cannot = _checked(root, exam.bibliography, variant, out)
         if failed:
             print(
@@ -96,7 +93,7 @@ def _write(args: argparse.Namespace, root: Path, registry: Registry, exam: Exam,
             _report(args.seed, out / f"{variant.id}.md", exam.bibliography is not None, variant)
             return 0
         unbuilt += cannot
-        _say(f"redrawn: {cannot[0]}")
+        say(f"redrawn: {cannot[0]}")
         start = variant.attempt + 1
     print(
         f"reentry-exams: none of {REDRAWS} draws of seed {args.seed} gives figures and "
@@ -143,8 +140,8 @@ def _checked(
         done = verify(exams, registry, root, limit=DEFAULT_LIMIT, jobs=default_jobs(), draw=True)
         lines = variant.text.splitlines()
         failed = [
-            f"line {_line(c.where)}: {c.ref} {c.status}: {lines[_line(c.where) - 1].strip()}"
-            if _line(c.where)
+            f"line {line}: {c.ref} {c.status}: {lines[line - 1].strip()}"
+            if (line := c.place[1])
             else f"{c.ref} {c.status}"
             for c in done.checked.of(exams[0])
             if c.status in (Status.FAILED, Status.ERRATUM)
@@ -163,11 +160,6 @@ def _checked(
         return failed, cannot
     finally:
         shutil.rmtree(scratch, ignore_errors=True)
-
-
-def _line(where: str) -> int:
-    tail = where.rpartition(":")[2]
-    return int(tail) if tail.isdigit() else 0
 
 
 def _report(seed: int, target: Path, bib: bool, variant: Variant) -> None:

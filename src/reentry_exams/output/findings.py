@@ -60,11 +60,8 @@ def _where(
         if at is None and len(defined) == 1:
             module, at = defined[0]
         return f"{prefix}derivations/{module}.py", at
-    path, _, tail = check.where.rpartition(":")
-    if not tail.isdigit():
-        path, tail = check.where, ""
-    shown = path if path.startswith("/") else f"{prefix}{path}"
-    return shown, int(tail) if tail else None
+    path, line = check.place
+    return (path if path.startswith("/") else f"{prefix}{path}"), line
 
 
 def _label(check: Check) -> str:

@@ -21,9 +21,10 @@ from .corrected import corrected_line
 from .draw import NewInput
 from .renumber import Mapping, renumbered, renumbered_bindings, scopes
 
-__all__ = ("Rewritten", "rewrite")
+__all__ = ("OPTION_LINE", "Rewritten", "rewrite")
 
-_OPTION = re.compile(r"^\s*:(?P<key>[\w.-]+):")
+OPTION_LINE = re.compile(r"^\s*:(?P<key>[\w.-]+):")
+"""A directive's option line, as the reader takes it (indented with its fence or not)."""
 _FENCE = re.compile(r"^\s*`{3,}\s*\{(?P<name>[\w-]+)\}")
 _ARGUMENT = re.compile(r"^(?P<head>\s*`{3,}\s*\{number\}\s*)[+-]?\d+(?:\.\d+)?")
 _LEADING = re.compile(r"^(?P<space>\s*)[+-]?\d+(?:\.\d+)?")
@@ -75,7 +76,7 @@ def _indent(text: str) -> str:
 def _options(source: list[str], fence: int) -> Iterator[tuple[str, int]]:
     """(key, line) of each option of the directive whose fence is at line ``fence``."""
     line = fence + 1
-    while line <= len(source) and (match := _OPTION.match(source[line - 1])):
+    while line <= len(source) and (match := OPTION_LINE.match(source[line - 1])):
         yield match["key"], line
         line += 1
 

@@ -15,10 +15,10 @@ from ..document.exam import Exam
 from ..document.model import Heading
 from ..document.quoted import REFERENCES, quoted_spans
 from .renumber import Mapping, written_as_number
+from .rewrite import OPTION_LINE
 
 __all__ = ("left_as_written",)
 
-_OPTION = re.compile(r"^\s*:[\w.-]+:")
 _PARENTHESISED = re.compile(r"\((?P<digits>\d+\.\d+)\)")
 
 
@@ -32,7 +32,7 @@ def left_as_written(exam: Exam, source: list[str], scoped: dict[int, Mapping]) -
                 changed.setdefault(old, set()).add(new)
     skipped = {i.location.line for i in exam.inputs} | set(_references(exam, len(source)))
     for line, text in enumerate(source, 1):
-        if line in skipped or _OPTION.match(text) or text.lstrip().startswith("```"):
+        if line in skipped or OPTION_LINE.match(text) or text.lstrip().startswith("```"):
             continue
         mapping = scoped.get(line, {})
         for match in _PARENTHESISED.finditer(text):  # (0.8)^2: read as a label, left alone
