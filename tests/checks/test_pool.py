@@ -31,7 +31,9 @@ def test_a_task_past_its_deadline_is_killed_and_stood_in_for() -> None:
     ]
     started = time.monotonic()
     assert pool.run(tasks, 2) == ["instead: ran past 1 s", 42, 43]
-    assert time.monotonic() - started < 10
+    # The tower alone takes minutes; its deadline is a second of CPU time, however busy the
+    # machine is (a share of a core stretches it on the clock, so the bound is loose).
+    assert time.monotonic() - started < 60
 
 
 def test_an_error_in_a_task_reaches_the_parent() -> None:
@@ -107,3 +109,17 @@ def test_a_task_that_runs_out_of_memory_is_stood_in_for() -> None:
 def test_a_worker_that_dies_is_replaced() -> None:
     tasks = [pool.Task(lambda: os._exit(7), 30.0, lambda why: why), pool.Task(lambda: 2, 30, str)]
     assert pool.run(tasks, 1) == ["its process ended (exit status 7)", 2]
+
+
+def test_a_deadline_is_cpu_time_not_time_on_the_clock() -> None:
+    """A task that waits uses no CPU time: it is not past a deadline of CPU time, however
+    long it takes on the clock (up to STUCK deadlines), as a task on a busy machine is not."""
+    tasks = [pool.Task(lambda: time.sleep(1.5) or 7, 1.0, lambda why: f"instead: {why}")]
+    assert pool.run(tasks, 1) == [7]
+
+
+def test_a_worker_stuck_without_using_cpu_is_killed_in_the_end() -> None:
+    tasks = [pool.Task(lambda: time.sleep(600), 0.2, lambda why: f"instead: {why}")]
+    started = time.monotonic()
+    assert pool.run(tasks, 1) == ["instead: ran past 0.2 s"]
+    assert time.monotonic() - started < 60  # STUCK x 0.2 s, not the sleep's 600 s

@@ -66,8 +66,8 @@ def test_a_relation_rests_on_its_number_in_whichever_part_is_checked(
 
 def test_a_check_that_hangs_times_out() -> None:
     def hang() -> None:
-        while True:
-            time.sleep(0.01)
+        while True:  # a computation: the limit counts CPU time, which waiting does not use
+            sum(range(1000))
 
     started = time.perf_counter()
     with pytest.raises(CheckTimeout, match="timed out after 0.5 s"):

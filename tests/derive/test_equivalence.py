@@ -46,11 +46,17 @@ def test_equivalent_up_to_a_never_zero_factor() -> None:
     assert equivalent((V, V), (m, m))
 
 
+def test_the_limit_counts_cpu_time_not_time_on_the_clock() -> None:
+    """What a busy machine does to a check: it waits for a core. Waiting is not computing,
+    so a check gets the same verdict however busy the machine is."""
+    assert within(0.2, lambda: time.sleep(0.5) or "done") == "done"
+
+
 def test_an_inner_limit_does_not_cancel_the_outer_one() -> None:
     def hang_after_inner_check() -> None:
         within(5, lambda: None)
-        while True:
-            time.sleep(0.01)
+        while True:  # a computation: the limit counts CPU time, which waiting does not use
+            sum(range(1000))
 
     started = time.perf_counter()
     with pytest.raises(CheckTimeout):
@@ -165,7 +171,7 @@ def test_a_time_limit_is_not_swallowed_by_except_exception() -> None:
     def stubborn() -> None:
         while True:
             try:
-                time.sleep(0.01)
+                sum(range(1000))
             except Exception:  # noqa: BLE001,S112 - what SymPy's heuristics do
                 continue
 

@@ -6,9 +6,13 @@ a task may close over anything already loaded (a registry holds functions, a doc
 is large); only indices and results, plain data, travel through the pipes.
 
 A time limit inside a worker (a signal) cannot stop SymPy in a C loop (an integer power
-tower, say), so the parent watches each task's wall time and kills the worker that runs
-past its deadline, then forks a fresh one for the tasks that remain. A worker also dies
-with its parent (``PR_SET_PDEATHSIG``), so a killed build leaves no process behind.
+tower, say), so the parent watches each task's CPU time and kills the worker that runs
+past its deadline, then forks a fresh one for the tasks that remain. Deadlines are
+seconds of the worker's CPU time, as the limit inside it is: on a busy machine a task
+gets less of a core, not less of a chance. A worker that stops using CPU altogether (it
+can only be stuck) is killed at :data:`STUCK` times its deadline of wall time. A worker
+also dies with its parent (``PR_SET_PDEATHSIG``), so a killed build leaves no process
+behind.
 """
 
 from __future__ import annotations
@@ -26,13 +30,16 @@ from typing import Any
 
 from ..defaults import default_jobs
 
-__all__ = ("Task", "default_jobs", "die_with_parent", "run")
+__all__ = ("STUCK", "Task", "cpu_seconds", "default_jobs", "die_with_parent", "run")
 
 #: The tasks of the current run; set in the parent before the workers fork.
 _TASKS: Sequence[Task] = ()
 _PR_SET_PDEATHSIG = 1
 #: The memory one worker may take: a check that needs more fails alone, the machine lives.
 MEMORY_BYTES = 4 * 1024**3
+#: A task's wall time, in deadlines, after which its worker is taken for stuck.
+STUCK = 10
+_TICK = os.sysconf("SC_CLK_TCK") if hasattr(os, "sysconf") else 100
 
 
 @dataclass(frozen=True)
@@ -41,7 +48,7 @@ class Task:
 
     run: Callable[[], Any]
     deadline: float
-    """Seconds the task may take before its worker is killed."""
+    """Seconds of CPU time the task may take before its worker is killed."""
     instead: Callable[[str], Any]
     """The result when the task could not finish, given why (computed in the parent)."""
 
@@ -82,12 +89,38 @@ def _work(connection: Connection, parent: int) -> None:
             os._exit(0)
 
 
+def cpu_seconds(pid: int) -> float | None:
+    """The CPU time (user and system) process ``pid`` has used; None where the system does
+    not say (no ``/proc``), or the process is gone."""
+    try:
+        with open(f"/proc/{pid}/stat", encoding="utf-8") as stat:
+            fields = stat.read().rpartition(")")[2].split()
+    except OSError:
+        return None
+    return (int(fields[11]) + int(fields[12])) / _TICK
+
+
 @dataclass
 class _Worker:
     process: Any
     connection: Connection
     task: int | None = None
     started: float = 0.0
+    """When the task started, on the clock."""
+    spent: float = 0.0
+    """The worker's CPU time when the task started."""
+
+    def used(self) -> float:
+        """The task's CPU time so far (its wall time where the system does not say)."""
+        now = cpu_seconds(self.process.pid)
+        elapsed = time.monotonic() - self.started
+        return elapsed if now is None else max(0.0, now - self.spent)
+
+    def remaining(self, deadline: float) -> float:
+        """How long, on the clock, before the task can have reached its deadline: CPU time
+        runs no faster than the clock, and the stuck worker's wall limit comes after."""
+        elapsed = time.monotonic() - self.started
+        return max(0.0, min(deadline - self.used(), STUCK * deadline - elapsed))
 
     def kill(self) -> None:
         if self.process.is_alive():
@@ -129,8 +162,8 @@ def run(
         _assign(workers, pending)
         while any(w.task is not None for w in workers):
             busy = [w for w in workers if w.task is not None]
-            soonest = min(w.started + tasks[w.task].deadline for w in busy if w.task is not None)
-            ready = wait([w.connection for w in busy], timeout=max(0.0, soonest - time.monotonic()))
+            soonest = min(w.remaining(tasks[w.task].deadline) for w in busy if w.task is not None)
+            ready = wait([w.connection for w in busy], timeout=soonest)
             for slot, worker in enumerate(workers):
                 if worker.task is None:
                     continue
@@ -156,13 +189,14 @@ def _assign(workers: list[_Worker], pending: list[int]) -> None:
         if worker.task is None and pending:
             worker.task = pending.pop()
             worker.started = time.monotonic()
+            worker.spent = cpu_seconds(worker.process.pid) or 0.0
             worker.connection.send(worker.task)
 
 
 def _expire(worker: _Worker, tasks: Sequence[Task], results: list[Any]) -> bool:
     """Kill ``worker`` if its task is past its deadline; whether the worker lives on."""
     index = worker.task
-    if index is None or time.monotonic() < worker.started + tasks[index].deadline:
+    if index is None or worker.remaining(tasks[index].deadline) > 0:
         return True
     results[index] = tasks[index].instead(f"ran past {tasks[index].deadline:g} s")
     worker.task = None

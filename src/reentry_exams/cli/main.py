@@ -61,7 +61,8 @@ def _parser() -> argparse.ArgumentParser:
             "--time-limit",
             type=float,
             default=DEFAULT_LIMIT,
-            help=f"seconds allowed for one SymPy operation (default {DEFAULT_LIMIT:g})",
+            help="seconds of CPU time allowed for one SymPy operation (default "
+            f"{DEFAULT_LIMIT:g}; a busy machine does not make a check fail)",
         )
         command.add_argument(
             "-j",
