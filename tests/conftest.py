@@ -12,6 +12,8 @@ import pytest
 
 from reentry_exams.derive.registry import Registry, load_registry
 
+from . import signals
+
 ROOT = Path(__file__).resolve().parent.parent
 EXAM = ROOT / "solutions" / "ae4870b-2013-04-18.md"
 
@@ -75,6 +77,10 @@ class SharedBuild:
 
 #: The session's runs on the real exam, by the fixture that reads them.
 BUILDS = {"real_build": SharedBuild("real_build", ())}
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    signals.guard()
 
 
 def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
