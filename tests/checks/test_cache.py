@@ -61,15 +61,21 @@ def test_an_edit_is_checked_again(write_doc, tmp_path: Path, capsys) -> None:  #
     assert "test-exam" not in capsys.readouterr().err.split("from the cache:")[-1].split("\n")[0]
 
 
-def test_a_moved_document_is_checked_again(write_doc, tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+def test_a_moved_document_reuses_its_verdicts_and_says_where_it_now_is(
+    write_doc, tmp_path: Path, capsys
+) -> None:  # type: ignore[no-untyped-def]
     path, build = write_doc(DOC), tmp_path / "build"
     assert _verify(path, build) == 0
     moved = tmp_path / "elsewhere" / path.name
     moved.parent.mkdir()
     moved.write_bytes(path.read_bytes())
     capsys.readouterr()
+    _record(build).unlink()
     assert _verify(moved, build) == 0
-    assert "test-exam" not in capsys.readouterr().err.split("from the cache:")[-1].split("\n")[0]
+    assert "verdicts from the cache: derivations, test-exam" in capsys.readouterr().err
+    data = json.loads((build / "test-exam" / "verification.json").read_text())
+    places = {c["where"].rpartition(":")[0] for c in data["checks"] if c["kind"] != "step"}
+    assert places == {moved.as_posix()}
 
 
 def test_no_cache_checks_everything(write_doc, tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
@@ -218,3 +224,43 @@ def test_a_recorded_output_that_is_no_longer_a_file_is_a_full_run(
     capsys.readouterr()
     assert _verify(path, build) == 0
     assert "unchanged since the last run" not in capsys.readouterr().err
+
+
+SKIP = (
+    "```{equation} (30)\n:1: skipping/velocity-law\n:2: @v-low-1 | @v-low-1\n"
+    "V = V_E \\cdot \\exp\\left(-\\frac{(\\gamma - \\gamma_E)}{\\frac{L}{D}}\\right)\n"
+    "V = 8000 \\cdot \\exp\\left(-\\frac{(0 - -0.262rad)}{1}\\right) = 6157m/s\n```\n\n"
+    "```{number} 6157m/s\n:id: v-low-1\n:formula: skipping.velocity\n"
+    ":with: V_E=V_E, gamma=0 rad, gamma_E=gamma_E_rad, LD=LD\n```\n\n"
+    "```{equation} (31)\n:1: gliding/eom[1]\nm\\frac{dV}{dt} = -D - mg\\sin(\\gamma)\n```\n"
+)
+
+
+def _statuses(build: Path) -> dict[str, str]:
+    data = json.loads((build / "test-exam" / "verification.json").read_text())
+    return {c["id"]: c["status"] for c in data["checks"] if c["kind"] != "step"}
+
+
+def test_an_edited_input_reruns_only_what_reads_it(write_doc, tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    path, build = write_doc(SKIP), tmp_path / "build"
+    assert _verify(path, build) == 0
+    assert set(_statuses(build).values()) == {"verified"}
+    # V_E is read by the number and by the line that substitutes it, not by (31).
+    text = path.read_text(encoding="utf-8").replace("V_E | 8000 m/s", "V_E | 9000 m/s")
+    path.write_text(text, encoding="utf-8")
+    capsys.readouterr()
+    assert _verify(path, build) == 1
+    err = capsys.readouterr().err
+    # From the cache: the steps of both derivations and (31); not (30), not the number.
+    assert "(3 of 5 parts from the cache)" in err
+    statuses = _statuses(build)
+    assert statuses["answer-v-low-1"] == "failed"
+    assert statuses["equation-30-2-1"] == "failed"  # 8000 is no longer V_E
+    assert statuses["equation-31-1-1"] == "verified"
+    # Back to 8000: the cache gives what a fresh check gives.
+    write_doc(SKIP)
+    _record(build).unlink(missing_ok=True)
+    assert _verify(path, build) == 0
+    cached = _statuses(build)
+    assert _verify(path, build, "--no-cache") == 0
+    assert _statuses(build) == cached

@@ -9,11 +9,13 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+from typing import Protocol
 
 import mpmath
 from mpmath import iv
 
-from ..document.exam import Exam
+from ..document.exam import Exam, Input
+from ..document.model import NumberBlock
 from ..quantities.evaluate import to_interval, to_point
 from ..quantities.numbers import Number
 from ..quantities.units import parse_unit
@@ -36,7 +38,16 @@ class Value:
     """The value's digits and unit as written (``""`` for a pure number)."""
 
 
-def value_of(exam: Exam, bound: str) -> Value:
+class Values(Protocol):
+    """Where the values of an exam are looked up: the exam itself, or a checker that notes
+    what it reads."""
+
+    def input(self, name: str) -> Input | None: ...
+
+    def number(self, id: str) -> NumberBlock | None: ...
+
+
+def value_of(exam: Values, bound: str) -> Value:
     """The :class:`Value` of a ``:with:`` value: ``@id``, an input's name or a literal.
 
     The point is the value as written (a rounded input or a quoted number as the document has

@@ -3,13 +3,22 @@
 Every key starts from a base that hashes the engine's own source, every file of
 ``derivations/``, the versions of the libraries that compute verdicts (SymPy, mpmath, the
 ANTLR runtime of SymPy's LaTeX parser) and the time limit. A derivation's steps add its
-name. An exam's checks are keyed task by task, as :mod:`.plan` splits them: each adds what
-every check of the exam may read (where the document is, its nomenclature, its inputs and
-all its quoted numbers) and then the one block the task checks, as read (its text, its
-bindings, its place in the file). So an edit to one equation, or to a word of prose,
-reruns only that block's checks; a number or a symbol edited reruns the exam's. Any edit
-to what a key hashes makes a new key, so a cached verdict is never stale; an unreadable
-entry is ignored and computed again, and entries not read by a run are pruned
+name. An exam's checks are keyed task by task, as :mod:`.plan` splits them:
+
+- the task of all its quoted numbers adds the nomenclature, the inputs and every number;
+- the task of one block adds the nomenclature and the block as read (its text, its
+  bindings, its place in the file). Its entry also holds what the block's checks read of
+  the exam (an input, a quoted number: :class:`.context.Checker` notes each) and a digest
+  of each as it was; the entry is reused only while each is still the same. So an edited
+  input or number reruns the numbers and the blocks that read it, a reworded sentence
+  reruns nothing, and a variant of the exam (other inputs, the same equations) reuses
+  every block that reads none of what changed.
+
+No key names the document's folder: the verdicts say where they stand relative to the
+project (``solutions/<file>:<line>``), and they are stored with the line alone, so the
+same document in another checkout or a copy under another name shares its entries.
+Any edit to what a key hashes makes a new key, so a cached verdict is never stale; an
+unreadable entry is ignored and computed again, and entries not read by a run are pruned
 (:meth:`CheckCache.prune`).
 """
 
@@ -24,15 +33,20 @@ from typing import Any
 from ..atomic import write_file
 from ..digest import digest
 from ..document.exam import Exam
+from ..document.location import Location
 from ..document.model import Block, NumberBlock
+from .context import Read
 from .verdict import Check, Status
 
 __all__ = ("CheckCache",)
 
 _ENGINE = Path(__file__).resolve().parent.parent
-FORMAT = 2
-"""The entries' format: ``{"format": 2, "parts": [[block index, [record, ...]], ...]}``;
-an entry of another format is not read."""
+FORMAT = 3
+"""The entries' format: ``{"format": 3, "parts": [[block index, [record, ...]], ...],
+"reads": [[kind, name, digest], ...]}`` (reads: for a block's entry only); an entry of
+another format is not read."""
+#: A check's ``where`` in an entry, for the document's own path.
+_HERE = "<document>"
 
 Result = list[tuple[int, list[Check]]]
 _LIBRARIES = ("sympy", "mpmath", "antlr4-python3-runtime")
@@ -75,45 +89,67 @@ class CheckCache:
         """The key of one derivation's steps."""
         return _digest([self.base.encode(), b"steps", derivation.encode()])
 
-    def exam_key(self, exam: Exam) -> str:
-        """What every check of ``exam`` may read: where it is (its checks say where they
-        stand, its id is the file's name), its nomenclature, inputs and quoted numbers."""
-        numbers = [repr(b).encode() for b in exam.blocks if isinstance(b, NumberBlock)]
-        where = str(exam.path.resolve()).encode()
-        parts = [self.base.encode(), where, repr(exam.symbols).encode(), repr(exam.inputs).encode()]
-        return _digest([*parts, *numbers])
+    def numbers_key(self, exam: Exam) -> str:
+        """The key of the task of all of ``exam``'s quoted numbers: its nomenclature, its
+        inputs and every number."""
+        numbers = [_portable(exam, b) for b in exam.blocks if isinstance(b, NumberBlock)]
+        parts = [_portable(exam, exam.symbols), _portable(exam, exam.inputs), *numbers]
+        return _digest([self.base.encode(), b"numbers", *parts])
 
-    @staticmethod
-    def task_key(exam_key: str, block: Block | None) -> str:
-        """The key of one task of an exam: its block (None: the task of all its numbers)."""
-        return _digest([exam_key.encode(), repr(block).encode()])
+    def block_key(self, exam: Exam, block: Block) -> str:
+        """The key of the task of one block: the nomenclature and the block as read. What it
+        reads beside them is in the entry (:meth:`get`)."""
+        parts = [_portable(exam, exam.symbols), _portable(exam, block)]
+        return _digest([self.base.encode(), b"block", *parts])
 
-    def get(self, key: str) -> Result | None:
-        """The verdicts stored under ``key``, by block index; None when there are none, or
-        the entry cannot be read whole (it is then computed again)."""
+    def get(self, key: str, exam: Exam | None = None) -> Result | None:
+        """The verdicts stored under ``key``, by block index, placed in ``exam``'s document;
+        None when there are none, when something they read of ``exam`` has changed, or
+        when the entry cannot be read whole (it is then computed again)."""
         path = self.folder / f"checks-{key}.json"
         self._read.add(path.name)
         try:
             data = json.loads(path.read_text(encoding="utf-8"))
             if data["format"] != FORMAT:
                 return None
+            if exam is not None and any(
+                _read_digest(exam, (kind, name)) != was for kind, name, was in data["reads"]
+            ):
+                return None
+            here = self._here(exam)
             return [
-                (int(index), [Check.from_record(item) for item in records])
+                (int(index), [Check.from_record(_placed(item, here)) for item in records])
                 for index, records in data["parts"]
             ]
         except (OSError, json.JSONDecodeError, KeyError, TypeError, ValueError):
             return None
 
-    def put(self, key: str, result: Result) -> None:
-        """Store ``result``, unless a check failed: a failure may be a time limit on a busy
-        machine, which the next run should try again rather than inherit."""
+    def put(
+        self, key: str, result: Result, exam: Exam | None = None, reads: Iterable[Read] = ()
+    ) -> None:
+        """Store ``result`` (its checks in ``exam``'s document) with a digest of each of
+        ``exam``'s inputs and numbers it ``reads``, unless a check failed: a failure may be a
+        time limit on a busy machine, which the next run should try again rather than inherit."""
         if any(c.status is Status.FAILED for _, checks in result for c in checks):
             return
         self._read.add(f"checks-{key}.json")
-        parts = [[index, [c.as_record() for c in checks]] for index, checks in result]
-        write_file(
-            self.folder / f"checks-{key}.json", json.dumps({"format": FORMAT, "parts": parts})
+        here = self._here(exam)
+        parts = [
+            [index, [_unplaced(c.as_record(), here) for c in checks]] for index, checks in result
+        ]
+        digests = (
+            [[kind, name, _read_digest(exam, (kind, name))] for kind, name in sorted(reads)]
+            if exam is not None
+            else []
         )
+        entry = {"format": FORMAT, "parts": parts, "reads": digests}
+        write_file(self.folder / f"checks-{key}.json", json.dumps(entry))
+
+    def _here(self, exam: Exam | None) -> str | None:
+        """Where ``exam``'s checks say they stand, without the line: ``solutions/<file>``."""
+        if exam is None:
+            return None
+        return Location(exam.path, 0).where(self.root).rpartition(":")[0]
 
     def prune(self, kinds: Iterable[str] = ("checks", "figure", "simulation", "mathml")) -> None:
         """Remove the entries this run neither read nor wrote: no key reaches them any more.
@@ -188,3 +224,32 @@ class CheckCache:
     def _put_record(self, kind: str, key: str, record: dict[str, Any]) -> None:
         self._read.add(f"{kind}-{key}.json")
         write_file(self.folder / f"{kind}-{key}.json", json.dumps({**record, "format": FORMAT}))
+
+
+def _portable(exam: Exam, value: object) -> bytes:
+    """``value`` as a key part, with ``exam``'s path (which every location in it holds)
+    left out: the same document elsewhere has the same key."""
+    return repr(value).replace(repr(exam.path), _HERE).encode()
+
+
+def _read_digest(exam: Exam, read: Read) -> str:
+    """A digest of what ``read`` names in ``exam`` now (None, when it is not there, too)."""
+    kind, name = read
+    found = exam.input(name) if kind == "input" else exam.number(name)
+    return _digest([kind.encode(), _portable(exam, found)])
+
+
+def _unplaced(record: dict[str, Any], here: str | None) -> dict[str, Any]:
+    """A check's record with its document's path left out of ``where``."""
+    where = record.get("where")
+    if here is not None and isinstance(where, str) and where.startswith(f"{here}:"):
+        return {**record, "where": _HERE + where[len(here) :]}
+    return record
+
+
+def _placed(record: dict[str, Any], here: str | None) -> dict[str, Any]:
+    """The inverse of :func:`_unplaced`, in the document ``here``."""
+    where = record.get("where")
+    if here is not None and isinstance(where, str) and where.startswith(f"{_HERE}:"):
+        return {**record, "where": here + where[len(_HERE) :]}
+    return record

@@ -9,6 +9,7 @@ task computes the numbers it substitutes itself; they are cheap.
 from __future__ import annotations
 
 from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -18,12 +19,20 @@ from ..document.exam import Exam
 from ..document.model import Block, ClaimBlock, EquationBlock, NumberBlock, Prose, slug
 from . import wording
 from .claims import check_claim
-from .context import Checker
+from .context import Checker, Read
 from .equations import check_equation, check_relations, unfinished
 from .numbers import number_verdict
 from .verdict import Check, Status
 
-__all__ = ("PARTS", "check_block", "check_exam", "check_numbers", "checked", "stand_in")
+__all__ = (
+    "PARTS",
+    "Traced",
+    "check_block",
+    "check_exam",
+    "check_numbers",
+    "checked",
+    "stand_in",
+)
 
 Result = list[tuple[int, list[Check]]]
 
@@ -53,10 +62,14 @@ def checked(exam: Exam) -> list[int]:
 
 
 def _numbers(checker: Checker, ids: set[str] | None = None) -> None:
-    """Check the numbers (those ``ids``, or all) in document order, into ``checker``."""
-    for block in checker.exam.blocks:
-        if isinstance(block, NumberBlock) and (ids is None or block.id in ids):
-            number_verdict(checker, block.id)
+    """Check the numbers (those ``ids``, or all), into ``checker``. A verdict depends only on
+    the number and what it reads (:func:`number_verdict` computes each once), so the order
+    is free: looked up by id, each read is noted."""
+    if ids is None:
+        ids = {b.id for b in checker.exam.blocks if isinstance(b, NumberBlock)}
+    for id in sorted(ids):
+        if checker.number(id) is not None:
+            number_verdict(checker, id)
 
 
 def check_numbers(exam: Exam, registry: Registry, root: Path, limit: float) -> Result:
@@ -75,12 +88,22 @@ def _quoted_ids(block: Block) -> set[str]:
     return {b[1:] for line in lines for b in line.bindings if b.startswith("@")}
 
 
-def check_block(exam: Exam, registry: Registry, root: Path, index: int, limit: float) -> Result:
+@dataclass(frozen=True)
+class Traced:
+    """A block's checks, and every input and quoted number they read: what the cache
+    checks before it reuses them."""
+
+    result: Result
+    reads: frozenset[Read]
+
+
+def check_block(exam: Exam, registry: Registry, root: Path, index: int, limit: float) -> Traced:
     """The checks of block ``index``, with the numbers it substitutes checked first."""
     checker = Checker(exam, registry, root, limit)
     block = exam.blocks[index]
     _numbers(checker, _quoted_ids(block))
-    return [(index, _CHECKERS[block.kind](checker, block))]
+    checks = _CHECKERS[block.kind](checker, block)
+    return Traced([(index, checks)], frozenset(checker.reads))
 
 
 def stand_in(exam: Exam, root: Path, indices: list[int], reason: str) -> Result:

@@ -43,7 +43,7 @@ def _environment(
 ) -> list[tuple[sp.Symbol, Value]]:
     """Each argument of the formula with the value the document binds it to."""
     by_name = {str(s): s for s in formula.arguments}
-    return [(by_name[name], value_of(checker.exam, bound)) for name, bound in block.arguments]
+    return [(by_name[name], value_of(checker, bound)) for name, bound in block.arguments]
 
 
 def _used(
@@ -65,7 +65,7 @@ def _used(
 def number_verdict(checker: Checker, id: str) -> Check:
     """The verdict of quoted number ``id``, computed the first time it is asked for."""
     if id not in checker.numbers:
-        block = checker.exam.number(id)
+        block = checker.number(id)
         if block is None:
             raise KeyError(id)
         checker.numbers[id] = check_number(checker, block)
@@ -94,7 +94,7 @@ def check_number(checker: Checker, block: NumberBlock) -> Check:
 
 
 def _check_input(checker: Checker, block: NumberBlock, common: dict[str, Any]) -> Check:
-    inp = checker.exam.input(block.input or "")
+    inp = checker.input(block.input or "")
     if inp is None:
         raise KeyError(block.input)
     if not same_dimension(inp.unit.dimension, block.unit.dimension):
@@ -112,7 +112,7 @@ def _check_input(checker: Checker, block: NumberBlock, common: dict[str, Any]) -
 
 
 def _check_repeat(checker: Checker, block: NumberBlock, common: dict[str, Any]) -> Check:
-    earlier = checker.exam.number(block.same_as or "")
+    earlier = checker.number(block.same_as or "")
     if earlier is None:
         raise KeyError(block.same_as)
     same = (

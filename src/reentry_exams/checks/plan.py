@@ -19,7 +19,7 @@ from ..document.exam import Exam
 from ..document.model import Block, EquationBlock, NumberBlock
 from . import pool
 from .cache import CheckCache
-from .exam import check_block, check_numbers, checked, stand_in
+from .exam import Traced, check_block, check_numbers, checked, stand_in
 from .steps import check_derivation, unfinished_steps
 from .verdict import Check
 
@@ -63,6 +63,8 @@ class Part:
     owner: Owner
     key: str | None
     cached: Result | None
+    exam: Exam | None = None
+    """The exam whose document the verdicts stand in (None for a derivation's steps)."""
 
 
 @dataclass
@@ -97,7 +99,7 @@ class CheckPlan:
         kind, which = owner
         return "derivations" if kind == "steps" else self.exams[int(which)].id
 
-    def collect(self, results: Sequence[Result]) -> Checked:
+    def collect(self, results: Sequence[Result | Traced]) -> Checked:
         """Merge the tasks' results (in task order) with the cached verdicts, and store the
         computed ones."""
         computed = iter(results)
@@ -105,9 +107,12 @@ class CheckPlan:
         for part in self.parts:
             result = part.cached
             if result is None:
-                result = next(computed)
+                value = next(computed)
+                result, reads = (
+                    (value.result, value.reads) if isinstance(value, Traced) else (value, ())
+                )
                 if self.cache is not None and part.key is not None:
-                    self.cache.put(part.key, result)
+                    self.cache.put(part.key, result, part.exam, reads)
             merged.setdefault(part.owner, []).extend(result)
         done = {
             owner: [c for _, checks in sorted(parts, key=lambda p: p[0]) for c in checks]
@@ -117,10 +122,11 @@ class CheckPlan:
         exams = {e.id: done.get(("exam", i), []) for i, e in enumerate(self.exams)}
         return Checked(steps=steps, exams=exams)
 
-    def add(self, owner: Owner, key: str | None, task: pool.Task) -> None:
-        """A part: from the cache under ``key`` when it is there, else computed by ``task``."""
-        cached = self.cache.get(key) if self.cache is not None and key else None
-        self.parts.append(Part(owner, key, cached))
+    def add(self, owner: Owner, key: str | None, task: pool.Task, exam: Exam | None = None) -> None:
+        """A part: from the cache under ``key`` when it is there (and what it read of
+        ``exam`` is unchanged), else computed by ``task``."""
+        cached = self.cache.get(key, exam) if self.cache is not None and key else None
+        self.parts.append(Part(owner, key, cached, exam))
         if cached is None:
             self.tasks.append(task)
 
@@ -151,27 +157,28 @@ def plan(
         )
     for which, exam in enumerate(exams):
         owner: Owner = ("exam", which)
-        base = cache.exam_key(exam) if cache is not None else ""
         numbers = [i for i, b in enumerate(exam.blocks) if isinstance(b, NumberBlock)]
         result.add(
             owner,
-            cache.task_key(base, None) if cache is not None else None,
+            cache.numbers_key(exam) if cache is not None else None,
             pool.Task(
                 functools.partial(check_numbers, exam, registry, root, limit),
                 limit * (1 + len(numbers)) + grace,
                 functools.partial(stand_in, exam, root, numbers),
             ),
+            exam,
         )
         for index in checked(exam):
             block = exam.blocks[index]
             result.add(
                 owner,
-                cache.task_key(base, block) if cache is not None else None,
+                cache.block_key(exam, block) if cache is not None else None,
                 pool.Task(
                     functools.partial(check_block, exam, registry, root, index, limit),
                     limit * _operations(block) + grace,
                     functools.partial(stand_in, exam, root, [index]),
                 ),
+                exam,
             )
     return result
 

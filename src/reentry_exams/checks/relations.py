@@ -66,7 +66,7 @@ def quotes_input(checker: Checker, reading: Reading, index: int, name: str) -> t
     its one number is the value the inputs table gives, in any unit of the same dimension
     (a side that is the number alone counts with its sign: ``-15^o``; a number without a
     unit is taken in the input's). The rest of the equation is not checked."""
-    inp = checker.exam.input(name)
+    inp = checker.input(name)
     if inp is None:
         raise KeyError(name)
     pair = reading.held_pairs()[index]
@@ -128,7 +128,7 @@ def bound_to(checker: Checker, binding: str) -> dict[str, str]:
     """What a line is checked against, by name, for verification.json (never for a student):
     the step, or the formula of the number it substitutes."""
     if binding.startswith("@"):
-        block = checker.exam.number(binding[1:])
+        block = checker.number(binding[1:])
         if block is None or block.formula not in checker.registry.formulas:
             return {}
         formula = checker.registry.formulas[block.formula]
@@ -172,12 +172,12 @@ def _substitution_holds(
     written number is the corrected result: it stands for the recomputed value only if
     its interval meets the recomputation's range.
     """
-    block = checker.exam.number(id)
+    block = checker.number(id)
     if block is None or block.formula is None:
         raise KeyError(f"@{id}")
     formula = checker.registry.formulas[block.formula]
     by_name = {str(s): s for s in formula.arguments}
-    values = {by_name[n]: value_of(checker.exam, bound) for n, bound in block.arguments}
+    values = {by_name[n]: value_of(checker, bound) for n, bound in block.arguments}
     points = {s: sp.Float(v.point, 40) for s, v in values.items()}
     value = formula.expression.subs(points)
     mapping: dict[sp.Expr, sp.Expr] = {**points, formula.result: value}
