@@ -6,6 +6,7 @@ says what the test found; a statement argued without an answer is right when it 
 
 from __future__ import annotations
 
+from ..derive.library import Claim, ClaimResult
 from ..derive.timelimit import within
 from ..document.model import ClaimBlock, slug
 from ..errors import CheckTimeout
@@ -15,6 +16,17 @@ from .verdict import Check, Status
 from .wording import unchecked
 
 __all__ = ("check_claim",)
+
+#: Each claim's outcome, once per process: a test takes no argument and depends only on its
+#: derivation, so every exam (and every variant) that cites the claim shares one
+#: computation. A test that raised or ran out of time is tried again the next time.
+_OUTCOMES: dict[Claim, ClaimResult] = {}
+
+
+def _outcome(claim: Claim, limit: float) -> ClaimResult:
+    if claim not in _OUTCOMES:
+        _OUTCOMES[claim] = within(limit, claim.test)
+    return _OUTCOMES[claim]
 
 
 def check_claim(checker: Checker, block: ClaimBlock) -> Check:
@@ -35,7 +47,7 @@ def check_claim(checker: Checker, block: ClaimBlock) -> Check:
         return verdict(Status.UNCHECKED, unchecked(block.unchecked))
     claim = checker.registry.claims[block.test or ""]
     try:
-        result = within(checker.limit, claim.test)
+        result = _outcome(claim, checker.limit)
     except CheckTimeout as timeout:
         return verdict(Status.FAILED, wording.claim_timed_out(timeout))
     except (ValueError, TypeError, ArithmeticError) as error:
