@@ -3,6 +3,7 @@ from __future__ import annotations
 import fcntl
 import os
 import shlex
+import shutil
 import subprocess
 import sys
 import time
@@ -49,14 +50,20 @@ class SharedBuild:
     def folder(self) -> Path:
         return self.home / "build"
 
+    @property
+    def cache(self) -> Path:
+        """The cache the build filled: empty when it started, so the build was cold."""
+        return self.home / "cache"
+
     def start(self) -> None:
         self.home.mkdir(parents=True, exist_ok=True)
         with open(self.home / "lock", "w") as lock:
             fcntl.flock(lock, fcntl.LOCK_EX)
             if (self.home / "started").exists():
                 return
-            command = [sys.executable, "-m", "reentry_exams", self.command, "--quiet", "--no-cache"]
-            command += ["--root", str(ROOT), "--build-dir", str(self.folder), *self.arguments]
+            command = [sys.executable, "-m", "reentry_exams", self.command, "--quiet"]
+            command += ["--root", str(ROOT), "--build-dir", str(self.folder)]
+            command += ["--cache-dir", str(self.cache), *self.arguments]
             script = f"{shlex.join(command)} >out 2>err; echo $? >status.new; mv status.new status"
             subprocess.Popen(["sh", "-c", script], cwd=self.home, start_new_session=True)
             (self.home / "started").touch()
@@ -91,14 +98,42 @@ def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item
             build.start()
 
 
-@pytest.fixture(scope="session")
-def real_build(pytestconfig: pytest.Config) -> Path:
-    """The real exam built once for the whole session (PDF included where TeX is installed):
-    every test that reads the real exam's output reads this one."""
+def _session_build(config: pytest.Config) -> SharedBuild:
     build = BUILDS["real_build"]
     if build.home == Path():  # collected without the hook (a plugin ran the test directly)
-        build.place(pytestconfig)
-    return build.wait()
+        build.place(config)
+    build.wait()
+    return build
+
+
+@pytest.fixture(scope="session")
+def real_build(pytestconfig: pytest.Config) -> Path:
+    """The real exam built once for the whole session, cold (PDF included where TeX is
+    installed): every test that reads the real exam's output reads this one."""
+    return _session_build(pytestconfig).folder
+
+
+#: The kinds of cache entry a warm cache holds (not the records of the last run).
+CACHED = ("checks-*.json", "figure-*.json", "simulation-*.json", "mathml-*.json")
+
+
+@pytest.fixture(scope="session")
+def warm_cache(pytestconfig: pytest.Config, tmp_path_factory: pytest.TempPathFactory):  # type: ignore[no-untyped-def]
+    """``fill(folder)``: a private copy of the cache the session's build of the real exam
+    filled, put into ``folder`` (a new one by default), for a test about what a command
+    does with the real exam rather than about checking it cold. Its entries name no
+    folder, so a copy of the exam anywhere reads them."""
+
+    def fill(folder: Path | None = None) -> Path:
+        source = _session_build(pytestconfig).cache
+        target = folder or tmp_path_factory.mktemp("warm-cache")
+        target.mkdir(parents=True, exist_ok=True)
+        for pattern in CACHED:
+            for entry in source.glob(pattern):
+                shutil.copyfile(entry, target / entry.name)
+        return target
+
+    return fill
 
 
 HEADER = """```{exam}

@@ -157,28 +157,36 @@ def test_a_corrupt_cache_entry_is_ignored_and_computed_again(
     _record(build).unlink()
     entries = sorted((build / ".cache").glob("checks-*.json"))
     entries[0].write_text(entries[0].read_text()[:40])  # truncated
-    entries[1].write_text('{"format": 2, "parts": [["x"]]}')  # not a record
+    entries[1].write_text('{"format": 3, "parts": [["x"]], "reads": []}')  # not a record
     capsys.readouterr()
     assert _verify(path, build) == 0
     assert "parts from the cache" in capsys.readouterr().err  # those two computed again
     assert (build / "test-exam" / "verification.json").read_bytes() == first
 
 
-def test_the_real_exam_reads_the_same_from_the_cache_as_computed(tmp_path: Path, capsys) -> None:
+def test_the_real_exam_reads_the_same_from_the_cache_as_computed(
+    real_build: Path, warm_cache, tmp_path: Path, capsys
+) -> None:  # type: ignore[no-untyped-def]
+    """The session's cold build filled a cache; a copy of the exam elsewhere reads every
+    verdict from it, byte for byte what was computed."""
     folder = tmp_path / "solutions"
     folder.mkdir()
     for source in EXAM.parent.glob(f"{EXAM.stem}.*"):
         (folder / source.name).write_bytes(source.read_bytes())
     path, build = folder / EXAM.name, tmp_path / "build"
-    assert _verify(path, build, "--no-cache") == 0
-    computed = (build / EXAM.stem / "verification.json").read_bytes()
-    assert not _record(build).exists()  # --no-cache neither reads nor writes records
-    assert _verify(path, build) == 0  # computes again, and fills the cache
-    _record(build).unlink()
-    capsys.readouterr()
-    assert _verify(path, build) == 0
+    cache = warm_cache()
+    assert _verify(path, build, "--cache-dir", str(cache)) == 0
     assert f"verdicts from the cache: derivations, {EXAM.stem}" in capsys.readouterr().err
-    assert (build / EXAM.stem / "verification.json").read_bytes() == computed
+    computed = (real_build / EXAM.stem / "verification.json").read_text(encoding="utf-8")
+    here = EXAM.relative_to(ROOT).as_posix()
+    moved = (build / EXAM.stem / "verification.json").read_text(encoding="utf-8")
+    assert moved == computed.replace(f'"{here}:', f'"{path.as_posix()}:')
+
+
+def test_no_cache_neither_reads_nor_writes_records(write_doc, tmp_path: Path) -> None:
+    path, build = write_doc(DOC), tmp_path / "build"
+    assert _verify(path, build, "--no-cache") == 0
+    assert not _record(build).exists()
 
 
 def test_entries_no_key_reaches_are_pruned_after_a_run_over_every_document(

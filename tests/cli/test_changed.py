@@ -16,9 +16,11 @@ SMALL = "ae4870b-2014-01-30"
 
 
 @pytest.fixture
-def repo(tmp_path: Path) -> Path:
+def repo(tmp_path: Path, warm_cache) -> Path:  # type: ignore[no-untyped-def]
     """A course repository: the real exam and a small second one, committed on main, then
-    a branch ``pr`` to edit on."""
+    a branch ``pr`` to edit on; beside it, the cache of the session's build of the real
+    exam (these tests are about which exams are checked, not about checking them)."""
+    warm_cache(tmp_path / "cache")
     root = course_repository(tmp_path / "course")
     assert main(["new", SMALL, "--root", str(root)]) == 0
     git(root, "add", ".")
@@ -28,7 +30,8 @@ def repo(tmp_path: Path) -> Path:
 
 
 def _changed(repo: Path, capsys, *arguments: str) -> tuple[int, str, str]:  # type: ignore[no-untyped-def]
-    code = main(["verify", "--quiet", "--root", str(repo), "--changed", *arguments])
+    cache = ["--cache-dir", str(repo.parent / "cache")]
+    code = main(["verify", "--quiet", "--root", str(repo), *cache, "--changed", *arguments])
     captured = capsys.readouterr()
     return code, captured.out, captured.err
 

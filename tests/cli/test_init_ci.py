@@ -80,14 +80,18 @@ def test_the_install_spec_is_one_shell_word(tmp_path: Path) -> None:
     assert done.stdout == spec
 
 
-def test_its_commands_run_in_a_course_repository_on_a_pull_request(tmp_path: Path) -> None:
+def test_its_commands_run_in_a_course_repository_on_a_pull_request(
+    tmp_path: Path, warm_cache
+) -> None:  # type: ignore[no-untyped-def]
     """Every `run:` step but the install (reentry-exams is installed here already), in a
     fresh git repository with the pull request's edit on a branch: lint, verify of what
-    changed (annotations for the errata), build."""
+    changed (annotations for the errata), build. The course's cache holds what the
+    session's build of the real exam computed, as a CI job that restores its cache does."""
     course = tmp_path / "course"
     course.mkdir()
     assert main(["init-ci", "--root", str(course)]) == 0
     course_repository(course)
+    warm_cache(course / "build" / ".cache")
     git(course, "checkout", "-q", "-b", "pr")
     document = course / "solutions" / f"{REAL}.md"
     document.write_text(

@@ -23,12 +23,21 @@ def home(tmp_path_factory) -> Path:  # type: ignore[no-untyped-def]
     return tmp_path_factory.mktemp("pre-commit-home")  # type: ignore[no-any-return]
 
 
-def _course(folder: Path) -> Path:
-    return course_repository(folder / "course")
+@pytest.fixture
+def course(tmp_path: Path, warm_cache) -> Path:  # type: ignore[no-untyped-def]
+    """A course repository whose cache holds what the session's build of the real exam
+    computed: these tests are about the hooks, not about checking the exam cold."""
+    made = course_repository(tmp_path / "course")
+    warm_cache(made / "build" / ".cache")
+    return made
 
 
 def _try_repo(course: Path, home: Path) -> subprocess.CompletedProcess[str]:
-    environment = dict(os.environ, PRE_COMMIT_HOME=str(home), PRE_COMMIT_COLOR="never")
+    # The hooks' environment serves a few runs: compiling the bytecode of every dependency
+    # as pip installs them (SciPy, SymPy, matplotlib) would be half of its cost.
+    environment = dict(
+        os.environ, PRE_COMMIT_HOME=str(home), PRE_COMMIT_COLOR="never", PIP_COMPILE="0"
+    )
     return subprocess.run(
         [str(PRE_COMMIT), "try-repo", str(ROOT), "--all-files"],
         cwd=course,
@@ -44,15 +53,14 @@ def test_the_hooks_file_offers_lint_and_verify() -> None:
     assert [h["id"] for h in hooks] == ["reentry-exams-lint", "reentry-exams-verify"]
 
 
-def test_the_hooks_pass_on_the_real_exam(tmp_path: Path, home: Path) -> None:
-    done = _try_repo(_course(tmp_path), home)
+def test_the_hooks_pass_on_the_real_exam(course: Path, home: Path) -> None:
+    done = _try_repo(course, home)
     assert done.returncode == 0, done.stdout + done.stderr
     assert "reentry-exams lint (the course's citation rules)" in done.stdout
     assert done.stdout.count("Passed") == 2
 
 
-def test_the_verify_hook_stops_a_broken_equation(tmp_path: Path, home: Path) -> None:
-    course = _course(tmp_path)
+def test_the_verify_hook_stops_a_broken_equation(course: Path, home: Path) -> None:
     document = course / "solutions" / f"{REAL}.md"
     text = document.read_text(encoding="utf-8")
     line = "\\frac{1}{2}\\rho V^2 S_p C_{D_p} = mg\n"  # (16)

@@ -108,16 +108,9 @@ def test_every_result_of_the_exam_is_explained_by_its_switched_off_rerun(registr
     assert "does not leave after skip 2" in missing[0].note
 
 
-def test_dynamics_json_is_written_beside_verification_json(tmp_path) -> None:  # type: ignore[no-untyped-def]
-    from reentry_exams.cli import main
-
-    from ..conftest import ROOT
-
-    out = tmp_path / "build"
-    code = main(
-        ["build", "--root", str(ROOT), "--no-pdf", "--build-dir", str(out), "--quiet", str(EXAM)]
-    )
-    assert code == 0
+def test_dynamics_json_is_written_beside_verification_json(real_build) -> None:  # type: ignore[no-untyped-def]
+    out = real_build
+    assert (out / "ae4870b-2013-04-18" / "verification.json").is_file()
     document = json.loads((out / "ae4870b-2013-04-18" / "dynamics.json").read_text("utf-8"))
     assert document["schema_version"] == 1
     skip, descent, _, _ = sorted(document["cases"], key=lambda c: c["ref"], reverse=True)
@@ -159,7 +152,7 @@ def test_a_case_that_cannot_fly_with_the_documents_values_fails_without_a_crash(
     assert case.outcome.error.startswith("the case cannot be integrated with these values")
 
 
-def test_a_rebuild_takes_the_cases_from_the_cache(tmp_path, capsys) -> None:  # type: ignore[no-untyped-def]
+def test_a_rebuild_takes_the_cases_from_the_cache(tmp_path, capsys, warm_cache) -> None:  # type: ignore[no-untyped-def]
     from reentry_exams.cli import main
 
     from ..conftest import ROOT
@@ -168,6 +161,10 @@ def test_a_rebuild_takes_the_cases_from_the_cache(tmp_path, capsys) -> None:  # 
     copy.write_text(EXAM.read_text("utf-8"))
     copy.with_suffix(".bib").write_text(EXAM.with_suffix(".bib").read_text("utf-8"))
     out = tmp_path / "build"
+    # The checks and figures the session computed; the cases not.
+    cache = warm_cache(out / ".cache")
+    for record in cache.glob("simulation-*.json"):
+        record.unlink()
     command = ["build", "--root", str(ROOT), "--no-pdf", "--build-dir", str(out), str(copy)]
     assert main(command) == 0
     assert "integrating 4 cases" in _said(capsys)
@@ -179,7 +176,7 @@ def test_a_rebuild_takes_the_cases_from_the_cache(tmp_path, capsys) -> None:  # 
     assert (out / "ae4870b-2013-04-18" / "dynamics.json").read_text("utf-8") == first
     # A spoiled cache entry is integrated again, not trusted.
     for record in (out / ".cache").glob("simulation-*.json"):
-        record.write_text('{"format": 2, "derived": 1}')
+        record.write_text('{"format": 3, "derived": 1}')
     copy.write_text(copy.read_text("utf-8").replace("intimidating", "initimidating"))
     assert main(command) == 0
     assert "integrating 4 cases" in _said(capsys)

@@ -33,8 +33,9 @@ _COMMAND = re.compile(
 
 
 @pytest.fixture(scope="module")
-def cache(tmp_path_factory) -> Path:  # type: ignore[no-untyped-def]
-    return tmp_path_factory.mktemp("cache")  # type: ignore[no-any-return]
+def cache(warm_cache) -> Path:  # type: ignore[no-untyped-def]
+    """The session's cache of the real exam: these tests are about the formats."""
+    return warm_cache()  # type: ignore[no-any-return]
 
 
 def _verify(capsys, cache: Path, build: Path, document: Path, *arguments: str) -> tuple[int, str]:  # type: ignore[no-untyped-def]

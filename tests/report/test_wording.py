@@ -142,10 +142,10 @@ def test_derivation_texts_read_as_sentences(real_build: Path) -> None:
     assert not leaks, "\n".join(leaks)
 
 
-def test_the_verify_table_reads_as_sentences(tmp_path: Path) -> None:
+def test_the_verify_table_reads_as_sentences(tmp_path: Path, warm_cache) -> None:  # type: ignore[no-untyped-def]
     command = [sys.executable, "-m", "reentry_exams", "verify", "--root", str(ROOT)]
     done = subprocess.run(
-        [*command, "--build-dir", str(tmp_path), str(EXAM)],
+        [*command, "--build-dir", str(tmp_path), "--cache-dir", str(warm_cache()), str(EXAM)],
         capture_output=True,
         text=True,
         check=False,
