@@ -17,12 +17,22 @@ from ..conftest import ROOT
 EXAM = "ae4870b-2013-04-18"
 
 
-def _variant(out: Path, *arguments: str) -> int:
-    return main(["variant", "--root", str(ROOT), EXAM, "--out", str(out), *arguments])
+@pytest.fixture
+def cache(warm_cache) -> Path:  # type: ignore[no-untyped-def]
+    """The session's cache of the real exam: the original is checked already, and the
+    variant's blocks that read no drawn input are the original's."""
+    return warm_cache()  # type: ignore[no-any-return]
 
 
-def test_it_writes_the_variant_and_its_bib_and_says_what_it_drew(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
-    assert _variant(tmp_path, "--seed", "5") == 0
+def _variant(out: Path, cache: Path, *arguments: str) -> int:
+    command = ["variant", "--root", str(ROOT), EXAM, "--out", str(out)]
+    return main([*command, "--cache-dir", str(cache), *arguments])
+
+
+def test_it_writes_the_variant_and_its_bib_and_says_what_it_drew(
+    cache: Path, tmp_path: Path, capsys
+) -> None:  # type: ignore[no-untyped-def]
+    assert _variant(tmp_path, cache, "--seed", "5") == 0
     out = capsys.readouterr().out
     assert "it verifies and builds, with no erratum" in out
     assert "R_min = " in out and "(drawn from 4000..8000 km)" in out
@@ -30,22 +40,24 @@ def test_it_writes_the_variant_and_its_bib_and_says_what_it_drew(tmp_path: Path,
     made = sorted(p.name for p in tmp_path.iterdir())
     assert made == [f"{EXAM}-variant-5.bib", f"{EXAM}-variant-5.md"]  # no scratch left
     first = (tmp_path / f"{EXAM}-variant-5.md").read_bytes()
-    assert _variant(tmp_path, "--seed", "5") == 0  # the same bytes again: nothing to refuse
+    assert _variant(tmp_path, cache, "--seed", "5") == 0  # the same bytes again: nothing to refuse
     assert (tmp_path / f"{EXAM}-variant-5.md").read_bytes() == first
 
 
-def test_a_file_of_that_name_that_differs_is_kept_unless_forced(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+def test_a_file_of_that_name_that_differs_is_kept_unless_forced(
+    cache: Path, tmp_path: Path, capsys
+) -> None:  # type: ignore[no-untyped-def]
     mine = tmp_path / f"{EXAM}-variant-6.md"
     mine.write_text("my own edits\n", encoding="utf-8")
-    assert _variant(tmp_path, "--seed", "6") == 2
+    assert _variant(tmp_path, cache, "--seed", "6") == 2
     assert "exists and differs" in capsys.readouterr().err
     assert mine.read_text(encoding="utf-8") == "my own edits\n"
-    assert _variant(tmp_path, "--seed", "6", "--force") == 0
+    assert _variant(tmp_path, cache, "--seed", "6", "--force") == 0
     assert mine.read_text(encoding="utf-8") != "my own edits\n"
 
 
 def test_a_variant_that_would_not_verify_is_not_written(
-    tmp_path: Path, capsys, monkeypatch
+    cache: Path, tmp_path: Path, capsys, monkeypatch
 ) -> None:  # type: ignore[no-untyped-def]
     real = command.make_variant
 
@@ -54,27 +66,28 @@ def test_a_variant_that_would_not_verify_is_not_written(
         return dataclasses.replace(made, text=made.text.replace("Minimum range", "Min 12.5 range"))
 
     monkeypatch.setattr(command, "make_variant", broken)
-    assert _variant(tmp_path, "--seed", "1") == 1
+    assert _variant(tmp_path, cache, "--seed", "1") == 1
     err = capsys.readouterr().err
     assert "does not verify, so it was not written" in err and "12.5" in err
     assert list(tmp_path.iterdir()) == []
 
 
-def test_a_negative_seed_is_refused(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
-    assert _variant(tmp_path, "--seed", "-1") == 2
+def test_a_negative_seed_is_refused(cache: Path, tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    assert _variant(tmp_path, cache, "--seed", "-1") == 2
     assert "a seed is a whole number, 0 or more" in capsys.readouterr().err
     assert list(tmp_path.iterdir()) == []
 
 
-def test_a_seed_that_is_no_number_is_a_usage_error(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+def test_a_seed_that_is_no_number_is_a_usage_error(cache: Path, tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
     with pytest.raises(SystemExit) as exited:
-        _variant(tmp_path, "--seed", "x")
+        _variant(tmp_path, cache, "--seed", "x")
     assert exited.value.code == 2 and "invalid int value: 'x'" in capsys.readouterr().err
 
 
 def test_a_document_without_ranges_says_how_to_add_one(write_doc, tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
     path = write_doc("Some prose.\n")
-    code = main(["variant", "--root", str(ROOT), str(path), "--seed", "0", "--out", str(tmp_path)])
+    command = ["variant", "--root", str(ROOT), str(path), "--seed", "0", "--out", str(tmp_path)]
+    code = main([*command, "--cache-dir", str(tmp_path / "cache")])
     assert code == 2
     err = capsys.readouterr().err
     assert "no input has a range" in err and ":range-R_min: 4000..8000 km" in err
@@ -88,7 +101,8 @@ def test_a_one_digit_input_written_twice_in_its_block_is_refused_at_its_line(
         "At 8 m/s, for 8 vehicles.\n\n```{number} 8 m/s\n:id: v-1\n:input: V_1\n```\n"
     )
     out = tmp_path / "out"
-    code = main(["variant", "--root", str(ROOT), str(path), "--seed", "0", "--out", str(out)])
+    command = ["variant", "--root", str(ROOT), str(path), "--seed", "0", "--out", str(out)]
+    code = main([*command, "--cache-dir", str(tmp_path / "cache")])
     assert code == 2
     err = capsys.readouterr().err
     assert f"{path}:" in err and "8 (v-1) is written 2 times here" in err
@@ -122,7 +136,8 @@ def test_values_a_variant_cannot_follow_are_refused_at_their_row(
     they were (a range changes nothing they find)."""
     path = write_doc(f"```{{inputs}}\n{inputs}```\n\nSome prose.\n")
     out = tmp_path / "out"
-    code = main(["variant", "--root", str(ROOT), str(path), "--seed", "0", "--out", str(out)])
+    command = ["variant", "--root", str(ROOT), str(path), "--seed", "0", "--out", str(out)]
+    code = main([*command, "--cache-dir", str(tmp_path / "cache")])
     err = capsys.readouterr().err
     assert code == 2 and said in err and f"{path}:" in err and not out.exists()
     build = tmp_path / "build"
@@ -144,75 +159,82 @@ def _copy(tmp_path: Path, old: str = "", new: str = "") -> Path:
     return folder / f"{EXAM}.md"
 
 
-def _run(document: Path, out: Path, *arguments: str) -> int:
-    return main(["variant", "--root", str(ROOT), str(document), "--out", str(out), *arguments])
+def _run(document: Path, out: Path, cache: Path, *arguments: str) -> int:
+    command = ["variant", "--root", str(ROOT), str(document), "--out", str(out)]
+    return main([*command, "--cache-dir", str(cache), *arguments])
 
 
-def test_an_original_that_does_not_verify_is_refused(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+def test_an_original_that_does_not_verify_is_refused(cache: Path, tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
     document = _copy(tmp_path, "= 6157m/s\n", "= 6150m/s\n")  # (30), and its directive below
     text = document.read_text(encoding="utf-8").replace(
         "```{number} 6157m/s", "```{number} 6150m/s"
     )
     document.write_text(text, encoding="utf-8")
-    assert _run(document, tmp_path / "out", "--seed", "1") == 1
+    assert _run(document, tmp_path / "out", cache, "--seed", "1") == 1
     err = capsys.readouterr().err
     assert "the original does not verify" in err and "fix the original first" in err
     assert not (tmp_path / "out").exists()
 
 
-def test_a_literal_that_is_a_drawn_inputs_value_is_refused(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+def test_a_literal_that_is_a_drawn_inputs_value_is_refused(
+    cache: Path, tmp_path: Path, capsys
+) -> None:  # type: ignore[no-untyped-def]
     document = _copy(tmp_path, ":with: gamma=gamma_F\n", ":with: gamma=15 deg\n")
-    assert _run(document, tmp_path / "out", "--seed", "1") == 2
+    assert _run(document, tmp_path / "out", cache, "--seed", "1") == 2
     err = capsys.readouterr().err
     assert "gamma=15 deg is the value of gamma_F, which the variant changes" in err
     assert f"{document}:" in err
 
 
 def test_a_draw_whose_figures_cannot_be_computed_is_drawn_again(
-    tmp_path: Path, capsys, monkeypatch
+    cache: Path, tmp_path: Path, capsys, monkeypatch
 ) -> None:  # type: ignore[no-untyped-def]
     real, calls = command._checked, []
 
-    def first_cannot(root, bibliography, variant, out):  # type: ignore[no-untyped-def]
+    def first_cannot(root, bibliography, variant, out, cache):  # type: ignore[no-untyped-def]
         calls.append(variant.attempt)
         if len(calls) == 1:
             return [], ["figure dynamics-skip: the flight never reached exit"]
-        return real(root, bibliography, variant, out)
+        return real(root, bibliography, variant, out, cache)
 
     monkeypatch.setattr(command, "_checked", first_cannot)
-    assert _variant(tmp_path, "--seed", "2") == 0
+    assert _variant(tmp_path, cache, "--seed", "2") == 0
     assert "redrawn: figure dynamics-skip: the flight never reached exit" in capsys.readouterr().err
     assert calls[1] > calls[0]  # a later draw, not the same one again
 
 
-def test_what_stands_in_the_way_of_the_variant_is_not_replaced(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+def test_what_stands_in_the_way_of_the_variant_is_not_replaced(
+    cache: Path, tmp_path: Path, capsys
+) -> None:  # type: ignore[no-untyped-def]
     (tmp_path / f"{EXAM}-variant-3.md").mkdir()
-    assert _variant(tmp_path, "--seed", "3") == 2
+    assert _variant(tmp_path, cache, "--seed", "3") == 2
     assert "is in the way: not a regular file" in capsys.readouterr().err
     bib = tmp_path / "other" / f"{EXAM}-variant-3.bib"
     bib.parent.mkdir()
     bib.write_text("% mine\n", encoding="utf-8")
-    assert _variant(bib.parent, "--seed", "3") == 2
+    assert _variant(bib.parent, cache, "--seed", "3") == 2
     assert "exists and differs" in capsys.readouterr().err
     assert bib.read_text(encoding="utf-8") == "% mine\n"
 
 
-def test_a_seed_too_long_for_an_exam_id_is_refused(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
-    assert _variant(tmp_path, "--seed", "9" * 80) == 2
+def test_a_seed_too_long_for_an_exam_id_is_refused(cache: Path, tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    assert _variant(tmp_path, cache, "--seed", "9" * 80) == 2
     assert "too long for the exam id" in capsys.readouterr().err
     assert list(tmp_path.iterdir()) == []
 
 
-def test_a_value_written_where_no_bookkeeping_reaches_is_named(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+def test_a_value_written_where_no_bookkeeping_reaches_is_named(
+    cache: Path, tmp_path: Path, capsys
+) -> None:  # type: ignore[no-untyped-def]
     document = _copy(tmp_path, "## d. {#2d}", "## d. A range of 6000 km {#2d}")
-    assert _run(document, tmp_path / "out", "--seed", "1") == 0
+    assert _run(document, tmp_path / "out", cache, "--seed", "1") == 0
     out = capsys.readouterr().out
     assert "numbers left as written (look at them):" in out
     assert "6000 is left as written; the variant writes 6000 as" in out
 
 
 def test_an_indented_claim_without_a_reason_and_a_parenthesised_value(
-    tmp_path: Path, capsys
+    cache: Path, tmp_path: Path, capsys
 ) -> None:  # type: ignore[no-untyped-def]
     """What the reader accepts, the variant writes: a fence indented by two spaces, a claim
     whose erratum is its last line (no reason), and (0.8) in prose, which the bookkeeping
@@ -229,7 +251,7 @@ def test_an_indented_claim_without_a_reason_and_a_parenthesised_value(
         "Now since $V_E", "With (0.8) squared, and since $V_E"
     )
     document.write_text(text, encoding="utf-8")
-    assert _run(document, tmp_path / "out", "--seed", "4") == 0
+    assert _run(document, tmp_path / "out", cache, "--seed", "4") == 0
     out = capsys.readouterr().out
     written = (tmp_path / "out" / f"{EXAM}-variant-4.md").read_text(encoding="utf-8")
     assert "  :answer: True\n" in written and ":erratum:" not in written

@@ -13,6 +13,7 @@ from ..atomic import write_file
 from ..checks.cache import CheckCache
 from ..checks.summary import summary
 from ..checks.verdict import Check, Status
+from ..defaults import DEFAULT_LIMIT
 from ..errors import OutputError
 from ..latex import mathml
 from ..output.console import table
@@ -26,7 +27,7 @@ from .progress import Progress
 from .step_lines import step_lines
 from .unchanged import Run, record
 
-__all__ = ("run_build", "run_verify", "say")
+__all__ = ("cache_of", "run_build", "run_verify", "say")
 
 
 def say(message: str) -> None:
@@ -34,11 +35,14 @@ def say(message: str) -> None:
     print(message, file=sys.stderr, flush=True)
 
 
-def _cache(args: argparse.Namespace, root: Path) -> CheckCache | None:
+def cache_of(args: argparse.Namespace, root: Path) -> CheckCache | None:
+    """The verdict cache the options name (``--cache-dir``, else BUILD_DIR/.cache), or None
+    with ``--no-cache``."""
     if getattr(args, "no_cache", False):
         return None
-    folder = getattr(args, "cache_dir", None) or (args.build_dir or root / "build") / ".cache"
-    return CheckCache(folder, root, args.time_limit)
+    build_dir = getattr(args, "build_dir", None) or root / "build"
+    folder = getattr(args, "cache_dir", None) or build_dir / ".cache"
+    return CheckCache(folder, root, getattr(args, "time_limit", DEFAULT_LIMIT))
 
 
 class _Said:
@@ -78,7 +82,7 @@ def run_verify(
     said, written = _Said(), []
     build_dir = args.build_dir or root / "build"
     refuse_links(build_dir)
-    cache = _cache(args, root)
+    cache = cache_of(args, root)
     with _conversions(cache):
         registry, exams = load(root, documents)
         if getattr(args, "changed", None) is not None:
@@ -177,7 +181,7 @@ def run_build(
     said = _Said()
     started = time.perf_counter()
     build_dir = args.build_dir or root / "build"
-    cache = _cache(args, root)
+    cache = cache_of(args, root)
     ticks = None if args.quiet else Progress()
     with _conversions(cache):
         try:

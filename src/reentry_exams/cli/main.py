@@ -72,19 +72,7 @@ def _parser() -> argparse.ArgumentParser:
             help=f"processes checking in parallel (default {default_jobs()}: the cores, at most 4)",
         )
         command.add_argument("--quiet", action="store_true", help="print only the summary lines")
-        command.add_argument(
-            "--no-cache",
-            action="store_true",
-            help="check everything again; by default a verdict is reused while the engine, "
-            "derivations/ and the document are unchanged",
-        )
-        command.add_argument(
-            "--cache-dir",
-            type=Path,
-            default=None,
-            help="where verdicts are cached (default: BUILD_DIR/.cache); a CI job can keep "
-            "it between runs",
-        )
+        _cache_options(command, "BUILD_DIR/.cache")
         if name == "verify":
             command.add_argument(
                 "--format",
@@ -201,7 +189,23 @@ def _parser() -> argparse.ArgumentParser:
     variant.add_argument(
         "--root", type=Path, default=Path.cwd(), help="project folder (default: .)"
     )
+    _cache_options(variant, "ROOT/build/.cache")
     return parser
+
+
+def _cache_options(command: argparse.ArgumentParser, default: str) -> None:
+    command.add_argument(
+        "--no-cache",
+        action="store_true",
+        help="check everything again; by default a verdict is reused while the engine, "
+        "derivations/ and what it reads of the document are unchanged",
+    )
+    command.add_argument(
+        "--cache-dir",
+        type=Path,
+        default=None,
+        help=f"where verdicts are cached (default: {default}); a CI job can keep it between runs",
+    )
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -25,7 +25,7 @@ from ..document.exam import Exam
 from ..errors import DerivationError, DocumentError, NumberError
 from ..pipeline import load, verify
 from ..variant import Variant, VariantError, make_variant
-from .commands import say
+from .commands import cache_of, say
 from .solve import exam_document
 
 __all__ = ("run_variant",)
@@ -43,7 +43,8 @@ def run_variant(args: argparse.Namespace, root: Path) -> int:
     out = (args.out or root / "solutions").absolute()
     try:
         registry, (exam,) = load(root, [path])
-        broken = _broken_original(root, registry, exam)
+        cache = cache_of(args, root)
+        broken = _broken_original(root, registry, exam, cache)
         if broken:
             print(
                 f"reentry-exams: the original does not verify ({len(broken)} failed, the "
@@ -52,7 +53,7 @@ def run_variant(args: argparse.Namespace, root: Path) -> int:
                 file=sys.stderr,
             )
             return 1
-        return _write(args, root, registry, exam, out)
+        return _write(args, root, registry, exam, out, cache)
     except (VariantError, DocumentError, DerivationError, NumberError) as error:
         print(f"reentry-exams: {error}", file=sys.stderr)
         return 2
@@ -61,13 +62,21 @@ def run_variant(args: argparse.Namespace, root: Path) -> int:
         return 2
 
 
-def _broken_original(root: Path, registry: Registry, exam: Exam) -> list[str]:
-    cache = CheckCache(root / "build" / ".cache", root, DEFAULT_LIMIT)
+def _broken_original(
+    root: Path, registry: Registry, exam: Exam, cache: CheckCache | None
+) -> list[str]:
     checked = verify([exam], registry, root, limit=DEFAULT_LIMIT, jobs=default_jobs(), cache=cache)
     return [f"{c.where} {c.ref}" for c in checked.checked.of(exam) if c.status is Status.FAILED]
 
 
-def _write(args: argparse.Namespace, root: Path, registry: Registry, exam: Exam, out: Path) -> int:
+def _write(
+    args: argparse.Namespace,
+    root: Path,
+    registry: Registry,
+    exam: Exam,
+    out: Path,
+    cache: CheckCache | None,
+) -> int:
     start, unbuilt = 0, []
     for _ in range(REDRAWS):
         variant = make_variant(exam, registry, args.seed, start)
@@ -78,7 +87,7 @@ def _write(args: argparse.Namespace, root: Path, registry: Registry, exam: Exam,
         for why in variant.redrawn:
             say(f"redrawn: {why}")
         say(f"checking the variant of seed {args.seed} as a build would, before writing it ...")
-        failed, cannot = _checked(root, exam.bibliography, variant, out)
+        failed, cannot = _checked(root, exam.bibliography, variant, out, cache)
         if failed:
             print(
                 f"reentry-exams: the variant of seed {args.seed} does not verify, so it was "
@@ -121,11 +130,12 @@ def _refused(out: Path, variant: Variant, bibliography: Path | None, force: bool
 
 
 def _checked(
-    root: Path, bibliography: Path | None, variant: Variant, out: Path
+    root: Path, bibliography: Path | None, variant: Variant, out: Path, cache: CheckCache | None
 ) -> tuple[list[str], list[str]]:
-    """Check the variant in a scratch folder in ``out`` and, when it verifies and builds,
-    move it (and its .bib) into ``out``: the checks that failed, and the figures and cases
-    that could not be computed."""
+    """Check the variant in a scratch folder in ``out`` as a build checks it (with the
+    cache: its blocks that read nothing the draw changed are the original's) and, when it
+    verifies and builds, move it (and its .bib) into ``out``: the checks that failed, and
+    the figures and cases that could not be computed."""
     out.mkdir(parents=True, exist_ok=True)
     scratch = Path(tempfile.mkdtemp(prefix=".variant-", dir=out))
     try:
@@ -137,7 +147,9 @@ def _checked(
             registry, exams = load(root, [document])
         except DocumentError as error:  # named where the variant would have been written
             return [str(error).replace(str(scratch), str(out))], []
-        done = verify(exams, registry, root, limit=DEFAULT_LIMIT, jobs=default_jobs(), draw=True)
+        done = verify(
+            exams, registry, root, limit=DEFAULT_LIMIT, jobs=default_jobs(), cache=cache, draw=True
+        )
         lines = variant.text.splitlines()
         failed = [
             f"line {line}: {c.ref} {c.status}: {lines[line - 1].strip()}"
