@@ -21,8 +21,9 @@ report: $(STAMP)
 verify: $(STAMP)
 	$(BIN)/reentry-exams verify
 
+# The whole suite on every core, quiet, with the 15 slowest tests listed.
 test: $(STAMP)
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest -q --durations=15
 
 # Hostile documents built whole, builds killed at random, the readers fuzzed (tests/hostile/).
 hostile: $(STAMP)

@@ -70,7 +70,7 @@ class SharedBuild:
 
     def wait(self) -> Path:
         self.start()
-        deadline = time.monotonic() + 900
+        deadline = time.monotonic() + 600  # before the hang guard of pytest-timeout
         while not (self.home / "status").exists():
             assert time.monotonic() < deadline, "the build of the real exam did not finish"
             time.sleep(0.1)
