@@ -7,16 +7,25 @@ import shutil
 import subprocess
 import sys
 import time
+from collections.abc import Iterator
 from pathlib import Path
+from typing import Any
 
 import pytest
 
 from reentry_exams.derive.registry import Registry, load_registry
 
-from . import signals
+from . import chromium, signals
 
 ROOT = Path(__file__).resolve().parent.parent
 EXAM = ROOT / "solutions" / "ae4870b-2013-04-18.md"
+
+
+@pytest.fixture(scope="session")
+def browser() -> Iterator[Any]:
+    """Debian's chromium, launched once for the session's browser tests (each opens its
+    own context, so that no page sees another's state)."""
+    yield from chromium.launched()
 
 
 @pytest.fixture(scope="session")

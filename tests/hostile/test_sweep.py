@@ -10,13 +10,12 @@ from __future__ import annotations
 import os
 import shutil
 import tomllib
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
 import pytest
 
-from .. import chromium
 from ..conftest import HEADER
 from . import harness
 
@@ -50,11 +49,6 @@ def _assert_nothing_outside(project: Path, before: dict[str, bytes], run: harnes
     assert after == before, "a file outside the build folder was written or changed"
     assert not list(run.scratch.iterdir()), f"left in TMPDIR: {list(run.scratch.iterdir())}"
     assert not list(project.rglob("pwned"))
-
-
-@pytest.fixture(scope="module")
-def browser() -> Iterator[Any]:
-    yield from chromium.launched()
 
 
 #: The hostile scripts of the corpus call alert() or set window.__pwned: either is reported,

@@ -13,13 +13,7 @@ from typing import Any
 
 import pytest
 
-from .. import chromium
 from .conftest import EXAM_ID
-
-
-@pytest.fixture(scope="module")
-def browser(site: Path) -> Iterator[Any]:
-    yield from chromium.launched()
 
 
 @pytest.fixture(scope="module")

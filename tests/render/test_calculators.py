@@ -5,7 +5,6 @@ and the page without JavaScript stays complete. Skips only without chromium or P
 from __future__ import annotations
 
 import json
-from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -13,14 +12,8 @@ import pytest
 
 from reentry_exams.cli import main
 
-from .. import chromium
 from ..conftest import ROOT
 from .conftest import EXAM_ID
-
-
-@pytest.fixture(scope="module")
-def browser() -> Iterator[Any]:
-    yield from chromium.launched()
 
 
 def _page(browser: Any, site: Path, javascript: bool = True) -> Any:
