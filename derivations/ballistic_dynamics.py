@@ -38,7 +38,7 @@ CAUSE = (
 
 
 def _entry(
-    values: Mapping[str, float], name: str, terms: Terms = FULL, max_step: float = 5.0
+    values: Mapping[str, float], name: str, terms: Terms = FULL, spacing: float | None = None
 ) -> Flight:
     """From the interface to the ground (or 2000 s), with the peak of D/m as an event."""
     earth = earth_of(values)
@@ -60,7 +60,7 @@ def _entry(
         ("slow", lambda t, y: y[0] - 50.0, -1, 1),
     ]
     start = [values["V_E_1j"], values["gamma_E_1j"], values["h_i"], 0.0]
-    return fly(earth, vehicle, start, events, terms, duration=2000.0, max_step=max_step)
+    return fly(earth, vehicle, start, events, terms, duration=2000.0, spacing=spacing)
 
 
 def _peak(values: Mapping[str, float], flight: Flight, name: str) -> float:
@@ -91,7 +91,7 @@ def peaks(**values: float) -> Plot:
     earth = earth_of(values)
     for index, name in enumerate(COEFFICIENTS):
         for terms, style in ((FULL, "-"), (WEIGHTLESS, "--")):
-            flight = _entry(values, name, terms, max_step=0.25)
+            flight = _entry(values, name, terms, spacing=0.25)
             density = np.array([earth.density(h) for h in flight.states[2]])
             load = density * flight.states[0] ** 2 / (2 * values[name]) / values["g_0"]
             label = f"B = {values[name]:g} kg/m$^2$" + ("" if terms.weight else ", no weight")

@@ -150,7 +150,7 @@ def skip_versus_full(**values: float) -> Plot:
     from matplotlib.figure import Figure
 
     earth, vehicle, start = _setting(values)
-    full = fly(earth, vehicle, start, _events(values["h_i"], 2), max_step=1.0)
+    full = fly(earth, vehicle, start, _events(values["h_i"], 2), spacing=1.0)
     entry, ld, rho_p = values["gamma_E"], values["LD"], values["rho_p_doc"]
     figure = Figure(figsize=(6.5, 6.0), layout="constrained")
     height, angle = figure.subplots(2, 1, sharex=True)

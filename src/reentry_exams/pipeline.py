@@ -33,7 +33,15 @@ from .render.pages import render_index
 from .render.pdf import PdfResult, compile_pdf
 from .render.site import site_files
 from .report.assemble import make_report
-from .report.figures import Drawn, as_record, figure_tasks, from_record
+from .report.figures import (
+    Drawn,
+    FigureTask,
+    as_record,
+    draw_each,
+    fail_each,
+    figure_tasks,
+    from_record,
+)
 from .report.model import Report
 from .simulate import Case, Simulated, cases, run_case, unfinished
 
@@ -121,15 +129,20 @@ def verify(
     runs, simulated = _simulations(exams, registry, limit, cache) if draw else ([], {})
     if runs:
         doing.append(f"integrating {len(runs)} case{'s' * (len(runs) != 1)}")
-    figure_seconds = 3 * limit
+    # An exam's figures are drawn in one task: one process pays matplotlib's start.
+    groups = [
+        [f for f in to_draw if f.exam == exam.id]
+        for exam in exams
+        if any(f.exam == exam.id for f in to_draw)
+    ]
     tasks = [
         *work.tasks,
-        *(pool.Task(f.draw, figure_seconds, f.instead) for f in to_draw),
+        *(_figures_task(group, limit) for group in groups),
         *(pool.Task(functools.partial(run_case, c, limit), 2 * limit, unfinished) for _, c in runs),
     ]
     if doing:
         progress(f"{' and '.join(doing)}{_processes(jobs, len(tasks))} ...")
-    whose = [*work.whose, *(["figures"] * len(to_draw)), *(["dynamics"] * len(runs))]
+    whose = [*work.whose, *(["figures"] * len(groups)), *(["dynamics"] * len(runs))]
     finished = [0]
 
     def told(index: int) -> None:
@@ -138,11 +151,12 @@ def verify(
             tick(finished[0], len(tasks), whose[index])
 
     results = pool.run(tasks, jobs, told)
-    figures_end = len(work.tasks) + len(to_draw)
-    for task, figure in zip(to_draw, results[len(work.tasks) : figures_end], strict=True):
-        drawn[task.exam][task.name] = figure
-        if cache is not None and figure.error is None:
-            cache.put_figure(keys[id(task)], as_record(figure))
+    figures_end = len(work.tasks) + len(groups)
+    for group, figures in zip(groups, results[len(work.tasks) : figures_end], strict=True):
+        for task, figure in zip(group, figures, strict=True):
+            drawn[task.exam][task.name] = figure
+            if cache is not None and figure.error is None:
+                cache.put_figure(keys[id(task)], as_record(figure))
     for (exam, case), outcome in zip(runs, results[figures_end:], strict=True):
         simulated[exam].append(Simulated(case.name, case.simulation, case.inputs, outcome))
         if cache is not None and outcome.error is None:
@@ -152,6 +166,15 @@ def verify(
     for listed in simulated.values():
         listed.sort(key=lambda s: s.name)
     return Verified(work.collect(results[: len(work.tasks)]), drawn, simulated)
+
+
+def _figures_task(group: list[FigureTask], limit: float) -> pool.Task:
+    """One exam's figures to draw, each allowed three time limits."""
+    return pool.Task(
+        functools.partial(draw_each, group),
+        3 * limit * len(group),
+        functools.partial(fail_each, group),
+    )
 
 
 def _simulations(

@@ -136,13 +136,15 @@ def fly(
     terms: Terms = Terms(),
     duration: float = 20_000.0,
     max_step: float = 5.0,
+    spacing: float | None = None,
 ) -> Flight:
     """Integrate from ``start`` (V, gamma, h, s) until a terminal event or ``duration`` s.
 
     ``solve_ivp`` with DOP853 at rtol 1e-10; each event is located by its root finder.
-    ``max_step`` (s) bounds the samples' spacing: smaller for a smooth plot. SciPy is
-    imported here, not with the module: ``verify`` loads every derivation and integrates
-    nothing.
+    ``max_step`` (s) bounds the steps, and so the spacing of the states returned; with
+    ``spacing`` (s), for a smooth plot, the states are instead sampled that far apart
+    from the solver's own interpolant, at no more steps. SciPy is imported here, not with
+    the module: ``verify`` loads every derivation and integrates nothing.
     """
     from scipy.integrate import solve_ivp
 
@@ -166,6 +168,7 @@ def fly(
         events=functions,
         dense_output=False,
         max_step=max_step,
+        t_eval=None if spacing is None else np.arange(0.0, duration, spacing),
     )
     if solution.status < 0:
         raise ValueError(f"the integration failed: {solution.message}")

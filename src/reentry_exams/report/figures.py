@@ -28,6 +28,8 @@ __all__ = (
     "FigureTask",
     "as_record",
     "draw",
+    "draw_each",
+    "fail_each",
     "failed",
     "figure_tasks",
     "from_record",
@@ -45,7 +47,8 @@ def render(plot: Plot) -> dict[str, bytes]:
     ``svg.hashsalt`` fixes the ids matplotlib would otherwise draw at random;
     the metadata above drops the dates. SVG text stays text (selectable, and
     three times faster to write than glyph paths); a plot lays itself out
-    (``layout="constrained"``), so no second drawing pass is needed to trim it.
+    (``layout="constrained"``), so no second drawing pass is needed to trim it,
+    and the PDF takes the layout the SVG found rather than finding it again.
     """
     import matplotlib
 
@@ -57,6 +60,7 @@ def render(plot: Plot) -> dict[str, bytes]:
             buffer = io.BytesIO()
             plot.figure.savefig(buffer, format=kind, metadata=metadata)
             files[kind] = buffer.getvalue()
+            plot.figure.set_layout_engine("none")
     return files
 
 
@@ -131,6 +135,17 @@ class FigureTask:
 
     def instead(self, reason: str) -> Drawn:
         return failed(self.name, f"the plot {reason}")
+
+
+def draw_each(figures: list[FigureTask]) -> list[Drawn]:
+    """Draw ``figures`` one after the other, in one process: matplotlib is imported and
+    warmed once (its fonts, its math parser), which costs more than most figures."""
+    return [figure.draw() for figure in figures]
+
+
+def fail_each(figures: list[FigureTask], reason: str) -> list[Drawn]:
+    """What :func:`draw_each` gives when it could not finish: each figure failed."""
+    return [figure.instead(reason) for figure in figures]
 
 
 def figure_tasks(exam: Exam, registry: Registry) -> list[FigureTask]:
