@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
+from functools import cache
 
 import numpy as np
 import sympy as sp
@@ -41,11 +42,15 @@ CAUSE = (
     "vehicle dives deeper into denser air, turns up later and leaves slower"
 )
 
-#: (W/S)/C_L, the lift loading, solved from eq. (33) for the document's rho_p.
 _LOADING = sp.Symbol("w", positive=True)
-_LOADING_LAW = sp.solve(pull_up.density_law.result[0].subs(W, _LOADING * S_ref * C_L), _LOADING)[
-    0
-].subs(beta, 1 / sp.Symbol("H", positive=True))
+
+
+@cache
+def _loading_law() -> sp.Expr:
+    """(W/S)/C_L, the lift loading, solved from eq. (33) for the document's rho_p (when a
+    case runs: every command loads this module, few integrate)."""
+    law = pull_up.density_law.result[0].subs(W, _LOADING * S_ref * C_L)
+    return sp.solve(law, _LOADING)[0].subs(beta, 1 / sp.Symbol("H", positive=True))
 
 
 def _events(interface: float, exits: int) -> list[Event]:
@@ -74,7 +79,7 @@ def _weightless(
 def _loading(values: Mapping[str, float]) -> float:
     """(W/S)/C_L from eq. (33) with the document's rho_p."""
     known = {rho_p: values["rho_p_doc"], gamma_E: values["gamma_E"], g: values["g_0"]}
-    return float(_LOADING_LAW.subs(known).subs(sp.Symbol("H", positive=True), values["H"]))
+    return float(_loading_law().subs(known).subs(sp.Symbol("H", positive=True), values["H"]))
 
 
 def _setting(values: Mapping[str, float]) -> tuple[Earth, Vehicle, list[float]]:
