@@ -129,20 +129,21 @@ def verify(
     runs, simulated = _simulations(exams, registry, limit, cache) if draw else ([], {})
     if runs:
         doing.append(f"integrating {len(runs)} case{'s' * (len(runs) != 1)}")
-    # An exam's figures are drawn in one task: one process pays matplotlib's start.
+    # An exam's figures are drawn in one task: one process pays matplotlib's start. The
+    # longest tasks go first, so that the last to finish are short ones.
     groups = [
         [f for f in to_draw if f.exam == exam.id]
         for exam in exams
         if any(f.exam == exam.id for f in to_draw)
     ]
     tasks = [
-        *work.tasks,
         *(_figures_task(group, limit) for group in groups),
         *(pool.Task(functools.partial(run_case, c, limit), 2 * limit, unfinished) for _, c in runs),
+        *work.tasks,
     ]
     if doing:
         progress(f"{' and '.join(doing)}{_processes(jobs, len(tasks))} ...")
-    whose = [*work.whose, *(["figures"] * len(groups)), *(["dynamics"] * len(runs))]
+    whose = [*(["figures"] * len(groups)), *(["dynamics"] * len(runs)), *work.whose]
     finished = [0]
 
     def told(index: int) -> None:
@@ -151,13 +152,13 @@ def verify(
             tick(finished[0], len(tasks), whose[index])
 
     results = pool.run(tasks, jobs, told)
-    figures_end = len(work.tasks) + len(groups)
-    for group, figures in zip(groups, results[len(work.tasks) : figures_end], strict=True):
+    cases_end = len(groups) + len(runs)
+    for group, figures in zip(groups, results[: len(groups)], strict=True):
         for task, figure in zip(group, figures, strict=True):
             drawn[task.exam][task.name] = figure
             if cache is not None and figure.error is None:
                 cache.put_figure(keys[id(task)], as_record(figure))
-    for (exam, case), outcome in zip(runs, results[figures_end:], strict=True):
+    for (exam, case), outcome in zip(runs, results[len(groups) : cases_end], strict=True):
         simulated[exam].append(Simulated(case.name, case.simulation, case.inputs, outcome))
         if cache is not None and outcome.error is None:
             cache.put_simulation(
@@ -165,7 +166,7 @@ def verify(
             )
     for listed in simulated.values():
         listed.sort(key=lambda s: s.name)
-    return Verified(work.collect(results[: len(work.tasks)]), drawn, simulated)
+    return Verified(work.collect(results[cases_end:]), drawn, simulated)
 
 
 def _figures_task(group: list[FigureTask], limit: float) -> pool.Task:
