@@ -41,7 +41,7 @@ serve: $(STAMP)
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bookkeeping.py
 	$(BIN)/python benchmarks/dynamics.py
-	$(BIN)/python benchmarks/feedback.py
+	$(BIN)/python benchmarks/feedback.py --baseline c8350a9
 
 clean:
 	rm -rf build $(VENV)

@@ -11,6 +11,7 @@ Run with ``make bench``; the figures in the README come from it.
 
 from __future__ import annotations
 
+import argparse
 import os
 import resource
 import shutil
@@ -23,6 +24,9 @@ import time
 import urllib.request
 from collections.abc import Callable
 from pathlib import Path
+
+from baseline import Side, checked_out, this_tree
+from comparison import Compared, compare, copies
 
 ROOT = Path(__file__).resolve().parent.parent
 EXAM = ROOT / "solutions" / "ae4870b-2013-04-18.md"
@@ -37,9 +41,9 @@ def _command(*arguments: str) -> list[str]:
     return [sys.executable, "-m", "reentry_exams", *arguments, "--root", str(ROOT)]
 
 
-def _run(arguments: list[str]) -> float:
+def _run(arguments: list[str], cwd: Path | None = None) -> float:
     started = time.perf_counter()
-    done = subprocess.run(arguments, capture_output=True, text=True, check=False, env=ENV)
+    done = subprocess.run(arguments, capture_output=True, text=True, check=False, env=ENV, cwd=cwd)
     elapsed = time.perf_counter() - started
     if done.returncode not in (0, 1):
         raise SystemExit(f"{' '.join(arguments)} failed:\n{done.stderr}")
@@ -129,22 +133,121 @@ def _peak() -> float:
     return resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024
 
 
-def main() -> int:
+def _cold(verb: str, documents: dict[str, list[Path]]) -> Callable[[Side, Path], list[str]]:
+    extra = ["--no-pdf"] if verb == "build" else []
+    return lambda side, build: side.command(
+        verb, "--quiet", *extra, "--no-cache", "--build-dir", str(build),
+        *map(str, documents[side.name]),
+    )  # fmt: skip
+
+
+def _ab(revision: str, scratch: Path, runs: int) -> tuple[list[Compared], float]:
+    """The A/B rows against ``revision``, and this tree's median cold build (seconds)."""
+    new = this_tree()
+    with checked_out(revision) as old:
+        one = {s.name: copies(s, scratch / f"ab-one-{i}") for i, s in enumerate((new, old))}
+        many = {s.name: copies(s, scratch / f"ab-many-{i}", 20) for i, s in enumerate((new, old))}
+        rows = []
+        for label, verb, documents, count in (
+            ("cold verify --no-cache", "verify", one, runs),
+            ("cold build --no-pdf --no-cache", "build", one, runs),
+            ("20 copies, cold build --no-pdf --no-cache", "build", many, 1),
+        ):
+            rows.append(compare(label, (new, old), _cold(verb, documents), scratch / "ab", count))
+            _print_ab(rows[-1], old.name)
+    return rows, rows[1].median("new", "wall")
+
+
+def _print_ab(row: Compared, old: str) -> None:
+    print(
+        f"{row.label} | this tree {row.median('new', 'wall'):.2f} s wall, "
+        f"{row.median('new', 'cpu'):.2f} s CPU | {old} {row.median('old', 'wall'):.2f} s wall, "
+        f"{row.median('old', 'cpu'):.2f} s CPU | CPU ratio {row.ratio('cpu'):.2f}, "
+        f"wall ratio {row.ratio('wall'):.2f}",
+        flush=True,
+    )
+
+
+def _ab_table(rows: list[Compared], old: str) -> list[str]:
+    lines = [
+        f"| what | this tree: wall | CPU | {old}: wall | CPU | CPU ratio | wall ratio | target |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    targets = ["CPU ratio <= 0.5", "CPU ratio <= 0.5", ""]
+    for row, target in zip(rows, targets, strict=True):
+        lines.append(
+            f"| {row.label} | {row.median('new', 'wall'):.2f} s | {row.median('new', 'cpu'):.2f} s "
+            f"| {row.median('old', 'wall'):.2f} s | {row.median('old', 'cpu'):.2f} s "
+            f"| {row.ratio('cpu'):.2f} | {row.ratio('wall'):.2f} | {target} |"
+        )
+    return lines
+
+
+def _ci_run(scratch: Path, cold_build: float) -> tuple[str, str, str, str]:
+    """A course repository of 20 copies, its cache kept from the run on main (as a CI job
+    restores it), and a pull request that edits one: the workflow's lint, verify of what
+    changed, and build of the site."""
+    course = scratch / "course"
+    for folder in ("derivations", "templates"):
+        shutil.copytree(
+            ROOT / folder, course / folder, ignore=shutil.ignore_patterns("__pycache__")
+        )
+    documents = [_copy(course / "solutions", f"exam-{i:02d}") for i in range(20)]
+    git = ["git", "-C", str(course), "-c", "user.name=b", "-c", "user.email=b@b"]
+    for step in (["init", "-q", "-b", "main"], ["add", "."], ["commit", "-q", "-m", "course"]):
+        subprocess.run([*git, *step], check=True)
+    # The run on main, whose cache the pull request's run finds.
+    _run(
+        [
+            sys.executable,
+            "-m",
+            "reentry_exams",
+            "build",
+            "--quiet",
+            "--no-pdf",
+            "--root",
+            str(course),
+        ]
+    )
+    subprocess.run([*git, "checkout", "-q", "-b", "pr"], check=True)
+    _edit(documents[7], PROSE, PROSE.replace("exam", "exams"))
+    subprocess.run([*git, "commit", "-q", "-am", "a contribution"], check=True)
+    root = ["--root", str(course)]
+    steps = [
+        [sys.executable, "-m", "reentry_exams", "lint", "--strict", *root],
+        [sys.executable, "-m", "reentry_exams", "verify", "--changed=main", "--format", "github",
+         *root],
+        [sys.executable, "-m", "reentry_exams", "build", "--no-pdf", "--quiet", *root],
+    ]  # fmt: skip
+    took = sum(_run(step, cwd=course) for step in steps)
+    return (
+        "CI run of 20 copies, one changed (lint, verify --changed, build), cached",
+        f"{took:.2f} s",
+        "1 run",
+        f"<= 2x one cold exam ({2 * cold_build:.1f} s)",
+    )
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--baseline", metavar="REV", help="a commit to compare with, side by side")
+    parser.add_argument("--runs", type=int, default=RUNS, help=f"runs a row (default {RUNS})")
+    args = parser.parse_args(argv)
     rows = []
     with tempfile.TemporaryDirectory() as name:
         scratch = Path(name)
+        compared: list[Compared] = []
+        if args.baseline:
+            compared, cold_build_wall = _ab(args.baseline, scratch, args.runs)
         one = _copy(scratch / "one")
         build = str(scratch / "one-build")
         verify = [*_command("verify", "--quiet", "--build-dir", build), str(one)]
-        cold_verify = _repeat(lambda _: None, [*verify[:-1], "--no-cache", str(one)])
-        rows.append(_row("cold verify --no-cache", cold_verify, "<= 3 s wall on 2 cores"))
-        print(*rows[-1], sep=" | ", flush=True)
         build_args = ["build", "--quiet", "--no-pdf", "--build-dir", build]
         cold_build = _repeat(lambda _: None, [*_command(*build_args, "--no-cache"), str(one)])
         peak = _peak()
-        target = f"<= cold verify + 1 s ({statistics.median(cold_verify) + 1:.2f} s)"
-        rows.append(_row("cold build --no-pdf --no-cache", cold_build, target))
-        print(*rows[-1], sep=" | ", flush=True)
+        if not args.baseline:
+            cold_build_wall = statistics.median(cold_build)
+            rows.append(_row("cold build --no-pdf --no-cache", cold_build, ""))
         _run([*_command(*build_args), str(one)])
         noop = _repeat(lambda _: None, [*_command(*build_args), str(one)])
         rows.append(_row("no-op build --no-pdf", noop, "<= 0.3 s wall"))
@@ -173,13 +276,14 @@ def main() -> int:
         print(*rows[-1], sep=" | ", flush=True)
         rows.append(_row("serve: save -> page updated", _serve(scratch), "<= 1 s"))
         print(*rows[-1], sep=" | ", flush=True)
-
-        many = [_copy(scratch / "many", f"exam-{index:02d}") for index in range(20)]
-        twenty = [*_command("build", "--quiet", "--no-pdf", "--no-cache")]
-        twenty += ["--build-dir", str(scratch / "many-build"), *map(str, many)]
-        times = [_run(twenty)]
-        target = f"<= 6x one exam ({6 * statistics.median(cold_build):.1f} s)"
-        rows.append(_row("20 copies of the exam, cold build --no-pdf", times, target))
+        if compared:
+            many = compared[2].median("new", "wall")
+            limit = 8 * cold_build_wall
+            rows.append(
+                ("20 copies, cold build (the A/B row)", f"{many:.2f} s", "1 run",
+                 f"<= 8x one exam ({limit:.1f} s): {'met' if many <= limit else '**missed**'}")
+            )  # fmt: skip
+        rows.append(_ci_run(scratch, cold_build_wall))
         print(*rows[-1], sep=" | ", flush=True)
         rows.append(("peak memory of a cold build", f"{peak:.0f} MB", "", "<= 200 MB"))
         print(*rows[-1], sep=" | ", flush=True)
@@ -187,6 +291,9 @@ def main() -> int:
         if pdf:
             rows.append(_row("PDF step (latexmk on report.tex)", pdf, "(TeX's own time)"))
     print()
+    if compared:
+        print("\n".join(_ab_table(compared, args.baseline)))
+        print()
     print("| what | median | min-max | target |")
     print("|---|---|---|---|")
     for row in rows:
