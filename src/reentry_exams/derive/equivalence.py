@@ -15,6 +15,10 @@ from functools import lru_cache
 
 import sympy as sp
 
+# simplify imports SymPy's unit system the first time it runs (0.2 s); imported with the
+# proof engine, it is there already in every check worker forked from this process.
+import sympy.physics.units  # noqa: F401
+
 from ..latex.symbols import differentials
 from .refutation import refuted
 from .samples import DIGITS, sample_point
