@@ -11,6 +11,8 @@ finds it to 30 digits, and the root counts only if ``b`` is tiny there (not a po
 satisfies every expression the derivation declares positive, and ``a`` is clearly not
 zero there, at twice the digits as well (a cancellation of large terms leaves noise that
 more digits remove). Anything less proves nothing, and the caller goes on to ``simplify``.
+Values go in with ``xreplace``, a tenth of the cost of ``subs``: the residuals hold no
+integral (those are not refuted here), so no symbol is bound inside them.
 """
 
 from __future__ import annotations
@@ -101,7 +103,7 @@ def _roots(
 
 def _scale(expr: sp.Expr, point: dict[sp.Symbol, object]) -> mpmath.mpf | None:
     """The size of ``expr``'s largest term at ``point`` (what "clearly not zero" is relative to)."""
-    sizes = [_real(sp.N(term.subs(point), _DIGITS)) for term in sp.Add.make_args(expr)]
+    sizes = [_real(sp.N(term.xreplace(point), _DIGITS)) for term in sp.Add.make_args(expr)]
     known = [abs(s) for s in sizes if s is not None]
     return max(known) if known else None
 
@@ -113,17 +115,17 @@ def _holds_nowhere_else(
     clearly nonzero."""
     for symbol in sorted(b.free_symbols, key=sp.default_sort_key)[:_SYMBOLS]:
         others = {s: v for s, v in point.items() if s != symbol}
-        g = _function(b.subs(others), symbol)
+        g = _function(b.xreplace(others), symbol)
         for bracket in _roots(g, _grid(symbol)):
             root = sum(bracket) / 2
             at = {**others, symbol: sp.Float(root, _DIGITS)}
             size_b, size_a = _scale(b, at), _scale(a, at)
-            value_b, value_a = g(root), _real(sp.N(a.subs(at), _DIGITS))
+            value_b, value_a = g(root), _real(sp.N(a.xreplace(at), _DIGITS))
             if size_b is None or size_a is None or value_b is None or value_a is None:
                 continue
             if abs(value_b) > mpmath.mpf(10) ** -20 * max(1, size_b):
                 continue  # a pole, not a root
-            inside = (_real(sp.N(p.subs(at), _DIGITS)) for p in positive)
+            inside = (_real(sp.N(p.xreplace(at), _DIGITS)) for p in positive)
             if not all(value is not None and value > 0 for value in inside):
                 continue
             if abs(value_a) > mpmath.mpf(10) ** -8 * max(1, size_a) and _confirmed(
@@ -149,7 +151,7 @@ def _confirmed(
         if finer is None:
             return False
         at = {**others, symbol: sp.Float(sum(finer) / 2, 2 * _DIGITS)}
-        again = _real(sp.N(a.subs(at), 2 * _DIGITS))
+        again = _real(sp.N(a.xreplace(at), 2 * _DIGITS))
     return again is not None and abs(again - value_a) <= mpmath.mpf(10) ** -6 * abs(value_a)
 
 

@@ -77,6 +77,7 @@ def _point(
             if value is None:
                 return None
             point[symbol] = value
-        if all(sp.N(p.subs(point), DIGITS) > 0 for p in positive):
+        # xreplace, not subs: a point is plain symbols to numbers, and subs costs ten times.
+        if all(sp.N(p.xreplace(point), DIGITS) > 0 for p in positive):
             return tuple(point.items())
     return None
