@@ -1,0 +1,43 @@
+"""SymPy's LaTeX parser (``parse_latex(text, backend="antlr")``), read by our own port.
+
+The same tokens (:mod:`.lexer`), the same parse (:mod:`.grammar`: the first complete one
+in ANTLR's order of alternatives) and the same SymPy expression (:mod:`.convert`,
+:mod:`.functions`), without ANTLR's runtime: some 30 times faster, and without importing
+``sympy.physics``. Where SymPy would raise, or the text holds what the port leaves out
+(``bra``, ``ket``, matrices), :class:`NotRead` says so and SymPy's parser must read it:
+the port never gives another reading than SymPy's (``tests/latex/test_parser.py``).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from .convert import Unsupported
+from .functions import Converter
+from .grammar import NoParse, parse_tokens
+from .lexer import LexingError, lex
+
+__all__ = ("NotRead", "read_latex")
+
+
+class NotRead(ValueError):
+    """The port does not read this text (or SymPy's parser would refuse it): ask SymPy."""
+
+
+def read_latex(text: str) -> Any:
+    """What ``parse_latex(text, backend="antlr")`` returns, or :class:`NotRead`."""
+    # SymPy first checks the delimiters of matrices, which no rule of the grammar reads.
+    if "\\begin{" in text or "\\end{" in text:
+        raise NotRead("a matrix")
+    try:
+        return _read(text)
+    except (LexingError, NoParse, Unsupported) as error:
+        raise NotRead(str(error)) from error
+    except RecursionError as error:  # nested deeper than this recursive reader goes
+        raise NotRead("nested too deep") from error
+
+
+def _read(text: str) -> Any:
+    source = text.strip()
+    tokens = lex(source)
+    return Converter(source, tokens, _read).relation(parse_tokens(tokens))
