@@ -19,7 +19,7 @@ __all__ = ("NoParse", "parse_tokens")
 
 
 class NoParse(ValueError):
-    """No parse of the grammar takes all the tokens (or one of ``bra``, ``ket`` might)."""
+    """No parse of the grammar takes all the tokens."""
 
 
 _PRODUCTS = frozenset({"MUL", "CMD_TIMES", "CMD_CDOT", "DIV", "CMD_DIV", "COLON"})
@@ -28,14 +28,13 @@ _OPEN = frozenset({"L_PAREN", "L_BRACKET", "L_BRACE", "L_BRACE_LITERAL"})
 _NOFUNC = _OPEN | ATOM | {"BAR", "L_FLOOR", "L_CEIL"}
 _COMP = _NOFUNC | FUNC
 _ROUNDINGS = (("floor", "L_FLOOR", "R_FLOOR"), ("ceil", "L_CEIL", "R_CEIL"))
-#: Only ``bra`` and ``ket`` take these.
-_ANGLES = frozenset({"L_ANGLE", "R_ANGLE"})
 
 
 def parse_tokens(tokens: list[Token]) -> Node:
-    """The parse ANTLR makes of ``tokens``: the first that takes them all (a ``relation``)."""
-    if any(t.type in _ANGLES for t in tokens):
-        raise NoParse("bra and ket are not read here")
+    """The parse ANTLR makes of ``tokens``: the first that takes them all (a ``relation``).
+
+    ``bra`` and ``ket`` are not among the rules: tokens with an angle bracket, which only
+    they take, are the caller's to refuse."""
     for end, node in _Grammar(tokens).relation(0):
         if end == len(tokens):
             return node

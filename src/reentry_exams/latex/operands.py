@@ -2,8 +2,7 @@
 
 Each method is the rule of the same name, its alternatives in the grammar's order (see
 :mod:`.choice`); the expression rules they call are in :mod:`.grammar`. ``bra`` and ``ket``
-are left out: :func:`.grammar.parse_tokens` refuses tokens with an angle bracket, without
-which they cannot match.
+are left out (see :func:`.grammar.parse_tokens`).
 """
 
 from __future__ import annotations

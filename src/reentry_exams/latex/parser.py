@@ -20,6 +20,10 @@ from .lexer import LexingError, lex
 __all__ = ("NotRead", "read_latex")
 
 
+#: Only the rules ``bra`` and ``ket`` take these.
+_ANGLES = frozenset({"L_ANGLE", "R_ANGLE"})
+
+
 class NotRead(ValueError):
     """The port does not read this text (or SymPy's parser would refuse it): ask SymPy."""
 
@@ -40,4 +44,6 @@ def read_latex(text: str) -> Any:
 def _read(text: str) -> Any:
     source = text.strip()
     tokens = lex(source)
+    if any(t.type in _ANGLES for t in tokens):
+        raise NotRead("an angle bracket: a bra or a ket, which the port does not read")
     return Converter(source, tokens, _read).relation(parse_tokens(tokens))

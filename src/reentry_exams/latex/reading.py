@@ -1,4 +1,7 @@
-"""Read a document's LaTeX with SymPy's LaTeX parser, after a fixed list of normalisations.
+"""Read a document's LaTeX as SymPy's LaTeX parser does, after a fixed list of normalisations.
+
+The reading is SymPy's LaTeX grammar as SymPy reads it, by our own port (:mod:`.parser`),
+proven identical by the tests; what the port does not read, SymPy's own parser reads.
 
 SymPy's ANTLR parser misreads much of what students write, silently: ``S_{ref}``
 becomes ``S_{r*e*f}``, ``g(1-x)`` a function call, ``\\frac{dV}{dt}`` the derivative
@@ -34,12 +37,12 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 
 import sympy as sp
-from sympy.parsing.latex import LaTeXParsingError, parse_latex
 
 from ..errors import ReadingError
 from ..quantities.units import same_dimension
 from .dimensions import dimension_of, name_of
 from .normalise import Normaliser, Placeholders, Quantity
+from .parser import NotRead, read_latex
 from .symbols import SymbolTable, differential
 from .tokens import split_chain
 
@@ -79,11 +82,22 @@ class Reading:
 @lru_cache(maxsize=4096)
 def _parse(text: str) -> sp.Expr:
     """The parser's reading of one normalised side (remembered: the sides of a chain, and
-    the same side on several lines, are read once; an ANTLR parse costs about 10 ms)."""
+    the same side on several lines, are read once)."""
     if _TRAILING_OPERATOR.search(text):
         raise ReadingError(f"ends on an operator, which the parser would drop: {text.strip()!r}")
     if not text.strip():
         raise ReadingError("an empty side")
+    try:
+        return read_latex(text)
+    except NotRead:  # a text SymPy refuses, or one the port leaves to it
+        return _sympy_parse(text)
+
+
+def _sympy_parse(text: str) -> sp.Expr:
+    """SymPy's own parser, imported only when needed: with ANTLR it imports
+    ``sympy.physics`` (half a second), and its parse costs some 10 ms."""
+    from sympy.parsing.latex import LaTeXParsingError, parse_latex
+
     try:
         return parse_latex(text, backend="antlr")
     except LaTeXParsingError as error:
