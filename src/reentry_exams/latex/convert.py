@@ -1,7 +1,7 @@
 """A parse of SymPy's LaTeX grammar as SymPy: a port of ``_parse_latex_antlr.py``'s ``convert_*``.
 
-Each method is the function of the same name there, with the same SymPy constructors and
-the same ``evaluate=False``, in the same order, so that the expression is SymPy's own,
+Each method ports the function of its name there (``add`` is ``convert_add``), with the
+same SymPy constructors and the same ``evaluate=False``, so that the expression is SymPy's,
 down to its quirks: ``2 x 3`` is ``2*3``, ``x^{2}_{3}`` drops its subscript, ``\\alpha'``
 its prime. Where SymPy would raise (or build something odd, such as a subscript made of a
 derivative operator), :class:`Unsupported` is raised instead, for the caller to ask SymPy.
@@ -12,6 +12,7 @@ from __future__ import annotations
 from abc import ABC, abstractmethod
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import Any
 
 import sympy as sp
@@ -41,6 +42,13 @@ class _Operator:
     """``\\frac{d}{dx}``: SymPy's ``[wrt]``, which differentiates what follows it."""
 
     wrt: Any
+
+
+@lru_cache(maxsize=1024)
+def _number(text: str) -> Any:
+    """``sympy.Number(text)``, remembered: it reads the text with SymPy's expression parser,
+    which takes a millisecond; the number it makes is immutable, so it may be shared."""
+    return sp.Number(text)
 
 
 def differential_name(text: str) -> str:
@@ -185,7 +193,7 @@ class Conversion(ABC):
         first = atom.parts[0]
         if isinstance(first, Node):
             if first.rule == "number":
-                return sp.Number("".join(token_of(t).text for t in first.parts).replace(",", ""))
+                return _number("".join(token_of(t).text for t in first.parts).replace(",", ""))
             if first.rule == "mathit":
                 letters = [token_of(t) for t in first.parts]
                 return sp.Symbol(
@@ -217,8 +225,8 @@ class Conversion(ABC):
             derivative = self._derivative(upper, lower)
             if derivative is not None:
                 return derivative
-        expr_top = self.add(upper) if isinstance(upper, Node) else sp.Number(upper.text)
-        expr_bot = self.add(lower) if isinstance(lower, Node) else sp.Number(lower.text)
+        expr_top = self.add(upper) if isinstance(upper, Node) else _number(upper.text)
+        expr_bot = self.add(lower) if isinstance(lower, Node) else _number(lower.text)
         inverse_denom = sp.Pow(expr_bot, -1, evaluate=False)
         if expr_top == 1:
             return inverse_denom
