@@ -299,6 +299,16 @@ def test_what_the_port_leaves_the_reader_reads_with_sympy(text: str) -> None:
     assert got == expected
 
 
+def test_what_sympy_cannot_read_for_want_of_stack_the_port_leaves_to_it() -> None:
+    integrals = r"\int " * 16 + "x dx"
+    with pytest.raises(RecursionError):
+        parse_latex(integrals, backend="antlr")
+    with pytest.raises(NotRead, match="nested 120 deep"):
+        read_latex(integrals)
+    with pytest.raises(NotRead, match="401 tokens"):
+        read_latex(" + ".join(["x"] * 201))
+
+
 def test_the_reader_imports_no_antlr_and_no_physics() -> None:
     code = "import sys, reentry_exams.latex.reading as r; r._parse(r'\\sin x'); "
     code += "print(sorted(m for m in sys.modules if 'physics' in m or 'antlr' in m))"

@@ -42,6 +42,15 @@ class Node:
         """The first part that is a token of one of ``types`` (as ``ctx.TYPE()``)."""
         return next((p for p in self.parts if isinstance(p, Token) and p.type in types), None)
 
+    def depth(self) -> int:
+        """How many parses deep the deepest part lies (1 for a parse of tokens only)."""
+        deepest, stack = 0, [(self, 1)]
+        while stack:
+            node, depth = stack.pop()
+            deepest = max(deepest, depth)
+            stack.extend((p, depth + 1) for p in node.parts if isinstance(p, Node))
+        return deepest
+
 
 class Stream(Generic[T]):
     """Candidates ``(end, parse)`` in priority order, each end once, computed as needed.

@@ -2,7 +2,7 @@
 
 The same tokens (:mod:`.lexer`), the same parse (:mod:`.grammar`: the first complete one
 in ANTLR's order of alternatives) and the same SymPy expression (:mod:`.convert`,
-:mod:`.functions`), without ANTLR's runtime: some 30 times faster, and without importing
+:mod:`.functions`), without ANTLR's runtime: some 25 times faster, and without importing
 ``sympy.physics``. Where SymPy would raise, or the text holds what the port leaves out
 (``bra``, ``ket``, matrices), :class:`NotRead` says so and SymPy's parser must read it:
 the port never gives another reading than SymPy's (``tests/latex/test_parser.py``).
@@ -22,6 +22,13 @@ __all__ = ("NotRead", "read_latex")
 
 #: Only the rules ``bra`` and ``ket`` take these.
 _ANGLES = frozenset({"L_ANGLE", "R_ANGLE"})
+#: SymPy's own parser runs out of stack (RecursionError) on parses from about 115 deep (16
+#: integrals in a row; measured as this port's depth of the same parse; the documents' go
+#: to 41). Deeper than this, the port leaves a text to SymPy: it never reads what SymPy can't.
+_DEEPEST = 60
+#: Longer texts are SymPy's too: where the grammar is ambiguous the port's time grows as the
+#: cube of the tokens, and both conversions recurse once a factor or term.
+_LONGEST = 400
 
 
 class NotRead(ValueError):
@@ -46,4 +53,9 @@ def _read(text: str) -> Any:
     tokens = lex(source)
     if any(t.type in _ANGLES for t in tokens):
         raise NotRead("an angle bracket: a bra or a ket, which the port does not read")
-    return Converter(source, tokens, _read).relation(parse_tokens(tokens))
+    if len(tokens) > _LONGEST:
+        raise NotRead(f"{len(tokens)} tokens, more than {_LONGEST}")
+    tree = parse_tokens(tokens)
+    if tree.depth() > _DEEPEST:
+        raise NotRead(f"nested {tree.depth()} deep, deeper than {_DEEPEST}")
+    return Converter(source, tokens, _read).relation(tree)
