@@ -215,6 +215,7 @@ LEFT_TO_SYMPY = [
     r"x & y",
     r"\frac{d}{dx}",
     r"\frac{d}{dx}!",
+    r"\frac{dd\gamma_{3}}{dx}",  # SymPy reads the numerator anew, and drops its "_{3}"
     r"\mathit{ZQAAA}_{1}",
     r"|x|y|",
     r"\left|x\right|",
@@ -301,8 +302,13 @@ def test_what_the_port_leaves_the_reader_reads_with_sympy(text: str) -> None:
 
 def test_what_sympy_cannot_read_for_want_of_stack_the_port_leaves_to_it() -> None:
     integrals = r"\int " * 16 + "x dx"
-    with pytest.raises(RecursionError):
-        parse_latex(integrals, backend="antlr")
+    outcomes = set()
+    for _ in range(2):  # whether SymPy fails depends on what ANTLR has cached: it does by then
+        try:
+            outcomes.add(sp.srepr(parse_latex(integrals, backend="antlr")))
+        except RecursionError:
+            outcomes.add("RecursionError")
+    assert "RecursionError" in outcomes
     with pytest.raises(NotRead, match="nested 120 deep"):
         read_latex(integrals)
     with pytest.raises(NotRead, match="401 tokens"):

@@ -58,4 +58,13 @@ def _read(text: str) -> Any:
     tree = parse_tokens(tokens)
     if tree.depth() > _DEEPEST:
         raise NotRead(f"nested {tree.depth()} deep, deeper than {_DEEPEST}")
-    return Converter(source, tokens, _read).relation(tree)
+    return Converter(source, tokens, _reread).relation(tree)
+
+
+def _reread(text: str) -> Any:
+    """A derivative's numerator, which SymPy reads anew as a text of its own: where no parse
+    takes the whole of it, SymPy's may take a first part, so the port does not say."""
+    try:
+        return _read(text)
+    except (LexingError, NoParse) as error:
+        raise Unsupported(f"the numerator of a derivative: {error}") from error
