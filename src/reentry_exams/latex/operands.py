@@ -7,14 +7,14 @@ are left out (see :func:`.grammar.parse_tokens`).
 
 from __future__ import annotations
 
-from abc import abstractmethod
+from abc import ABC, abstractmethod
 from collections.abc import Callable, Iterator
 from itertools import chain
 
 from .choice import Node, Parses, Rules, optional, present, rule
 from .lexer import FUNC_NORMAL, Token
 
-__all__ = ("ATOM", "FUNC", "Operands", "SIGNS")
+__all__ = ("ATOM", "FUNC", "NORMAL", "SIGNS", "UNARY", "Operands")
 
 NORMAL = FUNC_NORMAL
 NAMES = frozenset({"LETTER", "SYMBOL"})
@@ -29,7 +29,7 @@ UNARY = FUNC | ATOM | SIGNS | set(_CLOSING) | {"BAR", "L_FLOOR", "L_CEIL"}
 Pair = tuple[int, tuple[Node, Node]]
 
 
-class Operands(Rules):
+class Operands(Rules, ABC):
     """The rules of atoms and functions, over the expression rules of a subclass."""
 
     @abstractmethod
