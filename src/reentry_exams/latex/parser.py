@@ -2,7 +2,7 @@
 
 The same tokens (:mod:`.lexer`), the same parse (:mod:`.grammar`: the first complete one
 in ANTLR's order of alternatives) and the same SymPy expression (:mod:`.convert`,
-:mod:`.functions`), without ANTLR's runtime: some 25 times faster, and without importing
+:mod:`.functions`), without ANTLR's runtime: some 20 times faster, and without importing
 ``sympy.physics``. Where SymPy would raise, or the text holds what the port leaves out
 (``bra``, ``ket``, matrices), :class:`NotRead` says so and SymPy's parser must read it:
 the port never gives another reading than SymPy's (``tests/latex/test_parser.py``).
