@@ -78,8 +78,11 @@ def _split_logs(expr: sp.Expr, positive: Positive) -> sp.Expr:
     return expr.replace(lambda e: isinstance(e, sp.log), split)
 
 
+@lru_cache(maxsize=_MEMO)
 def _cheap(expr: sp.Expr, positive: Positive = ()) -> sp.Expr:
-    """A normal form that costs little: logs split where that is true, then a rational function."""
+    """A normal form that costs little: logs split where that is true, then a rational function.
+
+    Remembered: a proof asks for the form of the same residual more than once."""
     return sp.cancel(_split_logs(sp.expand_log(expr), positive))
 
 
@@ -114,6 +117,16 @@ def vanishes(expr: sp.Expr, limit: float = DEFAULT_LIMIT, positive: Positive = (
         if _witness(expr, positive):
             return False
         return bool(sp.simplify(_split_logs(expr, positive)) == 0)
+
+    return within(limit, compute)
+
+
+def _says_nothing(expr: sp.Expr, limit: float, positive: Positive) -> bool:
+    """:func:`vanishes` for a residual that is most likely not zero (an equation's): the
+    witness is tried first, since a value at one point costs less than a normal form. The
+    answer is the same either way: no witness is found for a zero expression."""
+
+    return within(limit, lambda: not _witness(expr, positive) and vanishes(expr, limit, positive))
 
     return within(limit, compute)
 
@@ -177,8 +190,8 @@ def equivalent(
 
     def compute() -> bool:
         first, second = residual(a), residual(b)
-        first_zero = vanishes(first, limit, positive)
-        second_zero = vanishes(second, limit, positive)
+        first_zero = _says_nothing(first, limit, positive)
+        second_zero = _says_nothing(second, limit, positive)
         if first_zero or second_zero:
             return first_zero and second_zero
         # Differentials are nonzero (Leibniz), so a ratio of them is a never-zero factor; but an
@@ -241,7 +254,7 @@ def doubtful_factor(
 
     def compute() -> sp.Expr | None:
         first, second = residual(a), residual(b)
-        if vanishes(first, limit, positive) or vanishes(second, limit, positive):
+        if _says_nothing(first, limit, positive) or _says_nothing(second, limit, positive):
             return None
         doubtful = []
         for factor in _factors(_cheap(first / second, positive)):
