@@ -166,6 +166,14 @@ def _sides(dimensions: list[object]) -> str:
     return "; ".join(f"side {i} is {name_of(d)}" for i, d in enumerate(dimensions, 1))
 
 
+@lru_cache(maxsize=64)
+def _declared(table: SymbolTable) -> frozenset[sp.Symbol]:
+    """Every declared symbol and its differential (once per table, not once per line)."""
+    return frozenset(e.symbol for e in table.entries) | {
+        differential(e.symbol) for e in table.entries
+    }
+
+
 @lru_cache(maxsize=4096)
 def read_equation(latex: str, table: SymbolTable) -> Reading:
     """Read one line of a displayed equation, chain and all (remembered per process: the
@@ -178,8 +186,7 @@ def read_equation(latex: str, table: SymbolTable) -> Reading:
         dimensions.append(dimension)
     if len(sides) < 2:
         raise ReadingError("not an equation: no '=' outside braces")
-    declared = {e.symbol for e in table.entries} | {differential(e.symbol) for e in table.entries}
-    declared |= set(holders.numbers)
+    declared = _declared(table) | set(holders.numbers)
     undeclared = sorted({str(s) for expr in sides for s in expr.free_symbols if s not in declared})
     error = next((str(d) for d in dimensions if isinstance(d, ValueError)), None)
     known = [d for d in dimensions if d is not None and not isinstance(d, ValueError)]
