@@ -30,7 +30,7 @@ from .output.folder import write_build
 from .output.guard import SCRATCH, claimed, refuse_links
 from .output.verification import verification_json
 from .render.pages import render_index
-from .render.pdf import PdfResult, compile_pdf
+from .render.pdf import PdfResult, compile_pdf, tex_available
 from .render.site import site_files
 from .report.assemble import make_report
 from .report.figures import (
@@ -98,17 +98,26 @@ def verify(
     jobs: int,
     cache: CheckCache | None = None,
     draw: bool = False,
+    pdf: bool = False,
     progress: Progress = _quiet,
     tick: Tick | None = None,
 ) -> Verified:
-    """Every check of every exam (cached verdicts reused) and, with ``draw``, every figure.
+    """Every check of every exam (cached verdicts reused) and, with ``draw``, every figure
+    (as SVG, and as PDF too for a build that compiles the PDF).
 
     Figures need no verdict: they are drawn on the same processes as the checks.
     """
     work = plan(exams, registry, root, limit, cache)
-    figures = [task for exam in exams for task in figure_tasks(exam, registry)] if draw else []
+    formats = ("svg", "pdf") if pdf else ("svg",)
+    figures = (
+        [task for exam in exams for task in figure_tasks(exam, registry, formats)] if draw else []
+    )
     drawn: dict[str, dict[str, Drawn]] = {exam.id: {} for exam in exams}
-    keys = {id(f): cache.figure_key(f.plot, f.values or {}) for f in figures} if cache else {}
+    keys = (
+        {id(f): cache.figure_key(f.plot, f.values or {}, f.formats) for f in figures}
+        if cache
+        else {}
+    )
     to_draw = []
     for figure in figures:
         known = cache.get_figure(keys[id(figure)]) if cache is not None else None
@@ -247,6 +256,7 @@ def build(
         jobs=jobs,
         cache=cache,
         draw=True,
+        pdf=pdf and tex_available(),
         progress=progress,
         tick=tick,
     )

@@ -402,3 +402,24 @@ def test_a_renamed_figure_is_drawn_under_its_new_name_from_the_cache(
     assert main([*arguments, "--cache-dir", str(cache), str(path)]) == 0
     page = (build / "test-exam" / "index.html").read_text()
     assert 'id="figure-radius-plot"' in page and "figures/radius-plot.svg" in page
+
+
+def test_a_build_without_the_pdf_draws_no_pdf_figure(write_doc, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    """The PDF figures are for report.pdf: a build that compiles none draws none (half of a
+    figure's cost), and a later build with the PDF draws them, from the same cache."""
+    figure = (
+        "```{figure} radius\n:plot: figures.parachute_radius\n"
+        ":with: K=45.16 m^2/s, V_1=8 m/s, V_2=10 m/s, V_3=12 m/s\n```\n"
+    )
+    path, build, cache = write_doc(GOOD + figure), tmp_path / "build", tmp_path / "cache"
+    arguments = ["build", "--root", str(ROOT), "--build-dir", str(build), "-j", "1"]
+    assert main([*arguments, "--no-pdf", "--cache-dir", str(cache), str(path)]) == 0
+    folder = build / "test-exam"
+    assert (folder / "figures" / "radius.svg").is_file()
+    assert not (folder / "figures" / "radius.pdf").exists()
+    assert (folder / "report.tex").is_file()
+    if not pdf.tex_available():
+        pytest.skip("no latexmk/pdflatex here: the PDF figure is drawn only for report.pdf")
+    assert main([*arguments, "--cache-dir", str(cache), str(path)]) == 0
+    assert (folder / "figures" / "radius.pdf").read_bytes().startswith(b"%PDF")
+    assert (folder / "report.pdf").is_file()

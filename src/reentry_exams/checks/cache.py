@@ -161,11 +161,15 @@ class CheckCache:
                 if path.name not in self._read:
                     path.unlink(missing_ok=True)
 
-    def figure_key(self, plot: str, values: Mapping[str, float]) -> str:
-        """The key of a figure: its plot, the values it is drawn with, and matplotlib's
-        version beside the base (the engine, ``derivations/``, the libraries)."""
+    def figure_key(
+        self, plot: str, values: Mapping[str, float], formats: Iterable[str] = ("svg", "pdf")
+    ) -> str:
+        """The key of a figure: its plot, the values it is drawn with, the formats it is drawn
+        in, and matplotlib's version beside the base (the engine, ``derivations/``, the
+        libraries)."""
         shown = json.dumps(sorted((k, repr(v)) for k, v in values.items()))
         parts = [self.base.encode(), b"figure", plot.encode(), shown.encode()]
+        parts.append(",".join(formats).encode())
         return _digest([*parts, _version("matplotlib").encode()])
 
     @property

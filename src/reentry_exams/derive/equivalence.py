@@ -125,10 +125,7 @@ def _says_nothing(expr: sp.Expr, limit: float, positive: Positive) -> bool:
     """:func:`vanishes` for a residual that is most likely not zero (an equation's): the
     witness is tried first, since a value at one point costs less than a normal form. The
     answer is the same either way: no witness is found for a zero expression."""
-
     return within(limit, lambda: not _witness(expr, positive) and vanishes(expr, limit, positive))
-
-    return within(limit, compute)
 
 
 def _stationary(expr: sp.Expr) -> tuple[frozenset[sp.Symbol], sp.Expr] | None:

@@ -21,7 +21,10 @@ def site_files(report: Report, templates: Path, stylesheet: str) -> dict[str, st
         if plot is not None and plot.error is None:
             name = plot.name
             svg[name], pdf[name] = f"figures/{name}.svg", f"figures/{name}.pdf"
-            files[svg[name]], files[pdf[name]] = plot.files["svg"], plot.files["pdf"]
+            # The PDF figures are drawn only for a build that compiles report.pdf.
+            for kind, path in (("svg", svg[name]), ("pdf", pdf[name])):
+                if kind in plot.files:
+                    files[path] = plot.files[kind]
     if report.script is not None:
         files["calculators.js"] = report.script
     files["index.html"] = render_html(report, refs, templates, svg)

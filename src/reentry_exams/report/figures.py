@@ -24,6 +24,7 @@ from ..latex.text import Math, Text, authored, plain
 from ..simulate import cases
 
 __all__ = (
+    "FORMATS",
     "Drawn",
     "FigureTask",
     "as_record",
@@ -41,8 +42,13 @@ _SVG_METADATA = {"Date": None, "Creator": None, "Format": None, "Type": None}
 _PDF_METADATA = {"CreationDate": None, "ModDate": None, "Producer": None, "Creator": None}
 
 
-def render(plot: Plot) -> dict[str, bytes]:
-    """``{"svg": ..., "pdf": ...}``: the figure in both formats, reproducibly.
+#: The formats a figure is drawn in: SVG for the page, PDF for report.pdf (only when the
+#: PDF is compiled: a build without it draws no PDF figures).
+FORMATS = ("svg", "pdf")
+
+
+def render(plot: Plot, formats: tuple[str, ...] = FORMATS) -> dict[str, bytes]:
+    """``{"svg": ..., "pdf": ...}``: the figure in ``formats``, reproducibly.
 
     ``svg.hashsalt`` fixes the ids matplotlib would otherwise draw at random;
     the metadata above drops the dates. SVG text stays text (selectable, and
@@ -57,6 +63,8 @@ def render(plot: Plot) -> dict[str, bytes]:
         {"svg.hashsalt": "reentry-exams", "svg.fonttype": "none", "pdf.fonttype": 3}
     ):
         for kind, metadata in (("svg", _SVG_METADATA), ("pdf", _PDF_METADATA)):
+            if kind not in formats:
+                continue
             buffer = io.BytesIO()
             plot.figure.savefig(buffer, format=kind, metadata=metadata)
             files[kind] = buffer.getvalue()
@@ -102,7 +110,12 @@ def from_record(data: Mapping[str, Any]) -> Drawn | None:
         return None
 
 
-def draw(name: str, function: PlotFunction, values: Mapping[str, float]) -> Drawn:
+def draw(
+    name: str,
+    function: PlotFunction,
+    values: Mapping[str, float],
+    formats: tuple[str, ...] = FORMATS,
+) -> Drawn:
     """Call a plot function with its SI values and render it; a plain, picklable result.
 
     A document's values may be any numbers: a plot that cannot be drawn with them is a
@@ -110,7 +123,7 @@ def draw(name: str, function: PlotFunction, values: Mapping[str, float]) -> Draw
     """
     try:
         plot = function(**values)
-        files = render(plot)
+        files = render(plot, formats)
     except (ArithmeticError, ValueError, TypeError, RuntimeError, MemoryError) as error:
         return failed(name, f"the plot cannot be drawn with these values: {error}")
     caption = authored(plot.caption)
@@ -132,6 +145,7 @@ class FigureTask:
     plot: str = ""
     """``module.name`` of the plot, and the values it is drawn with: what the figure is."""
     values: Mapping[str, float] | None = None
+    formats: tuple[str, ...] = FORMATS
 
     def instead(self, reason: str) -> Drawn:
         return failed(self.name, f"the plot {reason}")
@@ -148,19 +162,23 @@ def fail_each(figures: list[FigureTask], reason: str) -> list[Drawn]:
     return [figure.instead(reason) for figure in figures]
 
 
-def figure_tasks(exam: Exam, registry: Registry) -> list[FigureTask]:
-    """Every plotted figure of ``exam`` (the reader has resolved each plot and its values)."""
+def figure_tasks(
+    exam: Exam, registry: Registry, formats: tuple[str, ...] = FORMATS
+) -> list[FigureTask]:
+    """Every plotted figure of ``exam`` (the reader has resolved each plot and its values),
+    to draw in ``formats``."""
     tasks = []
     for block in exam.blocks:
         if isinstance(block, FigureBlock) and block.plot is not None:
             values = plot_values(exam, block.arguments)
-            drawing = functools.partial(draw, block.name, registry.plots[block.plot], values)
-            tasks.append(FigureTask(exam.id, block.name, drawing, block.plot, values))
+            plot = registry.plots[block.plot]
+            drawing = functools.partial(draw, block.name, plot, values, formats)
+            tasks.append(FigureTask(exam.id, block.name, drawing, block.plot, values, formats))
     for case in cases(exam, registry):  # the full dynamics beside the analytic answers
         if case.simulation.plot is not None:
             name = dynamics_figure(case.simulation.id)
-            drawing = functools.partial(draw, name, case.simulation.plot, case.values)
-            tasks.append(FigureTask(exam.id, name, drawing, case.name, case.values))
+            drawing = functools.partial(draw, name, case.simulation.plot, case.values, formats)
+            tasks.append(FigureTask(exam.id, name, drawing, case.name, case.values, formats))
     return tasks
 
 
