@@ -13,6 +13,7 @@ from typing import Any
 
 import pytest
 
+from reentry_exams.defaults import JOBS
 from reentry_exams.derive.registry import Registry, load_registry
 
 from . import chromium, signals
@@ -97,6 +98,10 @@ BUILDS = {"real_build": SharedBuild("real_build", ())}
 
 def pytest_configure(config: pytest.Config) -> None:
     signals.guard()
+    # pytest-xdist runs a worker a core already: a command the tests start checks on one
+    # process, not on one a core beside them, whose SymPy would warm up twice for nothing.
+    # The tests of parallel checking say -j 2.
+    os.environ.setdefault(JOBS, "1")
 
 
 def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import os
 
-__all__ = ("DEFAULT_LIMIT", "FORMATS", "default_jobs")
+__all__ = ("DEFAULT_LIMIT", "FORMATS", "JOBS", "default_jobs", "jobs_setting_error")
 
 DEFAULT_LIMIT = 20.0
 """Seconds one SymPy operation (an equivalence, a step, a recomputation) may take."""
@@ -13,7 +13,27 @@ FORMATS = ("table", "json", "github", "junit", "sarif")
 """What ``verify --format`` writes (:mod:`.output.formats`)."""
 
 
+JOBS = "REENTRY_EXAMS_JOBS"
+"""The environment variable that sets the default of ``-j``: the share of the machine a CI
+job or a test run gives each command, when several run side by side."""
+
+
+def _setting() -> int | None:
+    wanted = os.environ.get(JOBS, "").strip()
+    return int(wanted) if wanted.isdigit() and 0 < int(wanted) <= 64 else None
+
+
+def jobs_setting_error() -> str | None:
+    """What is wrong with ``REENTRY_EXAMS_JOBS``, when it is set to no whole number 1..64."""
+    if os.environ.get(JOBS, "").strip() and _setting() is None:
+        return f"{JOBS}={os.environ[JOBS]!r} is not a number of processes (1 to 64)"
+    return None
+
+
 def default_jobs() -> int:
-    """The cores this process may use, at most 4."""
+    """``REENTRY_EXAMS_JOBS`` when set, else the cores this process may use, at most 4."""
+    setting = _setting()
+    if setting is not None:
+        return setting
     cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
     return max(1, min(4, cores or 1))

@@ -423,3 +423,15 @@ def test_a_build_without_the_pdf_draws_no_pdf_figure(write_doc, tmp_path: Path) 
     assert main([*arguments, "--cache-dir", str(cache), str(path)]) == 0
     assert (folder / "figures" / "radius.pdf").read_bytes().startswith(b"%PDF")
     assert (folder / "report.pdf").is_file()
+
+
+def test_the_default_of_jobs_comes_from_the_environment(monkeypatch, capsys) -> None:  # type: ignore[no-untyped-def]
+    monkeypatch.setenv("REENTRY_EXAMS_JOBS", "3")
+    with pytest.raises(SystemExit):
+        main(["verify", "--help"])
+    assert "(default 3: $REENTRY_EXAMS_JOBS" in " ".join(capsys.readouterr().out.split())
+    monkeypatch.setenv("REENTRY_EXAMS_JOBS", "many")
+    with pytest.raises(SystemExit) as exited:
+        main(["verify", "--root", str(ROOT)])
+    assert exited.value.code == 2
+    assert "REENTRY_EXAMS_JOBS='many' is not a number of processes" in capsys.readouterr().err

@@ -15,6 +15,7 @@ import pytest
 from reentry_exams import variant as variant_module
 from reentry_exams.checks.cache import CheckCache
 from reentry_exams.checks.verdict import Status
+from reentry_exams.defaults import default_jobs
 from reentry_exams.derive.registry import Registry
 from reentry_exams.document import read_document
 from reentry_exams.document.exam import Exam
@@ -46,7 +47,7 @@ def _written(exam: Exam, registry: Registry, seeds: range, folder: Path) -> list
 def _statuses(paths: list[Path], folder: Path) -> dict[str, Counter[Status]]:
     registry, exams = load(ROOT, paths)
     cache = CheckCache(folder / ".cache", ROOT, 10.0)
-    checked = verify(exams, registry, ROOT, limit=10.0, jobs=2, cache=cache).checked
+    checked = verify(exams, registry, ROOT, limit=10.0, jobs=default_jobs(), cache=cache).checked
     return {e.id: Counter(c.status for c in checked.of(e)) for e in exams}
 
 

@@ -8,7 +8,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from .. import __version__
-from ..defaults import DEFAULT_LIMIT, FORMATS, default_jobs
+from ..defaults import DEFAULT_LIMIT, FORMATS, JOBS, default_jobs, jobs_setting_error
 from ..errors import DerivationError, DocumentError, NewExamError, OutputError
 from . import unchanged
 
@@ -69,7 +69,8 @@ def _parser() -> argparse.ArgumentParser:
             "--jobs",
             type=int,
             default=default_jobs(),
-            help=f"processes checking in parallel (default {default_jobs()}: the cores, at most 4)",
+            help=f"processes checking in parallel (default {default_jobs()}: ${JOBS} if set, "
+            "else the cores, at most 4)",
         )
         command.add_argument("--quiet", action="store_true", help="print only the summary lines")
         _cache_options(command, "BUILD_DIR/.cache")
@@ -212,6 +213,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Exit 0 when nothing failed, 1 when a check failed, 2 on a malformed document."""
     parser = _parser()
     args = parser.parse_args(argv)
+    if jobs_setting_error() is not None:
+        parser.error(str(jobs_setting_error()))
     if getattr(args, "output", None) is not None and args.format == "table":
         parser.error("--output writes a --format other than table (json, github, junit, sarif)")
     if getattr(args, "changed", None) and Path(args.changed).exists():
