@@ -17,10 +17,12 @@ from ..conftest import ROOT
 EXAM = "ae4870b-2013-04-18"
 
 
-@pytest.fixture
+@pytest.fixture(scope="module")
 def cache(warm_cache) -> Path:  # type: ignore[no-untyped-def]
-    """The session's cache of the real exam: the original is checked already, and the
-    variant's blocks that read no drawn input are the original's."""
+    """The session's cache of the real exam, shared by this module's tests: the original is
+    checked already, the variant's blocks that read no drawn input are the original's, and
+    a variant one test checked is in it for the next (they use seed 5 where the seed is
+    not what they test)."""
     return warm_cache()  # type: ignore[no-any-return]
 
 
@@ -47,12 +49,12 @@ def test_it_writes_the_variant_and_its_bib_and_says_what_it_drew(
 def test_a_file_of_that_name_that_differs_is_kept_unless_forced(
     cache: Path, tmp_path: Path, capsys
 ) -> None:  # type: ignore[no-untyped-def]
-    mine = tmp_path / f"{EXAM}-variant-6.md"
+    mine = tmp_path / f"{EXAM}-variant-5.md"
     mine.write_text("my own edits\n", encoding="utf-8")
-    assert _variant(tmp_path, cache, "--seed", "6") == 2
+    assert _variant(tmp_path, cache, "--seed", "5") == 2
     assert "exists and differs" in capsys.readouterr().err
     assert mine.read_text(encoding="utf-8") == "my own edits\n"
-    assert _variant(tmp_path, cache, "--seed", "6", "--force") == 0
+    assert _variant(tmp_path, cache, "--seed", "5", "--force") == 0
     assert mine.read_text(encoding="utf-8") != "my own edits\n"
 
 
@@ -245,7 +247,9 @@ def test_an_indented_claim_without_a_reason_and_a_parenthesised_value(
         ":erratum: The exponential atmosphere assumes constant gravity as well ($H = RT/g$), "
         "not only constant temperature.\n(it only assumes constant temperature)\n```\n"
     )
-    indented = "".join(f"  {line}\n" for line in claim.splitlines()[:-2]) + "  ```\n"
+    # The blank line after the fence keeps the lines below where they were: their checks
+    # are the cache's.
+    indented = "".join(f"  {line}\n" for line in claim.splitlines()[:-2]) + "  ```\n\n"
     document = _copy(tmp_path, claim, indented)
     text = document.read_text(encoding="utf-8").replace(
         "Now since $V_E", "With (0.8) squared, and since $V_E"
