@@ -33,15 +33,8 @@ from .render.pages import render_index
 from .render.pdf import PdfResult, compile_pdf, tex_available
 from .render.site import site_files
 from .report.assemble import make_report
-from .report.figures import (
-    Drawn,
-    FigureTask,
-    as_record,
-    draw_each,
-    fail_each,
-    figure_tasks,
-    from_record,
-)
+from .report.drawing import FigurePlan, plan_figures
+from .report.figures import Drawn
 from .report.model import Report
 from .simulate import Case, Simulated, cases, run_case, unfinished
 
@@ -108,24 +101,7 @@ def verify(
     Figures need no verdict: they are drawn on the same processes as the checks.
     """
     work = plan(exams, registry, root, limit, cache)
-    formats = ("svg", "pdf") if pdf else ("svg",)
-    figures = (
-        [task for exam in exams for task in figure_tasks(exam, registry, formats)] if draw else []
-    )
-    drawn: dict[str, dict[str, Drawn]] = {exam.id: {} for exam in exams}
-    keys = (
-        {id(f): cache.figure_key(f.plot, f.values or {}, f.formats) for f in figures}
-        if cache
-        else {}
-    )
-    to_draw = []
-    for figure in figures:
-        known = cache.get_figure(keys[id(figure)]) if cache is not None else None
-        found = from_record(known) if known is not None else None
-        if found is None:
-            to_draw.append(figure)
-        else:  # the same plot and values under another figure's name draw the same
-            drawn[figure.exam][figure.name] = dataclasses.replace(found, name=figure.name)
+    figures = plan_figures(exams, registry, cache, pdf) if draw else FigurePlan({})
     if work.cached:
         progress(f"unchanged, verdicts from the cache: {', '.join(work.cached)}")
     doing = []
@@ -133,26 +109,21 @@ def verify(
         reused = len(work.parts) - len(work.tasks)
         again = f" ({reused} of {len(work.parts)} parts from the cache)" if reused else ""
         doing.append(f"checking {', '.join(work.names)}{again}")
-    if to_draw:
-        doing.append(f"drawing {len(to_draw)} figure{'s' * (len(to_draw) != 1)}")
+    if figures.count:
+        doing.append(f"drawing {figures.count} figure{'s' * (figures.count != 1)}")
     runs, simulated = _simulations(exams, registry, limit, cache) if draw else ([], {})
     if runs:
         doing.append(f"integrating {len(runs)} case{'s' * (len(runs) != 1)}")
-    # An exam's figures are drawn in one task: one process pays matplotlib's start. The
-    # longest tasks go first, so that the last to finish are short ones.
-    groups = [
-        [f for f in to_draw if f.exam == exam.id]
-        for exam in exams
-        if any(f.exam == exam.id for f in to_draw)
-    ]
+    # The longest tasks go first, so that the last to finish are short ones.
     tasks = [
-        *(_figures_task(group, limit) for group in groups),
+        *figures.tasks(limit),
         *(pool.Task(functools.partial(run_case, c, limit), 2 * limit, unfinished) for _, c in runs),
         *work.tasks,
     ]
     if doing:
         progress(f"{' and '.join(doing)}{_processes(jobs, len(tasks))} ...")
-    whose = [*(["figures"] * len(groups)), *(["dynamics"] * len(runs)), *work.whose]
+    groups = len(figures.groups)
+    whose = [*(["figures"] * groups), *(["dynamics"] * len(runs)), *work.whose]
     finished = [0]
 
     def told(index: int) -> None:
@@ -161,13 +132,9 @@ def verify(
             tick(finished[0], len(tasks), whose[index])
 
     results = pool.run(tasks, jobs, told)
-    cases_end = len(groups) + len(runs)
-    for group, figures in zip(groups, results[: len(groups)], strict=True):
-        for task, figure in zip(group, figures, strict=True):
-            drawn[task.exam][task.name] = figure
-            if cache is not None and figure.error is None:
-                cache.put_figure(keys[id(task)], as_record(figure))
-    for (exam, case), outcome in zip(runs, results[len(groups) : cases_end], strict=True):
+    cases_end = groups + len(runs)
+    drawn = figures.collect(results[:groups]) if draw else {exam.id: {} for exam in exams}
+    for (exam, case), outcome in zip(runs, results[groups:cases_end], strict=True):
         simulated[exam].append(Simulated(case.name, case.simulation, case.inputs, outcome))
         if cache is not None and outcome.error is None:
             cache.put_simulation(
@@ -176,15 +143,6 @@ def verify(
     for listed in simulated.values():
         listed.sort(key=lambda s: s.name)
     return Verified(work.collect(results[cases_end:]), drawn, simulated)
-
-
-def _figures_task(group: list[FigureTask], limit: float) -> pool.Task:
-    """One exam's figures to draw, each allowed three time limits."""
-    return pool.Task(
-        functools.partial(draw_each, group),
-        3 * limit * len(group),
-        functools.partial(fail_each, group),
-    )
 
 
 def _simulations(

@@ -404,7 +404,7 @@ def test_a_renamed_figure_is_drawn_under_its_new_name_from_the_cache(
     assert 'id="figure-radius-plot"' in page and "figures/radius-plot.svg" in page
 
 
-def test_a_build_without_the_pdf_draws_no_pdf_figure(write_doc, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+def test_a_build_without_the_pdf_draws_no_pdf_figure(write_doc, tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
     """The PDF figures are for report.pdf: a build that compiles none draws none (half of a
     figure's cost), and a later build with the PDF draws them, from the same cache."""
     figure = (
@@ -423,6 +423,12 @@ def test_a_build_without_the_pdf_draws_no_pdf_figure(write_doc, tmp_path: Path) 
     assert main([*arguments, "--cache-dir", str(cache), str(path)]) == 0
     assert (folder / "figures" / "radius.pdf").read_bytes().startswith(b"%PDF")
     assert (folder / "report.pdf").is_file()
+    # Drawn in both formats, the figure serves a build that needs only the SVG.
+    capsys.readouterr()
+    again = ["build", "--root", str(ROOT), "--build-dir", str(tmp_path / "again"), "-j", "1"]
+    assert main([*again, "--no-pdf", "--cache-dir", str(cache), str(path)]) == 0
+    assert "drawing" not in capsys.readouterr().err
+    assert not (tmp_path / "again" / "test-exam" / "figures" / "radius.pdf").exists()
 
 
 def test_the_default_of_jobs_comes_from_the_environment(monkeypatch, capsys) -> None:  # type: ignore[no-untyped-def]
