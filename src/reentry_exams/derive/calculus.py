@@ -10,6 +10,7 @@ import sympy as sp
 from ..latex.symbols import differential
 from ..latex.text import Math, Text, text
 from .operations import Operation, Printer, equation
+from .solutions import solutions
 
 __all__ = ("ChangeVariable", "Differentiate", "Integrate", "Limit", "Separate")
 
@@ -26,7 +27,7 @@ class Separate(Operation):
     def apply_one(self, eq: sp.Eq) -> sp.Eq:
         dx, dy = differential(self.dependent), differential(self.independent)
         rate = sp.Symbol("rate")
-        solved = sp.solve(equation(eq.lhs, eq.rhs).subs(dx, rate * dy), rate)
+        solved = solutions(equation(eq.lhs, eq.rhs).subs(dx, rate * dy), rate)
         if len(solved) != 1:
             raise ValueError(f"cannot isolate d{self.dependent}/d{self.independent}")
         parts = sp.separatevars(solved[0], symbols=[self.dependent, self.independent], dict=True)

@@ -15,6 +15,7 @@ import sympy as sp
 from ..errors import DerivationError
 from .equivalence import Positive, identical, residual, vanishes
 from .operations import Assumption, Equations, Given, Operation, Substitute, equation
+from .solutions import solutions
 
 __all__ = ("Derivation", "Step", "StepOutcome", "system")
 
@@ -181,13 +182,13 @@ def _solves(line: sp.Eq, old: sp.Expr, new: sp.Expr, limit: float, positive: Pos
     if vanishes(difference, limit, positive):
         return False
     try:
-        solutions = sp.solve(difference, old)
-        if not solutions:
+        found = solutions(difference, old)
+        if not found:
             free = sp.Dummy()
-            solutions = sp.solve(difference.subs(old, free), free)
+            found = solutions(difference.subs(old, free), free)
     except (NotImplementedError, ValueError):
         return False
-    return any(vanishes(new - solution, limit, positive) for solution in solutions)
+    return any(vanishes(new - solution, limit, positive) for solution in found)
 
 
 def system(*equations: sp.Eq | tuple[sp.Expr, sp.Expr]) -> Equations:

@@ -15,6 +15,7 @@ import sympy as sp
 
 from ..errors import DerivationError
 from ..latex.text import Math, Text, authored, text
+from .solutions import solutions
 
 if TYPE_CHECKING:
     from .derivation import Step
@@ -248,12 +249,12 @@ class Solve(Operation):
     name = "solve"
 
     def apply_one(self, eq: sp.Eq) -> sp.Eq:
-        solutions = sp.solve(eq, self.symbol)
-        if not solutions:
+        found = solutions(eq, self.symbol)
+        if not found:
             raise ValueError(f"no solution for {self.symbol}")
-        if self.pick > len(solutions):
-            raise ValueError(f"{len(solutions)} solutions for {self.symbol}, not {self.pick}")
-        return equation(self.symbol, solutions[self.pick - 1])
+        if self.pick > len(found):
+            raise ValueError(f"{len(found)} solutions for {self.symbol}, not {self.pick}")
+        return equation(self.symbol, found[self.pick - 1])
 
     def describe(self, latex: Printer = sp.latex) -> Text:
         return text("solve for ", Math(latex(self.symbol)))
