@@ -1,0 +1,40 @@
+"""The claims' cheap computations against the costly ones they replace: the same
+expressions (srepr), and a false statement still comes out false."""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from derivations import atmosphere
+from derivations.symbols import R_e, R_gas, T, g, g_0, h, rho_0
+
+_INVERSE_SQUARE = g_0 * R_e**2 / (R_e + h) ** 2
+
+
+def _by_dsolve(gravity: sp.Expr) -> sp.Expr:
+    """What the claim computed before: dsolve's linear hint, checked by checkodesol."""
+    rho = sp.Function("rho")
+    ode = sp.Eq(sp.diff(R_gas * T * rho(h), h), -rho(h) * gravity)
+    solution = sp.dsolve(ode, rho(h), hint="1st_linear", ics={rho(0): rho_0})
+    assert sp.checkodesol(ode, solution)[0]
+    return solution.rhs
+
+
+def test_the_density_profile_is_dsolves() -> None:
+    for gravity in (g, _INVERSE_SQUARE):
+        assert sp.srepr(atmosphere._density_profile(gravity)) == sp.srepr(_by_dsolve(gravity))
+    # Another law than the claim's: the same function, if not written the same.
+    linear = g_0 * (1 - h / R_e)
+    difference = atmosphere._density_profile(linear) - _by_dsolve(linear)
+    assert sp.simplify(difference) == 0
+
+
+def test_the_ratio_of_the_profiles_is_simplifys_and_constant_only_for_constant_gravity() -> None:
+    reference = rho_0 * sp.exp(-g_0 * h / (R_gas * T))
+    quotient = atmosphere._density_profile(_INVERSE_SQUARE) / reference
+    ratio = atmosphere._one_exponential(quotient)
+    assert sp.srepr(ratio) == sp.srepr(sp.simplify(quotient))
+    assert sp.cancel(sp.diff(ratio, h) / ratio) != 0
+    # Had constant T alone given the exponential law, the claim would have found it.
+    same = atmosphere._one_exponential(atmosphere._density_profile(g_0) / reference)
+    assert same == 1 and sp.cancel(sp.diff(same, h) / same) == 0
