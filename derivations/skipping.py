@@ -10,6 +10,7 @@ The lowest point and its altitude are :mod:`derivations.pull_up`.
 from __future__ import annotations
 
 import sympy as sp
+from sympy.simplify.fu import TR8
 
 from derivations import eom
 from derivations.symbols import (
@@ -291,8 +292,10 @@ def _exit_angle_is_minus_entry_angle() -> ClaimResult:
     outside = law.lhs.subs(rho, 0) - law.rhs.subs(rho, 0)
     # cos a - cos b = -2 sin((a+b)/2) sin((a-b)/2): solve gives the angles, not acos(cos).
     product = -2 * sp.sin((gamma + gamma_E) / 2) * sp.sin((gamma - gamma_E) / 2)
-    identity = sp.simplify(sp.expand_trig(product - outside)) == 0
-    solutions = sp.solve(product, gamma)
+    # The product-to-sum rule (fu's TR8) proves the identity in a step; simplify searched.
+    identity = TR8(product - outside) == 0
+    # Each solution is checked below by substitution: solve need not simplify them.
+    solutions = sp.solve(product, gamma, simplify=False)
     satisfied = all(sp.simplify(outside.subs(gamma, s)) == 0 for s in solutions)
     nontrivial = [s for s in solutions if sp.simplify(s - gamma_E) != 0]
     holds = identity and satisfied and any(sp.simplify(s + gamma_E) == 0 for s in nontrivial)

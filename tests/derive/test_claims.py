@@ -4,9 +4,10 @@ expressions (srepr), and a false statement still comes out false."""
 from __future__ import annotations
 
 import sympy as sp
+from sympy.simplify.fu import TR8
 
-from derivations import atmosphere
-from derivations.symbols import R_e, R_gas, T, g, g_0, h, rho_0
+from derivations import atmosphere, skipping
+from derivations.symbols import R_e, R_gas, T, g, g_0, gamma, gamma_E, h, rho_0
 
 _INVERSE_SQUARE = g_0 * R_e**2 / (R_e + h) ** 2
 
@@ -38,3 +39,18 @@ def test_the_ratio_of_the_profiles_is_simplifys_and_constant_only_for_constant_g
     # Had constant T alone given the exponential law, the claim would have found it.
     same = atmosphere._one_exponential(atmosphere._density_profile(g_0) / reference)
     assert same == 1 and sp.cancel(sp.diff(same, h) / same) == 0
+
+
+def test_the_product_to_sum_rule_proves_the_exit_identity_and_no_other() -> None:
+    outside = sp.cos(gamma) - sp.cos(gamma_E)
+    product = -2 * sp.sin((gamma + gamma_E) / 2) * sp.sin((gamma - gamma_E) / 2)
+    assert TR8(product - outside) == 0 == sp.simplify(sp.expand_trig(product - outside))
+    assert TR8(-product - outside) != 0
+    assert TR8(2 * sp.sin((gamma + gamma_E) / 2) * sp.cos((gamma - gamma_E) / 2) - outside) != 0
+    fast = sp.solve(product, gamma, simplify=False)
+    assert sp.srepr(fast) == sp.srepr(sp.solve(product, gamma))
+
+
+def test_the_exit_angle_claim_is_computed() -> None:
+    result = skipping._exit_angle_is_minus_entry_angle()
+    assert result.holds and r"- \gamma_{E} + 2 \pi" in result.detail
