@@ -294,9 +294,18 @@ NOTATION = {
 }
 
 
+#: How far the entry is below circular velocity, ``1 - V_E^2/V_c^2``.
+_SHORT_OF_CIRCULAR = sp.Symbol("epsilon", positive=True)
+
+
 def _range_grows_without_bound() -> ClaimResult:
     ratio = range_ratio_divided.result[0].rhs
-    limit = sp.limit(ratio, V_E, V_c, "-")
+    # With V_E = V_c sqrt(1 - epsilon), epsilon = 1 - V_E^2/V_c^2 falls to 0 from above as V_E
+    # rises to V_c: the same limit, which gruntz takes in a fifth of the time in epsilon.
+    entry = V_c * sp.sqrt(1 - _SHORT_OF_CIRCULAR)
+    if entry.subs(_SHORT_OF_CIRCULAR, 1 - V_E**2 / V_c**2) != V_E:
+        raise ValueError(f"V_E = {entry} is not the entry velocity")
+    limit = sp.limit(ratio.subs(V_E, entry), _SHORT_OF_CIRCULAR, 0, "+")
     return ClaimResult(limit is sp.oo, f"$\\lim_{{V_E \\to V_c^-}} R/R_e = {sp.latex(limit)}$")
 
 

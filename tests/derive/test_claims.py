@@ -6,8 +6,8 @@ from __future__ import annotations
 import sympy as sp
 from sympy.simplify.fu import TR8
 
-from derivations import atmosphere, skipping
-from derivations.symbols import R_e, R_gas, T, g, g_0, gamma, gamma_E, h, rho_0
+from derivations import atmosphere, gliding, skipping
+from derivations.symbols import LD, V_E, R_e, R_gas, T, V_c, g, g_0, gamma, gamma_E, h, rho_0
 
 _INVERSE_SQUARE = g_0 * R_e**2 / (R_e + h) ** 2
 
@@ -54,3 +54,14 @@ def test_the_product_to_sum_rule_proves_the_exit_identity_and_no_other() -> None
 def test_the_exit_angle_claim_is_computed() -> None:
     result = skipping._exit_angle_is_minus_entry_angle()
     assert result.holds and r"- \gamma_{E} + 2 \pi" in result.detail
+
+
+def test_the_range_limit_in_epsilon_is_the_limit_in_the_entry_velocity() -> None:
+    entry = V_c * sp.sqrt(1 - gliding._SHORT_OF_CIRCULAR)
+    ratio = gliding.range_ratio_divided.result[0].rhs
+    assert gliding._range_grows_without_bound().holds
+    assert sp.limit(ratio, V_E, V_c, "-") is sp.oo
+    # A range that stays bounded is found bounded both ways.
+    bounded = LD * (1 - V_E**2 / V_c**2)
+    near = sp.limit(bounded.subs(V_E, entry), gliding._SHORT_OF_CIRCULAR, 0, "+")
+    assert near == sp.limit(bounded, V_E, V_c, "-") == 0
