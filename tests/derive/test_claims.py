@@ -6,7 +6,7 @@ from __future__ import annotations
 import sympy as sp
 from sympy.simplify.fu import TR8
 
-from derivations import atmosphere, gliding, skipping
+from derivations import atmosphere, ballistic, gliding, skipping
 from derivations.symbols import LD, V_E, R_e, R_gas, T, V_c, g, g_0, gamma, gamma_E, h, rho_0
 
 _INVERSE_SQUARE = g_0 * R_e**2 / (R_e + h) ** 2
@@ -54,6 +54,18 @@ def test_the_product_to_sum_rule_proves_the_exit_identity_and_no_other() -> None
 def test_the_exit_angle_claim_is_computed() -> None:
     result = skipping._exit_angle_is_minus_entry_angle()
     assert result.holds and r"- \gamma_{E} + 2 \pi" in result.detail
+
+
+def test_the_stationary_density_is_solves_on_the_sum() -> None:
+    law = ballistic.deceleration_law.result[0]
+    deceleration = -ballistic._rate(law, ballistic.V, ballistic.t)
+    velocity = ballistic.velocity_law.result[0].rhs
+    along = deceleration.subs(ballistic.V, velocity).subs(
+        ballistic.B, ballistic.m / (ballistic.C_D * ballistic.S_ref)
+    )
+    slope = sp.diff(along.subs(sp.sin(gamma_E), -ballistic.sigma), ballistic.rho)
+    fast = sp.solve(sp.factor_terms(slope), ballistic.rho)
+    assert sp.srepr(fast) == sp.srepr(sp.solve(slope, ballistic.rho))
 
 
 def test_the_range_limit_in_epsilon_is_the_limit_in_the_entry_velocity() -> None:
