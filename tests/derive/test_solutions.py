@@ -102,6 +102,7 @@ dV, dt = differential(V), differential(sp.Symbol("t", positive=True))
         (sp.Eq(V**2 * a / 2, g * m), V**2),
         (V**2 + g, V**2),  # V^2 is the unknown: SymPy does not ask whether it is positive
         (sp.Eq(a * x + b, a * y - b * x), x),
+        (sp.Eq(a * (x + 1), b), x),  # linear, but not term by term as written
         (sp.Eq(V, -a, evaluate=False), V),  # ruled out by V > 0
         (sp.Eq(g * h, a), V),  # V is not in it
         (sp.Eq(x + 1 / x, a), x),  # x and 1/x: not linear in one power

@@ -72,10 +72,13 @@ def _linear(expr: sp.Expr, symbol: sp.Expr) -> list[sp.Expr] | None:
     line = expr.xreplace({generator: unknown})
     if line.free_symbols & symbol.free_symbols:
         return None
-    slope = sp.diff(line, unknown)
+    # a and b term by term (cheaper than a derivative): a term of the unknown over it is
+    # free of it, or the equation is not linear as written and goes to sympy.solve.
+    constant, varying = line.as_independent(unknown, as_Add=True)
+    slope = sp.Add(*(term / unknown for term in sp.Add.make_args(varying)))
     if slope == 0 or slope.has(unknown):
         return None
-    value = -line.subs(unknown, 0) / slope
+    value = -constant / slope
     candidates = _inverted(value, power)
     if candidates is None:
         return None
