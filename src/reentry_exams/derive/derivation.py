@@ -13,7 +13,7 @@ from functools import lru_cache
 import sympy as sp
 
 from ..errors import DerivationError
-from .equivalence import Positive, _says_nothing, identical, residual, vanishes
+from .equivalence import Positive, identical, residual, says_nothing, vanishes
 from .operations import Assumption, Equations, Given, Operation, Substitute, equation
 from .solutions import solutions
 
@@ -135,7 +135,7 @@ class Derivation:
         if isinstance(step.operation, Given):
             for number, stated in enumerate(step.result, 1):
                 # A given equation is hardly ever an identity: a witness settles it first.
-                if _says_nothing(residual(stated), limit, self.positive):
+                if says_nothing(residual(stated), limit, self.positive):
                     return StepOutcome(False, (), number, identity=True)
             return StepOutcome(True)
         if isinstance(step.operation, Substitute) and step.operation.uses:
@@ -180,7 +180,7 @@ def _solves(line: sp.Eq, old: sp.Expr, new: sp.Expr, limit: float, positive: Pos
     differential ``dh``, nonzero), the solutions without them count. A line that is an
     identity says nothing, and backs nothing."""
     difference = residual(line)
-    if _says_nothing(difference, limit, positive):
+    if says_nothing(difference, limit, positive):
         return False
     try:
         found = solutions(difference, old)

@@ -24,7 +24,15 @@ from .refutation import refuted
 from .samples import DIGITS, sample_point
 from .timelimit import DEFAULT_LIMIT, within
 
-__all__ = ("Positive", "doubtful_factor", "equivalent", "identical", "residual", "vanishes")
+__all__ = (
+    "Positive",
+    "doubtful_factor",
+    "equivalent",
+    "identical",
+    "residual",
+    "says_nothing",
+    "vanishes",
+)
 
 
 def carry_out(expr: sp.Expr) -> sp.Expr:
@@ -121,7 +129,7 @@ def vanishes(expr: sp.Expr, limit: float = DEFAULT_LIMIT, positive: Positive = (
     return within(limit, compute)
 
 
-def _says_nothing(expr: sp.Expr, limit: float, positive: Positive) -> bool:
+def says_nothing(expr: sp.Expr, limit: float, positive: Positive) -> bool:
     """:func:`vanishes` for a residual that is most likely not zero (an equation's): the
     witness is tried first, since a value at one point costs less than a normal form. The
     answer is the same either way: no witness is found for a zero expression."""
@@ -187,8 +195,8 @@ def equivalent(
 
     def compute() -> bool:
         first, second = residual(a), residual(b)
-        first_zero = _says_nothing(first, limit, positive)
-        second_zero = _says_nothing(second, limit, positive)
+        first_zero = says_nothing(first, limit, positive)
+        second_zero = says_nothing(second, limit, positive)
         if first_zero or second_zero:
             return first_zero and second_zero
         # Differentials are nonzero (Leibniz), so a ratio of them is a never-zero factor; but an
@@ -251,7 +259,7 @@ def doubtful_factor(
 
     def compute() -> sp.Expr | None:
         first, second = residual(a), residual(b)
-        if _says_nothing(first, limit, positive) or _says_nothing(second, limit, positive):
+        if says_nothing(first, limit, positive) or says_nothing(second, limit, positive):
             return None
         doubtful = []
         for factor in _factors(_cheap(first / second, positive)):
