@@ -34,7 +34,10 @@ def name_of(dimension: object) -> str:
 def dimension_of(expr: sp.Expr, dims: Dimensions, show: Callable[[sp.Expr], object]) -> object:
     """Dimension of ``expr`` given the dimension of each symbol; raises ValueError on a clash."""
     one = Dimension()
-    if expr.is_zero:
+    # A sum, a product or a power is zero only where its terms, a factor or its base are,
+    # which the recursion meets: for them SymPy is not asked first (its assumptions would
+    # be most of the cost of a line).
+    if not (expr.is_Add or expr.is_Mul or expr.is_Pow) and expr.is_zero:
         return None
     if expr.is_Symbol:
         if expr not in dims or dims[expr] is None:

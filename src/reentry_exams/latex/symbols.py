@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import sympy as sp
 
@@ -82,14 +83,20 @@ class SymbolTable:
     entries: tuple[SymbolEntry, ...]
 
     def lookup(self, latex: str) -> SymbolEntry | None:
-        key = canonical(latex)
-        for entry in self.entries:
-            if canonical(entry.latex) == key:
-                return entry
-        return None
+        return _index(self).get(canonical(latex))
 
     def by_symbol(self, symbol: sp.Symbol) -> SymbolEntry | None:
         for entry in self.entries:
             if entry.symbol == symbol:
                 return entry
         return None
+
+
+@lru_cache(maxsize=64)
+def _index(table: SymbolTable) -> dict[str, SymbolEntry]:
+    """A table's entries by canonical LaTeX, the first of each (once per table: a document
+    looks a symbol up at every occurrence)."""
+    found: dict[str, SymbolEntry] = {}
+    for entry in table.entries:
+        found.setdefault(canonical(entry.latex), entry)
+    return found
