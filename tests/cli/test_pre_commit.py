@@ -6,6 +6,7 @@ from __future__ import annotations
 import os
 import subprocess
 import sys
+import sysconfig
 from pathlib import Path
 
 import pytest
@@ -19,7 +20,7 @@ PRE_COMMIT = Path(sys.executable).parent / "pre-commit"
 
 @pytest.fixture(scope="module")
 def home(tmp_path_factory) -> Path:  # type: ignore[no-untyped-def]
-    """pre-commit's own folder, shared by the module: the hooks' environment is made once."""
+    """pre-commit's own folder (its log), shared by the module."""
     return tmp_path_factory.mktemp("pre-commit-home")  # type: ignore[no-any-return]
 
 
@@ -33,10 +34,14 @@ def course(tmp_path: Path, warm_cache) -> Path:  # type: ignore[no-untyped-def]
 
 
 def _try_repo(course: Path, home: Path) -> subprocess.CompletedProcess[str]:
-    # The hooks' environment serves a few runs: compiling the bytecode of every dependency
-    # as pip installs them (SciPy, SymPy, matplotlib) would be half of its cost.
+    # try-repo makes the hooks' environment anew on each run, in a store of its own. pip
+    # installs the project into it from the clone at HEAD (and its build backend), but finds
+    # the dependencies already there: those of this interpreter, on PYTHONPATH. Installing
+    # SciPy, SymPy and matplotlib again would be four fifths of the run and tests pip, not
+    # the hooks. PYTHONPATH runs no .pth file, so the project imported is the installed one.
+    dependencies = sysconfig.get_paths()["purelib"]
     environment = dict(
-        os.environ, PRE_COMMIT_HOME=str(home), PRE_COMMIT_COLOR="never", PIP_COMPILE="0"
+        os.environ, PRE_COMMIT_HOME=str(home), PRE_COMMIT_COLOR="never", PYTHONPATH=dependencies
     )
     return subprocess.run(
         [str(PRE_COMMIT), "try-repo", str(ROOT), "--all-files"],
