@@ -124,6 +124,31 @@ def test_a_root_outside_the_declared_domain_refutes_nothing() -> None:
     assert refuted(a, b)  # without the declaration, V = 1 is admissible
 
 
+def test_a_symbol_only_one_side_has_is_moved_to_where_that_side_is_real() -> None:
+    from reentry_exams.derive import equivalence
+    from reentry_exams.derive.refutation import refuted
+    from reentry_exams.derive.samples import sample_point
+
+    # (11) read with the parentheses meant, V where V_c is meant: ln(1 - V_E^2/V^2) is
+    # real only where V > V_E, and the derivations' sample point has V < V_E. At every root
+    # of the derivation's side (which has no V) the misread one was complex, so simplify
+    # was spent on proving them different. V moved along its grid refutes them. (The
+    # sample point here is another: the log is written to be complex at it, either way.)
+    LD, R, R_e, V, V_E, V_c = sp.symbols("LD R R_e V V_E V_c", positive=True)
+    positive = (V_c**2 - V_E**2,)  # the glide is below circular velocity
+    point = sample_point({LD, R, R_e, V, V_E, V_c}, positive)
+    assert point is not None
+    below = point[V] < point[V_E]
+    ratio = V_E**2 / V**2 if below else V**2 / V_E**2
+    a = LD + 2 * R / (R_e * sp.log(1 - ratio))
+    b = LD + 2 * R / (R_e * sp.log(1 - V_E**2 / V_c**2))
+    assert a.xreplace(point).evalf().is_real is False  # complex where the search starts
+    assert refuted(a, b, positive)
+    assert not equivalence.equivalent(sp.Eq(LD, LD - a), sp.Eq(LD, LD - b), 20.0, positive)
+    # Where no admissible V makes the log real, it refutes nothing.
+    assert not refuted(a, b, (*positive, V_E**2 - V**2 if below else V**2 - V_E**2))
+
+
 def test_a_steep_residual_at_a_root_known_to_30_digits_refutes_nothing() -> None:
     from reentry_exams.derive.refutation import refuted
 

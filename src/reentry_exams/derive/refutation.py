@@ -119,20 +119,49 @@ def _holds_nowhere_else(
         for bracket in _roots(g, _grid(symbol)):
             root = sum(bracket) / 2
             at = {**others, symbol: sp.Float(root, _DIGITS)}
-            size_b, size_a = _scale(b, at), _scale(a, at)
-            value_b, value_a = g(root), _real(sp.N(a.xreplace(at), _DIGITS))
-            if size_b is None or size_a is None or value_b is None or value_a is None:
+            size_b, value_b = _scale(b, at), g(root)
+            if size_b is None or value_b is None:
                 continue
             if abs(value_b) > mpmath.mpf(10) ** -20 * max(1, size_b):
                 continue  # a pole, not a root
-            inside = (_real(sp.N(p.xreplace(at), _DIGITS)) for p in positive)
-            if not all(value is not None and value > 0 for value in inside):
-                continue
-            if abs(value_a) > mpmath.mpf(10) ** -8 * max(1, size_a) and _confirmed(
-                a, g, symbol, others, bracket, value_a
-            ):
-                return True
+            for moved in _moves(a, b, at):
+                if _refutes(a, g, symbol, {**others, **moved}, bracket, positive):
+                    return True
     return False
+
+
+def _moves(a: sp.Expr, b: sp.Expr, at: dict[sp.Symbol, object]) -> Iterator[dict[sp.Symbol, object]]:
+    """The point ``at`` as it is, then with one symbol that only ``a`` has moved along its
+    grid: ``b`` stays at its root, and ``a`` may be real only elsewhere (a log of
+    ``1 - V_E^2/V^2`` at a sample point where ``V < V_E``)."""
+    yield {}
+    for symbol in sorted(a.free_symbols - b.free_symbols, key=sp.default_sort_key)[:_SYMBOLS]:
+        current = at.get(symbol)
+        for value in _grid(symbol):
+            if current is None or value != current:
+                yield {symbol: sp.Float(value, _DIGITS)}
+
+
+def _refutes(
+    a: sp.Expr,
+    g: Callable[[mpmath.mpf], mpmath.mpf | None],
+    symbol: sp.Symbol,
+    others: dict[sp.Symbol, object],
+    bracket: tuple[mpmath.mpf, mpmath.mpf],
+    positive: Sequence[sp.Expr],
+) -> bool:
+    """Whether ``a`` is clearly nonzero, and stays so, at the root of ``b`` in ``bracket``
+    (along ``symbol``, the rest at ``others``), where every declared positive expression is."""
+    at = {**others, symbol: sp.Float(sum(bracket) / 2, _DIGITS)}
+    size_a, value_a = _scale(a, at), _real(sp.N(a.xreplace(at), _DIGITS))
+    if size_a is None or value_a is None:
+        return False
+    inside = (_real(sp.N(p.xreplace(at), _DIGITS)) for p in positive)
+    if not all(value is not None and value > 0 for value in inside):
+        return False
+    return abs(value_a) > mpmath.mpf(10) ** -8 * max(1, size_a) and _confirmed(
+        a, g, symbol, others, bracket, value_a
+    )
 
 
 def _confirmed(
