@@ -2,8 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from functools import lru_cache
+from dataclasses import dataclass, field
 
 import sympy as sp
 
@@ -81,22 +80,30 @@ class SymbolTable:
     """The declared symbols of a document, looked up by their canonical LaTeX."""
 
     entries: tuple[SymbolEntry, ...]
+    _index: dict[str, SymbolEntry] = field(init=False, repr=False, compare=False)
+    """The entries by canonical LaTeX, the first of each: a document looks a symbol up at
+    every occurrence."""
+    _hash: int = field(init=False, repr=False, compare=False)
+    """The table keys the readers' caches: hashing its entries anew would cost each call."""
+
+    def __post_init__(self) -> None:
+        index: dict[str, SymbolEntry] = {}
+        for entry in self.entries:
+            index.setdefault(canonical(entry.latex), entry)
+        object.__setattr__(self, "_index", index)
+        object.__setattr__(self, "_hash", hash(self.entries))
+
+    def __hash__(self) -> int:
+        return self._hash
+
+    def __reduce__(self) -> tuple[type[SymbolTable], tuple[tuple[SymbolEntry, ...]]]:
+        return SymbolTable, (self.entries,)  # the index and hash made anew where it lands
 
     def lookup(self, latex: str) -> SymbolEntry | None:
-        return _index(self).get(canonical(latex))
+        return self._index.get(canonical(latex))
 
     def by_symbol(self, symbol: sp.Symbol) -> SymbolEntry | None:
         for entry in self.entries:
             if entry.symbol == symbol:
                 return entry
         return None
-
-
-@lru_cache(maxsize=64)
-def _index(table: SymbolTable) -> dict[str, SymbolEntry]:
-    """A table's entries by canonical LaTeX, the first of each (once per table: a document
-    looks a symbol up at every occurrence)."""
-    found: dict[str, SymbolEntry] = {}
-    for entry in table.entries:
-        found.setdefault(canonical(entry.latex), entry)
-    return found
