@@ -130,7 +130,9 @@ def _holds_nowhere_else(
     return False
 
 
-def _moves(a: sp.Expr, b: sp.Expr, at: dict[sp.Symbol, object]) -> Iterator[dict[sp.Symbol, object]]:
+def _moves(
+    a: sp.Expr, b: sp.Expr, at: dict[sp.Symbol, object]
+) -> Iterator[dict[sp.Symbol, object]]:
     """The point ``at`` as it is, then with one symbol that only ``a`` has moved along its
     grid: ``b`` stays at its root, and ``a`` may be real only elsewhere (a log of
     ``1 - V_E^2/V^2`` at a sample point where ``V < V_E``)."""
