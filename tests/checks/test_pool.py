@@ -3,6 +3,7 @@ with its parent, an error in a task reaches the parent."""
 
 from __future__ import annotations
 
+import gc
 import os
 import signal
 import subprocess
@@ -34,6 +35,16 @@ def test_a_task_past_its_deadline_is_killed_and_stood_in_for() -> None:
     # The tower alone takes minutes; its deadline is a second of CPU time, however busy the
     # machine is (a share of a core stretches it on the clock, so the bound is loose).
     assert time.monotonic() - started < 60
+
+
+def test_workers_see_the_parents_objects_frozen_and_the_parent_gets_them_back() -> None:
+    # A worker's full collection does not walk what it inherited; once the run is over,
+    # the parent collects its own objects again (a long serve would otherwise keep every
+    # cycle it held during a build).
+    assert gc.get_freeze_count() == 0
+    (frozen,) = pool.run([pool.Task(gc.get_freeze_count, 30.0, lambda why: None)], 1)
+    assert frozen > 1000
+    assert gc.get_freeze_count() == 0
 
 
 def test_an_error_in_a_task_reaches_the_parent() -> None:

@@ -18,6 +18,7 @@ behind.
 from __future__ import annotations
 
 import ctypes
+import gc
 import multiprocessing
 import os
 import resource
@@ -153,6 +154,10 @@ def run(
             told(index)
         return done
     _TASKS = tasks
+    # What the parent holds (SymPy, the registry, the documents) is moved out of the
+    # collector's sight before the workers fork: a full collection in a worker would walk
+    # all of it, and touching its pages copies them (Python's documented use of freeze).
+    gc.freeze()
     context = multiprocessing.get_context("fork")
     results: list[Any] = [None] * len(tasks)
     pending = list(range(len(tasks)))[::-1]
@@ -182,6 +187,7 @@ def run(
         for worker in workers:
             worker.kill()
         _TASKS = ()
+        gc.unfreeze()  # a long serve would otherwise never collect what it held here
 
 
 def _assign(workers: list[_Worker], pending: list[int]) -> None:
