@@ -245,15 +245,17 @@ def _read_digest(exam: Exam, read: Read) -> str:
 
 def _unplaced(record: dict[str, Any], here: str | None) -> dict[str, Any]:
     """A check's record with its document's path left out of ``where``."""
-    where = record.get("where")
-    if here is not None and isinstance(where, str) and where.startswith(f"{here}:"):
-        return {**record, "where": _HERE + where[len(here) :]}
-    return record
+    return _moved(record, here, _HERE)
 
 
 def _placed(record: dict[str, Any], here: str | None) -> dict[str, Any]:
     """The inverse of :func:`_unplaced`, in the document ``here``."""
+    return _moved(record, _HERE, here)
+
+
+def _moved(record: dict[str, Any], old: str | None, new: str | None) -> dict[str, Any]:
+    """``record`` with the document ``old`` in its ``where`` replaced by ``new``."""
     where = record.get("where")
-    if here is not None and isinstance(where, str) and where.startswith(f"{_HERE}:"):
-        return {**record, "where": here + where[len(_HERE) :]}
-    return record
+    if old is None or new is None or not isinstance(where, str) or not where.startswith(f"{old}:"):
+        return record
+    return {**record, "where": new + where[len(old) :]}
