@@ -101,7 +101,8 @@ def verify(
     Figures need no verdict: they are drawn on the same processes as the checks.
     """
     work = plan(exams, registry, root, limit, cache)
-    figures = plan_figures(exams, registry, cache, pdf) if draw else FigurePlan({})
+    nothing = FigurePlan({exam.id: {} for exam in exams})
+    figures = plan_figures(exams, registry, cache, pdf) if draw else nothing
     if work.cached:
         progress(f"unchanged, verdicts from the cache: {', '.join(work.cached)}")
     doing = []
@@ -133,7 +134,7 @@ def verify(
 
     results = pool.run(tasks, jobs, told)
     cases_end = groups + len(runs)
-    drawn = figures.collect(results[:groups]) if draw else {exam.id: {} for exam in exams}
+    drawn = figures.collect(results[:groups])
     for (exam, case), outcome in zip(runs, results[groups:cases_end], strict=True):
         simulated[exam].append(Simulated(case.name, case.simulation, case.inputs, outcome))
         if cache is not None and outcome.error is None:

@@ -161,9 +161,7 @@ class CheckCache:
                 if path.name not in self._read:
                     path.unlink(missing_ok=True)
 
-    def figure_key(
-        self, plot: str, values: Mapping[str, float], formats: Iterable[str] = ("svg", "pdf")
-    ) -> str:
+    def figure_key(self, plot: str, values: Mapping[str, float], formats: Iterable[str]) -> str:
         """The key of a figure: its plot, the values it is drawn with, the formats it is drawn
         in, and matplotlib's version beside the base (the engine, ``derivations/``, the
         libraries)."""

@@ -17,7 +17,16 @@ from ..checks import pool
 from ..checks.cache import CheckCache
 from ..derive.registry import Registry
 from ..document.exam import Exam
-from .figures import Drawn, FigureTask, as_record, draw_each, fail_each, figure_tasks, from_record
+from .figures import (
+    FORMATS,
+    Drawn,
+    FigureTask,
+    as_record,
+    draw_each,
+    fail_each,
+    figure_tasks,
+    from_record,
+)
 
 __all__ = ("FigurePlan", "plan_figures")
 
@@ -61,7 +70,7 @@ def plan_figures(
     exams: Sequence[Exam], registry: Registry, cache: CheckCache | None, pdf: bool
 ) -> FigurePlan:
     """What each exam's figures need: the cache's, and the groups to draw."""
-    formats = ("svg", "pdf") if pdf else ("svg",)
+    formats = FORMATS if pdf else ("svg",)
     result = FigurePlan({exam.id: {} for exam in exams}, cache=cache)
     for exam in exams:
         group = []
@@ -81,7 +90,7 @@ def _cached(cache: CheckCache, figure: FigureTask) -> Drawn | None:
     values = figure.values or {}
     known = cache.get_figure(cache.figure_key(figure.plot, values, figure.formats))
     if known is None and "pdf" not in figure.formats:
-        known = cache.get_figure(cache.figure_key(figure.plot, values, ("svg", "pdf")))
+        known = cache.get_figure(cache.figure_key(figure.plot, values, FORMATS))
     found = from_record(known) if known is not None else None
     if found is None:
         return None
