@@ -213,8 +213,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Exit 0 when nothing failed, 1 when a check failed, 2 on a malformed document."""
     parser = _parser()
     args = parser.parse_args(argv)
-    if jobs_setting_error() is not None:
-        parser.error(str(jobs_setting_error()))
+    jobs_error = jobs_setting_error()
+    if jobs_error is not None:
+        parser.error(jobs_error)
     if getattr(args, "output", None) is not None and args.format == "table":
         parser.error("--output writes a --format other than table (json, github, junit, sarif)")
     if getattr(args, "changed", None) and Path(args.changed).exists():

@@ -94,8 +94,10 @@ def _cheap(expr: sp.Expr, positive: Positive = ()) -> sp.Expr:
     return sp.cancel(_split_logs(sp.expand_log(expr), positive))
 
 
+@lru_cache(maxsize=_MEMO)
 def _witness(expr: sp.Expr, positive: Positive = ()) -> bool:
-    """Whether ``expr`` is provably nonzero at some admissible point.
+    """Whether ``expr`` is provably nonzero at some admissible point (remembered:
+    :func:`says_nothing` asks first, and :func:`vanishes` again after its normal form).
 
     The point is a fixed pseudo-random one inside the declared domain (see
     :mod:`.samples`). The value is compared with the size of the terms, so
