@@ -15,6 +15,7 @@ from __future__ import annotations
 import json
 import os
 import sys
+from collections.abc import Callable
 from importlib.metadata import version
 from pathlib import Path
 
@@ -52,11 +53,11 @@ def recorded() -> dict[str, dict[str, object]]:
     return _ANSWERS
 
 
-def _ask(kind: str, text: str, live: object) -> object:
+def _ask(kind: str, text: str, live: Callable[[], object]) -> object:
     key = f"{kind}:{text}"
     answer = _ANSWERS.get(key)
     if answer is None:
-        answer = {"answer": live() if callable(live) else live}
+        answer = {"answer": live()}
     _ASKED[key] = answer
     return answer["answer"]
 
@@ -112,7 +113,9 @@ def sympy_reads_whole(text: str) -> bool:
 
 
 def twice(text: str) -> list[str]:
-    return list(_ask("twice", text, lambda: live_twice(text)))  # type: ignore[call-overload]
+    answer = _ask("twice", text, lambda: live_twice(text))
+    assert isinstance(answer, list)
+    return [str(outcome) for outcome in answer]
 
 
 def write_asked() -> None:
