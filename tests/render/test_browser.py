@@ -83,7 +83,8 @@ def _open_exam(tab: Page, base_url: str) -> Any:
 @pytest.fixture(scope="module", params=["file", "http"])
 def exam_page(request: pytest.FixtureRequest, browser: Any, site: Path) -> Iterator[Page]:
     """The exam page, opened once from disk and once over HTTP, after every late request
-    (such as the browser's favicon fetch) has settled: the tests below only read it."""
+    (such as the browser's favicon fetch) has settled. The tests below read it; the
+    errata test, defined after them and so run after them, scrolls it."""
     base = site.as_uri() + "/" if request.param == "file" else request.getfixturevalue("server")
     view = Page(browser)
     try:
@@ -138,8 +139,8 @@ def test_exam_page_has_no_console_errors(exam_page: Page) -> None:
     assert not exam_page.failed, "failed requests:\n" + "\n".join(exam_page.failed)
 
 
-def test_errata_links_scroll_to_their_targets(tab: Page, base_url: str) -> None:
-    page = _open_exam(tab, base_url)
+def test_errata_links_scroll_to_their_targets(exam_page: Page) -> None:
+    page = exam_page.page
     hrefs = page.eval_on_selector_all(
         '#errata a[href^="#"]', "els => els.map(e => e.getAttribute('href'))"
     )
@@ -168,7 +169,7 @@ def test_errata_links_scroll_to_their_targets(tab: Page, base_url: str) -> None:
         # the browser scrolls the target's top edge to the viewport's top; layout in
         # fractional pixels leaves it a fraction of a pixel above 0, hence the 1 px slack
         assert -1 <= state["top"] < state["viewport"], f"{href}: not scrolled into view {state}"
-    assert not tab.errors, "console errors:\n" + "\n".join(tab.errors)
+    assert not exam_page.errors, "console errors:\n" + "\n".join(exam_page.errors)
 
 
 def test_index_links_to_the_exam_page(tab: Page, base_url: str) -> None:

@@ -5,6 +5,7 @@ and the page without JavaScript stays complete. Skips only without chromium or P
 from __future__ import annotations
 
 import json
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -16,13 +17,36 @@ from ..conftest import ROOT
 from .conftest import EXAM_ID
 
 
-def _page(browser: Any, site: Path, javascript: bool = True) -> Any:
-    context = browser.new_context(java_script_enabled=javascript)
+@pytest.fixture(scope="module")
+def loaded(browser: Any, site: Path) -> Iterator[Any]:
+    """The exam page with JavaScript, loaded once for the module (it is long: a load costs
+    more than every test on it); :func:`page` puts its fields back between tests."""
+    context = browser.new_context()
     page = context.new_page()
     page.errors = []
     page.on("pageerror", lambda error: page.errors.append(str(error)))
     page.goto((site / EXAM_ID / "index.html").as_uri())
-    return page
+    try:
+        yield page
+    finally:
+        context.close()
+
+
+#: Every field back to the value the page was written with, each announced as a user's
+#: edit, so that every output is computed again from the defaults.
+RESET = """() => {
+  for (const field of document.querySelectorAll("form.calculator input")) {
+    field.value = field.defaultValue;
+    field.dispatchEvent(new Event("input", {bubbles: true}));
+  }
+}"""
+
+
+@pytest.fixture
+def page(loaded: Any) -> Any:
+    loaded.evaluate(RESET)
+    loaded.errors.clear()
+    return loaded
 
 
 def _solved(capsys, part: str, *settings: str) -> dict[str, float]:  # type: ignore[no-untyped-def]
@@ -39,8 +63,7 @@ def _solved(capsys, part: str, *settings: str) -> dict[str, float]:  # type: ign
         ("4b", {"V_E": "7000", "gamma_E_rad": "-0.3"}, ["V_E=7000m/s", "gamma_E_rad=-0.3rad"]),
     ],
 )
-def test_a_calculator_gives_what_solve_gives(browser, site, capsys, part, fields, settings) -> None:  # type: ignore[no-untyped-def]
-    page = _page(browser, site)
+def test_a_calculator_gives_what_solve_gives(page, capsys, part, fields, settings) -> None:  # type: ignore[no-untyped-def]
     form = page.locator(f'form.calculator[data-part="{part}"]')
     for name, value in fields.items():
         form.locator(f'input[name="{name}"]').fill(value)
@@ -52,11 +75,7 @@ def test_a_calculator_gives_what_solve_gives(browser, site, capsys, part, fields
     assert page.errors == []
 
 
-def test_a_value_outside_the_domain_is_said_at_the_field_and_the_rest_keeps_working(
-    browser,
-    site,  # type: ignore[no-untyped-def]
-) -> None:
-    page = _page(browser, site)
+def test_a_value_outside_the_domain_is_said_at_the_field_and_the_rest_keeps_working(page) -> None:  # type: ignore[no-untyped-def]
     glide = page.locator('form.calculator[data-part="2d"]')
     glide.locator('input[name="ve_over_vc"]').fill("1")
     assert "the orbital limit of 2e" in glide.locator('[data-for="ve_over_vc"]').text_content()
@@ -70,11 +89,17 @@ def test_a_value_outside_the_domain_is_said_at_the_field_and_the_rest_keeps_work
 
 
 def test_without_javascript_each_calculator_shows_the_exams_answers(browser, site) -> None:  # type: ignore[no-untyped-def]
-    page = _page(browser, site, javascript=False)
-    form = page.locator('form.calculator[data-part="2d"]')
-    ratio = form.locator('output[data-number="range-ratio"]').text_content()
+    context = browser.new_context(java_script_enabled=False)
+    page = context.new_page()
+    try:
+        page.goto((site / EXAM_ID / "index.html").as_uri())
+        form = page.locator('form.calculator[data-part="2d"]')
+        ratio = form.locator('output[data-number="range-ratio"]').text_content()
+        text = form.text_content()
+    finally:
+        context.close()
     assert float(ratio) == pytest.approx(6000 / 6378.137, rel=1e-9)
-    assert "the document: 0.9408" in form.text_content()
+    assert "the document: 0.9408" in text
 
 
 def test_a_page_without_calculators_loads_no_script(site: Path) -> None:
