@@ -14,6 +14,7 @@ import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from .atomic import write_file
 from .checks import pool
@@ -107,7 +108,7 @@ def verify(
         progress(f"unchanged, verdicts from the cache: {', '.join(work.cached)}")
     doing = []
     if work.names:
-        reused = len(work.parts) - len(work.tasks)
+        reused = sum(p.cached is not None for p in work.parts)
         again = f" ({reused} of {len(work.parts)} parts from the cache)" if reused else ""
         doing.append(f"checking {', '.join(work.names)}{again}")
     if figures.count:
@@ -130,7 +131,7 @@ def verify(
     def told(index: int) -> None:
         finished[0] += 1
         if tick is not None:
-            tick(finished[0], len(tasks), whose[index])
+            tick(finished[0], len(whose), whose[index])
 
     results = pool.run(tasks, jobs, told)
     cases_end = groups + len(runs)
@@ -143,7 +144,17 @@ def verify(
             )
     for listed in simulated.values():
         listed.sort(key=lambda s: s.name)
-    return Verified(work.collect(results[cases_end:]), drawn, simulated)
+
+    def rerun(more: list[tuple[str, pool.Task]]) -> list[Any]:
+        """The parts that shared a key with a computed one but read other values."""
+        if not more:
+            return []
+        progress(f"checking {len(more)} blocks again, whose copies read other values ...")
+        start = len(whose)
+        whose.extend(name for name, _ in more)
+        return pool.run([task for _, task in more], jobs, lambda index: told(start + index))
+
+    return Verified(work.collect(results[cases_end:], rerun), drawn, simulated)
 
 
 def _simulations(

@@ -5,7 +5,10 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+from reentry_exams.checks.cache import CheckCache
+from reentry_exams.checks.plan import plan
 from reentry_exams.cli import main
+from reentry_exams.pipeline import load
 
 from ..conftest import ROOT
 
@@ -35,3 +38,36 @@ def test_several_processes_give_the_bytes_of_one(write_doc, tmp_path: Path) -> N
     assert {c["kind"] for c in checks} == {"equation", "relation", "answer", "claim", "step"}
     used = {c["ref"].split("/")[0] for c in checks if c["kind"] == "step"}
     assert used == {"gliding", "skipping", "ballistic"}
+
+
+def test_a_copy_in_the_same_run_is_computed_once(write_doc, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    paths = [write_doc(BODY, "a.md"), write_doc(BODY, "b.md")]
+    registry, exams = load(ROOT, paths)
+    alone = plan(exams[:1], registry, ROOT, 10.0, CheckCache(tmp_path / "one", ROOT, 10.0))
+    both = plan(exams, registry, ROOT, 10.0, CheckCache(tmp_path / "two", ROOT, 10.0))
+    assert len(both.tasks) == len(alone.tasks)
+    assert both.names == ["derivations", "a", "b"]
+
+
+def test_a_copy_that_reads_other_values_gets_its_own_verdicts(write_doc, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    """Three documents in one run: two alike, and one whose input differs, which a sentence
+    reads (the sentence itself is the same, so is its key). Each gets the verdicts it gets
+    verified alone, with no cache: the third's sentence fails."""
+    body = BODY + "\nThe vehicle enters at $V_E = 8000\\,m/s${=input V_E}.\n"
+    paths = [write_doc(body, "a.md"), write_doc(body, "b.md"), write_doc(body, "c.md")]
+    third = paths[2].read_text(encoding="utf-8")
+    assert third.count("V_E | 8000 m/s |") == 1
+    paths[2].write_text(third.replace("V_E | 8000 m/s |", "V_E | 8100 m/s |"), encoding="utf-8")
+    arguments = ["verify", "--quiet", "--root", str(ROOT), "--build-dir", str(tmp_path / "all")]
+    assert main([*arguments, "--cache-dir", str(tmp_path / "cache"), *map(str, paths)]) == 1
+    verdicts = {}
+    for path in paths:
+        together = (tmp_path / "all" / path.stem / "verification.json").read_text("utf-8")
+        lone = ["verify", "--quiet", "--no-cache", "--root", str(ROOT)]
+        main([*lone, "--build-dir", str(tmp_path / path.stem), str(path)])
+        alone = (tmp_path / path.stem / path.stem / "verification.json").read_text("utf-8")
+        assert together == alone, path.name
+        checks = json.loads(together)["checks"]
+        verdicts[path.stem] = [c["status"] for c in checks if c["latex"] == "V_E = 8000\\,m/s"]
+    assert verdicts["a"] == verdicts["b"] == ["input"]
+    assert verdicts["c"] == ["failed"]

@@ -3,13 +3,15 @@
 The steps of each derivation an exam uses, and each exam's equations and claims, are tasks
 that :mod:`.pool` runs side by side. :func:`plan` says what must be computed;
 :meth:`CheckPlan.collect` merges the results back in document order and stores
-them in the cache.
+them in the cache. A part whose cache key an earlier part of the same run computes (a
+copy of an exam, a variant's unchanged block) waits for that part's entry, and is
+computed only when what it reads of its own exam differs.
 """
 
 from __future__ import annotations
 
 import functools
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -26,6 +28,8 @@ from .verdict import Check
 __all__ = ("CheckPlan", "Checked", "plan")
 
 Result = list[tuple[int, list[Check]]]
+#: Runs tasks, each with whose checks it computes, on the pool; gives their results in order.
+Run = Callable[[list[tuple[str, pool.Task]]], Sequence["Result | Traced"]]
 
 
 @dataclass(frozen=True)
@@ -65,6 +69,9 @@ class Part:
     cached: Result | None
     exam: Exam | None = None
     """The exam whose document the verdicts stand in (None for a derivation's steps)."""
+    task: pool.Task | None = None
+    """For a part whose key an earlier part of this run computes (a copy of a block, a
+    variant's block): computed only if the earlier part's entry does not serve it."""
 
 
 @dataclass
@@ -77,6 +84,7 @@ class CheckPlan:
     parts: list[Part] = field(default_factory=list)
     tasks: list[pool.Task] = field(default_factory=list)
     cache: CheckCache | None = None
+    _computing: set[str] = field(default_factory=set)
 
     @property
     def names(self) -> list[str]:
@@ -86,7 +94,7 @@ class CheckPlan:
     @property
     def whose(self) -> list[str]:
         """Whose checks each task computes (``derivations`` or an exam id), in task order."""
-        return [self._name(p.owner) for p in self.parts if p.cached is None]
+        return [self._name(p.owner) for p in self.parts if p.cached is None and p.task is None]
 
     @property
     def cached(self) -> list[str]:
@@ -99,36 +107,63 @@ class CheckPlan:
         kind, which = owner
         return "derivations" if kind == "steps" else self.exams[int(which)].id
 
-    def collect(self, results: Sequence[Result | Traced]) -> Checked:
+    def collect(self, results: Sequence[Result | Traced], again: Run = lambda tasks: []) -> Checked:
         """Merge the tasks' results (in task order) with the cached verdicts, and store the
-        computed ones."""
+        computed ones. A part whose key an earlier part computed takes that part's entry
+        when what it read is the same in its exam too; the others are computed by ``again``
+        (a run of the pool), together."""
         computed = iter(results)
-        merged: dict[Owner, Result] = {}
-        for part in self.parts:
-            result = part.cached
-            if result is None:
-                value = next(computed)
-                result, reads = (
-                    (value.result, value.reads) if isinstance(value, Traced) else (value, ())
-                )
-                if self.cache is not None and part.key is not None:
-                    self.cache.put(part.key, result, part.exam, reads)
-            merged.setdefault(part.owner, []).extend(result)
+        merged: dict[int, Result] = {}
+        waiting: list[int] = []
+        for at, part in enumerate(self.parts):
+            if part.cached is not None:
+                merged[at] = part.cached
+            elif part.task is not None:
+                waiting.append(at)
+            else:
+                merged[at] = self._store(part, next(computed))
+        left = []
+        for at in waiting:
+            part = self.parts[at]
+            known = self.cache.get(part.key, part.exam) if self.cache and part.key else None
+            if known is None:
+                left.append(at)
+            else:
+                merged[at] = known
+        tasks = [(self._name(self.parts[at].owner), self.parts[at].task) for at in left]
+        more = [(name, task) for name, task in tasks if task is not None]
+        for at, value in zip(left, again(more), strict=True):
+            merged[at] = self._store(self.parts[at], value)
+        by_owner: dict[Owner, Result] = {}
+        for at, part in enumerate(self.parts):
+            by_owner.setdefault(part.owner, []).extend(merged[at])
         done = {
             owner: [c for _, checks in sorted(parts, key=lambda p: p[0]) for c in checks]
-            for owner, parts in merged.items()
+            for owner, parts in by_owner.items()
         }
         steps = [c for name in self.derivations for c in done.get(("steps", name), [])]
         exams = {e.id: done.get(("exam", i), []) for i, e in enumerate(self.exams)}
         return Checked(steps=steps, exams=exams)
 
+    def _store(self, part: Part, value: Result | Traced) -> Result:
+        result, reads = (value.result, value.reads) if isinstance(value, Traced) else (value, ())
+        if self.cache is not None and part.key is not None:
+            self.cache.put(part.key, result, part.exam, reads)
+        return result
+
     def add(self, owner: Owner, key: str | None, task: pool.Task, exam: Exam | None = None) -> None:
         """A part: from the cache under ``key`` when it is there (and what it read of
-        ``exam`` is unchanged), else computed by ``task``."""
+        ``exam`` is unchanged), else computed by ``task``, or after the part of this run
+        that computes the same key."""
         cached = self.cache.get(key, exam) if self.cache is not None and key else None
+        if cached is None and key is not None and key in self._computing:
+            self.parts.append(Part(owner, key, None, exam, task))
+            return
         self.parts.append(Part(owner, key, cached, exam))
         if cached is None:
             self.tasks.append(task)
+            if key is not None:
+                self._computing.add(key)
 
 
 def plan(
