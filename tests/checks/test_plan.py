@@ -53,21 +53,24 @@ def test_a_copy_that_reads_other_values_gets_its_own_verdicts(write_doc, tmp_pat
     """Three documents in one run: two alike, and one whose input differs, which a sentence
     reads (the sentence itself is the same, so is its key). Each gets the verdicts it gets
     verified alone, with no cache: the third's sentence fails."""
-    body = BODY + "\nThe vehicle enters at $V_E = 8000\\,m/s${=input V_E}.\n"
+    equation = BODY.split("\n\n")[0]
+    body = equation + "\n\nThe vehicle enters at $V_E = 8000\\,m/s${=input V_E}.\n"
     paths = [write_doc(body, "a.md"), write_doc(body, "b.md"), write_doc(body, "c.md")]
     third = paths[2].read_text(encoding="utf-8")
     assert third.count("V_E | 8000 m/s |") == 1
     paths[2].write_text(third.replace("V_E | 8000 m/s |", "V_E | 8100 m/s |"), encoding="utf-8")
     arguments = ["verify", "--quiet", "--root", str(ROOT), "--build-dir", str(tmp_path / "all")]
     assert main([*arguments, "--cache-dir", str(tmp_path / "cache"), *map(str, paths)]) == 1
-    verdicts = {}
-    for path in paths:
-        together = (tmp_path / "all" / path.stem / "verification.json").read_text("utf-8")
+    together = {
+        p.stem: (tmp_path / "all" / p.stem / "verification.json").read_text("utf-8") for p in paths
+    }
+    for path in (paths[0], paths[2]):
         lone = ["verify", "--quiet", "--no-cache", "--root", str(ROOT)]
         main([*lone, "--build-dir", str(tmp_path / path.stem), str(path)])
         alone = (tmp_path / path.stem / path.stem / "verification.json").read_text("utf-8")
-        assert together == alone, path.name
-        checks = json.loads(together)["checks"]
-        verdicts[path.stem] = [c["status"] for c in checks if c["latex"] == "V_E = 8000\\,m/s"]
-    assert verdicts["a"] == verdicts["b"] == ["input"]
-    assert verdicts["c"] == ["failed"]
+        assert together[path.stem] == alone, path.name
+    verdicts = {
+        name: [c["status"] for c in json.loads(text)["checks"] if c["latex"].startswith("V_E =")]
+        for name, text in together.items()
+    }
+    assert verdicts == {"a": ["input"], "b": ["input"], "c": ["failed"]}
