@@ -37,6 +37,7 @@ from reentry_exams.derive import (
     ChangeVariable,
     Claim,
     ClaimResult,
+    Definition,
     Derivation,
     Divide,
     Integrate,
@@ -56,10 +57,14 @@ NO_GRAVITY = Assumption(
     r"(Allen-Eggers): $m g \sin\gamma \ll D$, $g \cos\gamma \left(1 - V^2/V_c^2\right) \to 0$",
 )
 STRAIGHT = Assumption(
-    "straight-line flight", r"$\gamma = \gamma_E$ is constant (follows from $d\gamma/dt = 0$)"
+    "straight-line flight",
+    r"$\gamma = \gamma_E$ is constant (follows from $d\gamma/dt = 0$)",
+    math=system((gamma, gamma_E)),
 )
 EXPONENTIAL = Assumption("exponential atmosphere", r"$\rho = \rho_0 \exp(-\beta h)$")
 EMPTY_TOP = Assumption("top of the atmosphere", r"the density at entry $\rho_E \approx 0$")
+DRAG = Definition(C_D, 2 * D / (rho * V**2 * S_ref), r"$D = \frac{1}{2} \rho V^2 C_d S$")
+BALLISTIC_COEFFICIENT = Definition(B, m / (C_D * S_ref), "$B = m/(C_d S)$")
 
 _BALLISTIC = system(
     (m * d(V) / d(t), -D),
@@ -87,7 +92,7 @@ ballistic = Derivation(
         without_gravity := Step("ballistic", Neglect({g: 0}, NO_GRAVITY), _BALLISTIC),
         straight_line := Step(
             "straight-line",
-            Substitute({gamma: gamma_E}, STRAIGHT.statement),
+            Substitute({gamma: gamma_E}, STRAIGHT),
             system(
                 (m * d(V) / d(t), -D),
                 (m * V * d(gamma) / d(t), 0),
@@ -97,18 +102,14 @@ ballistic = Derivation(
         ),
         Step(
             "drag-law",
-            Substitute(
-                {D: sp.Rational(1, 2) * rho * V**2 * C_D * S_ref},
-                r"$D = \frac{1}{2} \rho V^2 C_d S$",
-                on=1,
-            ),
+            Substitute({D: sp.Rational(1, 2) * rho * V**2 * C_D * S_ref}, DRAG, on=1),
             system(
                 (m * d(V) / d(t), -sp.Rational(1, 2) * rho * V**2 * C_D * S_ref),
             ),
         ),
         Step(
             "ballistic-coefficient",
-            Substitute({m: B * C_D * S_ref}, "$B = m/(C_d S)$"),
+            Substitute({m: B * C_D * S_ref}, BALLISTIC_COEFFICIENT),
             system(
                 (B * C_D * S_ref * d(V) / d(t), -sp.Rational(1, 2) * rho * V**2 * C_D * S_ref),
             ),

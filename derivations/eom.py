@@ -13,8 +13,8 @@ from __future__ import annotations
 
 import sympy as sp
 
-from derivations.symbols import D, L, V, V_c, g, gamma, h, m, r, t
-from reentry_exams.derive import Given, Step, system
+from derivations.symbols import LD, D, L, V, V_c, g, gamma, h, m, r, t
+from reentry_exams.derive import Definition, Given, Step, system
 from reentry_exams.derive import differential as d
 
 EQUATIONS = system(
@@ -23,6 +23,10 @@ EQUATIONS = system(
     (d(h) / d(t), V * sp.sin(gamma)),
     (d(r) / d(t), d(h) / d(t)),
 )
+
+
+#: The document writes L/D as a ratio of two symbols; the derivations name it LD.
+LIFT_TO_DRAG = Definition(LD, L / D, "the lift-to-drag ratio $L/D$")
 
 
 def start(name: str = "eom") -> Step:

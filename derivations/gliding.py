@@ -36,6 +36,7 @@ from reentry_exams.derive import (
     ChangeVariable,
     Claim,
     ClaimResult,
+    Definition,
     Derivation,
     Differentiate,
     Divide,
@@ -64,10 +65,23 @@ BELOW_CIRCULAR = Assumption(
     "below circular velocity",
     "$V < V_c$ along the glide: $x = V^2/V_c^2 < 1$, so $1 - x > 0$ and $V_c^2 - V^2 > 0$",
 )
-SURFACE_ORBIT = Assumption("circular velocity at the surface", r"$V_c^2 = g R_e$ ($h \ll R_e$)")
+SURFACE_ORBIT = Assumption(
+    "circular velocity at the surface",
+    r"$V_c^2 = g R_e$ ($h \ll R_e$)",
+    math=system((V_c**2, g * R_e)),
+)
 
 #: The document writes L/D as a ratio of two symbols; the derivation names it LD.
 DEFINITIONS = {D: L / LD}
+AT_ENTRY = (
+    Definition(x_1, x, "$x_1$, the value of $x$ at entry"),
+    Definition(V_E, V, "$V_E$, the velocity at entry"),
+)
+AT_END = (
+    Definition(x_2, x, "$x_2$, the value of $x$ at the end"),
+    Definition(V_F, V, "$V_F$, the velocity at the end"),
+)
+RANGE = Definition(R, R_f, "$R$, the range $R_f$ of the glide")
 
 glide = Derivation(
     name="gliding",
@@ -96,7 +110,7 @@ glide = Derivation(
         eom.start(),
         Step(
             "lift-over-drag",
-            Substitute(DEFINITIONS, "the lift-to-drag ratio $L/D$"),
+            Substitute(DEFINITIONS, eom.LIFT_TO_DRAG),
             system(
                 (m * d(V) / d(t), -L / LD - m * g * sp.sin(gamma)),
                 eom.EQUATIONS[1],
@@ -186,13 +200,13 @@ glide = Derivation(
         ),
         x_at_entry := Step(
             "x-at-entry",
-            Substitute({x: x_1, V: V_E}, "$x$ at entry, where $V = V_E$"),
+            Substitute({x: x_1, V: V_E}, AT_ENTRY),
             system((x_1, V_E**2 / V_c**2)),
             source=x_variable,
         ),
         x_at_end := Step(
             "x-at-end",
-            Substitute({x: x_2, V: V_F}, "$x$ at the end, where $V = V_F$"),
+            Substitute({x: x_2, V: V_F}, AT_END),
             system((x_2, V_F**2 / V_c**2)),
             source=x_variable,
         ),
@@ -217,7 +231,7 @@ glide = Derivation(
         ),
         range_ratio := Step(
             "range-ratio",
-            Substitute({g: V_c**2 / R_e, R_f: R}, SURFACE_ORBIT.statement),
+            Substitute({g: V_c**2 / R_e, R_f: R}, (SURFACE_ORBIT, RANGE)),
             system(
                 (-LD * R_e / 2 * sp.log(1 - V_E**2 / V_c**2), R),
             ),

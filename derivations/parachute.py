@@ -13,6 +13,7 @@ from derivations.symbols import S as S_ref
 from reentry_exams.derive import (
     Assumption,
     Claim,
+    Definition,
     Derivation,
     Formula,
     Given,
@@ -28,11 +29,20 @@ CAPSULE_DRAG = Assumption(
     "entry-vehicle drag negligible",
     r"$S_{EV} C_{D_{EV}} \ll S_p C_{D_p}$: the vehicle's drag area is dropped",
 )
-CIRCULAR = Assumption("circular canopy", r"$S_p = \pi R_p^2$")
+CIRCULAR = Assumption("circular canopy", r"$S_p = \pi R_p^2$", math=system((S_p, sp.pi * R_p**2)))
 
 
 def _drag(area: sp.Expr, coefficient: sp.Expr) -> sp.Expr:
     return sp.Rational(1, 2) * rho * V**2 * area * coefficient
+
+
+#: Each drag coefficient, by the drag law $D = \frac{1}{2} \rho V^2 S C_d$ of its body.
+DRAG_COEFFICIENTS = (
+    Definition(C_Dp, 2 * D_p / (rho * V**2 * S_p), r"$D_p = \frac{1}{2} \rho V^2 S_p C_{D_p}$"),
+    Definition(
+        C_DEV, 2 * D_EV / (rho * V**2 * S_EV), r"$D_{EV} = \frac{1}{2} \rho V^2 S_{EV} C_{D_{EV}}$"
+    ),
+)
 
 
 _K_SQUARED = 2 * m * g / (rho * C_Dp * sp.pi)
@@ -58,10 +68,7 @@ chute = Derivation(
         ),
         drag_law := Step(
             "drag-law",
-            Substitute(
-                {D_p: _drag(S_p, C_Dp), D_EV: _drag(S_EV, C_DEV)},
-                r"$D = \frac{1}{2} \rho V^2 S C_d$",
-            ),
+            Substitute({D_p: _drag(S_p, C_Dp), D_EV: _drag(S_EV, C_DEV)}, DRAG_COEFFICIENTS),
             system(
                 (sp.Rational(1, 2) * rho * V**2 * (S_p * C_Dp + S_EV * C_DEV), m * g),
             ),
@@ -88,7 +95,7 @@ chute = Derivation(
         Step("area", Solve(S_p), system((S_p, 2 * m * g / (rho * V**2 * C_Dp))), note="eq. (17)"),
         Step(
             "circular",
-            Substitute({S_p: sp.pi * R_p**2}, CIRCULAR.statement),
+            Substitute({S_p: sp.pi * R_p**2}, CIRCULAR),
             system(
                 (sp.pi * R_p**2, 2 * m * g / (rho * V**2 * C_Dp)),
             ),

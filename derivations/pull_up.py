@@ -13,11 +13,14 @@ from derivations import skipping
 from derivations.symbols import C_L, V_E, H, W, beta, g, gamma, gamma_E, h, h_p, rho, rho_0, rho_p
 from derivations.symbols import S as S_ref
 from reentry_exams.derive import (
+    Assumption,
     Claim,
     ClaimResult,
+    Definition,
     Derivation,
     Formula,
     Given,
+    Identity,
     Solve,
     Step,
     Substitute,
@@ -27,10 +30,19 @@ from reentry_exams.derive import (
 #: beta is 1/H, as in the skip.
 DEFINITIONS = dict(skipping.DEFINITIONS)
 
+LOWEST_POINT = Assumption(
+    "the lowest point",
+    r"at the lowest point $dh/dt = V \sin\gamma = 0$, so $\gamma = 0$",
+    math=system((gamma, 0)),
+)
+PULL_UP_DENSITY = Definition(rho_p, rho, r"$\rho_p$, the density at the lowest point")
+PULL_UP_ALTITUDE = Definition(h_p, h, "$h_p$, the altitude of the lowest point")
+HALF_ANGLE = Identity(r"$1 - \cos\gamma_E = 2 \sin^2(\gamma_E/2)$")
+
 pull_up = Derivation(
     name="pull-up",
     title="Density and altitude of the lowest point of a skip",
-    assumptions=(skipping.CONSTANT_CL, skipping.ISOTHERMAL, skipping.EMPTY_TOP),
+    assumptions=(skipping.CONSTANT_CL, skipping.ISOTHERMAL, skipping.EMPTY_TOP, LOWEST_POINT),
     steps=(
         Step(
             "angle-law",
@@ -40,13 +52,13 @@ pull_up = Derivation(
         ),
         Step(
             "lowest-point",
-            Substitute({gamma: 0}, r"$dh/dt = V \sin\gamma = 0$ at the lowest point"),
+            Substitute({gamma: 0}, LOWEST_POINT),
             system((1 - sp.cos(gamma_E), g / (2 * beta) * rho / ((W / S_ref) / C_L))),
             note="eq. (32)",
         ),
         Step(
             "named",
-            Substitute({rho: rho_p}, r"$\rho_p$ is the density at the lowest point"),
+            Substitute({rho: rho_p}, PULL_UP_DENSITY),
             system((1 - sp.cos(gamma_E), g / (2 * beta) * rho_p / ((W / S_ref) / C_L))),
         ),
         solved := Step(
@@ -56,10 +68,7 @@ pull_up = Derivation(
         ),
         density_law := Step(
             "density",
-            Substitute(
-                {sp.cos(gamma_E): 1 - 2 * sp.sin(gamma_E / 2) ** 2},
-                r"$1 - \cos\gamma_E = 2 \sin^2(\gamma_E/2)$",
-            ),
+            Substitute({sp.cos(gamma_E): 1 - 2 * sp.sin(gamma_E / 2) ** 2}, HALF_ANGLE),
             system((rho_p, sp.sin(gamma_E / 2) ** 2 * 4 * beta / g * (W / S_ref) / C_L)),
             note=r"eq. (33): $2 \sin^2(\gamma_E/2) \frac{2\beta}{g} \frac{W/S}{C_L} "
             r"= \sin^2(\gamma_E/2) \frac{4\beta}{g} \frac{W/S}{C_L}$",
@@ -81,7 +90,7 @@ pull_up = Derivation(
         ),
         Step(
             "at-lowest-point",
-            Substitute({rho: rho_p, h: h_p}, "at the lowest point"),
+            Substitute({rho: rho_p, h: h_p}, (PULL_UP_DENSITY, PULL_UP_ALTITUDE)),
             system((rho_p, rho_0 * sp.exp(-h_p / H))),
         ),
         altitude_law := Step(

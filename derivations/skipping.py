@@ -45,6 +45,7 @@ from reentry_exams.derive import (
     Assumption,
     Claim,
     ClaimResult,
+    Definition,
     Derivation,
     Divide,
     DivideEquations,
@@ -82,8 +83,19 @@ AT_EXIT = Assumption(
     "edge of the atmosphere", r"the density where the vehicle leaves is $\rho \approx 0$"
 )
 
+EXIT_1 = Assumption(
+    "the exit of skip 1",
+    r"where skip 1 leaves the atmosphere, $V = V_{F1}$ and $\gamma = \gamma_{F1}$",
+    math=system((V, V_F1), (gamma, gamma_F1)),
+)
+
 #: The document writes L/D as a ratio of two symbols; the derivation names it LD.
 DEFINITIONS = {D: L / LD, beta: 1 / H}
+INVERSE_SCALE_HEIGHT = Definition(beta, 1 / H, r"$\beta = 1/H$")
+LIFT_COEFFICIENT = Definition(
+    C_L, 2 * L / (rho * V**2 * S_ref), r"$L = \frac{1}{2} \rho C_L V^2 S$"
+)
+WEIGHT = Definition(W, m * g, "$W = m g$")
 
 #: The weight-less equations of motion, eq. (20).
 _SKIP = system(
@@ -97,7 +109,7 @@ _LIFT_LAW = sp.Rational(1, 2) * rho * C_L * V**2 * S_ref
 skip = Derivation(
     name="skipping",
     title="Velocity and flight-path angle of a skipping entry",
-    assumptions=(NO_WEIGHT, CONSTANT_LD, CONSTANT_CL, ISOTHERMAL, EMPTY_TOP, AT_EXIT),
+    assumptions=(NO_WEIGHT, CONSTANT_LD, CONSTANT_CL, ISOTHERMAL, EMPTY_TOP, AT_EXIT, EXIT_1),
     steps=(
         eom.start(),
         weightless := Step("skip", Neglect({g: 0}, NO_WEIGHT), _SKIP, note="eq. (20)"),
@@ -110,7 +122,7 @@ skip = Derivation(
         Step("slope", Multiply(V), system((d(V) / d(gamma), -V * D / L)), note="eq. (22)"),
         Step(
             "lift-over-drag",
-            Substitute(DEFINITIONS, r"the lift-to-drag ratio $L/D$, and $\beta = 1/H$"),
+            Substitute(DEFINITIONS, (eom.LIFT_TO_DRAG, INVERSE_SCALE_HEIGHT)),
             system((d(V) / d(gamma), -V / LD)),
         ),
         Step("separated", Separate(V, gamma), system((d(V) / V, -d(gamma) / LD)), note="eq. (23)"),
@@ -175,13 +187,13 @@ skip = Derivation(
         ),
         lift_law := Step(
             "lift-law",
-            Substitute({L: _LIFT_LAW}, r"$L = \frac{1}{2} \rho C_L V^2 S$"),
+            Substitute({L: _LIFT_LAW}, LIFT_COEFFICIENT),
             system((sp.sin(gamma) * d(gamma), -_LIFT_LAW / (rho * g * m) / V**2 * d(p))),
             note="eq. (27), second line",
         ),
         weight := Step(
             "weight",
-            Substitute({m: W / g}, "$W = m g$"),
+            Substitute({m: W / g}, WEIGHT),
             system((sp.sin(gamma) * d(gamma), -C_L * S_ref / (2 * W) * d(p))),
             note=r"eq. (27), third line; the document keeps a factor $\rho$ that cancels",
         ),
@@ -247,7 +259,7 @@ skip = Derivation(
         ),
         Step(
             "horizontal-at-exit",
-            Substitute({V: V_F1, gamma: gamma_F1}, "at the exit of skip 1"),
+            Substitute({V: V_F1, gamma: gamma_F1}, EXIT_1),
             system((V_h, V_F1 * sp.cos(gamma_F1))),
             source=horizontal_velocity,
         ),

@@ -18,6 +18,7 @@ import sympy as sp
 from reentry_exams.checks.steps import check_derivation
 from reentry_exams.checks.verdict import Status
 from reentry_exams.derive import (
+    Assumption,
     Derivation,
     Divide,
     DivideEquations,
@@ -124,13 +125,14 @@ def test_a_given_step_that_states_an_identity_is_refused() -> None:
 
 def test_a_step_whose_operation_determines_it_may_leave_its_result_to_the_engine() -> None:
     m, g, V, D = sp.symbols("m g V D", positive=True)
+    law = Assumption("a drag law", "$D = V^2$", math=system((D, V**2)))
     fall = Derivation(
         "fall",
         "a fall",
-        (),
+        (law,),
         (
             Step("balance", Given("a steady descent"), system((D, m * g))),
-            Step("drag", Substitute({D: V**2}, "a drag law")),
+            Step("drag", Substitute({D: V**2}, law)),
             Step("speed", Solve(V)),
         ),
     )
@@ -243,9 +245,9 @@ def test_a_substitution_rests_on_the_step_it_names() -> None:
     # The replacement is not what the law says: the line computes, but it does not follow.
     unbacked = _resting_on(sp.Eq(D, V**2), {D: 2 * V**2}, sp.Eq(2 * V**2, m * g))
     outcome = unbacked.check_step(2, 20)
-    assert not outcome.holds and outcome.unbacked == (D, 2 * V**2, "rest/law")
+    assert not outcome.holds and outcome.unbacked == (D, 2 * V**2, "step rest/law")
     failed = list(check_derivation(unbacked))[2]
-    assert failed.status is Status.FAILED and "does not follow from that step" in plain(
+    assert failed.status is Status.FAILED and "follows from none of what the substitution" in plain(
         failed.detail
     )
     # A replacement that satisfies the law but is not its solution for a positive V.
@@ -262,7 +264,7 @@ def test_a_substitution_rests_on_the_step_it_names() -> None:
 
 
 def test_a_substitution_needs_a_reason_or_a_step() -> None:
-    with pytest.raises(DerivationError, match="because= .* or using="):
+    with pytest.raises(DerivationError, match="needs using= .* or because="):
         Substitute({sp.Symbol("D"): 1})
 
 

@@ -74,7 +74,7 @@ def step_use_fails(used: str) -> Text:
 def step_unbacked(old: sp.Expr, new: sp.Expr, used: str) -> Text:
     return sentence(
         "the replacement ", Math(f"{sp.latex(old)} \\to {sp.latex(new)}"),
-        f" solves no line of step {used}: it does not follow from that step",
+        f" follows from none of what the substitution rests on ({used})",
     )  # fmt: skip
 
 

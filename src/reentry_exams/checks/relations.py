@@ -8,7 +8,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ..derive.derivation import Derivation
+from ..derive.derivation import Derivation, Step
 from ..derive.equivalence import doubtful_factor, equivalent, vanishes
 from ..derive.timelimit import within
 from ..document.model import NumberBlock
@@ -52,13 +52,14 @@ def pair_holds(
     pair = reading.pairs()[index]
     if binding == "identity":
         return _identity_holds(checker, pair)
-    derivation, target = _bound_step(checker, binding)
+    derivation, step, target = _bound_step(checker, binding)
     definitions = checker.registry.definitions.get(derivation.name, {})
     mine = (pair[0].subs(definitions), pair[1].subs(definitions))
     goal = (target.lhs.subs(definitions), target.rhs.subs(definitions))
     holds = equivalent(mine, goal, checker.limit, derivation.positive)
     factor = None if holds else _doubtful(checker, mine, goal, derivation)
-    return Outcome(holds, wording.follows(checker.notation, target, holds, factor))
+    resting = derivation.rests_on(step)
+    return Outcome(holds, wording.follows(checker.notation, target, holds, factor, resting))
 
 
 def quotes_input(checker: Checker, reading: Reading, index: int, name: str) -> tuple[bool, Text]:
@@ -106,20 +107,21 @@ def _doubtful(
         return None
 
 
-def _bound_step(checker: Checker, binding: str) -> tuple[Derivation, sp.Eq]:
-    """The derivation and the equation of its step that ``derivation/step[line]`` names;
-    KeyError when ``binding`` names none."""
+def _bound_step(checker: Checker, binding: str) -> tuple[Derivation, Step, sp.Eq]:
+    """The derivation, its step and the equation of it that ``derivation/step[line]``
+    names; KeyError when ``binding`` names none."""
     match = _STEP.match(binding)
     if match is None:
         raise KeyError(binding)
     derivation = checker.registry.derivations[match["derivation"]]
-    return derivation, derivation.step(match["step"]).result[int(match["line"] or 1) - 1]
+    step = derivation.step(match["step"])
+    return derivation, step, step.result[int(match["line"] or 1) - 1]
 
 
 def expected_symbols(checker: Checker, binding: str) -> frozenset[sp.Symbol]:
     """The symbols of the derivation step a line is bound to (none for other bindings)."""
     try:
-        return frozenset(_bound_step(checker, binding)[1].free_symbols)
+        return frozenset(_bound_step(checker, binding)[2].free_symbols)
     except (KeyError, IndexError):
         return frozenset()
 

@@ -17,6 +17,7 @@ import mpmath
 import sympy as sp
 
 from ..derive.library import Formula
+from ..derive.reasons import Assumption, assumed
 from ..document.exam import Input
 from ..document.model import NumberBlock
 from ..latex.misreading import Rewrite
@@ -123,12 +124,24 @@ def identity(holds: bool, residual: str | None = None) -> Text:
     return text("is not an identity: the two sides differ by ", Math(residual or "?"))
 
 
-def follows(notation: Notation, target: sp.Eq, holds: bool, factor: sp.Expr | None = None) -> Text:
-    """``follows from the derivation: ...``; or it does not, perhaps only for a ``factor``
-    that might be zero (``it differs from it only by the factor $\\cos\\gamma$, which the
-    derivation does not assume nonzero``)."""
+def follows(
+    notation: Notation,
+    target: sp.Eq,
+    holds: bool,
+    factor: sp.Expr | None = None,
+    resting: Sequence[Assumption] = (),
+) -> Text:
+    """``follows from the derivation: ..., given the assumptions ...`` (those the step rests
+    on); or it does not, perhaps only for a ``factor`` that might be zero (``it differs
+    from it only by the factor $\\cos\\gamma$, which the derivation does not assume
+    nonzero``)."""
     if holds:
-        return text("follows from the derivation: ", Math(notation(target)))
+        given: Text = ()
+        if resting:
+            named = [assumed(a, notation) for a in resting]
+            kind = "the assumption " if len(named) == 1 else "the assumptions: "
+            given = text(", given ", kind, *joined(named, "; "))
+        return text("follows from the derivation: ", Math(notation(target)), given)
     said = text("does not follow from the derivation, which gives ", Math(notation(target)))
     if factor is None:
         return said

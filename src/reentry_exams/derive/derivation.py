@@ -14,7 +14,8 @@ import sympy as sp
 
 from ..errors import DerivationError
 from .equivalence import Positive, identical, residual, says_nothing, vanishes
-from .operations import Assumption, Equations, Given, Operation, Substitute, equation
+from .operations import Assumption, Equations, Given, Neglect, Operation, Substitute, equation
+from .reasons import Definition, Identity
 from .solutions import solutions
 
 __all__ = ("Derivation", "Step", "StepOutcome", "system")
@@ -105,6 +106,8 @@ class Derivation:
                     f"derivation {self.name!r}, step {step.name!r}: source={step.source.name!r} "
                     f"is no earlier step of it (earlier: {', '.join(names[:index]) or 'none'})"
                 )
+            if isinstance(step.operation, Substitute):
+                self._check_reasons(index)
             if step.result:
                 continue
             if isinstance(step.operation, Given) or index == 0:
@@ -114,6 +117,40 @@ class Derivation:
                 )
             object.__setattr__(step, "result", step.operation.apply(self.input_of(index)))
             object.__setattr__(step, "computed", True)
+
+    def _check_reasons(self, index: int) -> None:
+        """Refuse, when the module loads, a substitution resting on an assumption this
+        derivation does not list or that states no math, or on a definition of a symbol
+        that already means something where it is used: in the equations it works on or a
+        given equation before it (a definition there would be a claim, not a name)."""
+        step = self.steps[index]
+        assert isinstance(step.operation, Substitute)
+        where = f"derivation {self.name!r}, step {step.name!r}"
+        for reason in step.operation.reasons:
+            if isinstance(reason, Assumption) and reason not in self.assumptions:
+                raise DerivationError(
+                    f"{where}: the assumption {reason.name!r} is not among the derivation's "
+                    "assumptions; list it there, so that the report shows it"
+                )
+            if isinstance(reason, Assumption) and not reason.math:
+                raise DerivationError(
+                    f"{where}: the assumption {reason.name!r} states no math (math=...), so "
+                    "no substitution can follow from it"
+                )
+            if isinstance(reason, Definition):
+                before = [s for s in self.steps[:index] if isinstance(s.operation, Given)]
+                meaning = [*self.input_of(index), *(eq for s in before for eq in s.result)]
+                if any(reason.symbol in eq.free_symbols for eq in meaning):
+                    raise DerivationError(
+                        f"{where}: {reason.symbol} already stands in the equations before "
+                        "this step, so a definition cannot name it; say what the "
+                        "substitution rests on as an Assumption, or cite a step with using="
+                    )
+
+    def rests_on(self, step: Step) -> tuple[Assumption, ...]:
+        """The assumptions ``step``'s result rests on: those its operation and the steps
+        before it (its input, and the steps its substitutions use) name, in order."""
+        return _rests_on(self, step)
 
     def step(self, name: str) -> Step:
         for step in self.steps:
@@ -138,7 +175,7 @@ class Derivation:
                 if says_nothing(residual(stated), limit, self.positive):
                     return StepOutcome(False, (), number, identity=True)
             return StepOutcome(True)
-        if isinstance(step.operation, Substitute) and step.operation.uses:
+        if isinstance(step.operation, Substitute):
             problem = self._use_problem(step.operation, limit)
             if problem is not None:
                 return problem
@@ -159,11 +196,50 @@ class Derivation:
             if not _holds(used.owner, used.owner.steps.index(used), limit):
                 return StepOutcome(False, failing_use=used.ref)
         lines = [line for used in substitute.uses for line in used.result]
+        lines += [line for reason in substitute.reasons for line in reason.math]
+        proved = any(isinstance(reason, Identity) for reason in substitute.reasons)
         for old, new in substitute.mapping.items():
+            if proved and vanishes(old - new, limit, self.positive):
+                continue
             if not any(_solves(line, old, new, limit, self.positive) for line in lines):
-                named = ", ".join(used.ref for used in substitute.uses)
-                return StepOutcome(False, unbacked=(old, new, named))
+                return StepOutcome(False, unbacked=(old, new, _named(substitute)))
         return None
+
+
+def _named(substitute: Substitute) -> str:
+    """What a substitution says it rests on, for a replacement that follows from none of it."""
+    named = [f"step {used.ref}" for used in substitute.uses]
+    for reason in substitute.reasons:
+        if isinstance(reason, Assumption):
+            named.append(f"the assumption {reason.name!r}")
+        elif isinstance(reason, Definition):
+            named.append(f"the definition of {reason.symbol}")
+        else:
+            named.append("an identity, which this replacement is not")
+    return ", ".join(named)
+
+
+def _rests_on(derivation: Derivation, step: Step) -> tuple[Assumption, ...]:
+    found: dict[Assumption, None] = {}
+    seen: set[int] = set()
+    todo = [(derivation, step)]
+    while todo:
+        owner, current = todo.pop()
+        if id(current) in seen:
+            continue
+        seen.add(id(current))
+        operation = current.operation
+        if isinstance(operation, Neglect):
+            found[operation.assumption] = None
+        if isinstance(operation, Substitute):
+            found.update((r, None) for r in operation.reasons if isinstance(r, Assumption))
+            todo.extend((u.owner, u) for u in operation.uses if u.owner is not None)
+        index = owner.steps.index(current)
+        if not isinstance(operation, Given) and index > 0:
+            before = current.source or owner.steps[index - 1]
+            todo.append((owner, before))
+    listed = derivation.assumptions
+    return tuple(sorted(found, key=lambda a: listed.index(a) if a in listed else len(listed)))
 
 
 @lru_cache(maxsize=256)

@@ -14,7 +14,8 @@ from typing import TYPE_CHECKING
 import sympy as sp
 
 from ..errors import DerivationError
-from ..latex.text import Math, Text, authored, text
+from ..latex.text import Math, Text, authored, joined, text
+from .reasons import Assumption, Definition, Identity, Reason, described
 from .solutions import solutions
 
 if TYPE_CHECKING:
@@ -22,6 +23,8 @@ if TYPE_CHECKING:
 
 __all__ = (
     "Assumption",
+    "Definition",
+    "Identity",
     "Divide",
     "DivideEquations",
     "Equations",
@@ -37,14 +40,6 @@ __all__ = (
 )
 
 Equations = tuple[sp.Eq, ...]
-
-
-@dataclass(frozen=True, slots=True)
-class Assumption:
-    """A named modelling assumption, e.g. ``shallow glide: gamma ~ 0``."""
-
-    name: str
-    statement: str
 
 
 def equation(lhs: sp.Expr, rhs: sp.Expr) -> sp.Eq:
@@ -118,16 +113,17 @@ class Given(Operation):
 
 @dataclass(frozen=True)
 class Substitute(Operation):
-    """Replace expressions by equal ones, because of a definition (``because``) or an
-    earlier step (``using``).
+    """Replace expressions by equal ones, because of earlier steps (``using``) or of the
+    assumptions, definitions or identities ``because`` names.
 
-    The steps named by ``using`` (one or a tuple) must hold, and each replacement must
-    follow from one of their lines (the line becomes an identity under it); the engine checks
-    both.
+    Every replacement must follow from the math of what it rests on: a line of a step it
+    uses (which must hold), of an assumption or of a definition solved for what it
+    replaces, or an identity the engine proves. A text for ``because`` only captions a
+    substitution that uses steps: on its own it proves nothing, and is refused.
     """
 
     mapping: dict[sp.Expr, sp.Expr]
-    because: str = ""
+    because: str | Reason | tuple[Reason, ...] = ""
     on: int | None = None
     using: Step | tuple[Step, ...] = ()
     name = "substitute"
@@ -136,8 +132,23 @@ class Substitute(Operation):
         super().__post_init__()
         if not isinstance(self.using, tuple):
             object.__setattr__(self, "using", (self.using,))
+        if isinstance(self.because, Reason):
+            object.__setattr__(self, "because", (self.because,))
+        if isinstance(self.because, tuple) and not all(isinstance(r, Reason) for r in self.because):
+            raise DerivationError(f"Substitute({self._shown()}): because= takes {_REASONS}")
         if not self.because and not self.using:
-            raise DerivationError("Substitute needs because= (a reason) or using= (a step)")
+            raise DerivationError(
+                f"Substitute({self._shown()}) needs using= (the steps it follows from) or "
+                f"because= ({_REASONS})"
+            )
+        if isinstance(self.because, str) and not self.using:
+            raise DerivationError(
+                f"Substitute({self._shown()}, {self.because!r}): a text proves nothing. Name "
+                f"the steps it follows from (using=), or what it rests on as {_REASONS}"
+            )
+
+    def _shown(self) -> str:
+        return "{" + ", ".join(f"{k}: {v}" for k, v in self.mapping.items()) + "}"
 
     @property
     def uses(self) -> tuple[Step, ...]:
@@ -145,14 +156,27 @@ class Substitute(Operation):
         assert isinstance(self.using, tuple)
         return self.using
 
+    @property
+    def reasons(self) -> tuple[Reason, ...]:
+        """The assumptions, definitions and identities it rests on besides steps."""
+        if isinstance(self.because, str):
+            return ()
+        return self.because if isinstance(self.because, tuple) else (self.because,)
+
     def apply_one(self, eq: sp.Eq) -> sp.Eq:
         return _substituted(eq, self.mapping)
 
     def describe(self, latex: Printer = sp.latex) -> Text:
         pairs = _pairs(self.mapping, "\\to", latex)
-        if self.because:
-            return text("substitute ", pairs, " (", authored(self.because), ")")
-        return text("substitute ", pairs, f" (step {', '.join(s.ref for s in self.uses)})")
+        said: list[Text] = [described(r, latex) for r in self.reasons]
+        if isinstance(self.because, str) and self.because:
+            said.append(authored(self.because))
+        elif self.uses and not said:
+            said.append((f"step {', '.join(s.ref for s in self.uses)}",))
+        return text("substitute ", pairs, " (", *joined(said, "; "), ")")
+
+
+_REASONS = "an Assumption, a Definition or an Identity (or a tuple of them), with its math"
 
 
 @dataclass(frozen=True)
