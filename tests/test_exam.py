@@ -112,6 +112,7 @@ def test_the_errata_name_each_mistake_once_at_its_place(real_build: Path) -> Non
         "(27), line 3",
         "(28), line 1",
         "(28), line 2",
+        "4c: 35392",
     ]
 
 

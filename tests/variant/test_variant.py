@@ -21,6 +21,7 @@ from reentry_exams.document import read_document
 from reentry_exams.document.exam import Exam
 from reentry_exams.pipeline import load, verify
 from reentry_exams.variant import VariantError, make_variant
+from reentry_exams.variant.rescaled import placed
 
 from ..conftest import EXAM, ROOT
 
@@ -149,3 +150,23 @@ def test_a_draw_outside_a_formulas_domain_is_drawn_again(
     monkeypatch.setattr(variant_module, "ATTEMPTS", 1)
     with pytest.raises(VariantError, match="none of 1 draws .* fits every formula"):
         make_variant(exam, registry, unlucky)
+
+
+def test_a_number_its_digits_are_not_decided_for_is_written_to_the_digit_they_decide(
+    exam: Exam, registry: Registry
+) -> None:
+    """h_p rests on a two-digit density: the variant writes it to the 10 m its values
+    decide, in km (35390 m would claim the metre again), wherever the text writes it."""
+    variant = make_variant(exam, registry, 0)
+    lines = variant.text.splitlines()
+    fence = lines[lines.index(":id: h-p") - 1]
+    written = fence.removeprefix("```{number} ")
+    assert written.endswith("km") and len(written.removesuffix("km").split(".")[1]) == 2
+    assert f"h_p={written}" in variant.text
+
+
+def test_a_rescaled_number_takes_its_unit_where_the_text_writes_one() -> None:
+    assert placed("4.94 km/s", "m/s$") == ("4.94km/s", 3)
+    assert placed("4.94 km/s", "\\,\\mathrm{m/s}}") == ("4.94\\,\\mathrm{km/s", 13)
+    assert placed("4.94 km/s", " \\cdot 0.970") == ("4.94 km/s", 0)  # bare: the unit added
+    assert placed("4.94", " m/s") == ("4.94", 0)

@@ -196,10 +196,10 @@ def _with_number(checker: Checker, outcome: Outcome) -> tuple[Status, Text, str 
     if number.status is Status.VERIFIED:
         return Status.VERIFIED, outcome.detail, None
     said = wording.number_is(
-        outcome.detail, number.claimed_text, number.ref, str(number.status), number.corrected
+        outcome.detail, number.claimed_text, number.ref, str(number.status), number.corrected_text
     )
     if number.status is Status.ERRATUM:
-        return Status.ERRATUM, said, number.corrected
+        return Status.ERRATUM, said, number.corrected_text
     if number.status is Status.UNCHECKED:
         return Status.UNCHECKED, said, None
     return Status.FAILED, said, None

@@ -16,6 +16,7 @@ from ..quantities.named import dimension_name
 from ..quantities.numbers import Number
 from ..quantities.units import Unit, parse_unit
 from .bindings import Value
+from .precision import SPAN, Undecided
 from .wording import formula_shown, quantity_tex
 
 __all__ = ("Text",)
@@ -68,7 +69,9 @@ def repeats(earlier: NumberBlock, status: str | None, corrected: str | None) -> 
     head = text("repeats ", Math(quoted(earlier)), f" of {earlier.ref}")
     tail = {
         "verified": ", which verifies",
-        "erratum": f", which is an erratum: it should be {corrected}",
+        "erratum": f", which is an erratum: it should be {corrected}"
+        if corrected
+        else ", an erratum",
         "failed": ", which fails its check",
         "unchecked": ", which is not checked",
         "input": ", an input",
@@ -122,6 +125,22 @@ def disagrees(
         wrong = text(Math(quoted(block)), " ", agrees, f" it is {corrected}")
     else:
         wrong = text(Math(quoted(block)), f" should be {corrected} ({off})")
+    if why is None:
+        wrong = text(wrong, ", and no erratum is recorded")
+    return sentences(authored(why or ""), wrong, detail)
+
+
+def undecided(why: str | None, block: NumberBlock, finer: Undecided, detail: Text) -> Text:
+    """``$6157.0$ m/s claims a digit its inputs cannot decide: the recomputation from the
+    rounded inputs spans 62 units of its last digit; they decide it to 1 m/s: 6157``."""
+    wrong = text(
+        Math(quoted(block)),
+        " claims a digit its inputs cannot decide: the recomputation from the rounded inputs "
+        f"spans {finer.span:.2g} units of its last digit (more than {SPAN}); they "
+        f"decide it to {format(finer.decided, 'f')}",
+        f" {block.unit.text}" if block.unit.text not in ("", "1") else "",
+        f": {finer.suggestion}",
+    )
     if why is None:
         wrong = text(wrong, ", and no erratum is recorded")
     return sentences(authored(why or ""), wrong, detail)

@@ -25,6 +25,7 @@ from ..quantities.units import Unit, parse_unit, same_dimension
 from . import number_wording, wording
 from .bindings import Value, value_of
 from .context import Checker
+from .precision import Undecided, undecided
 from .verdict import Check, Status
 
 __all__ = ("check_number", "number_verdict")
@@ -127,9 +128,10 @@ def _check_repeat(checker: Checker, block: NumberBlock, common: dict[str, Any]) 
     return Check(
         status=repeated.status,
         corrected=repeated.corrected,
+        corrected_unit=repeated.corrected_unit,
         computed=repeated.computed,
         computed_range=repeated.computed_range,
-        detail=number_wording.repeats(earlier, repeated.status, repeated.corrected),
+        detail=number_wording.repeats(earlier, repeated.status, repeated.corrected_text),
         **common,
     )
 
@@ -164,6 +166,9 @@ def _check_formula(checker: Checker, block: NumberBlock, common: dict[str, Any])
         checker.notation, formula, used, in_quoted_unit, block.unit.text
     )
     extra: dict[str, Any] = dict(computed=shown, computed_range=_range(computed_range / scale))
+    finer = undecided(block, *extra["computed_range"]) if agrees else None
+    if finer is not None:
+        return _undecided(block, finer, detail, common, extra)
     if agrees and block.erratum is None:
         return Check(status=Status.VERIFIED, detail=detail, **common, **extra)
     if agrees:
@@ -197,6 +202,26 @@ def _check_formula(checker: Checker, block: NumberBlock, common: dict[str, Any])
         **common,
         **extra,
     )
+
+
+def _undecided(
+    block: NumberBlock,
+    finer: Undecided,
+    detail: wording.Text,
+    common: dict[str, Any],
+    extra: dict[str, Any],
+) -> Check:
+    """A number that meets its recomputation but claims digits the inputs cannot decide: a
+    finding, an erratum when the document records one naming the shorter form."""
+    found = f"{block.number.text} → {finer.suggestion}"
+    extra["changes"] = found
+    if block.erratum and not _names(block.changes, found):
+        detail = number_wording.number_stale(block.changes, found)
+        return Check(status=Status.FAILED, detail=detail, **common, **extra)
+    said = number_wording.undecided(block.erratum, block, finer, detail)
+    status = Status.ERRATUM if block.erratum else Status.FAILED
+    extra.update(corrected=finer.number, corrected_unit=finer.unit)
+    return Check(status=status, detail=said, **common, **extra)
 
 
 def _assumed(

@@ -56,6 +56,9 @@ class Check:
     dimension: str | None = None
     """For an equation: the dimension its sides share, named (``a speed (m/s)``)."""
     corrected: str | None = None
+    corrected_unit: str | None = None
+    """The unit ``corrected`` is written in, when it is not :attr:`unit` (``35.39`` km for a
+    number quoted in m whose last digits its inputs do not decide)."""
     changes: str | None = None
     """For an equation erratum: what differs between the line and its correction."""
     claimed: float | None = None
@@ -73,6 +76,13 @@ class Check:
     """The formula (``module.name``) a quoted number is recomputed with."""
     inputs: tuple[dict[str, str], ...] = ()
     """What a recomputation used, one ``{symbol, value, unit, kind, source_ref}`` each."""
+
+    @property
+    def corrected_text(self) -> str | None:
+        """``corrected`` as a sentence says it: with its own unit, when it has one."""
+        if self.corrected is None or self.corrected_unit is None:
+            return self.corrected
+        return f"{self.corrected} {self.corrected_unit}"
 
     @property
     def place(self) -> tuple[str, int | None]:

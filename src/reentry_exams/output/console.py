@@ -29,7 +29,7 @@ def table(checks: Sequence[Check]) -> str:
         )
         unit = "" if check.unit in (None, "", "1") else f" {check.unit}"
         says = check.claimed_text + unit if check.claimed_text else check.latex
-        recomputed = check.corrected or (
+        recomputed = check.corrected_text or (
             f"{check.computed:.6g}" if check.computed is not None else ""
         )
         rows.append(

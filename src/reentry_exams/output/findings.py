@@ -94,6 +94,6 @@ def findings(
             file, line = _where(check, modules, prefix, lines or {})
             message = " ".join(printable(dollars(check.detail)).split())
             if check.status is Status.ERRATUM and check.corrected:
-                message += f" Corrected: {printable(check.corrected)}"
+                message += f" Corrected: {printable(check.corrected_text or '')}"
             title = f"{_label(check)} {check.status}"
             yield Finding(owner, check, file, line, title, message, printable(check.latex or ""))

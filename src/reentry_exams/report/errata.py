@@ -117,7 +117,8 @@ def _entry(checks: list[Check], blocks: Mapping[str, Block]) -> Erratum:
         return Erratum(lead, where, also=tuple(checks[1:]))
     if lead.kind == "answer" and lead.claimed_text and lead.corrected:
         unit = lead.unit or ""
-        was, now = (quantity_tex(n, unit) for n in (lead.claimed_text, lead.corrected))
+        was = quantity_tex(lead.claimed_text, unit)
+        now = quantity_tex(lead.corrected, lead.corrected_unit or unit)
         where = f"{lead.ref}: {lead.claimed_text}"
         return Erratum(lead, where, ((was, True),), ((now, True),))
     return Erratum(lead, lead.ref)

@@ -2,25 +2,35 @@
 
 A formula number is computed as the checker computes it: from its ``:with:`` values as the
 variant writes them (inputs and earlier numbers as written, not at full precision), then
-written with as many decimals as the original. Its interval then holds the recomputation,
-and the arithmetic a student redoes from the written numbers agrees with it. A quotation of
-an input writes the input's new value exactly; a repeat writes what it repeats; an
-unchecked number stays as written (the variant notes it).
+written with as many decimals as the original, but never finer than the variant's own
+rounded values decide (:mod:`..checks.precision`): then to the digit they decide, in the
+unit a thousand times larger where that digit is ten or more of the quoted unit
+(:mod:`.rescaled`). Its interval then holds the recomputation, and the arithmetic a
+student redoes from the written numbers agrees with it. A quotation of an input writes the
+input's new value exactly; a repeat writes what it repeats; an unchecked number stays as
+written (the variant notes it).
 """
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import mpmath
 import sympy as sp
 
+from ..checks.bindings import value_of
+from ..checks.precision import undecided
+from ..derive.library import Formula
 from ..derive.registry import Registry
-from ..document.exam import Exam
+from ..document.exam import Exam, Input
 from ..document.model import NumberBlock, of_kind
-from ..errors import DocumentError
+from ..errors import DocumentError, NumberError
+from ..quantities.evaluate import evaluate_interval, to_interval
 from ..quantities.numbers import Number
 from ..quantities.units import Unit, parse_unit
 from ..solve import SolveError, evaluate, literal_si, si_value
 from .draw import NewInput, exact_text
+from .rescaled import Rescaled
 
 __all__ = ("Redraw", "recompute")
 
@@ -29,6 +39,45 @@ _DIGITS = 30
 
 class Redraw(Exception):
     """The drawn values leave a number undefined, or change its sign or make it zero."""
+
+
+class _Written:
+    """The variant's values as the checker reads them: inputs drawn anew, numbers written."""
+
+    def __init__(self, exam: Exam, inputs: dict[str, NewInput], written: dict[str, Number]):
+        self.exam, self.inputs, self.written = exam, inputs, written
+        self.units: dict[str, Unit] = {}
+
+    def input(self, name: str) -> Input | None:
+        inp = self.exam.input(name)
+        if inp is None or name not in self.inputs:
+            return inp
+        return replace(inp, number=self.inputs[name].number)
+
+    def number(self, id: str) -> NumberBlock | None:
+        block = self.exam.number(id)
+        if block is None or id not in self.written:
+            return block
+        return replace(block, number=self.written[id], unit=self.units.get(id, block.unit))
+
+
+def _decided(
+    values: _Written, block: NumberBlock, formula: Formula, new: Number, unit: Unit
+) -> Number:
+    """``new`` written no finer than the variant's rounded values decide."""
+    by_name = {str(s): s for s in formula.arguments}
+    try:
+        ranges = {by_name[n]: value_of(values, b).interval for n, b in block.arguments}
+        span = evaluate_interval(formula.expression, ranges) / to_interval(unit.factor)
+    except (ValueError, ZeroDivisionError, NumberError, KeyError):
+        return new
+    finer = undecided(replace(block, number=new, unit=unit), float(span.a), float(span.b))
+    if finer is None:
+        return new
+    if finer.unit is None:
+        return Number(finer.number)
+    values.units[block.id] = parse_unit(finer.unit)
+    return Rescaled(finer.number, finer.unit)
 
 
 def recompute(exam: Exam, registry: Registry, inputs: dict[str, NewInput]) -> dict[str, Number]:
@@ -43,10 +92,12 @@ def _recompute(exam: Exam, registry: Registry, inputs: dict[str, NewInput]) -> d
     unit = {i.name: i.unit for i in exam.inputs}
     written: dict[str, Number] = {}
     units: dict[str, Unit] = {}
+    values = _Written(exam, inputs, written)
 
     def si(bound: str) -> mpmath.mpf:
         if bound.startswith("@"):
-            return si_value(written[bound[1:]], units[bound[1:]])
+            id = bound[1:]
+            return si_value(written[id], values.units.get(id, units[id]))
         if bound in value:
             return si_value(value[bound], unit[bound])
         return literal_si(bound)
@@ -63,7 +114,8 @@ def _recompute(exam: Exam, registry: Registry, inputs: dict[str, NewInput]) -> d
                 raise Redraw(str(error)) from None
             shown = block.unit if block.unit.text else parse_unit(formula.unit)
             rounded = block.number.round_like(result / mpmath.mpf(sp.N(shown.factor, _DIGITS)))
-            written[block.id] = _same_sign(block, Number(rounded))
+            new = _same_sign(block, Number(rounded))
+            written[block.id] = _decided(values, block, formula, new, shown)
         elif block.input is not None:
             exact = value[block.input].rational() * unit[block.input].factor / block.unit.factor
             text = exact_text(exact, block.number.decimals) if exact.is_Rational else None

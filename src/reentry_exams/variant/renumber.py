@@ -27,6 +27,7 @@ from ..document.model import (
 from ..document.quoted import BINDING, REFERENCES, quoted_spans
 from ..errors import DocumentError
 from ..quantities.numbers import Number
+from .rescaled import placed, written_text
 
 __all__ = ("Mapping", "renumbered", "renumbered_bindings", "scopes", "written_as_number")
 
@@ -38,7 +39,8 @@ _CHANGE = re.compile(r"(?P<old>[+-]?\d+(?:\.\d+)?)\s*(?:→|->)\s*(?P<new>[+-]?\
 
 
 def _digits(number: Number | str) -> str:
-    return (number.text if isinstance(number, Number) else number).lstrip("+-")
+    """The digits written, no sign; a rescaled number's prefix after them (its unit follows)."""
+    return (written_text(number) if isinstance(number, Number) else number).lstrip("+-")
 
 
 class _Scope:
@@ -186,8 +188,9 @@ def _replace(text: str, mapping: Mapping, spans: Sequence[re.Match[str]]) -> str
         if digits not in mapping or not _standalone(match, digits, text):
             continue
         start = match.end() - len(digits)
-        out += [text[at:start], mapping[digits]]
-        at = match.end()
+        new, taken = placed(mapping[digits], text[match.end() :])
+        out += [text[at:start], new]
+        at = match.end() + taken
     return "".join(out) + text[at:]
 
 

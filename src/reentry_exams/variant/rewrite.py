@@ -20,6 +20,7 @@ from ..quantities.numbers import Number
 from .corrected import corrected_line
 from .draw import NewInput
 from .renumber import Mapping, renumbered, renumbered_bindings, scopes
+from .rescaled import placed, written_text
 
 __all__ = ("OPTION_LINE", "Rewritten", "rewrite")
 
@@ -223,7 +224,11 @@ def _number(
     notes: list[str],
 ) -> None:
     fence = block.location.line
-    edits[fence] = _ARGUMENT.sub(lambda m: m["head"] + new.text, source[fence - 1], count=1)
+    argument = source[fence - 1]
+    head = _ARGUMENT.match(argument)
+    if head is not None:  # the number, and a rescaled one's unit after it
+        written, taken = placed(written_text(new), argument[head.end() :])
+        edits[fence] = head["head"] + written + argument[head.end() + taken :]
     if block.erratum is not None:
         notes.append(
             f"{block.ref}: {block.number.text} ({block.id}) was an erratum of the original, "
