@@ -194,3 +194,14 @@ def write_doc(tmp_path: Path):  # type: ignore[no-untyped-def]
         return path
 
     return write
+
+
+#: A paragraph of two lines and the blank line after it: what :func:`inserted_above` inserts.
+ABOVE = "A paragraph written above the first part,\nover two lines.\n\n"
+
+
+def inserted_above(text: str) -> str:
+    """A document's ``text`` with :data:`ABOVE` inserted after its header blocks, right above
+    its first heading: every block below moves three lines down, and says what it said."""
+    at = text.index("\n# ") + 1
+    return text[:at] + ABOVE + text[at:]

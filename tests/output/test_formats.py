@@ -15,7 +15,7 @@ from junitparser import Failure, JUnitXml, Skipped
 
 from reentry_exams.cli import main
 
-from ..conftest import EXAM, ROOT
+from ..conftest import EXAM, ROOT, inserted_above
 
 FIXTURES = Path(__file__).with_name("fixtures")
 FAILING = """
@@ -126,6 +126,65 @@ def test_sarif_validates_against_the_published_schema(
     for result in log["runs"][0]["results"]:
         (location,) = result["locations"]
         assert location["physicalLocation"]["region"]["startLine"] >= 1
+
+
+#: Failures and an erratum in each kind of block, and a relation written twice in one
+#: paragraph and once more in the next.
+REPEATED = """
+Wrong here: $V = 2 V${=identity}, and again $V = 2 V${=identity}.
+
+Wrong once more, $V = 2 V${=identity}, and so is
+
+```{equation} (1)
+:1: identity
+D = D + L
+```
+
+```{claim} 1a
+:answer: False
+:unchecked: a claim whose reason writes a wrong relation
+since $L = 2 L${=identity}
+```
+
+The lowest point of the skip: $V = 6257m/s${=@v-low}.
+
+```{number} 6257m/s
+:id: v-low
+:formula: skipping.velocity
+:with: V_E=V_E, gamma=0 rad, gamma_E=gamma_E_rad, LD=LD
+:erratum: A slip of the pen.
+:changes: 6257 → 6156
+```
+"""
+
+
+def test_a_paragraph_inserted_above_keeps_every_check_id_and_fingerprint(
+    write_doc, tmp_path, capsys
+) -> None:  # type: ignore[no-untyped-def]
+    """A check's id, and so the fingerprint a code-scanning view follows a finding by, holds
+    no line of the file: a paragraph inserted above moves every finding, renaming none."""
+    document = write_doc(REPEATED)
+    original = document.read_text(encoding="utf-8")
+    runs = []
+    for text in (original, inserted_above(original)):
+        document.write_text(text, encoding="utf-8")
+        _, out = _verify(capsys, tmp_path / "cache", tmp_path, document, "--format", "sarif")
+        written = (tmp_path / document.stem / "verification.json").read_text(encoding="utf-8")
+        results = json.loads(out)["runs"][0]["results"]
+        runs.append(
+            (
+                {c["id"] for c in json.loads(written)["checks"]},
+                sorted(r["partialFingerprints"]["checkId/v1"] for r in results),
+                sorted(
+                    r["locations"][0]["physicalLocation"]["region"]["startLine"] for r in results
+                ),
+            )
+        )
+    (ids, fingerprints, lines), (moved_ids, moved_fingerprints, moved_lines) = runs
+    assert moved_ids == ids
+    assert moved_fingerprints == fingerprints
+    assert len(fingerprints) == len(set(fingerprints)) == 7  # 4 relations, (1), 2 for v-low
+    assert moved_lines == [line + 3 for line in lines]
 
 
 def test_a_broken_sarif_log_fails_the_schema() -> None:

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from collections import Counter
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -29,7 +28,13 @@ __all__ = ("check_equation", "check_relations", "unfinished")
 def _written(
     checker_root: Path, block: EquationBlock | Prose | ClaimBlock
 ) -> Iterator[tuple[str, EquationLine, dict[str, Any]]]:
-    """(id base, line, what its checks share) of each display line or inline relation."""
+    """(id base, line, what its checks share) of each display line or inline relation.
+
+    A display line's base is its equation's label and its line in the equation,
+    ``equation-28-2``; an inline relation's is its name, ``relation-4b-3f9a2c-1``: the part,
+    a digest of its LaTeX, and which repeat of it in the part it is
+    (:func:`..document.prose.relation_name`). A check adds which ``=`` of the line it is. No
+    base holds a line of the file, so text inserted above leaves every id."""
     if isinstance(block, EquationBlock):
         for number, line in enumerate(block.lines, 1):
             common: dict[str, Any] = dict(
@@ -42,9 +47,7 @@ def _written(
             )
             yield f"equation-{slug(block.label)}-{number}", line, common
         return
-    on_line: Counter[int] = Counter()
     for number, relation in enumerate(block.relations, 1):
-        on_line[relation.location.line] += 1
         common = dict(
             kind="relation",
             ref=relation.ref,
@@ -54,7 +57,7 @@ def _written(
             latex=relation.latex,
         )
         line = EquationLine(relation.latex, relation.location, relation.bindings)
-        yield f"relation-{relation.location.line}-{on_line[relation.location.line]}", line, common
+        yield f"relation-{relation.name}", line, common
 
 
 def check_equation(checker: Checker, block: EquationBlock) -> list[Check]:

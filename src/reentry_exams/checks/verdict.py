@@ -34,7 +34,9 @@ class Check:
     """One verdict, as it goes into verification.json."""
 
     id: str
-    """Stable across runs: built from the kind, the document's label and the position."""
+    """Built from the kind, the document's labels and a position within a block (or, for an
+    inline relation, a digest of its LaTeX), never from a line of the file: text inserted
+    above renames no check. Each is its own within an exam."""
     kind: str
     """``equation``, ``step``, ``answer`` or ``claim``."""
     ref: str

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections import Counter
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -27,6 +28,8 @@ class Context:
     blocks: list[Block] = field(default_factory=list)
     part: str = ""
     """The id of the heading read last: the part a number or claim belongs to."""
+    relations: Counter[str] = field(default_factory=Counter)
+    """The relations named so far, by part and digest (:func:`.prose.relation_name`)."""
 
     def error(self, line: int, message: str, related: tuple[int, ...] = ()) -> DocumentError:
         """A :class:`DocumentError` at ``line``, showing that line of the document."""

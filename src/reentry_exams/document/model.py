@@ -93,6 +93,9 @@ class Relation:
     location: Location
     ref: str
     """The part it stands in, e.g. ``2b``."""
+    name: str
+    """Its name among the exam's relations, ``2b-3f9a2c-1``, that its checks' ids are made of
+    (:func:`.prose.relation_name`): no line number, so text inserted above leaves it."""
     display: bool = False
     """Written as display math (``$$...$$``) in prose, where no binding can follow it."""
 

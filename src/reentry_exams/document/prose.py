@@ -8,6 +8,7 @@ a token of its own (``relation_binding``) that the renderers show as its verdict
 
 from __future__ import annotations
 
+from collections import Counter
 from collections.abc import Iterator
 from dataclasses import dataclass
 from typing import Any
@@ -15,11 +16,12 @@ from typing import Any
 from markdown_it import MarkdownIt
 from mdit_py_plugins.dollarmath import dollarmath_plugin
 
+from ..digest import digest
 from ..latex.tokens import split_chain
-from .location import Location
+from .location import Location, slug
 from .model import Relation
 
-__all__ = ("Span", "markdown", "math_of", "relations", "stray_bindings")
+__all__ = ("Span", "markdown", "math_of", "relation_name", "relations", "stray_bindings")
 
 _MATH = ("math_inline", "math_single", "math_block")
 BINDING = "relation_binding"
@@ -94,13 +96,33 @@ def stray_bindings(text: str, inline: bool = False) -> Iterator[int]:
             line += child.type in ("softbreak", "hardbreak")
 
 
-def relations(text: str, at: Location, ref: str) -> tuple[Relation, ...]:
+def relation_name(ref: str, latex: str, seen: Counter[str]) -> str:
+    """``4b-3f9a2c-1``: a relation's name among its exam's, that its checks' ids are made of.
+
+    The part it stands in, the first six hex digits of a digest of its LaTeX (a run of
+    white space counted as one space), and which of that part's relations with that digest
+    it is, 1 for the first (within a paragraph, its order there): the same LaTeX written
+    again, or, should two digests agree, other LaTeX, is told apart. ``seen`` counts the
+    names given so far. No line number: text inserted above leaves every name, and so the
+    fingerprint a code-scanning view follows a finding by. A digest rather than a count of
+    the part's relations, which one added early in the part would shift, handing each
+    finding after it to its neighbour; editing a relation renames it, as it says
+    something else.
+    """
+    base = f"{slug(ref)}-{digest([' '.join(latex.split()).encode()], 6)}"
+    seen[base] += 1
+    return f"{base}-{seen[base]}"
+
+
+def relations(text: str, at: Location, ref: str, seen: Counter[str]) -> tuple[Relation, ...]:
     """The inline relations of Markdown ``text`` written from ``at`` on: every math span with
-    an ``=`` outside braces, and every span with a binding after it."""
+    an ``=`` outside braces, and every span with a binding after it, each named
+    (:func:`relation_name`, counted in ``seen``)."""
     found = []
     for span in math_of(text):
         if len(split_chain(span.latex)) > 1 or span.binding is not None:
             bindings = tuple(b.strip() for b in span.binding.split("|")) if span.binding else ()
             where = Location(at.path, at.line + span.line)
-            found.append(Relation(span.latex, bindings, where, ref, span.display))
+            name = relation_name(ref, span.latex, seen)
+            found.append(Relation(span.latex, bindings, where, ref, name, span.display))
     return tuple(found)

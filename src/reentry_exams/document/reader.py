@@ -67,4 +67,6 @@ def read_blocks(context: Context) -> None:
         elif token.type.endswith("_open") or token.type in _PROSE:
             text = "\n".join(context.lines[start:end])
             at = context.at(start + 1)
-            context.blocks.append(Prose(text, at, relations(text, at, context.part)))
+            context.blocks.append(
+                Prose(text, at, relations(text, at, context.part, context.relations))
+            )

@@ -1,8 +1,8 @@
 """``--format sarif``: SARIF 2.1.0 for code-scanning views.
 
 One result per failed check (level ``error``) and per erratum (``warning``), on the
-document's line, under one rule each; a stable fingerprint (the exam and the check's id)
-lets a view follow a result across commits.
+document's line, under one rule each; a stable fingerprint (the exam and the check's id,
+which holds no line of the file) lets a view follow a result across commits.
 """
 
 from __future__ import annotations

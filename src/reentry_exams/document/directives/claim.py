@@ -23,7 +23,7 @@ def read(directive: Directive, context: Context) -> None:
             directive.get("unchecked"),
             directive.get("erratum"),
             context.at(directive.line),
-            relations(reason, context.at(first), directive.argument.strip()),
+            relations(reason, context.at(first), directive.argument.strip(), context.relations),
         )
     )
 
