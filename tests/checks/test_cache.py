@@ -9,11 +9,14 @@ import subprocess
 import sys
 from pathlib import Path
 
-from reentry_exams.checks.cache import CheckCache
+from reentry_exams.checks.cache import FORMAT, CheckCache
+from reentry_exams.checks.plan import plan
 from reentry_exams.cli import main
 from reentry_exams.cli.unchanged import Run, record
+from reentry_exams.document import read_document
+from reentry_exams.pipeline import verify
 
-from ..conftest import EXAM, ROOT
+from ..conftest import EXAM, ROOT, inserted_above
 
 DOC = "```{equation} (1)\n:1: gliding/eom[1]\nm\\frac{dV}{dt} = -D - mg\\sin(\\gamma)\n```\n"
 
@@ -157,7 +160,7 @@ def test_a_corrupt_cache_entry_is_ignored_and_computed_again(
     _record(build).unlink()
     entries = sorted((build / ".cache").glob("checks-*.json"))
     entries[0].write_text(entries[0].read_text()[:40])  # truncated
-    entries[1].write_text('{"format": 3, "parts": [["x"]], "reads": []}')  # not a record
+    entries[1].write_text(f'{{"format": {FORMAT}, "parts": [["x"]], "reads": []}}')  # no record
     capsys.readouterr()
     assert _verify(path, build) == 0
     assert "parts from the cache" in capsys.readouterr().err  # those two computed again
@@ -272,3 +275,53 @@ def test_an_edited_input_reruns_only_what_reads_it(write_doc, tmp_path: Path, ca
     cached = _statuses(build)
     assert _verify(path, build, "--no-cache") == 0
     assert _statuses(build) == cached
+
+
+#: A verdict of each kind that the cache keeps (a failed one it does not): relations in two
+#: paragraphs, one of them read from the inputs and one quoting a number, an equation, a
+#: claim whose reason writes a relation, and the number.
+MOVED = r"""The entry: $V_E = 8000 m/s${=input V_E}, and
+$D = D${=identity} twice: $D = D${=identity}.
+
+Once more $D = D${=identity}.
+
+```{equation} (1)
+:1: gliding/eom[1]
+m\frac{dV}{dt} = -D - mg\sin(\gamma)
+```
+
+```{claim} 1a
+:answer: False
+:unchecked: a claim whose reason writes a relation
+since $L = L${=identity}
+```
+
+The lowest point of the skip: $V = 6157m/s${=@v-low}.
+
+```{number} 6157m/s
+:id: v-low
+:formula: skipping.velocity
+:with: V_E=V_E, gamma=0 rad, gamma_E=gamma_E_rad, LD=LD
+```
+"""
+
+
+def test_a_paragraph_inserted_above_reuses_every_verdict_where_it_now_stands(
+    write_doc, registry, tmp_path: Path
+) -> None:  # type: ignore[no-untyped-def]
+    """A key holds what a block says, not its line: with a paragraph inserted above, the
+    next run computes nothing, and its verdicts are a fresh check's, each line and anchor
+    moved with its block."""
+    cache = CheckCache(tmp_path / "cache", ROOT, 10.0)
+    path = write_doc(MOVED)
+    before = read_document(path, registry)
+    first = verify([before], registry, ROOT, limit=10.0, jobs=1, cache=cache).checked.of(before)
+    path.write_text(inserted_above(path.read_text(encoding="utf-8")), encoding="utf-8")
+    after = read_document(path, registry)
+    work = plan([after], registry, ROOT, 10.0, cache)
+    assert work.tasks == [] and work.cached == ["derivations", "test-exam"]
+    reused = work.collect([]).of(after)
+    fresh = verify([after], registry, ROOT, limit=10.0, jobs=1).checked.of(after)
+    assert reused == fresh
+    assert {c.block for c in reused} != {c.block for c in first}  # a paragraph's anchor moved
+    assert [c.id for c in reused] == [c.id for c in first]

@@ -15,6 +15,7 @@ import math
 
 import pytest
 
+from reentry_exams.checks.cache import FORMAT
 from reentry_exams.document import read_document
 from reentry_exams.dynamics import Earth, Terms, Vehicle, fly
 from reentry_exams.simulate import cases, simulate
@@ -176,7 +177,7 @@ def test_a_rebuild_takes_the_cases_from_the_cache(tmp_path, capsys, warm_cache) 
     assert (out / "ae4870b-2013-04-18" / "dynamics.json").read_text("utf-8") == first
     # A spoiled cache entry is integrated again, not trusted.
     for record in (out / ".cache").glob("simulation-*.json"):
-        record.write_text('{"format": 3, "derived": 1}')
+        record.write_text(f'{{"format": {FORMAT}, "derived": 1}}')
     copy.write_text(copy.read_text("utf-8").replace("intimidating", "initimidating"))
     assert main(command) == 0
     assert "integrating 4 cases" in _said(capsys)

@@ -7,16 +7,18 @@ name. An exam's checks are keyed task by task, as :mod:`.plan` splits them:
 
 - the task of all its quoted numbers adds the nomenclature, the inputs and every number;
 - the task of one block adds the nomenclature and the block as read (its text, its
-  bindings, its place in the file). Its entry also holds what the block's checks read of
-  the exam (an input, a quoted number: :class:`.context.Checker` notes each) and a digest
-  of each as it was; the entry is reused only while each is still the same. So an edited
-  input or number reruns the numbers and the blocks that read it, a reworded sentence
-  reruns nothing, and a variant of the exam (other inputs, the same equations) reuses
-  every block that reads none of what changed.
+  bindings, its lines counted from its first). Its entry also holds what the block's
+  checks read of the exam (an input, a quoted number: :class:`.context.Checker` notes
+  each) and a digest of each as it was; the entry is reused only while each is still the
+  same. So an edited input or number reruns the numbers and the blocks that read it, a
+  reworded sentence reruns nothing, and a variant of the exam (other inputs, the same
+  equations) reuses every block that reads none of what changed.
 
-No key names the document's folder: the verdicts say where they stand relative to the
-project (``solutions/<file>:<line>``), and they are stored with the line alone, so the
-same document in another checkout or a copy under another name shares its entries.
+No key names the document's folder or a line of it: the verdicts say where they stand
+relative to the project (``solutions/<file>:<line>``), and they are stored with the line
+counted from their block's first and without their block's anchor, both put back from
+the block they are read for. So the same document in another checkout, a copy under
+another name, or the document with a paragraph inserted above shares its entries.
 Any edit to what a key hashes makes a new key, so a cached verdict is never stale; an
 unreadable entry is ignored and computed again, and entries not read by a run are pruned
 (:meth:`CheckCache.prune`).
@@ -25,7 +27,8 @@ unreadable entry is ignored and computed again, and entries not read by a run ar
 from __future__ import annotations
 
 import json
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import fields, is_dataclass
 from importlib import metadata
 from pathlib import Path
 from typing import Any
@@ -41,12 +44,14 @@ from .verdict import Check, Status
 __all__ = ("CheckCache",)
 
 _ENGINE = Path(__file__).resolve().parent.parent
-FORMAT = 3
-"""The entries' format: ``{"format": 3, "parts": [[block index, [record, ...]], ...],
-"reads": [[kind, name, digest], ...]}`` (reads: for a block's entry only); an entry of
-another format is not read."""
+FORMAT = 4
+"""The entries' format: ``{"format": 4, "parts": [[record, ...], ...], "reads": [[kind, name,
+digest], ...]}``, a list of records for each block of the key, in order (reads: for a block's
+entry only); an entry of another format is not read."""
 #: A check's ``where`` in an entry, for the document's own path.
 _HERE = "<document>"
+#: A check's ``block`` in an entry, for the anchor of the block it is stored for.
+_BLOCK = "<block>"
 
 Result = list[tuple[int, list[Check]]]
 _LIBRARIES = ("sympy", "mpmath", "antlr4-python3-runtime")
@@ -97,15 +102,16 @@ class CheckCache:
         return _digest([self.base.encode(), b"numbers", *parts])
 
     def block_key(self, exam: Exam, block: Block) -> str:
-        """The key of the task of one block: the nomenclature and the block as read. What it
-        reads beside them is in the entry (:meth:`get`)."""
-        parts = [_portable(exam, exam.symbols), _portable(exam, block)]
+        """The key of the task of one block: the nomenclature and the block as read, its lines
+        counted from its first. What it reads beside them is in the entry (:meth:`get`)."""
+        parts = [_portable(exam, exam.symbols), _portable(exam, block, block.location.line)]
         return _digest([self.base.encode(), b"block", *parts])
 
-    def get(self, key: str, exam: Exam | None = None) -> Result | None:
-        """The verdicts stored under ``key``, by block index, placed in ``exam``'s document;
-        None when there are none, when something they read of ``exam`` has changed, or
-        when the entry cannot be read whole (it is then computed again)."""
+    def get(self, key: str, exam: Exam | None = None, blocks: Sequence[int] = ()) -> Result | None:
+        """The verdicts stored under ``key``, placed at ``exam``'s ``blocks`` (the indices of
+        the blocks the key is of, in order; by position without an exam); None when there are
+        none, when something they read of ``exam`` has changed, or when the entry cannot be
+        read whole (it is then computed again)."""
         path = self.folder / f"checks-{key}.json"
         self._read.add(path.name)
         try:
@@ -116,10 +122,14 @@ class CheckCache:
                 _read_digest(exam, (kind, name)) != was for kind, name, was in data["reads"]
             ):
                 return None
+            parts = data["parts"]
+            at = list(blocks) if exam is not None else list(range(len(parts)))
+            if len(at) != len(parts):
+                return None
             here = self._here(exam)
             return [
-                (int(index), [Check.from_record(_placed(item, here)) for item in records])
-                for index, records in data["parts"]
+                (index, [Check.from_record(_placed(r, here, _block(exam, index))) for r in records])
+                for index, records in zip(at, parts, strict=True)
             ]
         except (OSError, json.JSONDecodeError, KeyError, TypeError, ValueError):
             return None
@@ -135,7 +145,8 @@ class CheckCache:
         self._read.add(f"checks-{key}.json")
         here = self._here(exam)
         parts = [
-            [index, [_unplaced(c.as_record(), here) for c in checks]] for index, checks in result
+            [_unplaced(c.as_record(), here, _block(exam, index)) for c in checks]
+            for index, checks in result
         ]
         digests = (
             [[kind, name, _read_digest(exam, (kind, name))] for kind, name in sorted(reads)]
@@ -228,10 +239,44 @@ class CheckCache:
         write_file(self.folder / f"{kind}-{key}.json", json.dumps({**record, "format": FORMAT}))
 
 
-def _portable(exam: Exam, value: object) -> bytes:
+def _portable(exam: Exam, value: object, origin: int | None = None) -> bytes:
     """``value`` as a key part, with ``exam``'s path (which every location in it holds)
-    left out: the same document elsewhere has the same key."""
-    return repr(value).replace(repr(exam.path), _HERE).encode()
+    left out, and its lines counted from ``origin`` (left out when None): the same document
+    elsewhere, or with text inserted above, has the same key."""
+    return repr(_content(value, origin)).replace(repr(exam.path), _HERE).encode()
+
+
+def _content(value: object, origin: int | None) -> object:
+    """What ``value`` says, as nested tuples: each field ``line`` in it (a
+    :class:`Location`'s, a symbol's row) counted from ``origin``, or None when it is None."""
+    if is_dataclass(value) and not isinstance(value, type):
+        return (
+            type(value).__name__,
+            *(
+                (f.name, _line(getattr(value, f.name), origin))
+                if f.name == "line"
+                else (f.name, _content(getattr(value, f.name), origin))
+                for f in fields(value)
+                if f.repr
+            ),
+        )
+    if isinstance(value, tuple | list):
+        return tuple(_content(item, origin) for item in value)
+    if isinstance(value, dict):
+        return tuple((k, _content(item, origin)) for k, item in value.items())
+    return value
+
+
+def _line(value: object, origin: int | None) -> object:
+    """A line counted from ``origin``, or None when it is None."""
+    if not isinstance(value, int) or isinstance(value, bool):
+        return value
+    return None if origin is None else value - origin
+
+
+def _block(exam: Exam | None, index: int) -> Block | None:
+    """The block at ``index`` of ``exam``, which a part's verdicts stand in."""
+    return None if exam is None else exam.blocks[index]
 
 
 def _read_digest(exam: Exam, read: Read) -> str:
@@ -241,19 +286,33 @@ def _read_digest(exam: Exam, read: Read) -> str:
     return _digest([kind.encode(), _portable(exam, found)])
 
 
-def _unplaced(record: dict[str, Any], here: str | None) -> dict[str, Any]:
-    """A check's record with its document's path left out of ``where``."""
-    return _moved(record, here, _HERE)
-
-
-def _placed(record: dict[str, Any], here: str | None) -> dict[str, Any]:
-    """The inverse of :func:`_unplaced`, in the document ``here``."""
-    return _moved(record, _HERE, here)
-
-
-def _moved(record: dict[str, Any], old: str | None, new: str | None) -> dict[str, Any]:
-    """``record`` with the document ``old`` in its ``where`` replaced by ``new``."""
-    where = record.get("where")
-    if old is None or new is None or not isinstance(where, str) or not where.startswith(f"{old}:"):
+def _unplaced(record: dict[str, Any], here: str | None, block: Block | None) -> dict[str, Any]:
+    """A check's record as an entry holds it: in ``where``, its document's path left out and
+    its line counted from the first of ``block``, the block it is stored for; in ``block``,
+    that block's anchor left out (a paragraph's holds its line)."""
+    if here is None or block is None:
         return record
-    return {**record, "where": new + where[len(old) :]}
+    return _moved(record, (here, _HERE), -block.location.line, (block.anchor, _BLOCK))
+
+
+def _placed(record: dict[str, Any], here: str | None, block: Block | None) -> dict[str, Any]:
+    """The inverse of :func:`_unplaced`, at ``block`` of the document ``here``."""
+    if here is None or block is None:
+        return record
+    return _moved(record, (_HERE, here), block.location.line, (_BLOCK, block.anchor))
+
+
+def _moved(
+    record: dict[str, Any], document: tuple[str, str], shift: int, anchor: tuple[str, str]
+) -> dict[str, Any]:
+    """``record`` with the document ``document[0]`` of its ``where`` replaced by
+    ``document[1]`` and the line moved by ``shift``, and a ``block`` ``anchor[0]`` by
+    ``anchor[1]``."""
+    moved = dict(record)
+    where = record.get("where")
+    path, _, line = where.rpartition(":") if isinstance(where, str) else ("", "", "")
+    if path == document[0] and line.removeprefix("-").isdigit():
+        moved["where"] = f"{document[1]}:{int(line) + shift}"
+    if record.get("block") == anchor[0]:
+        moved["block"] = anchor[1]
+    return moved

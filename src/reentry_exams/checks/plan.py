@@ -69,6 +69,9 @@ class Part:
     cached: Result | None
     exam: Exam | None = None
     """The exam whose document the verdicts stand in (None for a derivation's steps)."""
+    blocks: tuple[int, ...] = ()
+    """The indices of the blocks of ``exam`` the verdicts are of, in order: where cached
+    verdicts are placed (:meth:`.CheckCache.get`)."""
     task: pool.Task | None = None
     """For a part whose key an earlier part of this run computes (a copy of a block, a
     variant's block): computed only if the earlier part's entry does not serve it."""
@@ -125,7 +128,11 @@ class CheckPlan:
         left = []
         for at in waiting:
             part = self.parts[at]
-            known = self.cache.get(part.key, part.exam) if self.cache and part.key else None
+            known = (
+                self.cache.get(part.key, part.exam, part.blocks)
+                if self.cache and part.key
+                else None
+            )
             if known is None:
                 left.append(at)
             else:
@@ -151,15 +158,22 @@ class CheckPlan:
             self.cache.put(part.key, result, part.exam, reads)
         return result
 
-    def add(self, owner: Owner, key: str | None, task: pool.Task, exam: Exam | None = None) -> None:
-        """A part: from the cache under ``key`` when it is there (and what it read of
-        ``exam`` is unchanged), else computed by ``task``, or after the part of this run
-        that computes the same key."""
-        cached = self.cache.get(key, exam) if self.cache is not None and key else None
+    def add(
+        self,
+        owner: Owner,
+        key: str | None,
+        task: pool.Task,
+        exam: Exam | None = None,
+        blocks: tuple[int, ...] = (),
+    ) -> None:
+        """A part: the verdicts of ``exam``'s ``blocks``, from the cache under ``key`` when it
+        is there (and what it read of ``exam`` is unchanged), else computed by ``task``, or
+        after the part of this run that computes the same key."""
+        cached = self.cache.get(key, exam, blocks) if self.cache is not None and key else None
         if cached is None and key is not None and key in self._computing:
-            self.parts.append(Part(owner, key, None, exam, task))
+            self.parts.append(Part(owner, key, None, exam, blocks, task))
             return
-        self.parts.append(Part(owner, key, cached, exam))
+        self.parts.append(Part(owner, key, cached, exam, blocks))
         if cached is None:
             self.tasks.append(task)
             if key is not None:
@@ -202,6 +216,7 @@ def plan(
                 functools.partial(stand_in, exam, root, numbers),
             ),
             exam,
+            tuple(numbers),
         )
         for index in checked(exam):
             block = exam.blocks[index]
@@ -214,6 +229,7 @@ def plan(
                     functools.partial(stand_in, exam, root, [index]),
                 ),
                 exam,
+                (index,),
             )
     return result
 
