@@ -18,10 +18,12 @@ from ..latex.reading import Reading
 from ..latex.text import Text
 from ..quantities.evaluate import evaluate_interval, to_interval
 from ..quantities.numbers import meets
-from ..quantities.units import same_dimension
+from ..quantities.units import parse_unit, same_dimension
 from . import wording
 from .bindings import value_of
 from .context import Checker
+from .numbers import number_verdict
+from .verdict import Status
 
 __all__ = ("Outcome", "bound_to", "expected_symbols", "pair_holds", "quotes_input")
 
@@ -105,6 +107,25 @@ def _doubtful(
         return doubtful_factor(mine, goal, checker.limit, derivation.positive)
     except CheckTimeout:
         return None
+
+
+def _other_correction(
+    checker: Checker, block: NumberBlock, result: Quantity
+) -> tuple[str, bool] | None:
+    """What the number's own verdict says its value is, when a correction writes another:
+    a number is corrected one way, everywhere (its erratum's correction, or as quoted when
+    the number itself verifies), and whether that is an erratum's; None when the correction
+    writes that value."""
+    number = number_verdict(checker, block.id)
+    if number.status is Status.ERRATUM and number.corrected:
+        text, unit = number.corrected, parse_unit(number.corrected_unit or block.unit.text)
+    else:
+        text, unit = block.number.text, block.unit
+    if result.number.text.lstrip("+") == text.lstrip("+") and result.unit.factor == unit.factor:
+        return None
+    if number.status is Status.ERRATUM:
+        return number.corrected_text or text, True
+    return block.number.text, False
 
 
 def _bound_step(checker: Checker, binding: str) -> tuple[Derivation, Step, sp.Eq]:
@@ -213,6 +234,10 @@ def _substitution_holds(
             written = result.number.interval() * to_interval(result.unit.factor)
             if not meets(written, span):
                 return Outcome(False, wording.result_misses(block, result, written, span))
+            other = _other_correction(checker, block, result)
+            if other is not None:
+                said = wording.result_corrected_otherwise(block, result, *other)
+                return Outcome(False, said)
     difference = (sides[0] - sides[1]).doit()
     size = abs(complex(difference.evalf(30))) if not difference.free_symbols else None
     holds = (

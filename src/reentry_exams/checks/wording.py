@@ -218,6 +218,18 @@ def result_misses(block: NumberBlock, result: Quantity, written: object, span: o
     return text(head, _interval(written, block.unit), tail, _interval(span, block.unit))
 
 
+def result_corrected_otherwise(
+    block: NumberBlock, result: Quantity, other: str, erratum: bool
+) -> Text:
+    """A correction that writes the result otherwise than the number's own verdict: the page
+    would show two corrections of one number."""
+    said = f"corrected to {other} by its erratum" if erratum else f"{other}, which verifies"
+    return text(
+        f"writes the result {result.number.text}, but the number of {block.ref} is {said}: "
+        "a number is corrected one way, wherever it is written"
+    )
+
+
 def line(kind: str, clause: Text) -> Text:
     """``The line follows from the derivation: ...``: a line's verdict as a sentence."""
     return sentence(f"the {'line' if kind == 'equation' else kind} ", clause)
