@@ -5,6 +5,9 @@ claims is refused; every verdict resting on an assumption names it."""
 from __future__ import annotations
 
 import json
+import shutil
+import subprocess
+import sys
 
 import pytest
 import sympy as sp
@@ -24,7 +27,7 @@ from reentry_exams.derive import (
 from reentry_exams.errors import DerivationError
 from reentry_exams.latex.text import dollars
 
-from ..conftest import ROOT
+from ..conftest import HEADER, ROOT
 from .test_derivations import _load
 
 m, g, H, D, V, LD, L = sp.symbols("m g H D V LD L", positive=True)
@@ -144,3 +147,34 @@ def test_a_line_bound_to_a_step_says_which_assumptions_it_rests_on(write_doc, tm
     assert "given the assumptions: " in line["detail"]
     assert "(circular velocity at the surface)" in line["detail"]
     assert "$V_c^{2} = R_e g$" in line["detail"]
+
+
+def test_a_line_failing_against_a_broken_derivation_names_the_derivations_file_and_line(
+    tmp_path,  # type: ignore[no-untyped-def]
+) -> None:
+    """A changed given of skipping.py: the line bound to it fails, and says the derivation
+    does not hold at skipping.py's line, where the mistake is."""
+    project = tmp_path / "course"
+    shutil.copytree(ROOT / "derivations", project / "derivations")
+    module = project / "derivations" / "skipping.py"
+    source = module.read_text(encoding="utf-8")
+    given = "system((d(p) / d(h), -rho * g))"
+    assert source.count(given) == 1
+    module.write_text(source.replace(given, "system((d(p) / d(h), -2 * rho * g))"), "utf-8")
+    line = 1 + source[: source.index(given)].count("\n")
+    document = project / "solutions" / "test-exam.md"
+    document.parent.mkdir()
+    document.write_text(
+        HEADER
+        + "```{symbols}\np | p | Pa | h | pressure\n\\rho | rho | kg/m^3 | h | density\n```\n\n"
+        "```{equation} (26)\n:1: skipping/hydrostatic\n\\frac{dp}{dh} = -\\rho g\n```\n",
+        encoding="utf-8",
+    )
+    command = [sys.executable, "-m", "reentry_exams", "verify", "--root", str(project)]
+    done = subprocess.run([*command, str(document)], capture_output=True, text=True)
+    assert done.returncode == 1, done.stderr
+    report = json.loads((project / "build" / "test-exam" / "verification.json").read_text())
+    (checked,) = [c for c in report["checks"] if c["kind"] == "equation"]
+    assert checked["status"] == "failed"
+    assert "the derivation does not hold there itself" in checked["detail"]
+    assert f"rests on the one at derivations/skipping.py:{line - 1}" in checked["detail"]

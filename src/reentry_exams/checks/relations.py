@@ -15,7 +15,7 @@ from ..document.model import NumberBlock
 from ..errors import CheckTimeout
 from ..latex.normalise import Quantity
 from ..latex.reading import Reading
-from ..latex.text import Text
+from ..latex.text import Text, text
 from ..quantities.evaluate import evaluate_interval, to_interval
 from ..quantities.numbers import meets
 from ..quantities.units import parse_unit, same_dimension
@@ -61,7 +61,11 @@ def pair_holds(
     holds = equivalent(mine, goal, checker.limit, derivation.positive)
     factor = None if holds else _doubtful(checker, mine, goal, derivation)
     resting = derivation.rests_on(step)
-    return Outcome(holds, wording.follows(checker.notation, target, holds, factor, resting))
+    said = wording.follows(checker.notation, target, holds, factor, resting)
+    broken = None if holds else derivation.broken_near(step, checker.limit)
+    if broken is not None:
+        said = text(said, wording.derivation_broken(step.defined, broken.defined))
+    return Outcome(holds, said)
 
 
 def quotes_input(checker: Checker, reading: Reading, index: int, name: str) -> tuple[bool, Text]:

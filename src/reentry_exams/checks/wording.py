@@ -155,6 +155,18 @@ def follows(
     )
 
 
+def derivation_broken(checked: str, fails: str) -> Text:
+    """``; but the derivation does not hold there itself ...``: the line may be right, and
+    the derivation wrong. ``checked``: where the step the line is checked against is
+    written; ``fails``: where the step that does not hold is (the same, or one resting
+    on it)."""
+    if fails == checked or not checked:
+        where = f"its step at {fails or 'an unknown line'} does not hold"
+    else:
+        where = f"the step at {fails}, which rests on the one at {checked}, does not hold"
+    return text(f"; but the derivation does not hold there itself: {where}, so fix it first")
+
+
 def substitution(
     notation: Notation,
     formula: Formula,

@@ -7,8 +7,10 @@ that says more than its operation gives is a broken step.
 
 from __future__ import annotations
 
+import sys
 from dataclasses import dataclass, field
 from functools import lru_cache
+from pathlib import Path
 
 import sympy as sp
 
@@ -43,8 +45,12 @@ class Step:
     """Whether the derivation computed the result (the step did not write it)."""
     owner: Derivation | None = field(default=None, init=False, repr=False)
     """The derivation the step belongs to, set when that derivation is made."""
+    defined: str = field(default="", init=False, repr=False, compare=False)
+    """Where the step is written: ``derivations/<module>.py:<line>`` (empty when made by
+    the engine itself)."""
 
     def __post_init__(self) -> None:
+        object.__setattr__(self, "defined", _caller())
         if not isinstance(self.result, tuple):
             object.__setattr__(self, "result", (self.result,))
         if self.source is not None and not isinstance(self.source, Step):
@@ -147,6 +153,23 @@ class Derivation:
                         "substitution rests on as an Assumption, or cite a step with using="
                     )
 
+    def broken_near(self, step: Step, limit: float) -> Step | None:
+        """The first of ``step`` and the steps that work on it (its input, or a step its
+        substitution uses) that does not hold: a line that fails against ``step`` may then
+        be right, and the derivation wrong."""
+        index = self.steps.index(step)
+        after = [
+            s
+            for i, s in enumerate(self.steps[index + 1 :], index + 1)
+            if s.source is step
+            or (s.source is None and i == index + 1)
+            or (isinstance(s.operation, Substitute) and any(u is step for u in s.operation.uses))
+        ]
+        for near in (step, *after):
+            if not _holds(self, self.steps.index(near), limit):
+                return near
+        return None
+
     def rests_on(self, step: Step) -> tuple[Assumption, ...]:
         """The assumptions ``step``'s result rests on: those its operation and the steps
         before it (its input, and the steps its substitutions use) name, in order."""
@@ -240,6 +263,19 @@ def _rests_on(derivation: Derivation, step: Step) -> tuple[Assumption, ...]:
             todo.append((owner, before))
     listed = derivation.assumptions
     return tuple(sorted(found, key=lambda a: listed.index(a) if a in listed else len(listed)))
+
+
+def _caller() -> str:
+    """``<folder>/<module>.py:<line>`` of the first frame outside this package: where a
+    derivation module makes the step."""
+    frame = sys._getframe(2)
+    engine = Path(__file__).resolve().parent.parent
+    while frame is not None:
+        path = Path(frame.f_code.co_filename)
+        if not path.resolve().is_relative_to(engine) and path.suffix == ".py":
+            return f"{path.parent.name}/{path.name}:{frame.f_lineno}"
+        frame = frame.f_back  # type: ignore[assignment]
+    return ""
 
 
 @lru_cache(maxsize=256)
