@@ -4,7 +4,9 @@ message, the same for GitHub annotations, JUnit and SARIF.
 Paths are relative to the repository (``prefix`` is where the project stands in it),
 since that is what a pull request's lines are. A derivation step shared by several exams
 is one finding, not one per exam. Control characters (an ESC in an author's note) are
-replaced: XML cannot hold them, and a CI log would run them.
+replaced: XML cannot hold them, and a CI log would run them. With ``verify --changed``,
+a check the base's version checked and this one no longer does carries its
+:class:`~..checks.lapsed.Lapsed`: each format reports it as a warning.
 """
 
 from __future__ import annotations
@@ -13,10 +15,12 @@ import re
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
 
+from ..checks.lapsed import Lapsed
 from ..checks.verdict import Check, Status
 from ..latex.text import dollars
+from ..report.errata import place
 
-__all__ = ("Finding", "Lines", "findings", "printable")
+__all__ = ("Finding", "Lines", "findings", "lapsed_sentence", "printable")
 
 _CONTROL = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f\x7f\ufffe\uffff]")
 
@@ -36,6 +40,8 @@ class Finding:
     """The verdict's sentence on one line, its math between ``$``."""
     latex: str
     """What the check read, printable."""
+    lapsed: Lapsed | None = None
+    """With ``--changed``: what the base's version checked here that this one does not."""
 
 
 def printable(text: str) -> str:
@@ -73,15 +79,34 @@ def _label(check: Check) -> str:
     return place
 
 
+def lapsed_sentence(lapsed: Lapsed) -> str:
+    """``(12), line 3: was verified on main, now unchecked``: where, and what changed."""
+    check = lapsed.check
+    if check.kind in ("equation", "relation"):
+        at = place(check, lines=2)
+        if check.kind == "relation":
+            at = f"{at}, relation in the text" if at else "relation in the text"
+    elif check.kind == "answer":
+        at = f"the number {check.claimed_text}" if check.claimed_text else "the number"
+    else:
+        at = check.kind
+    where = f"{check.ref}, {at}" if at else check.ref
+    return printable(f"{where}: {lapsed.change}")
+
+
 def findings(
     verdicts: Sequence[tuple[str, Sequence[Check]]],
     modules: Mapping[str, str],
     prefix: str = "",
     lines: Lines | None = None,
+    lapsed: Mapping[str, Sequence[Lapsed]] | None = None,
 ) -> Iterator[Finding]:
     """Every check of every exam (``(exam id, checks)``), as a finding; ``modules`` names
     the module of each derivation and ``lines`` where each step is written, for a step's
-    file and line."""
+    file and line; ``lapsed``, per exam id, the checks that lapsed since the base."""
+    since = {
+        (exam, item.check.id): item for exam, items in (lapsed or {}).items() for item in items
+    }
     steps: set[str] = set()
     for exam, checks in verdicts:
         for check in checks:
@@ -96,4 +121,6 @@ def findings(
             if check.status is Status.ERRATUM and check.corrected:
                 message += f" Corrected: {printable(check.corrected_text or '')}"
             title = f"{_label(check)} {check.status}"
-            yield Finding(owner, check, file, line, title, message, printable(check.latex or ""))
+            latex = printable(check.latex or "")
+            gone = since.get((exam, check.id))
+            yield Finding(owner, check, file, line, title, message, latex, gone)

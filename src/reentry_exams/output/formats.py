@@ -6,9 +6,10 @@ from __future__ import annotations
 import json
 from collections.abc import Mapping, Sequence
 
+from ..checks.lapsed import Lapsed
 from ..checks.verdict import Check
 from ..defaults import FORMATS
-from .findings import Lines, findings
+from .findings import Lines, findings, lapsed_sentence
 from .github import workflow_commands
 from .junit import junit_xml
 from .sarif import sarif_json
@@ -23,19 +24,26 @@ def formatted(
     modules: Mapping[str, str],
     prefix: str = "",
     lines: Lines | None = None,
+    lapsed: Mapping[str, Sequence[Lapsed]] | None = None,
 ) -> str:
     """The verdicts of every exam (``(exam id, checks)``) in format ``kind`` (not table);
     ``prefix`` is where the project stands in its repository (``course/``), ``lines``
-    where each derivation step is written."""
+    where each derivation step is written, ``lapsed`` (per exam id, with ``--changed``)
+    the checks the base's version made that this one does not."""
     if kind == "json":
         document = {
             "schema_version": SCHEMA_VERSION,
             "exams": [
-                {"exam": exam, "checks": [c.as_json() for c in checks]} for exam, checks in verdicts
+                {
+                    "exam": exam,
+                    "checks": [c.as_json() for c in checks],
+                    "lapsed": [_lapsed_json(item) for item in (lapsed or {}).get(exam, ())],
+                }
+                for exam, checks in verdicts
             ],
         }
         return json.dumps(document, indent=2, ensure_ascii=False) + "\n"
-    found = list(findings(verdicts, modules, prefix, lines))
+    found = list(findings(verdicts, modules, prefix, lines, lapsed))
     if kind == "github":
         return workflow_commands(found)
     if kind == "junit":
@@ -43,3 +51,13 @@ def formatted(
     if kind == "sarif":
         return sarif_json(found)
     raise ValueError(f"unknown format {kind!r} (expected one of {', '.join(FORMATS)})")
+
+
+def _lapsed_json(item: Lapsed) -> dict[str, str]:
+    return {
+        "id": item.check.id,
+        "was": str(item.was),
+        "now": str(item.check.status),
+        "base": item.base,
+        "message": lapsed_sentence(item),
+    }

@@ -1,8 +1,10 @@
-"""``--format github``: one GitHub Actions workflow command per failed check and erratum.
+"""``--format github``: a GitHub Actions workflow command per failed check and erratum.
 
 A failure is an ``::error``, an erratum a ``::warning``, each on the document's line, so
-the pull request shows it on the line a contributor changed. Values are escaped as the
-runner expects (``%``, ``\\r``, ``\\n``; in properties also ``:`` and ``,``).
+the pull request shows it on the line a contributor changed; so is a check that lapsed
+since the base (``verify --changed``): a line verified there and left unchecked here is
+a ``::warning``. Values are escaped as the runner expects (``%``, ``\\r``, ``\\n``; in
+properties also ``:`` and ``,``).
 """
 
 from __future__ import annotations
@@ -10,7 +12,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 from ..checks.verdict import Status
-from .findings import Finding, printable
+from .findings import Finding, lapsed_sentence, printable
 
 __all__ = ("error_command", "workflow_commands")
 
@@ -35,14 +37,25 @@ def error_command(file: str, line: int | None, title: str, message: str) -> str:
 def workflow_commands(found: Iterable[Finding]) -> str:
     """The workflow commands, one a line (nothing for an exam where nothing failed)."""
     lines = []
-    # Errors first: GitHub shows at most ten annotations of each level per step.
-    for finding in sorted(found, key=lambda f: f.check.status is not Status.FAILED):
-        level = _LEVEL.get(finding.check.status)
+    # Errors first, then what lapsed since the base (an exam may have a dozen errata):
+    # GitHub shows at most ten annotations of each level per step.
+    for finding in sorted(found, key=_rank):
+        level = "warning" if finding.lapsed else _LEVEL.get(finding.check.status)
         if level is None:
             continue
         where = f"file={_property(finding.file)}"
         if finding.line is not None:
             where += f",line={finding.line}"
-        title = _property(f"{finding.title} ({finding.exam})")
-        lines.append(f"::{level} {where},title={title}::{_data(finding.message)}")
+        title, message = finding.title, finding.message
+        if finding.lapsed is not None:
+            title = title.removesuffix(str(finding.check.status)) + "no longer checked"
+            message = f"{lapsed_sentence(finding.lapsed)}. {message}"
+        title = _property(f"{title} ({finding.exam})")
+        lines.append(f"::{level} {where},title={title}::{_data(message)}")
     return "\n".join(lines)
+
+
+def _rank(finding: Finding) -> int:
+    if finding.check.status is Status.FAILED:
+        return 0
+    return 1 if finding.lapsed else 2

@@ -3,7 +3,8 @@
 A failed check is a ``<failure>``, an unchecked one ``<skipped>`` with its reason; a
 verified check, an input and an erratum pass (an erratum is the document's recorded
 mistake, not a broken build), the erratum with its correction in ``<system-out>``. Each
-case names its file and line, as pytest's JUnit files do.
+case names its file and line, as pytest's JUnit files do. With ``verify --changed``, a
+check the base's version checked and this one does not says so first in its message.
 """
 
 from __future__ import annotations
@@ -13,7 +14,7 @@ from collections.abc import Iterable
 from xml.etree import ElementTree
 
 from ..checks.verdict import Status
-from .findings import Finding
+from .findings import Finding, lapsed_sentence
 
 __all__ = ("junit_xml",)
 
@@ -56,11 +57,14 @@ def _case(suite: ElementTree.Element, finding: Finding) -> None:
     )
     if finding.line is not None:
         case.set("line", str(finding.line))
+    message = finding.message
+    if finding.lapsed is not None:
+        message = f"{lapsed_sentence(finding.lapsed)}. {message}"
     if check.status is Status.FAILED:
-        failure = ElementTree.SubElement(case, "failure", message=finding.message, type="failed")
+        failure = ElementTree.SubElement(case, "failure", message=message, type="failed")
         failure.text = finding.latex
     elif check.status is Status.UNCHECKED:
-        ElementTree.SubElement(case, "skipped", message=finding.message)
+        ElementTree.SubElement(case, "skipped", message=message)
     else:
         out = ElementTree.SubElement(case, "system-out")
-        out.text = f"{check.status}: {finding.message}"
+        out.text = f"{check.status}: {message}"
