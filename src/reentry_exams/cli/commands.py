@@ -11,18 +11,23 @@ from pathlib import Path
 
 from ..atomic import write_file
 from ..checks.cache import CheckCache
+from ..checks.lapsed import Lapsed
 from ..checks.summary import summary
 from ..checks.verdict import Check, Status
 from ..defaults import DEFAULT_LIMIT
+from ..derive.registry import Registry
+from ..document.exam import Exam
 from ..errors import OutputError
 from ..latex import mathml
 from ..output.console import table
+from ..output.findings import lapsed_sentence
 from ..output.formats import formatted
 from ..output.guard import claimed, refuse_links
 from ..output.verification import verification_json
 from ..pipeline import build, load, verify
 from ..render.pdf import PdfResult
-from .changed import repository_prefix, select
+from .base_verdicts import lapsed_since
+from .changed import Base, repository_prefix, select
 from .progress import Progress
 from .step_lines import step_lines
 from .unchanged import Run, record
@@ -83,10 +88,12 @@ def run_verify(
     build_dir = args.build_dir or root / "build"
     refuse_links(build_dir)
     cache = cache_of(args, root)
+    base: Base | None = None
+    lapsed: dict[str, list[Lapsed]] = {}
     with _conversions(cache):
         registry, exams = load(root, documents)
         if getattr(args, "changed", None) is not None:
-            exams, lines = select(root, exams, args.changed or None)
+            exams, lines, base = select(root, exams, args.changed or None)
             for line in lines:
                 say(line)
         started = time.perf_counter()
@@ -105,6 +112,9 @@ def run_verify(
         finally:
             if ticks is not None:
                 ticks.close()
+        if base is not None:
+            now = {exam.id: verified.checked.of(exam) for exam in exams}
+            lapsed = _lapsed(args, root, base, exams, now, registry, cache)
     if getattr(args, "changed", None) is None:
         _prune(args, cache, "checks", "mathml")
     failed = False
@@ -121,8 +131,11 @@ def run_verify(
             write_file(target, verification_json(exam.id, checks))
             written.append(target)
             (say if machine else said)(f"{exam.id}: {summary(checks)} -> {target}")
+            for item in lapsed.get(exam.id, ()):
+                (say if machine else said)(f"{item.check.where}: warning: {lapsed_sentence(item)}")
     if machine:
-        _machine(args, root, [(e.id, verified.checked.of(e)) for e in exams], registry.modules)
+        verdicts = [(e.id, verified.checked.of(e)) for e in exams]
+        _machine(args, root, verdicts, registry.modules, lapsed)
     say(f"checked in {time.perf_counter() - started:.1f} s")
     status = 1 if failed else 0
     if not getattr(args, "no_cache", False) and not machine and args.changed is None:
@@ -130,14 +143,51 @@ def run_verify(
     return status
 
 
+def _lapsed(
+    args: argparse.Namespace,
+    root: Path,
+    base: Base,
+    exams: list[Exam],
+    now: dict[str, list[Check]],
+    registry: Registry,
+    cache: CheckCache | None,
+) -> dict[str, list[Lapsed]]:
+    """What the base's version of each exam checked that this run's verdicts do not (see
+    :mod:`.base_verdicts`), with progress of its own."""
+    ticks = None if args.quiet else Progress()
+
+    def tick(done: int, total: int, whose: str) -> None:
+        if ticks is not None:
+            ticks(done, total, f"{base.name}'s {whose}")
+
+    try:
+        return lapsed_since(
+            base,
+            root,
+            exams,
+            now,
+            registry,
+            limit=args.time_limit,
+            jobs=args.jobs,
+            cache=cache,
+            say=say,
+            tick=tick,
+        )
+    finally:
+        if ticks is not None:
+            ticks.close()
+
+
 def _machine(
     args: argparse.Namespace,
     root: Path,
     verdicts: list[tuple[str, list[Check]]],
     modules: dict[str, str],
+    lapsed: dict[str, list[Lapsed]],
 ) -> None:
     """The verdicts in ``--format``, to ``--output`` (written whole) or stdout."""
-    text = formatted(args.format, verdicts, modules, repository_prefix(root), step_lines(root))
+    prefix = repository_prefix(root)
+    text = formatted(args.format, verdicts, modules, prefix, step_lines(root), lapsed)
     if args.output is not None:
         try:
             write_file(args.output, text if text.endswith("\n") or not text else text + "\n")
