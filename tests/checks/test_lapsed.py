@@ -60,6 +60,7 @@ def test_a_check_that_checks_less_now_has_lapsed(was: Status, now: Status, said:
         (Status.UNCHECKED, Status.INPUT),
         (Status.VERIFIED, Status.FAILED),  # a failure says so itself
         (Status.VERIFIED, Status.ERRATUM),
+        (Status.FAILED, Status.INPUT),  # a quoted input put right
     ],
 )
 def test_a_check_that_checks_as_much_or_more_has_not(was: Status, now: Status) -> None:

@@ -2,8 +2,11 @@
 
 ``verify --changed=REF`` checks REF's version of each changed document too, and compares:
 a check that REF's version verified (or found an erratum in, or failed, or took as an
-input) and that this version leaves ``unchecked`` or takes as an ``input`` has lapsed. A
-wrong line rebound as ``unchecked`` passes every check; this is how a reviewer hears of it.
+input) and that this version leaves ``unchecked`` has lapsed, and so has one REF's version
+verified (or found an erratum in) that this version takes as an ``input``. A wrong line
+rebound as ``unchecked`` passes every check; this is how a reviewer hears of it. (A check
+that failed on REF and is an input now is not said: that is how a quoted input whose value
+was wrong reads once it is put right.)
 
 Checks are matched by their id, their kind and their label, never by a line number: an
 edit above a line moves it without changing what it is.
@@ -19,10 +22,11 @@ from .verdict import Check, Status
 
 __all__ = ("Lapsed", "lapsed")
 
-_WEAKER = {Status.UNCHECKED: 0, Status.INPUT: 1}
-"""How much a status checks: an unchecked line nothing, an input its one number, and every
-other status (verified, erratum, failed) the whole line."""
-_CHECKED = 2
+_LAPSES = {
+    Status.UNCHECKED: {Status.VERIFIED, Status.ERRATUM, Status.FAILED, Status.INPUT},
+    Status.INPUT: {Status.VERIFIED, Status.ERRATUM},
+}
+"""For a status now, the statuses on the base from which it is a lapse."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -58,10 +62,9 @@ def lapsed(before: Iterable[Check], now: Iterable[Check], base: str) -> list[Lap
     known = {check.id: check for check in before if seen[check.id] == 1}
     found = []
     for check in now:
-        strength = _WEAKER.get(check.status)
         old = known.get(check.id)
-        if strength is None or old is None or (old.kind, old.ref) != (check.kind, check.ref):
+        if old is None or (old.kind, old.ref) != (check.kind, check.ref):
             continue
-        if _WEAKER.get(old.status, _CHECKED) > strength:
+        if old.status in _LAPSES.get(check.status, ()):
             found.append(Lapsed(check, old.status, base))
     return found

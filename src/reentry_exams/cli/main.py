@@ -80,9 +80,10 @@ def _parser() -> argparse.ArgumentParser:
                 choices=FORMATS,
                 default="table",
                 help="table (default, for a terminal); json (every verdict); github (an "
-                "::error or ::warning workflow command per failed check and erratum, on its "
-                "line); junit (a test case per check); sarif (SARIF 2.1.0). A format other "
-                "than table prints the summary lines to stderr",
+                "::error or ::warning workflow command per failed check and erratum, and per "
+                "check --changed finds no longer checked, on its line); junit (a test case "
+                "per check); sarif (SARIF 2.1.0). A format other than table prints the "
+                "summary lines to stderr",
             )
             command.add_argument(
                 "--output",
@@ -99,7 +100,10 @@ def _parser() -> argparse.ArgumentParser:
                 metavar="REF",
                 help="check only the exams whose document or .bib changed since REF (write "
                 "--changed=REF; default: the merge base with the main branch), asking git. A "
-                "change under derivations/ checks every exam, and so does a run without git",
+                "change under derivations/ checks every exam, and so does a run without git. "
+                "REF's version of each changed document is checked too: a check it verified "
+                "that is now unchecked or an input is a warning (the exit status stays the "
+                "checks' own)",
             )
         if name in ("build", "serve"):
             command.add_argument(
