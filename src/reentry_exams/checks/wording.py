@@ -111,7 +111,8 @@ def misread(rewrite: Rewrite, meant: Text) -> Text:
 
 
 def inconsistent(error: str) -> Text:
-    return (f"is dimensionally inconsistent: {error}",)
+    """The reader's dimension error, its math (between ``$``) in the document's notation."""
+    return text("is dimensionally inconsistent: ", authored(error))
 
 
 def equivalence_timed_out(timeout: object) -> Text:

@@ -50,7 +50,10 @@ def dimension_of(expr: sp.Expr, dims: Dimensions, show: Callable[[sp.Expr], obje
         for term in expr.args[1:]:
             other = dimension_of(term, dims, show)
             if not agree(first, other):
-                raise ValueError(f"adds {name_of(first)} to {name_of(other)} in {show(expr)}")
+                raise ValueError(
+                    f"{show(expr)} adds a term that is {name_of(other)} to one that is "
+                    f"{name_of(first)}"
+                )
             first = other if first is None else first
         return first
     if expr.is_Mul:

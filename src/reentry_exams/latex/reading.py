@@ -33,6 +33,7 @@ input) and the text may not end on an operator (the parser drops a trailing ``-`
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from functools import lru_cache
 
@@ -42,6 +43,7 @@ from ..errors import ReadingError
 from ..quantities.units import same_dimension
 from .dimensions import dimension_of, name_of
 from .normalise import Normaliser, Placeholders, Quantity
+from .notation import Notation
 from .parser import NotRead, read_latex
 from .symbols import SymbolTable, differential
 from .tokens import split_chain
@@ -134,10 +136,16 @@ def _read_side(latex: str, table: SymbolTable, holders: Placeholders) -> tuple[s
         parsed.is_Symbol and before + 1 == len(holders.quantities)
     ):
         try:
-            dimension = dimension_of(parsed, _dims(holders, parsed), lambda e: e.xreplace(mapping))
+            dimension = dimension_of(parsed, _dims(holders, parsed), _shown(table, mapping))
         except ValueError as error:
             dimension = error
     return expr, dimension
+
+
+def _shown(table: SymbolTable, mapping: dict[sp.Symbol, sp.Expr]) -> Callable[[sp.Expr], str]:
+    """How a dimension error shows a part of the line: as math in the document's notation
+    (``$1 - \\frac{V^{2}}{V_c^{2}}$``), never in Python's."""
+    return lambda e: f"${Notation.of(table)(e.xreplace(mapping))}$"
 
 
 def _declared_dims(table: SymbolTable) -> dict[sp.Symbol, object]:
