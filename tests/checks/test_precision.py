@@ -17,14 +17,14 @@ from ..conftest import ROOT
 
 #: 6157 m/s, the skip's lowest speed: the inputs (0.262 rad, L/D = 1) leave about 6 m/s open.
 BODY = (
-    "The skip's lowest point: $V = {v}m/s${{=@v-low}}.\n\n"
-    "```{{number}} {v}m/s\n:id: v-low\n:formula: skipping.velocity\n"
+    "The skip's lowest point: $V = {v}{unit}${{=@v-low}}.\n\n"
+    "```{{number}} {v}{unit}\n:id: v-low\n:formula: skipping.velocity\n"
     ":with: V_E=V_E, gamma=0 rad, gamma_E=gamma_E_rad, LD=LD\n{extra}```\n"
 )
 
 
-def _answer(write_doc, tmp_path: Path, v: str, extra: str = "") -> dict:  # type: ignore[no-untyped-def]
-    path = write_doc(BODY.format(v=v, extra=extra))
+def _answer(write_doc, tmp_path: Path, v: str, extra: str = "", unit: str = "m/s") -> dict:  # type: ignore[no-untyped-def]
+    path = write_doc(BODY.format(v=v, extra=extra, unit=unit))
     build = tmp_path / "build"
     arguments = ["verify", "--quiet", "--root", str(ROOT), "--build-dir", str(build)]
     main([*arguments, "--cache-dir", str(tmp_path / "cache"), str(path)])

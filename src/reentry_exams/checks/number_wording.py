@@ -146,6 +146,19 @@ def undecided(why: str | None, block: NumberBlock, finer: Undecided, detail: Tex
     return sentences(authored(why or ""), wrong, detail)
 
 
+def unit_slip(why: str | None, block: NumberBlock, right: Unit, detail: Text) -> Text:
+    """``$6157$ km/s is 1000 times the recomputation: its digits are right in m/s``."""
+    ratio = block.unit.factor / right.factor
+    times = f"{ratio} times" if ratio > 1 else f"1/{1 / ratio} of"
+    wrong = text(
+        Math(quoted(block)), f" is {times} the recomputation: its digits are right in ",
+        Math(quantity_tex(block.number.text, right.text)), ", so the unit is the slip",
+    )  # fmt: skip
+    if why is None:
+        wrong = text(wrong, ", and no erratum is recorded")
+    return sentences(authored(why or ""), wrong, detail)
+
+
 def agrees_with(notation: Notation, symbol: sp.Symbol, found: str, assumed: str) -> Text:
     """``agrees with $R_e = 6377.6$ km; with the assumed $R_e = 6378.137$ km``: the value of an
     assumed constant the document's number agrees with (the sentence goes on with what the

@@ -7,7 +7,6 @@ from. There is no tolerance of any other kind.
 
 from __future__ import annotations
 
-from functools import partial
 from typing import Any
 
 import mpmath
@@ -25,6 +24,7 @@ from ..quantities.units import Unit, parse_unit, same_dimension
 from . import number_wording, wording
 from .bindings import Value, value_of
 from .context import Checker
+from .diagnosis import assumed_value, unit_slip
 from .precision import Undecided, undecided
 from .verdict import Check, Status
 
@@ -178,6 +178,9 @@ def _check_formula(checker: Checker, block: NumberBlock, common: dict[str, Any])
             **common,
             **extra,
         )
+    slip = unit_slip(block, formula, computed_range)
+    if slip is not None:
+        return _unit_slip(block, slip, detail, common, extra)
     found = f"{block.number.text} → {corrected}"
     extra["changes"] = found
     if block.erratum and not _names(block.changes, found):
@@ -197,11 +200,29 @@ def _check_formula(checker: Checker, block: NumberBlock, common: dict[str, Any])
             corrected,
             number_wording.how_far(_float(block.number.rational()), shown),
             detail,
-            _assumed(checker, block, formula, arguments),
+            assumed_value(checker, block, formula, arguments),
         ),
         **common,
         **extra,
     )
+
+
+def _unit_slip(
+    block: NumberBlock,
+    right: Unit,
+    detail: wording.Text,
+    common: dict[str, Any],
+    extra: dict[str, Any],
+) -> Check:
+    """A number whose digits the recomputation gives in another unit: the unit is wrong."""
+    found = f"{block.number.text} {block.unit.text} → {block.number.text} {right.text}"
+    extra.update(changes=found, corrected=block.number.text, corrected_unit=right.text)
+    if block.erratum and not _names(block.changes, found):
+        detail = number_wording.number_stale(block.changes, found)
+        return Check(status=Status.FAILED, detail=detail, **common, **extra)
+    said = number_wording.unit_slip(block.erratum, block, right, detail)
+    status = Status.ERRATUM if block.erratum else Status.FAILED
+    return Check(status=status, detail=said, **common, **extra)
 
 
 def _undecided(
@@ -222,39 +243,6 @@ def _undecided(
     status = Status.ERRATUM if block.erratum else Status.FAILED
     extra.update(corrected=finer.number, corrected_unit=finer.unit)
     return Check(status=status, detail=said, **common, **extra)
-
-
-def _assumed(
-    checker: Checker,
-    block: NumberBlock,
-    formula: Formula,
-    arguments: list[tuple[sp.Symbol, Value]],
-) -> wording.Text:
-    """When the number is off only through an assumed constant: the value of that constant it
-    agrees with (within 1 %), for example the Earth's radius another table gives."""
-    points = {symbol: value.point for symbol, value in arguments}
-    target = to_point(block.number.rational() * block.unit.factor)
-    for symbol, value in arguments:
-        if value.kind != "assumed" or not value.point:
-            continue
-
-        def residual(x: mpmath.mpf, symbol: Any = symbol) -> mpmath.mpf:
-            return evaluate_point(formula.expression, {**points, symbol: x}) - target
-
-        try:
-            found = within(checker.limit, partial(mpmath.findroot, residual, value.point))
-        except (ValueError, ZeroDivisionError, NumberError, CheckTimeout, TypeError):
-            continue
-        if abs(found - value.point) > abs(value.point) / 100:
-            continue
-        factor = to_point(parse_unit(value.unit or "1").factor)
-        digits = len(value.number.replace("-", "").replace(".", "").lstrip("0")) or 1
-        shown_found = wording.quantity_tex(
-            mpmath.nstr(found / factor, max(digits - 2, 3)), value.unit
-        )
-        shown_assumed = wording.quantity_tex(value.number, value.unit)
-        return number_wording.agrees_with(checker.notation, symbol, shown_found, shown_assumed)
-    return ()
 
 
 def _names(declared: str | None, found: str) -> bool:
