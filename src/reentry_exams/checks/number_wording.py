@@ -179,8 +179,24 @@ def number_stale(declared: str | None, found: str) -> Text:
     )
 
 
-def rounding(exact: tuple[Number, Unit], shown: mpmath.mpf, unit: Unit) -> Text:
+def rounding(
+    exact: tuple[Number, Unit],
+    shown: mpmath.mpf,
+    block: NumberBlock,
+    holds: bool = True,
+    slip: Unit | None = None,
+) -> Text:
+    """``The solution's rounding of $-15^\\circ$, which is $-0.26179939$ rad``; when the
+    quoted number misses it, what the document wrote first, and the unit its digits
+    round it in when that is the slip (``slip``)."""
     number, exact_unit = exact
     exact_tex = quantity_tex(number.text, exact_unit.text)
-    shown_tex = quantity_tex(mpmath.nstr(shown, 8), unit.text)
-    return sentence("the solution's rounding of ", Math(exact_tex), ", which is ", Math(shown_tex))
+    shown_tex = quantity_tex(mpmath.nstr(shown, 8), block.unit.text)
+    said = text("the solution's rounding of ", Math(exact_tex), ", which is ", Math(shown_tex))
+    if holds:
+        return sentence(said)
+    wrote = text("the document writes ", Math(quoted(block)), ", which does not round it")
+    if slip is not None:
+        digits = Math(quantity_tex(block.number.text, slip.text))
+        wrote = text(wrote, ": its digits round it in ", digits, ", so the unit is the slip")
+    return sentences(wrote, said)

@@ -103,7 +103,7 @@ def _check_input(checker: Checker, block: NumberBlock, common: dict[str, Any]) -
             status=Status.FAILED, detail=number_wording.input_differs(inp, block), **common
         )
     if inp.kind == "rounded" and inp.rounds is not None:
-        return _check_rounding(block, inp.rounds, common)
+        return _check_rounding(block, inp.rounds, inp.unit, common)
     same = inp.number.rational() * inp.unit.factor == block.number.rational() * block.unit.factor
     if not same:
         return Check(
@@ -254,18 +254,21 @@ def _names(declared: str | None, found: str) -> bool:
 
 
 def _check_rounding(
-    block: NumberBlock, rounds: tuple[Number, Unit], common: dict[str, Any]
+    block: NumberBlock, rounds: tuple[Number, Unit], own: Unit, common: dict[str, Any]
 ) -> Check:
+    """A quotation of a rounded input (``own``: its unit): it must round the exact value."""
     exact_number, exact_unit = rounds
     exact = exact_number.rational() * exact_unit.factor
     quoted = block.number.interval() * to_interval(block.unit.factor)
     status = Status.VERIFIED if meets(quoted, to_interval(exact)) else Status.FAILED
     shown = to_point(exact / block.unit.factor)
+    in_own = block.number.interval() * to_interval(own.factor)
+    slip = own if status is Status.FAILED and meets(in_own, to_interval(exact)) else None
     return Check(
         status=status,
         computed=_float(shown),
         computed_range=(_float(shown), _float(shown)),
-        detail=number_wording.rounding(rounds, shown, block.unit),
+        detail=number_wording.rounding(rounds, shown, block, status is Status.VERIFIED, slip),
         corrected=None if status is Status.VERIFIED else block.number.round_like(shown),
         **common,
     )
