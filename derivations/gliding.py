@@ -326,7 +326,8 @@ def _range_grows_without_bound() -> ClaimResult:
 CLAIMS = {
     "range_infinite_at_circular": Claim(
         "range_infinite_at_circular",
-        "the range goes to infinity as $V_E$ approaches $V_c$",
+        "when the entry velocity $V_E$ approaches the circular velocity $V_c$, the flight range "
+        "approaches infinity",
         (SHALLOW, CONSTANT_LD, ENDS_AT_REST, SURFACE_ORBIT),
         _range_grows_without_bound,
     ),

@@ -31,9 +31,14 @@ where $\\frac{dh}{dt} = V\\sin\\gamma${=gliding/eom[3]}.
 ```{claim} 1a
 :answer: False
 :test: ballistic.flight_path_angle_changes
+:statement: STATEMENT
 (dgamma/dt = 0 for ballistic flight)
 ```
-"""
+""".replace(
+    "STATEMENT",
+    "in ballistic flight the flight-path angle changes along the trajectory "
+    "($d\\gamma/dt \\neq 0$)",
+)
 
 
 @pytest.fixture(scope="module")

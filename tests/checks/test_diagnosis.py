@@ -24,8 +24,7 @@ def test_a_unit_slip_is_named_with_the_unit_the_digits_are_right_in(
 
 
 ROUNDED = (
-    "The entry angle is ${v}$.\n\n"
-    "```{{number}} {v}\n:id: gamma-entry\n:input: gamma_E_rad\n```\n"
+    "The entry angle is ${v}$.\n\n```{{number}} {v}\n:id: gamma-entry\n:input: gamma_E_rad\n```\n"
 )
 
 

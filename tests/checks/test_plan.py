@@ -19,7 +19,8 @@ BODY = (
     "```{number} 6157m/s\n:id: v-low\n:formula: skipping.velocity\n"
     ":with: V_E=V_E, gamma=0 rad, gamma_E=gamma_E_rad, LD=LD\n```\n\n"
     "```{claim} 1a\n:answer: False\n:test: ballistic.flight_path_angle_changes\n"
-    "(dgamma/dt = 0)\n```\n"
+    ":statement: in ballistic flight the flight-path angle changes along the trajectory "
+    "($d\\gamma/dt \\neq 0$)\n(dgamma/dt = 0)\n```\n"
 )
 
 

@@ -244,6 +244,8 @@ def test_an_indented_claim_without_a_reason_and_a_parenthesised_value(
     claim = (
         "```{claim} 1f\n:answer: False\n"
         ":test: atmosphere.assumes_constant_temperature_and_gravity\n"
+        ":statement: the exponential atmosphere rests on a constant temperature and a "
+        "constant gravity\n"
         ":erratum: The exponential atmosphere assumes constant gravity as well ($H = RT/g$), "
         "not only constant temperature.\n(it only assumes constant temperature)\n```\n"
     )

@@ -41,6 +41,28 @@ def claim_outcome(claim: Claim, result: ClaimResult, answer: str | None, right: 
     )
 
 
+def claim_names_no_statement(claim: Claim) -> Text:
+    return sentence(
+        "the true/false answer names no statement (:statement:); its test decides ",
+        "“", authored(claim.statement), "”",
+    )  # fmt: skip
+
+
+def claim_other_statement(said: str, claim: Claim) -> Text:
+    """The document's claim and the statement its test decides differ: the test is not
+    this claim's."""
+    return sentence(
+        "the document's claim is “", authored(said.strip()), "”, but its test decides “",
+        authored(claim.statement), "”: a test belongs to one statement",
+    )  # fmt: skip
+
+
+def with_reason_unchecked(detail: Text) -> Text:
+    """A claim's verdict, and that the text the document gives for it (beside the statement
+    its test decides) is not checked."""
+    return sentences(detail, text("the reason the document gives is not checked"))
+
+
 def claim_erratum_but_holds(detail: Text) -> Text:
     return sentences(("an erratum is recorded, but the document's answer is right",), detail)
 

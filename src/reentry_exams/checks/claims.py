@@ -2,9 +2,17 @@
 
 A claim's test says whether its statement holds. A true/false answer is right when it
 says what the test found; a statement argued without an answer is right when it holds.
+
+A test belongs to one statement: the document's claim (its ``:statement:``, or the body of
+a claim argued without an answer) must be the statement of the derivation's claim,
+compared after whitespace, case, ``$`` and bindings are set aside; else the verdict fails
+with both texts. The reason a true/false answer gives in its body is not checked, and its
+verdict says so.
 """
 
 from __future__ import annotations
+
+import re
 
 from ..derive.library import Claim, ClaimResult
 from ..derive.timelimit import within
@@ -15,12 +23,23 @@ from .context import Checker
 from .verdict import Check, Status
 from .wording import unchecked
 
-__all__ = ("check_claim",)
+__all__ = ("check_claim", "normal")
 
 #: Each claim's outcome, once per process: a test takes no argument and depends only on its
 #: derivation, so every exam (and every variant) that cites the claim shares one
 #: computation. A test that raised or ran out of time is tried again the next time.
 _OUTCOMES: dict[Claim, ClaimResult] = {}
+
+
+_BINDING = re.compile(r"\{=[^}]*\}")
+_SET_ASIDE = re.compile(r"[\s$]|\\left|\\right|\\,")
+
+
+def normal(statement: str) -> str:
+    """A statement as the comparison sees it: its bindings, whitespace, ``$``, sizing and
+    case set aside, and a full stop or the parentheses around it."""
+    bare = _SET_ASIDE.sub("", _BINDING.sub("", statement)).lower().rstrip(".")
+    return bare[1:-1] if bare.startswith("(") and bare.endswith(")") else bare
 
 
 def _outcome(claim: Claim, limit: float) -> ClaimResult:
@@ -46,6 +65,11 @@ def check_claim(checker: Checker, block: ClaimBlock) -> Check:
     if block.unchecked is not None:
         return verdict(Status.UNCHECKED, unchecked(block.unchecked))
     claim = checker.registry.claims[block.test or ""]
+    said = block.statement if block.answer else (block.statement or block.reason)
+    if said is None:
+        return verdict(Status.FAILED, wording.claim_names_no_statement(claim))
+    if normal(said) != normal(claim.statement):
+        return verdict(Status.FAILED, wording.claim_other_statement(said, claim))
     try:
         result = _outcome(claim, checker.limit)
     except CheckTimeout as timeout:
@@ -54,6 +78,8 @@ def check_claim(checker: Checker, block: ClaimBlock) -> Check:
         return verdict(Status.FAILED, wording.claim_fails(error))
     right = result.holds == (block.answer == "True") if block.answer else result.holds
     detail = wording.claim_outcome(claim, result, block.answer or None, right)
+    if block.reason and normal(block.reason) != normal(claim.statement):
+        detail = wording.with_reason_unchecked(detail)
     if right and block.erratum:
         return verdict(Status.FAILED, wording.claim_erratum_but_holds(detail))
     if right:

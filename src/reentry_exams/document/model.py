@@ -211,6 +211,8 @@ class ClaimBlock(_Writes):
     erratum: str | None
     location: Location
     relations: tuple[Relation, ...] = ()
+    statement: str | None = None
+    """The statement a true/false answer decides (``:statement:``), as the exam asks it."""
 
     @property
     def anchor(self) -> str:

@@ -1,4 +1,7 @@
-"""``{claim} 1a``: a true/false answer or a limit the text argues; the body is its reason."""
+"""``{claim} 1a``: a true/false answer or a limit the text argues; the body is its reason.
+
+A true/false answer names the statement it decides (``:statement:``); a claim argued
+without an answer states it in its body."""
 
 from __future__ import annotations
 
@@ -24,6 +27,7 @@ def read(directive: Directive, context: Context) -> None:
             directive.get("erratum"),
             context.at(directive.line),
             relations(reason, context.at(first), directive.argument.strip(), context.relations),
+            directive.get("statement"),
         )
     )
 
@@ -31,5 +35,11 @@ def read(directive: Directive, context: Context) -> None:
 SPEC = Spec(
     "claim",
     read,
-    options={"answer": answer, "test": dotted, "unchecked": note, "erratum": note},
+    options={
+        "answer": answer,
+        "test": dotted,
+        "unchecked": note,
+        "erratum": note,
+        "statement": note,
+    },
 )
