@@ -31,12 +31,16 @@ def quoted(block: NumberBlock) -> str:
     return quantity_tex(block.number.text, block.unit.text)
 
 
-def used(name: str, value: Value) -> Text:
-    """``$k = -1.881$ (as quoted in (11))``, ``$V_E = 8000\\ \\mathrm{m/s}$ (exam data)``."""
-    origin = {"quoted": f"as quoted in {value.source}", "literal": "exact"}.get(
+def origin(value: Value) -> str:
+    """Where a value comes from: ``as quoted in (11)``, ``exam data``, ``exact``."""
+    return {"quoted": f"as quoted in {value.source}", "literal": "exact"}.get(
         value.kind, ORIGIN.get(value.kind, value.kind)
     )
-    return text(Math(f"{name} = {quantity_tex(value.number, value.unit)}"), f" ({origin})")
+
+
+def used(name: str, value: Value) -> Text:
+    """``$k = -1.881$ (as quoted in (11))``, ``$V_E = 8000\\ \\mathrm{m/s}$ (exam data)``."""
+    return text(Math(f"{name} = {quantity_tex(value.number, value.unit)}"), f" ({origin(value)})")
 
 
 def listed(items: Sequence[Text]) -> Text:
@@ -47,6 +51,44 @@ def listed(items: Sequence[Text]) -> Text:
 
 def value_tex(value: mpmath.mpf | float, unit: str) -> str:
     return quantity_tex(mpmath.nstr(mpmath.mpf(value), 6), unit)
+
+
+# -- values the derivations do not admit (see .admissible) -----------------------------------
+
+
+def declared(name: str, sign: str, where: str, value: Value) -> Text:
+    """``$\\gamma_E$ is declared positive (derivations/symbols.py), but the value bound to it
+    is $-0.262\\ \\mathrm{rad}$ (the solution's rounding)``."""
+    return text(
+        Math(name), f" is declared {sign} ({where}), but the value bound to it is ",
+        Math(quantity_tex(value.number, value.unit)), f" ({origin(value)})",
+    )  # fmt: skip
+
+
+def assumed(
+    notation: Notation,
+    lesser: sp.Expr,
+    greater: sp.Expr,
+    title: str,
+    where: str,
+    values: Sequence[tuple[str, Value]],
+) -> Text:
+    """``the derivation “Range of an equilibrium glide” (derivations/gliding.py) assumes
+    $x < 1$, but with the exam's values it does not hold: $x = 1.21$ (as quoted in 1)``."""
+    if lesser.free_symbols:
+        relation = f"{notation(lesser)} < {notation(greater)}"
+    else:  # x > 1, not 1 < x: the symbols first, as assuming(...) is written
+        relation = f"{notation(greater)} > {notation(lesser)}"
+    return text(
+        "the derivation “", authored(title), f"” ({where}) assumes ", Math(relation),
+        ", but with the exam's values it does not hold: ",
+        listed([used(name, value) for name, value in values]),
+    )  # fmt: skip
+
+
+def not_admitted(clauses: Sequence[Text]) -> Text:
+    """The number's verdict: each value the derivations do not admit, a sentence each."""
+    return sentences(*clauses)
 
 
 # -- numbers ----------------------------------------------------------------------------------

@@ -21,7 +21,7 @@ from ..latex.difference import Change, same_changes
 from ..quantities.evaluate import evaluate_interval, evaluate_point, to_interval, to_point
 from ..quantities.numbers import Number, meets
 from ..quantities.units import Unit, parse_unit, same_dimension
-from . import number_wording, wording
+from . import admissible, number_wording, wording
 from .bindings import Value, value_of
 from .context import Checker
 from .diagnosis import assumed_value, unit_slip
@@ -140,6 +140,16 @@ def _check_formula(checker: Checker, block: NumberBlock, common: dict[str, Any])
     formula = checker.registry.formulas[block.formula or ""]
     try:
         arguments = _environment(checker, block, formula)
+    except (ValueError, NumberError) as error:
+        return Check(status=Status.FAILED, detail=(str(error),), **common)
+    used, records = _used(checker, arguments)
+    common.update(
+        formula=block.formula, step=formula.source, derivation=formula.derivation, inputs=records
+    )
+    refused = admissible.refused(checker, block.formula or "", arguments)
+    if refused:  # a recomputation outside the derivation's domain proves nothing
+        return Check(status=Status.FAILED, detail=number_wording.not_admitted(refused), **common)
+    try:
         ranges = {symbol: value.interval for symbol, value in arguments}
         points = {symbol: value.point for symbol, value in arguments}
         computed_range = within(
@@ -148,10 +158,6 @@ def _check_formula(checker: Checker, block: NumberBlock, common: dict[str, Any])
         computed = within(checker.limit, lambda: evaluate_point(formula.expression, points))
     except (ValueError, ZeroDivisionError, NumberError, CheckTimeout) as error:
         return Check(status=Status.FAILED, detail=(str(error),), **common)
-    used, records = _used(checker, arguments)
-    common.update(
-        formula=block.formula, step=formula.source, derivation=formula.derivation, inputs=records
-    )
     unit = parse_unit(formula.unit)
     if not same_dimension(unit.dimension, block.unit.dimension):
         return Check(

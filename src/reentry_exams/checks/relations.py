@@ -19,7 +19,7 @@ from ..latex.text import Text, text
 from ..quantities.evaluate import evaluate_interval, to_interval
 from ..quantities.numbers import meets
 from ..quantities.units import parse_unit, same_dimension
-from . import wording
+from . import admissible, wording
 from .bindings import value_of
 from .context import Checker
 from .numbers import number_verdict
@@ -205,6 +205,9 @@ def _substitution_holds(
     formula = checker.registry.formulas[block.formula]
     by_name = {str(s): s for s in formula.arguments}
     values = {by_name[n]: value_of(checker, bound) for n, bound in block.arguments}
+    refused = admissible.refused(checker, block.formula, list(values.items()))
+    if refused:
+        return Outcome(False, wording.not_admitted(refused))
     points = {s: sp.Float(v.point, 40) for s, v in values.items()}
     value = formula.expression.subs(points)
     mapping: dict[sp.Expr, sp.Expr] = {**points, formula.result: value}

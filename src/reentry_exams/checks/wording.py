@@ -192,6 +192,12 @@ def substitution(
     return head
 
 
+def not_admitted(clauses: Sequence[Text]) -> Text:
+    """``substitutes values the derivations do not admit: $V$ is declared positive
+    (derivations/symbols.py), but the value bound to it is $-8\\ \\mathrm{m/s}$ (exact)``."""
+    return text("substitutes values the derivations do not admit: ", *joined(list(clauses), "; "))
+
+
 def number_is(
     detail: Text, number: str | None, ref: str, status: str, corrected: str | None
 ) -> Text:
