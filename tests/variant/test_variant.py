@@ -8,14 +8,17 @@ import shutil
 import subprocess
 import sys
 from collections import Counter
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
+import sympy as sp
 
 from reentry_exams import variant as variant_module
 from reentry_exams.checks.cache import CheckCache
 from reentry_exams.checks.verdict import Status
 from reentry_exams.defaults import default_jobs
+from reentry_exams.derive import assuming
 from reentry_exams.derive.registry import Registry
 from reentry_exams.document import read_document
 from reentry_exams.document.exam import Exam
@@ -150,6 +153,25 @@ def test_a_draw_outside_a_formulas_domain_is_drawn_again(
     monkeypatch.setattr(variant_module, "ATTEMPTS", 1)
     with pytest.raises(VariantError, match="none of 1 draws .* fits every formula"):
         make_variant(exam, registry, unlucky)
+
+
+def test_a_draw_its_derivation_does_not_admit_is_drawn_again(
+    exam: Exam, registry: Registry
+) -> None:
+    """Issue 21, hole 5: the checker fails a number whose values contradict what its
+    derivation assumes, so a variant never writes one. With a glide that assumed x < 0.6,
+    a drawn V_E/V_c above sqrt(0.6) = 0.775 gives 2d's x = V_E^2/V_c^2 too large (its
+    formula's domain, 1 - x > 0, still holds)."""
+    x = registry.vocabulary["x"]
+    narrower = replace(registry.derivations["gliding"], positive=assuming(x < sp.Rational(3, 5)))
+    stricter = replace(registry, derivations={**registry.derivations, "gliding": narrower})
+    variants = [make_variant(exam, stricter, seed) for seed in range(6)]
+    assert all(v.inputs["ve_over_vc"].number.value ** 2 < 0.6 for v in variants)
+    redrawn = [why for v in variants for why in v.redrawn]
+    assert redrawn and all(
+        "would rest on values its derivation does not admit" in w for w in redrawn
+    )
+    assert "(12)'s 1.922 would rest on" in redrawn[0] and "x < 3/5 does not hold" in redrawn[0]
 
 
 def test_a_number_its_digits_are_not_decided_for_is_written_to_the_digit_they_decide(

@@ -18,6 +18,7 @@ from dataclasses import replace
 import mpmath
 import sympy as sp
 
+from ..checks.admissible import contradictions
 from ..checks.bindings import value_of
 from ..checks.precision import undecided
 from ..derive.library import Formula
@@ -112,6 +113,7 @@ def _recompute(exam: Exam, registry: Registry, inputs: dict[str, NewInput]) -> d
                 result = evaluate(block, formula, points, "the drawn inputs")
             except SolveError as error:
                 raise Redraw(str(error)) from None
+            _admitted(values, registry, block, formula)
             shown = block.unit if block.unit.text else parse_unit(formula.unit)
             rounded = block.number.round_like(result / mpmath.mpf(sp.N(shown.factor, _DIGITS)))
             new = _same_sign(block, Number(rounded))
@@ -132,6 +134,22 @@ def _recompute(exam: Exam, registry: Registry, inputs: dict[str, NewInput]) -> d
         else:
             written[block.id] = block.number
     return written
+
+
+def _admitted(values: _Written, registry: Registry, block: NumberBlock, formula: Formula) -> None:
+    """Redraw when the variant's values, as it writes them, contradict what the formula's
+    derivation assumes of them: the checker would refuse the number
+    (:mod:`..checks.admissible`)."""
+    by_name = {str(s): s for s in formula.arguments}
+    bound = [(by_name[n], value_of(values, b)) for n, b in block.arguments]
+    positive = registry.derivations[formula.derivation].positive
+    found = contradictions(bound, positive)
+    if found:
+        said = "; ".join(c.plain for c in found)
+        raise Redraw(
+            f"{block.ref}'s {block.quoted} would rest on values its derivation does not "
+            f"admit ({said})"
+        )
 
 
 def _same_sign(block: NumberBlock, new: Number) -> Number:
