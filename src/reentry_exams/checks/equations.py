@@ -16,7 +16,7 @@ from ..latex.misreading import rewrites
 from ..latex.reading import Reading, read_equation
 from ..latex.suggest import nearest
 from ..latex.text import Text
-from . import wording
+from . import substitution_wording, wording
 from .context import Checker
 from .numbers import number_verdict
 from .relations import Outcome, bound_to, expected_symbols, pair_holds, quotes_input
@@ -198,7 +198,7 @@ def _with_number(checker: Checker, outcome: Outcome) -> tuple[Status, Text, str 
     number = number_verdict(checker, outcome.quotes)
     if number.status is Status.VERIFIED:
         return Status.VERIFIED, outcome.detail, None
-    said = wording.number_is(
+    said = substitution_wording.number_is(
         outcome.detail, number.claimed_text, number.ref, str(number.status), number.corrected_text
     )
     if number.status is Status.ERRATUM:

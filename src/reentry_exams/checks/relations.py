@@ -19,7 +19,7 @@ from ..latex.text import Text, text
 from ..quantities.evaluate import evaluate_interval, to_interval
 from ..quantities.numbers import meets
 from ..quantities.units import parse_unit, same_dimension
-from . import admissible, wording
+from . import admissible, substitution_wording, wording
 from .bindings import value_of
 from .context import Checker
 from .numbers import number_verdict
@@ -79,14 +79,14 @@ def quotes_input(checker: Checker, reading: Reading, index: int, name: str) -> t
     pair = reading.held_pairs()[index]
     written = [s for s in reading.numbers if any(s in side.free_symbols for side in pair)]
     if len(written) != 1:
-        return False, wording.quotes_count(inp, len(written))
+        return False, substitution_wording.quotes_count(inp, len(written))
     (symbol,) = written
     quantity = reading.numbers[symbol]
     alone = next((side for side in pair if side.free_symbols == {symbol}), None)
     if alone is None:  # a factor of its side: 0.8V_c, or -0.8V_c with its sign
         side = next(side for side in pair if symbol in side.free_symbols)
         if not side.is_Mul or symbol not in side.args:
-            return False, wording.quotes_factor(inp)
+            return False, substitution_wording.quotes_factor(inp)
         alone = -symbol if side.could_extract_minus_sign() else symbol
     if quantity.unit.text:
         value = alone.xreplace({symbol: quantity.si})
@@ -96,7 +96,9 @@ def quotes_input(checker: Checker, reading: Reading, index: int, name: str) -> t
     else:
         same = alone.xreplace({symbol: quantity.number.rational()}) == inp.number.rational()
     sign = "-" if alone.could_extract_minus_sign() else ""
-    return same, wording.quotes_input(inp, sign + quantity.number.text, quantity.unit.text, same)
+    return same, substitution_wording.quotes_input(
+        inp, sign + quantity.number.text, quantity.unit.text, same
+    )
 
 
 def _doubtful(
@@ -207,7 +209,7 @@ def _substitution_holds(
     values = {by_name[n]: value_of(checker, bound) for n, bound in block.arguments}
     refused = admissible.refused(checker, block.formula, list(values.items()))
     if refused:
-        return Outcome(False, wording.not_admitted(refused))
+        return Outcome(False, substitution_wording.not_admitted(refused))
     points = {s: sp.Float(v.point, 40) for s, v in values.items()}
     value = formula.expression.subs(points)
     mapping: dict[sp.Expr, sp.Expr] = {**points, formula.result: value}
@@ -218,9 +220,9 @@ def _substitution_holds(
     named = checker.exam.symbols.lookup(block.symbol) if block.symbol else None
     result_names = {formula.result} | ({named.symbol} if named else set())
     if all(side in result_names for side in pair):
-        return Outcome(False, wording.result_both_sides(block))
+        return Outcome(False, substitution_wording.result_both_sides(block))
     if not set(reading.numbers) & set().union(*(side.free_symbols for side in pair)):
-        return Outcome(False, wording.no_number_written(block))
+        return Outcome(False, substitution_wording.no_number_written(block))
     sides: list[sp.Expr] = []
     results: list[Quantity] = []
     for side in pair:
@@ -240,10 +242,12 @@ def _substitution_holds(
         for result in results:
             written = result.number.interval() * to_interval(result.unit.factor)
             if not meets(written, span):
-                return Outcome(False, wording.result_misses(block, result, written, span))
+                return Outcome(
+                    False, substitution_wording.result_misses(block, result, written, span)
+                )
             other = _other_correction(checker, block, result)
             if other is not None:
-                said = wording.result_corrected_otherwise(block, result, *other)
+                said = substitution_wording.result_corrected_otherwise(block, result, *other)
                 return Outcome(False, said)
     difference = (sides[0] - sides[1]).doit()
     size = abs(complex(difference.evalf(30))) if not difference.free_symbols else None
@@ -252,7 +256,11 @@ def _substitution_holds(
     ) or vanishes(difference, checker.limit, checker.registry.all_positive)
     notation = checker.notation
     if holds:
-        said = wording.substitution(notation, formula, None, correction, results, span, block.unit)
+        said = substitution_wording.substitution(
+            notation, formula, None, correction, results, span, block.unit
+        )
         return Outcome(True, said, quotes)
     difference = within(checker.limit, lambda: sp.simplify(difference))
-    return Outcome(False, wording.substitution(notation, formula, difference, correction), quotes)
+    return Outcome(
+        False, substitution_wording.substitution(notation, formula, difference, correction), quotes
+    )
