@@ -7,6 +7,7 @@ text lines, its Markdown, its display TeX): no stage tells the kinds apart to fi
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 from typing import ClassVar, TypeVar
@@ -79,8 +80,15 @@ class Heading(_Writes):
     def called(self) -> str:
         return f"heading id {self.id}"
 
+    def quoting(self) -> Lines:
+        # Its number (``0.1 Consistency``, ``4 Skip``) is the section's label, not a value.
+        yield _SECTION_NUMBER.sub("", self.text, count=1), self.location.line
+
     def markdown(self) -> Iterator[tuple[str, bool]]:
         yield self.text, True
+
+
+_SECTION_NUMBER = re.compile(r"^\s*\d+(?:\.\d+)*\.?(?=\s|$)")
 
 
 @dataclass(frozen=True, slots=True)
@@ -242,6 +250,10 @@ class MissingBlock(_Writes):
     def anchor(self) -> str:
         return f"missing-{self.location.line}"
 
+    def quoting(self) -> Lines:
+        for text in self.text.splitlines():
+            yield text, self.location.line
+
     def markdown(self) -> Iterator[tuple[str, bool]]:
         yield self.text, True
 
@@ -269,6 +281,12 @@ class FigureBlock(_Writes):
     @property
     def anchor(self) -> str:
         return f"figure-{self.name}"
+
+    def quoting(self) -> Lines:
+        # The caption and the reason a figure is lost follow the directive's options.
+        for text in (self.caption, self.missing or ""):
+            for line in text.splitlines():
+                yield line, self.location.line
 
     @property
     def called(self) -> str:

@@ -1,14 +1,15 @@
 """Every number a document quotes is accounted for by a ``{number}`` directive.
 
-A number in prose or in an equation line that no directive after its block
-names would pass unchecked and unseen. Accounted for without a directive: the numbers
-of an equation bound to ``@id`` (the substitution check tests each one, and a repeat of
-``id``'s result takes its verdict) or to ``input <name>`` (its one number is that input,
-checked against the inputs table). Not quoted numbers, and so exempt:
-single-digit integers (exponents, coefficients, list markers), labels of
-equations such as ``(28)`` or ``(10.32[1])``, markdown list markers, and the
-text under the ``references`` heading (publication data, typeset from the
-.bib).
+A number in prose, an equation line, a claim's reason, a heading, a figure's caption or
+the reason it is lost, or a ``{missing}`` note, that no directive after its block names,
+would pass unchecked and unseen: one rule wherever it stands. Accounted for without a
+directive: the numbers of an equation bound to ``@id`` (the substitution check tests each
+one, and a repeat of ``id``'s result takes its verdict) or to ``input <name>`` (its one
+number is that input, checked against the inputs table). Not quoted numbers, and so
+exempt: single-digit integers (exponents, coefficients, list markers), labels of
+equations such as ``(28)`` or ``(10.32[1])``, a heading's section number (``0.1``),
+markdown list markers, and the text under the ``references`` heading (publication data,
+typeset from the .bib).
 """
 
 from __future__ import annotations
@@ -106,7 +107,6 @@ def unaccounted_numbers(
     for index, block in enumerate(blocks):
         if isinstance(block, Heading):
             part = block.id
-            continue
         if isinstance(block, NumberBlock) or part == REFERENCES:
             continue
         named = []
