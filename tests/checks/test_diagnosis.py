@@ -3,13 +3,9 @@ of an input): a unit slip is said as one, with the unit the digits are right in.
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
-from reentry_exams.cli import main
-
-from ..conftest import ROOT
-from .test_precision import _answer
+from .test_precision import _answer, answer_of
 
 
 def test_a_unit_slip_is_named_with_the_unit_the_digits_are_right_in(
@@ -29,13 +25,7 @@ ROUNDED = (
 
 
 def _verdict(write_doc, tmp_path: Path, body: str) -> dict:  # type: ignore[no-untyped-def]
-    path = write_doc(body)
-    build = tmp_path / "build"
-    arguments = ["verify", "--quiet", "--root", str(ROOT), "--build-dir", str(build)]
-    main([*arguments, "--cache-dir", str(tmp_path / "cache"), str(path)])
-    checks = json.loads((build / path.stem / "verification.json").read_text("utf-8"))["checks"]
-    (answer,) = [c for c in checks if c["kind"] == "answer"]
-    return answer  # type: ignore[no-any-return]
+    return answer_of(write_doc, tmp_path, body)
 
 
 def test_a_rounding_written_in_the_wrong_unit_says_what_the_document_wrote(

@@ -23,14 +23,19 @@ BODY = (
 )
 
 
-def _answer(write_doc, tmp_path: Path, v: str, extra: str = "", unit: str = "m/s") -> dict:  # type: ignore[no-untyped-def]
-    path = write_doc(BODY.format(v=v, extra=extra, unit=unit))
+def answer_of(write_doc, tmp_path: Path, body: str) -> dict:  # type: ignore[no-untyped-def]
+    """The verdict of the one quoted number of a small document ``body``, verified."""
+    path = write_doc(body)
     build = tmp_path / "build"
     arguments = ["verify", "--quiet", "--root", str(ROOT), "--build-dir", str(build)]
     main([*arguments, "--cache-dir", str(tmp_path / "cache"), str(path)])
     checks = json.loads((build / path.stem / "verification.json").read_text("utf-8"))["checks"]
     (answer,) = [c for c in checks if c["kind"] == "answer"]
     return answer  # type: ignore[no-any-return]
+
+
+def _answer(write_doc, tmp_path: Path, v: str, extra: str = "", unit: str = "m/s") -> dict:  # type: ignore[no-untyped-def]
+    return answer_of(write_doc, tmp_path, BODY.format(v=v, extra=extra, unit=unit))
 
 
 def test_the_digits_the_inputs_decide_verify(write_doc, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]

@@ -187,30 +187,34 @@ def _check_formula(checker: Checker, block: NumberBlock, common: dict[str, Any])
     slip = unit_slip(block, formula, computed_range)
     if slip is not None:
         return _unit_slip(block, slip, detail, common, extra)
-    found = f"{block.number.text} → {corrected}"
+    extra["corrected"] = corrected
+    said = number_wording.disagrees(
+        block.erratum,
+        block,
+        corrected,
+        number_wording.how_far(_float(block.number.rational()), shown),
+        detail,
+        assumed_value(checker, block, formula, arguments),
+    )
+    return _finding(block, f"{block.number.text} → {corrected}", said, common, extra)
+
+
+def _finding(
+    block: NumberBlock,
+    found: str,
+    said: wording.Text,
+    common: dict[str, Any],
+    extra: dict[str, Any],
+) -> Check:
+    """A number wrong in the way ``said`` names, whose fix is the changes ``found``: an
+    erratum when the document records one naming them, stale when it names others, failed
+    when it records none."""
     extra["changes"] = found
     if block.erratum and not _names(block.changes, found):
-        return Check(
-            status=Status.FAILED,
-            corrected=corrected,
-            detail=number_wording.number_stale(block.changes, found),
-            **common,
-            **extra,
-        )
-    return Check(
-        status=Status.ERRATUM if block.erratum else Status.FAILED,
-        corrected=corrected,
-        detail=number_wording.disagrees(
-            block.erratum,
-            block,
-            corrected,
-            number_wording.how_far(_float(block.number.rational()), shown),
-            detail,
-            assumed_value(checker, block, formula, arguments),
-        ),
-        **common,
-        **extra,
-    )
+        detail = number_wording.number_stale(block.changes, found)
+        return Check(status=Status.FAILED, detail=detail, **common, **extra)
+    status = Status.ERRATUM if block.erratum else Status.FAILED
+    return Check(status=status, detail=said, **common, **extra)
 
 
 def _unit_slip(
@@ -222,13 +226,9 @@ def _unit_slip(
 ) -> Check:
     """A number whose digits the recomputation gives in another unit: the unit is wrong."""
     found = f"{block.number.text} {block.unit.text} → {block.number.text} {right.text}"
-    extra.update(changes=found, corrected=block.number.text, corrected_unit=right.text)
-    if block.erratum and not _names(block.changes, found):
-        detail = number_wording.number_stale(block.changes, found)
-        return Check(status=Status.FAILED, detail=detail, **common, **extra)
+    extra.update(corrected=block.number.text, corrected_unit=right.text)
     said = number_wording.unit_slip(block.erratum, block, right, detail)
-    status = Status.ERRATUM if block.erratum else Status.FAILED
-    return Check(status=status, detail=said, **common, **extra)
+    return _finding(block, found, said, common, extra)
 
 
 def _undecided(
@@ -240,15 +240,9 @@ def _undecided(
 ) -> Check:
     """A number that meets its recomputation but claims digits the inputs cannot decide: a
     finding, an erratum when the document records one naming the shorter form."""
-    found = f"{block.number.text} → {finer.suggestion}"
-    extra["changes"] = found
-    if block.erratum and not _names(block.changes, found):
-        detail = number_wording.number_stale(block.changes, found)
-        return Check(status=Status.FAILED, detail=detail, **common, **extra)
-    said = number_wording.undecided(block.erratum, block, finer, detail)
-    status = Status.ERRATUM if block.erratum else Status.FAILED
     extra.update(corrected=finer.number, corrected_unit=finer.unit)
-    return Check(status=status, detail=said, **common, **extra)
+    said = number_wording.undecided(block.erratum, block, finer, detail)
+    return _finding(block, f"{block.number.text} → {finer.suggestion}", said, common, extra)
 
 
 def _names(declared: str | None, found: str) -> bool:

@@ -97,8 +97,7 @@ def run_verify(
             for line in lines:
                 say(line)
         started = time.perf_counter()
-        ticks = None if args.quiet else Progress()
-        try:
+        with _progress(args) as ticks:
             verified = verify(
                 exams,
                 registry,
@@ -109,9 +108,6 @@ def run_verify(
                 progress=say,
                 tick=ticks,
             )
-        finally:
-            if ticks is not None:
-                ticks.close()
         if base is not None:
             now = {exam.id: verified.checked.of(exam) for exam in exams}
             lapsed = _lapsed(args, root, base, exams, now, registry, cache)
@@ -154,13 +150,12 @@ def _lapsed(
 ) -> dict[str, list[Lapsed]]:
     """What the base's version of each exam checked that this run's verdicts do not (see
     :mod:`.base_verdicts`), with progress of its own."""
-    ticks = None if args.quiet else Progress()
+    with _progress(args) as ticks:
 
-    def tick(done: int, total: int, whose: str) -> None:
-        if ticks is not None:
-            ticks(done, total, f"{base.name}'s {whose}")
+        def tick(done: int, total: int, whose: str) -> None:
+            if ticks is not None:
+                ticks(done, total, f"{base.name}'s {whose}")
 
-    try:
         return lapsed_since(
             base,
             root,
@@ -173,6 +168,14 @@ def _lapsed(
             say=say,
             tick=tick,
         )
+
+
+@contextlib.contextmanager
+def _progress(args: argparse.Namespace) -> Iterator[Progress | None]:
+    """The progress line of a long check (none with --quiet), closed however it ends."""
+    ticks = None if args.quiet else Progress()
+    try:
+        yield ticks
     finally:
         if ticks is not None:
             ticks.close()
