@@ -17,7 +17,7 @@ import sympy as sp
 
 from derivations import gliding, parachute, skip_trajectory, symbols
 from derivations.symbols import LD, V_E, V, V_c
-from reentry_exams.derive import Plot
+from reentry_exams.derive import Plot, plot
 
 #: Sample points per curve: enough for smooth lines, few enough for small SVGs.
 _SAMPLES = skip_trajectory.SAMPLES
@@ -39,6 +39,17 @@ def _mark(axes: Any, x: float, y: float, label: str, offset: tuple[float, float]
     )
 
 
+@plot(
+    V_E="m/s",
+    gamma_E="rad",
+    LD="1",
+    V_E2="m/s",
+    rho_p="kg/m^3",
+    H="m",
+    rho_0="kg/m^3",
+    h_i="m",
+    g_0="m/s^2",
+)
 def dual_skip(
     *,
     V_E: float,
@@ -132,6 +143,7 @@ def dual_skip(
 # -- the parachute radius (3f) ------------------------------------------------------
 
 
+@plot(K="m^2/s", V_1="m/s", V_2="m/s", V_3="m/s")
 def parachute_radius(*, K: float, V_1: float, V_2: float, V_3: float) -> Plot:
     """R_p = K/V against the impact speed, with the three speeds of 3f marked."""
     from matplotlib.figure import Figure
@@ -172,6 +184,7 @@ def parachute_radius(*, K: float, V_1: float, V_2: float, V_3: float) -> Plot:
 _VELOCITY_RATIOS = (0.6, 0.7, 0.8, 0.9)
 
 
+@plot(R_e="m", R="m", k="1", x="1", quoted="1")
 def gliding_range(*, R_e: float, R: float, k: float, x: float, quoted: float) -> Plot:
     """Range against L/D for several V_E/V_c, with the L/D that 2d needs for range R.
 

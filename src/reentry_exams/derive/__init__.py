@@ -30,7 +30,7 @@ from .operations import (
     Substitute,
     SubtractEquations,
 )
-from .plots import Plot, PlotFunction
+from .plots import Plot, PlotFunction, plot
 
 __all__ = (
     "Assumption",
@@ -60,6 +60,7 @@ __all__ = (
     "Substitute",
     "SubtractEquations",
     "differential",
+    "plot",
     "positive",
     "real",
     "system",

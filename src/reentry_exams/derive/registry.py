@@ -36,7 +36,8 @@ class Registry:
     formulas: dict[str, Formula]
     claims: dict[str, Claim]
     plots: dict[str, PlotFunction] = field(default_factory=dict)
-    """Functions of SI floats (by keyword) that draw a :class:`~.plots.Plot`."""
+    """Functions of SI floats (by keyword) that draw a :class:`~.plots.Plot`, each with the
+    unit of every value it takes (:func:`~.plots.plot`)."""
     notation: dict[sp.Symbol, str] = field(default_factory=dict)
     """How a document writes the symbols the derivations name for themselves (``LD`` is
     ``L/D``), from each module's ``NOTATION``; a document's nomenclature comes first."""
@@ -101,6 +102,17 @@ def _check_source(registry: Registry, name: str, formula: Formula) -> None:
         )
 
 
+def _declared(module: ModuleType, name: str, plot: object) -> PlotFunction:
+    """A plot of ``PLOTS``, which says the unit of each value it takes: without them, a
+    document's value of another kind (a speed for an L/D) would be drawn unnoticed."""
+    if not isinstance(plot, PlotFunction):
+        raise DerivationError(
+            f"{module.__file__}: plot {name} of PLOTS does not say the unit of the values it "
+            'takes: decorate it with @plot(V_E="m/s", LD="1", ...) from reentry_exams.derive'
+        )
+    return plot
+
+
 def load_registry(root: Path) -> Registry:
     """Import every module of ``root/derivations`` and index what they define."""
     registry = Registry({}, {}, {}, {}, {}, {}, {}, {})
@@ -117,7 +129,7 @@ def load_registry(root: Path) -> Registry:
             table.update({f"{short}.{k}": v for k, v in getattr(module, attribute, {}).items()})
         registry.notation.update(getattr(module, "NOTATION", {}))
         for name, plot in getattr(module, "PLOTS", {}).items():
-            registry.plots[f"{short}.{name}"] = plot
+            registry.plots[f"{short}.{name}"] = _declared(module, name, plot)
         for name, simulation in getattr(module, "SIMULATIONS", {}).items():
             registry.simulations[f"{short}.{name}"] = simulation
         for name in [*getattr(module, "CLAIMS", {}), *getattr(module, "PLOTS", {})]:

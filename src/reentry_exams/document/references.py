@@ -8,7 +8,6 @@ checks will rest on follows: the derivations the document uses.
 
 from __future__ import annotations
 
-import inspect
 import re
 from collections.abc import Iterator
 
@@ -205,14 +204,14 @@ def _check_plots(context: Context) -> None:
         if block.plot not in plots:
             known = ", ".join(sorted(plots)) or "none"
             raise context.error(line, f"no plot {block.plot!r} in derivations/ (known: {known})")
-        parameters = inspect.signature(plots[block.plot]).parameters
+        plot = plots[block.plot]
         names = [name for name, _ in block.arguments]
-        unknown = [n for n in names if n not in parameters]
-        needed = [n for n, p in parameters.items() if p.default is p.empty and n not in names]
+        unknown = [n for n in names if n not in plot.units]
+        needed = [n for n in plot.required() if n not in names]
         if unknown or needed:
             raise context.error(
                 line,
-                f"plot {block.plot} takes {', '.join(parameters)}; "
+                f"plot {block.plot} takes {', '.join(plot.units)}; "
                 f":with: gives {', '.join(names) or 'none'}",
             )
 

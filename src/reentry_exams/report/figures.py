@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from ..checks.bindings import plot_values
-from ..derive.plots import Plot, PlotFunction
+from ..derive.plots import Plot
 from ..derive.registry import Registry
 from ..document.exam import Exam
 from ..document.model import FigureBlock
@@ -112,7 +112,7 @@ def from_record(data: Mapping[str, Any]) -> Drawn | None:
 
 def draw(
     name: str,
-    function: PlotFunction,
+    function: Callable[..., Plot],
     values: Mapping[str, float],
     formats: tuple[str, ...] = FORMATS,
 ) -> Drawn:
