@@ -392,7 +392,7 @@ def test_a_renamed_figure_is_drawn_under_its_new_name_from_the_cache(
 ) -> None:  # type: ignore[no-untyped-def]
     figure = (
         "```{{figure}} {name}\n:plot: figures.parachute_radius\n"
-        ":with: K=45.16 m^2/s, V_1=8 m/s, V_2=10 m/s, V_3=12 m/s\n```\n"
+        ":with: K=K, V_1=V_E, V_2=V_E, V_3=V_E\n```\n"
     )
     build, cache = tmp_path / "build", tmp_path / "cache"
     arguments = ["build", "--root", str(ROOT), "--build-dir", str(build), "--no-pdf", "-j", "1"]
@@ -409,7 +409,7 @@ def test_a_build_without_the_pdf_draws_no_pdf_figure(write_doc, tmp_path: Path, 
     figure's cost), and a later build with the PDF draws them, from the same cache."""
     figure = (
         "```{figure} radius\n:plot: figures.parachute_radius\n"
-        ":with: K=45.16 m^2/s, V_1=8 m/s, V_2=10 m/s, V_3=12 m/s\n```\n"
+        ":with: K=K, V_1=V_E, V_2=V_E, V_3=V_E\n```\n"
     )
     path, build, cache = write_doc(GOOD + figure), tmp_path / "build", tmp_path / "cache"
     arguments = ["build", "--root", str(ROOT), "--build-dir", str(build), "-j", "1"]

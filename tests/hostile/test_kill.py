@@ -25,7 +25,7 @@ from . import harness
 
 EXAM = "killed"
 #: An exam with checks, a figure and a PDF: enough to be killed in each stage.
-DOCUMENT = (Path(__file__).with_name("cases") / "plot-unit-literal.md").read_text(encoding="utf-8")
+DOCUMENT = (Path(__file__).with_name("cases") / "plot-from-inputs.md").read_text(encoding="utf-8")
 CHANGED = DOCUMENT.replace("The velocity law:", "The velocity law, reworded:")
 KILLS = 5
 

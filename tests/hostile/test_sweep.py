@@ -23,7 +23,7 @@ CASES_DIR = Path(__file__).with_name("cases")
 EXPECTED: dict[str, dict[str, Any]] = tomllib.loads(
     Path(__file__).with_name("cases.toml").read_text(encoding="utf-8")
 )
-GOOD = (CASES_DIR / "plot-unit-literal.md").read_text(encoding="utf-8")
+GOOD = (CASES_DIR / "plot-from-inputs.md").read_text(encoding="utf-8")
 
 
 @pytest.fixture

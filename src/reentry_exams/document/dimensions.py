@@ -15,7 +15,8 @@ from ..latex.tokens import canonical
 from ..quantities.units import Unit, parse_unit, same_dimension
 from .context import Context
 from .converters import quantity
-from .model import FigureBlock, NumberBlock, of_kind
+from .drawn_values import check_drawn_values
+from .model import NumberBlock, of_kind
 
 __all__ = ("check_dimensions",)
 
@@ -38,7 +39,7 @@ def _value_unit(context: Context, bound: str, line: int) -> Unit | None:
         ) from None
 
 
-def _check_arguments(context: Context, block: NumberBlock | FigureBlock, line: int) -> None:
+def _check_arguments(context: Context, block: NumberBlock, line: int) -> None:
     names = [name for name, _ in block.arguments]
     twice = next((n for i, n in enumerate(names) if n in names[:i]), None)
     if twice is not None:
@@ -81,10 +82,9 @@ def _check_erratum(context: Context, block: NumberBlock, line: int) -> None:
 
 
 def check_dimensions(context: Context) -> None:
-    """Each ``{number}``'s symbol, values and erratum, and each figure's values, agree with
-    what they stand for."""
-    for figure in of_kind(context.blocks, FigureBlock):
-        _check_arguments(context, figure, figure.location.line)
+    """Each ``{number}``'s symbol, values and erratum, and each figure's values
+    (:mod:`.drawn_values`), agree with what they stand for."""
+    check_drawn_values(context)
     for block in of_kind(context.blocks, NumberBlock):
         line = block.location.line
         _check_erratum(context, block, line)

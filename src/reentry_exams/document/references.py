@@ -14,6 +14,7 @@ from collections.abc import Iterator
 from ..derive.registry import Registry
 from ..latex.tokens import canonical, split_chain
 from .context import Context
+from .drawn_values import check_figure_value
 from .model import (
     Block,
     ClaimBlock,
@@ -86,7 +87,7 @@ def _check_numbers(context: Context) -> None:
     for block in context.blocks:
         if isinstance(block, FigureBlock):
             for name, bound in block.arguments:
-                _check_value(context, name, bound, block.location.line, seen)
+                check_figure_value(context, block, name, bound, seen)
         if not isinstance(block, NumberBlock):
             continue
         line = block.location.line
