@@ -1,7 +1,10 @@
 """The dynamics stage: each simulated case of the derivations, run on an exam's inputs.
 
 A case applies to an exam whose inputs table declares every input it uses (by name); it
-reads their values in SI units, as the table writes them, and integrates.
+reads their values in SI units, as the table writes them, and integrates. The reader has
+refused a row of another kind than the case needs (:mod:`.document.drawn_values`), so
+``verify`` fails on it as ``build`` does; the same rule stands here for an exam that was
+not read from a document.
 """
 
 from __future__ import annotations
@@ -12,11 +15,10 @@ from dataclasses import dataclass
 from .defaults import DEFAULT_LIMIT
 from .derive.registry import Registry
 from .derive.timelimit import within
+from .document.drawn_values import case_misfit
 from .document.exam import Exam, Input
-from .dynamics.simulation import Outcome, Simulation, SimulationInput
+from .dynamics.simulation import Outcome, Simulation
 from .errors import CheckTimeout
-from .quantities.named import dimension_name
-from .quantities.units import parse_unit, same_dimension
 
 __all__ = ("Case", "Simulated", "cases", "run_case", "simulate", "unfinished")
 
@@ -55,23 +57,10 @@ def cases(exam: Exam, registry: Registry) -> list[Case]:
         if len(declared) != len(used):
             continue
         values = {i.name: float(i.number.rational() * i.unit.factor) for _, i in declared}
-        problems = [p for p in (_misfit(w, i) for w, i in declared) if p is not None]
+        problems = [p for p in (case_misfit(w, i) for w, i in declared) if p is not None]
         shown = tuple((wanted.symbol, inp) for wanted, inp in declared)
         found.append(Case(name, simulation, shown, values, problems[0] if problems else None))
     return found
-
-
-def _misfit(wanted: SimulationInput, inp: Input) -> str | None:
-    """Why input ``inp`` cannot be used where ``wanted`` is, or None if it can."""
-    unit = parse_unit(wanted.unit)
-    if not same_dimension(unit.dimension, inp.unit.dimension):
-        return (
-            f"the input {inp.name} is {dimension_name(inp.unit.dimension)}, where the case "
-            f"needs {dimension_name(unit.dimension)}"
-        )
-    if wanted.unit == "rad" and inp.unit.text in ("", "1"):
-        return f"the input {inp.name} is an angle and needs its unit (deg or rad)"
-    return None
 
 
 def simulate(exam: Exam, registry: Registry, limit: float = DEFAULT_LIMIT) -> list[Simulated]:

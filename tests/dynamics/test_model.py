@@ -227,16 +227,54 @@ def test_a_glide_from_a_slow_entry_compares_only_the_ends_below_it(registry) -> 
     json.loads(dynamics_json("x", [Simulated(case.name, case.simulation, case.inputs, outcome)]))
 
 
-def test_an_input_row_of_another_dimension_fails_the_case(registry, tmp_path) -> None:  # type: ignore[no-untyped-def]
+@pytest.mark.parametrize(
+    ("row", "wrong", "message"),
+    [
+        (
+            "gamma_E_1j | -20 deg |",
+            "gamma_E_1j | -20 |",
+            "the input gamma_E_1j is an angle and needs its unit (deg or rad): the simulated "
+            "case ballistic_dynamics.peak of 1j integrates it",
+        ),
+        (
+            "h_open | 3 km |",
+            "h_open | 3 km/s |",
+            "the input h_open is a speed (m/s), where the case needs a length (m): the "
+            "simulated case parachute_dynamics.descent of 3f integrates it",
+        ),
+    ],
+)
+def test_an_input_row_of_another_dimension_than_a_case_needs_fails_verify(
+    tmp_path, capsys, row: str, wrong: str, message: str
+) -> None:  # type: ignore[no-untyped-def]
+    # Issue 21, hole 4: verify integrates nothing, and used to pass what the build then
+    # failed. The row is refused as it is read, by both, at its line.
+    from reentry_exams.cli import main
+
+    from ..conftest import ROOT
+
     copy = tmp_path / EXAM.name
     text = EXAM.read_text("utf-8")
-    copy.write_text(text.replace("gamma_E_1j | -20 deg |", "gamma_E_1j | -20 |").replace(
-        "h_open | 3 km |", "h_open | 3 km/s |"))  # fmt: skip
+    copy.write_text(text.replace(row, wrong))
     copy.with_suffix(".bib").write_text(EXAM.with_suffix(".bib").read_text("utf-8"))
-    found = {c.simulation.ref: c for c in simulate(read_document(copy, registry), registry)}
+    line = text[: text.index(row)].count("\n") + 1
+    arguments = ["--root", str(ROOT), "--build-dir", str(tmp_path / "build"), "--no-cache"]
+    assert main(["verify", "--quiet", *arguments, str(copy)]) == 2
+    assert capsys.readouterr().err.startswith(f"reentry-exams: {copy}:{line}: {message}\n")
+
+
+def test_an_exam_not_read_from_a_document_with_a_misfit_input_fails_its_case(registry) -> None:  # type: ignore[no-untyped-def]
+    # The reader refuses such a row; an exam built otherwise still gets a failed case, not a
+    # crashed integration.
+    exam = read_document(EXAM, registry)
+    angle = exam.input("gamma_E_1j")
+    assert angle is not None
+    unitless = dataclasses.replace(angle, unit=dataclasses.replace(angle.unit, text=""))
+    inputs = tuple(unitless if i is angle else i for i in exam.inputs)
+    found = {
+        c.simulation.ref: c for c in simulate(dataclasses.replace(exam, inputs=inputs), registry)
+    }
     assert (
         found["1j"].outcome.error
         == "the input gamma_E_1j is an angle and needs its unit (deg or rad)"
     )
-    assert found["3f"].outcome.error is not None
-    assert found["3f"].outcome.error.startswith("the input h_open is a speed (m/s)")

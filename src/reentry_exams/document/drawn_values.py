@@ -1,10 +1,13 @@
-"""The values a figure is drawn with: checked ones only.
+"""The values a figure is drawn with and a simulated case integrated with: checked ones only.
 
-``build`` draws the figures; ``verify`` does not. So that ``verify`` still checks every
-value they use, each must be one it checks anyway: a figure's ``:with:`` binds an input of
-the inputs table (shown on the page with its kind and provenance) or a quoted number whose
-check runs (``@id``; not one left ``:unchecked:``), and each of the kind the plot says it
-takes (``@plot(LD="1")``: an L/D cannot take a speed).
+``build`` draws the figures and integrates the cases; ``verify`` does neither. So that
+``verify`` still checks every value they use, each must be one it checks anyway:
+
+- a figure's ``:with:`` binds an input of the inputs table (shown on the page with its kind
+  and provenance) or a quoted number whose check runs (``@id``; not one left
+  ``:unchecked:``), and each of the kind the plot says it takes (``@plot(LD="1")``: an L/D
+  cannot take a speed);
+- a case takes its inputs from the inputs table by name, each of the kind it declares.
 
 A literal in a figure (``LD=0.64``) is refused, not accepted as a declared constant: no
 check would ever hold it against anything, and the inputs table is already where a
@@ -12,17 +15,20 @@ document declares a value it does not compute, with its provenance, shown on the
 changed by ``solve --set`` and drawn anew by a variant. A second place to declare one
 would be followed by none of them; moving the value costs the author one row. A literal
 in a number's ``:with:`` (``gamma=0 rad``) stays: the number's check uses it, and its
-verdict names it. Each broken rule is a malformed document (exit 2), at the figure's line.
+verdict names it. Each broken rule is a malformed document (exit 2), at the figure's line
+or the input's row.
 """
 
 from __future__ import annotations
 
+from ..dynamics.simulation import SimulationInput
 from ..quantities.named import dimension_name
-from ..quantities.units import Unit, same_dimension
+from ..quantities.units import Unit, parse_unit, same_dimension
 from .context import Context
+from .exam import Input
 from .model import FigureBlock, NumberBlock, of_kind
 
-__all__ = ("check_drawn_values", "check_figure_value")
+__all__ = ("case_misfit", "check_drawn_values", "check_figure_value")
 
 _LITERAL_START = tuple("+-0123456789.")
 
@@ -112,7 +118,37 @@ def _kind(unit: Unit) -> str:
     )
 
 
+def case_misfit(wanted: SimulationInput, inp: Input) -> str | None:
+    """Why input ``inp`` cannot be used where a case wants ``wanted``, or None if it can."""
+    unit = parse_unit(wanted.unit)
+    if not same_dimension(unit.dimension, inp.unit.dimension):
+        return (
+            f"the input {inp.name} is {dimension_name(inp.unit.dimension)}, where the case "
+            f"needs {dimension_name(unit.dimension)}"
+        )
+    if wanted.unit == "rad" and inp.unit.text in ("", "1"):
+        return f"the input {inp.name} is an angle and needs its unit (deg or rad)"
+    return None
+
+
+def _check_cases(context: Context) -> None:
+    """Each case the inputs table declares every input of takes each of the kind it needs."""
+    inputs = {i.name: i for i in context.inputs}
+    for name, simulation in sorted(context.registry.simulations.items()):
+        if not all(wanted.name in inputs for wanted in simulation.inputs):
+            continue  # the case does not apply to this exam
+        for wanted in simulation.inputs:
+            inp = inputs[wanted.name]
+            problem = case_misfit(wanted, inp)
+            if problem is not None:
+                raise context.error(
+                    inp.location.line,
+                    f"{problem}: the simulated case {name} of {simulation.ref} integrates it",
+                )
+
+
 def check_drawn_values(context: Context) -> None:
-    """Every figure's values, of the kinds they are used as."""
+    """Every figure's values, and every case's inputs, of the kinds they are used as."""
     for block in of_kind(context.blocks, FigureBlock):
         _check_figure_kinds(context, block)
+    _check_cases(context)
