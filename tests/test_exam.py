@@ -18,11 +18,11 @@ def result(real_build: Path) -> dict:  # type: ignore[type-arg]
 
 def test_schema(result) -> None:  # type: ignore[no-untyped-def]
     data = result
-    assert data["schema_version"] == 3 and data["exam"] == EXAM.stem
+    assert data["schema_version"] == 4 and data["exam"] == EXAM.stem
     ids = [c["id"] for c in data["checks"]]
     assert len(ids) == len(set(ids))
     for check in data["checks"]:
-        assert check["kind"] in ("equation", "relation", "step", "answer", "claim")
+        assert check["kind"] in ("equation", "relation", "step", "answer", "claim", "figure")
         assert check["status"] in ("verified", "erratum", "input", "unchecked", "failed")
         if check["kind"] != "step":
             assert re.match(r"solutions/.+\.md:\d+$", check["where"])

@@ -34,7 +34,7 @@ def test_every_check_id_of_the_real_exam_is_its_own(registry: Registry) -> None:
     ids = [id for id, _ in _checks(read_document(EXAM, registry), registry)]
     assert len(ids) == len(set(ids))
     kinds = {id.split("-")[0] for id in ids}
-    assert kinds == {"equation", "relation", "answer", "claim", "step"}
+    assert kinds == {"equation", "relation", "answer", "claim", "figure", "step"}
     assert sum(id.startswith("relation-") for id in ids) >= 39
 
 

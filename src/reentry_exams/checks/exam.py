@@ -2,8 +2,9 @@
 
 An exam's checks are tasks of their own, so that a worker that hangs on one block is
 killed without the others: one task for all its numbers (they depend on one another in
-order), and one for each block with equations, inline relations or a claim. A block's
-task computes the numbers it substitutes itself; they are cheap.
+order), and one for each block with equations, inline relations or a claim, and each
+plotted figure. A block's task computes the numbers it substitutes (or draws) itself;
+they are cheap.
 """
 
 from __future__ import annotations
@@ -16,11 +17,20 @@ from typing import Any
 from ..derive.registry import Registry
 from ..derive.timelimit import DEFAULT_LIMIT
 from ..document.exam import Exam
-from ..document.model import Block, ClaimBlock, EquationBlock, NumberBlock, Prose, slug
+from ..document.model import (
+    Block,
+    ClaimBlock,
+    EquationBlock,
+    FigureBlock,
+    NumberBlock,
+    Prose,
+    slug,
+)
 from . import wording
 from .claims import check_claim
 from .context import Checker, Read
 from .equations import check_equation, check_relations, unfinished
+from .figures import check_figure, drawn_ids
 from .numbers import number_verdict
 from .verdict import Check, Status
 
@@ -41,6 +51,7 @@ Result = list[tuple[int, list[Check]]]
 PARTS: dict[str, tuple[str, ...]] = {
     "equations": ("equation", "number", "prose"),
     "claims": ("claim",),
+    "figures": ("figure",),
 }
 
 _CHECKERS: dict[str, Callable[[Checker, Any], list[Check]]] = {
@@ -48,16 +59,19 @@ _CHECKERS: dict[str, Callable[[Checker, Any], list[Check]]] = {
     "number": lambda checker, block: [checker.numbers[block.id]],
     "prose": check_relations,
     "claim": lambda checker, block: [check_claim(checker, block), *check_relations(checker, block)],
+    "figure": check_figure,
 }
 
 
 def checked(exam: Exam) -> list[int]:
-    """The blocks that a task of their own checks: equations, prose with relations, claims."""
+    """The blocks that a task of their own checks: equations, prose with relations, claims,
+    plotted figures."""
     return [
         index
         for index, block in enumerate(exam.blocks)
         if isinstance(block, EquationBlock | ClaimBlock)
         or (isinstance(block, Prose) and block.relations)
+        or (isinstance(block, FigureBlock) and block.plot is not None)
     ]
 
 
@@ -84,6 +98,8 @@ def check_numbers(exam: Exam, registry: Registry, root: Path, limit: float) -> R
 
 
 def _quoted_ids(block: Block) -> set[str]:
+    if isinstance(block, FigureBlock):
+        return drawn_ids(block)
     lines = block.lines if isinstance(block, EquationBlock) else getattr(block, "relations", ())
     return {b[1:] for line in lines for b in line.bindings if b.startswith("@")}
 
@@ -121,20 +137,22 @@ def stand_in(exam: Exam, root: Path, indices: list[int], reason: str) -> Result:
             checks = [claim, *unfinished(root, block, reason)]
         elif isinstance(block, EquationBlock | Prose):
             checks = unfinished(root, block, reason)
+        elif isinstance(block, FigureBlock) and block.plot is not None:
+            checks = [_stand_in(root, block, reason, f"figure-{block.name}", "figure", block.name)]
         out.append((index, checks))
     return out
 
 
 def _stand_in(
     root: Path,
-    block: NumberBlock | ClaimBlock,
+    block: NumberBlock | ClaimBlock | FigureBlock,
     reason: str,
     id: str,
     kind: str,
     ref: str,
     latex: str | None = None,
 ) -> Check:
-    """The failed check of a number or claim whose computation could not finish."""
+    """The failed check of a number, claim or figure whose computation could not finish."""
     return Check(
         id=id,
         kind=kind,

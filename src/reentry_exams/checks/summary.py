@@ -14,12 +14,14 @@ _KINDS = {
     "relation": "relations in the text",
     "answer": "numbers",
     "claim": "claims (true/false answers and the limits argued)",
+    "figure": "figures (the values drawn)",
     "step": "derivation steps",
 }
 
 
 def counts(checks: Iterable[Check]) -> dict[str, dict[str, int]]:
-    """Per kind (``equation``, ``answer``, ``claim``, ``step``), the count of each status."""
+    """Per kind (``equation``, ``answer``, ``claim``, ``figure``, ``step``), the count of each
+    status."""
     found: dict[str, Counter[str]] = {}
     for check in checks:
         found.setdefault(check.kind, Counter())[str(check.status)] += 1

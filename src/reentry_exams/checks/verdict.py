@@ -1,4 +1,4 @@
-"""Verdicts: one :class:`Check` per equation, step, quoted number and claim."""
+"""Verdicts: one :class:`Check` per equation, step, quoted number, claim and plotted figure."""
 
 from __future__ import annotations
 
@@ -38,9 +38,10 @@ class Check:
     inline relation, a digest of its LaTeX), never from a line of the file: text inserted
     above renames no check. Each is its own within an exam."""
     kind: str
-    """``equation``, ``step``, ``answer`` or ``claim``."""
+    """``equation``, ``relation``, ``step``, ``answer``, ``claim`` or ``figure``."""
     ref: str
-    """The document's label: ``(28)``, ``2d``, or ``derivation/step`` for a step."""
+    """The document's label: ``(28)``, ``2d``, ``derivation/step`` for a step, a figure's
+    name."""
     where: str
     """``solutions/<file>:<line>``, or ``derivations/<module>`` for a step."""
     status: Status
@@ -77,7 +78,8 @@ class Check:
     formula: str | None = None
     """The formula (``module.name``) a quoted number is recomputed with."""
     inputs: tuple[dict[str, str], ...] = ()
-    """What a recomputation used, one ``{symbol, value, unit, kind, source_ref}`` each."""
+    """What a recomputation used, or a figure is drawn with, one ``{symbol, value, unit, kind,
+    source_ref}`` each (for a figure, ``symbol`` is the plot's keyword)."""
 
     @property
     def corrected_text(self) -> str | None:

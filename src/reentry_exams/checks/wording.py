@@ -1,13 +1,13 @@
 """The sentences of equation verdicts, and the rules every verdict's wording follows.
 
 Every sentence a verdict says lives in this module, :mod:`.number_wording` (quoted numbers),
-:mod:`.substitution_wording` (lines that put numbers in) or :mod:`.claim_wording` (claims
-and derivation steps), so that wording is reviewed in their diffs. Each function returns a
-:data:`~..latex.text.Text`: plain strings with the math as :class:`~..latex.text.Math`
-segments, in the document's own notation. Clauses start in lower case and have no full
-stop; :func:`~..latex.text.sentence` makes them sentences. No code identifier (a step's or
-formula's name, an input's name, a check's id) is said here: those go to the check's own
-fields. The checkers decide; these modules only word.
+:mod:`.substitution_wording` (lines that put numbers in), :mod:`.claim_wording` (claims
+and derivation steps) or :mod:`.figure_wording` (figures), so that wording is reviewed in
+their diffs. Each function returns a :data:`~..latex.text.Text`: plain strings with the
+math as :class:`~..latex.text.Math` segments, in the document's own notation. Clauses start
+in lower case and have no full stop; :func:`~..latex.text.sentence` makes them sentences.
+No code identifier (a step's or formula's name, an input's name, a check's id) is said
+here: those go to the check's own fields. The checkers decide; these modules only word.
 """
 
 from __future__ import annotations

@@ -53,7 +53,11 @@ def _why(checks: Sequence[Check]) -> list[str]:
         at = place(check, lines=2) if check.kind in ("equation", "relation") else ""
         noun = _NOUNS.get(check.kind, check.kind)
         where = f"{check.ref}, {at}" if at else check.ref
-        out += [f"{where}, {noun}: {check.status}", f"  {dollars(check.detail)}"]
+        # A figure has no label of the page to be found by: its name and its line.
+        said = (
+            f"figure {check.ref} ({check.where})" if check.kind == "figure" else f"{where}, {noun}"
+        )
+        out += [f"{said}: {check.status}", f"  {dollars(check.detail)}"]
     return out
 
 

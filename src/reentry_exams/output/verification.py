@@ -9,7 +9,7 @@ from ..checks.verdict import Check
 
 __all__ = ("SCHEMA_VERSION", "verification_json")
 
-SCHEMA_VERSION = 3
+SCHEMA_VERSION = 4
 
 
 def verification_json(exam: str, checks: Sequence[Check]) -> str:

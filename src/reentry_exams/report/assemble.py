@@ -71,7 +71,7 @@ def _entry(
         )
         return Entry(block, checks, lines)
     if isinstance(block, FigureBlock):
-        return Entry(block, plot=drawn.get(block.name))
+        return Entry(block, checks, plot=drawn.get(block.name))
     return Entry(block, checks)
 
 

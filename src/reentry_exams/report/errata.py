@@ -121,6 +121,8 @@ def _entry(checks: list[Check], blocks: Mapping[str, Block]) -> Erratum:
         now = quantity_tex(lead.corrected, lead.corrected_unit or unit)
         where = f"{lead.ref}: {lead.claimed_text}"
         return Erratum(lead, where, ((was, True),), ((now, True),))
+    if lead.kind == "figure":
+        return Erratum(lead, f"figure {lead.ref}")
     return Erratum(lead, lead.ref)
 
 
