@@ -228,7 +228,9 @@ def test_a_seed_too_long_for_an_exam_id_is_refused(cache: Path, tmp_path: Path, 
 def test_a_value_written_where_no_bookkeeping_reaches_is_named(
     cache: Path, tmp_path: Path, capsys
 ) -> None:  # type: ignore[no-untyped-def]
-    document = _copy(tmp_path, "## d. {#2d}", "## d. A range of 6000 km {#2d}")
+    # The nomenclature's meanings are words, not quoted numbers: the one place left where
+    # a number stands that the bookkeeping does not read (a heading's is read since).
+    document = _copy(tmp_path, "R | R | m | - | range\n", "R | R | m | - | range, 6000 km in 2d\n")
     assert _run(document, tmp_path / "out", cache, "--seed", "1") == 0
     out = capsys.readouterr().out
     assert "numbers left as written (look at them):" in out
