@@ -26,6 +26,7 @@ unreadable entry is ignored and computed again, and entries not read by a run ar
 
 from __future__ import annotations
 
+import functools
 import json
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import fields, is_dataclass
@@ -38,6 +39,7 @@ from ..digest import digest
 from ..document.exam import Exam
 from ..document.location import Location
 from ..document.model import Block, NumberBlock
+from ..latex.symbols import SymbolTable
 from .context import Read
 from .verdict import Check, Status
 
@@ -98,13 +100,16 @@ class CheckCache:
         """The key of the task of all of ``exam``'s quoted numbers: its nomenclature, its
         inputs and every number."""
         numbers = [_portable(exam, b) for b in exam.blocks if isinstance(b, NumberBlock)]
-        parts = [_portable(exam, exam.symbols), _portable(exam, exam.inputs), *numbers]
+        parts = [_nomenclature(exam.symbols, exam.path), _portable(exam, exam.inputs), *numbers]
         return _digest([self.base.encode(), b"numbers", *parts])
 
     def block_key(self, exam: Exam, block: Block) -> str:
         """The key of the task of one block: the nomenclature and the block as read, its lines
         counted from its first. What it reads beside them is in the entry (:meth:`get`)."""
-        parts = [_portable(exam, exam.symbols), _portable(exam, block, block.location.line)]
+        parts = [
+            _nomenclature(exam.symbols, exam.path),
+            _portable(exam, block, block.location.line),
+        ]
         return _digest([self.base.encode(), b"block", *parts])
 
     def get(self, key: str, exam: Exam | None = None, blocks: Sequence[int] = ()) -> Result | None:
@@ -244,6 +249,13 @@ def _portable(exam: Exam, value: object, origin: int | None = None) -> bytes:
     left out, and its lines counted from ``origin`` (left out when None): the same document
     elsewhere, or with text inserted above, has the same key."""
     return repr(_content(value, origin)).replace(repr(exam.path), _HERE).encode()
+
+
+@functools.lru_cache(maxsize=64)
+def _nomenclature(table: SymbolTable, path: Path) -> bytes:
+    """The nomenclature of the document at ``path`` as a key part (:func:`_portable`): every
+    block's key holds it, so a table is written out once, not once a block."""
+    return repr(_content(table, None)).replace(repr(path), _HERE).encode()
 
 
 def _content(value: object, origin: int | None) -> object:
