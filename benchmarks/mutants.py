@@ -1,11 +1,13 @@
 """The mutation benchmark: how many planted mistakes the checker catches, per class.
 
 From each document of ``solutions/`` it plants mistakes a student editing it would make
-(``mutation.py`` says which, and what counts as caught), checks every mutant on the
-cores, and prints the detection rate per class, then every mutant that survived with its
-line and reason. Survivors the checker cannot see by design are counted apart: a number
-*within its stated precision* (the interval rule accepts it) and an *equivalent* mutant
-(the line still says the same). Any other survivor is a hole: the exit status is 1.
+(``mutation/`` says which, and what counts as caught), checks every mutant as ``verify``
+does (the pipeline's process pool and cache), and prints the detection rate per class,
+then every mutant that was not caught, with its line and reason.
+Outcomes the checker cannot or should not count as caught are apart: *weakened* (a
+verdict checks less: plain ``verify`` passes it, ``verify --changed`` warns), *within
+stated precision* (by the intervals shown) and *equivalent* (the change says the same).
+Any other survivor is a hole: the exit status is 1.
 
 Run with ``make mutants`` (``--per-class N``, default 40; ``-j N``).
 """
@@ -13,7 +15,6 @@ Run with ``make mutants`` (``--per-class N``, default 40; ``-j N``).
 from __future__ import annotations
 
 import argparse
-import functools
 import sys
 import tempfile
 import time
@@ -23,82 +24,93 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "src"))
 
-from mutation import CLASSES, Mutant, Outcome, baseline, judge, mutants  # noqa: E402
+from mutation import (  # noqa: E402
+    CLASSES,
+    Outcome,
+    check_documents,
+    copy_project,
+    judge,
+    mutants,
+)
 
 from reentry_exams.checks import pool  # noqa: E402
 from reentry_exams.derive.registry import load_registry  # noqa: E402
 from reentry_exams.document import read_document  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
+_TITLES = {
+    "survived": "Survivors (holes to fix)",
+    "weakened": "Weakened (plain verify passes them; verify --changed warns)",
+    "precision": "Within stated precision (the intervals that allow them)",
+    "equivalent": "Equivalent (the change says the same)",
+    "caught": "Caught (--show-caught)",
+}
 
 
-def _report(outcomes: list[Outcome]) -> int:
+def _report(outcomes: list[Outcome], caught: bool = False) -> int:
     counts: dict[str, Counter[str]] = {kind: Counter() for kind in CLASSES}
     for outcome in outcomes:
         counts[outcome.mutant.kind][outcome.result] += 1
     print(
-        f"{'class':<10} {'mutants':>7} {'caught':>7} {'precision':>9} {'equivalent':>10} "
-        f"{'survived':>8}  rate"
+        f"{'class':<12} {'mutants':>7} {'caught':>6} {'weakened':>8} {'precision':>9} "
+        f"{'equivalent':>10} {'survived':>8}  rate"
     )
     for kind, found in counts.items():
         total = sum(found.values())
         seen = total - found["precision"] - found["equivalent"]
         rate = f"{100 * found['caught'] / seen:.0f} %" if seen else "-"
         print(
-            f"{kind:<10} {total:>7} {found['caught']:>7} {found['precision']:>9} "
-            f"{found['equivalent']:>10} {found['survived']:>8}  {rate}   ({CLASSES[kind]})"
+            f"{kind:<12} {total:>7} {found['caught']:>6} {found['weakened']:>8} "
+            f"{found['precision']:>9} {found['equivalent']:>10} {found['survived']:>8}  "
+            f"{rate:>5}   ({CLASSES[kind]})"
         )
-    for result, title in (
-        ("survived", "Survivors (holes to fix)"),
-        ("precision", "Within stated precision (the interval rule accepts them)"),
-        ("equivalent", "Equivalent (the changed line says the same)"),
-    ):
+    for result in ("survived", "weakened", "precision", "equivalent", *["caught"] * caught):
         shown = [o for o in outcomes if o.result == result]
         if shown:
-            print(f"\n{title}:")
+            print(f"\n{_TITLES[result]}:")
             for o in shown:
                 lines = ", ".join(map(str, o.mutant.lines))
                 print(f"  line {lines} [{o.mutant.kind}] {o.mutant.description}: {o.reason}")
     return 1 if any(o.result == "survived" for o in outcomes) else 0
 
 
-def _unjudged(mutant: Mutant, why: str) -> Outcome:
-    return Outcome(mutant, "survived", f"the judge could not finish: it {why}")
+def _say(message: str) -> None:
+    print(message, file=sys.stderr, flush=True)
+
+
+def _benchmark(document: Path, args: argparse.Namespace, scratch: Path) -> list[Outcome]:
+    registry = load_registry(ROOT)
+    project = copy_project(ROOT, document, scratch / "project")
+    exam = read_document(project.document, registry)
+    started = time.perf_counter()
+    [base] = check_documents(project, registry, [None], args.jobs)
+    _say(f"{document.name}: the original checked in {time.perf_counter() - started:.0f} s")
+    planted = mutants(exam, document.read_text("utf-8"), args.per_class)
+    _say(f"{document.name}: {len(planted)} mutants on {args.jobs} processes ...")
+    started = time.perf_counter()
+    texts = list(dict.fromkeys(m.text for m in planted))
+    of = dict(zip(texts, check_documents(project, registry, texts, args.jobs), strict=True))
+    outcomes = [judge(m, base, of[m.text], registry) for m in planted]
+    _say(f"{document.name}: mutants checked in {time.perf_counter() - started:.0f} s")
+    return outcomes
 
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--per-class", type=int, default=40, help="mutants per class at most")
     parser.add_argument("-j", "--jobs", type=int, default=pool.default_jobs())
+    parser.add_argument(
+        "--show-caught", action="store_true", help="list the caught mutants too, with the check"
+    )
     args = parser.parse_args()
-    registry = load_registry(ROOT)
     status = 0
     for document in sorted((ROOT / "solutions").glob("*.md")):
         started = time.perf_counter()
         with tempfile.TemporaryDirectory(prefix="reentry-exams-mutants-") as scratch:
-            base = baseline(registry, ROOT, document)
-            exam = read_document(document, registry)
-            planted = mutants(exam, document.read_text("utf-8"), args.per_class)
-            print(
-                f"{document.name}: {len(planted)} mutants on {args.jobs} processes ...",
-                file=sys.stderr,
-                flush=True,
-            )
-            folders = [Path(scratch) / f"m{i}" for i in range(len(planted))]
-            # A judge that cannot finish counts against the engine: survived, not caught.
-            tasks = [
-                pool.Task(
-                    functools.partial(judge, m, base, f),
-                    600.0,
-                    functools.partial(_unjudged, m),
-                )
-                for m, f in zip(planted, folders, strict=True)
-            ]
-            outcomes = pool.run(tasks, args.jobs)
-        print(
-            f"\n{document.name}: {len(outcomes)} mutants, {time.perf_counter() - started:.0f} s\n"
-        )
-        status = max(status, _report(outcomes))
+            outcomes = _benchmark(document, args, Path(scratch))
+        seconds = time.perf_counter() - started
+        print(f"\n{document.name}: {len(outcomes)} mutants, {seconds:.0f} s\n")
+        status = max(status, _report(outcomes, args.show_caught))
     return status
 
 

@@ -1,0 +1,68 @@
+"""Mistakes planted in a solution document, the way a student editing it would make them,
+and whether the checker catches each.
+
+:data:`CLASSES` names the classes. :func:`mutants` plants them (``equations``,
+``quoted``); :mod:`.runs` checks them as ``verify`` does, and :func:`judge` says what
+became of each (:mod:`.judge`).
+"""
+
+from __future__ import annotations
+
+import random
+from collections.abc import Iterable
+
+from reentry_exams.document.exam import Exam
+from reentry_exams.document.model import ClaimBlock
+
+from .edits import Document
+from .equations import edited_lines, edited_relations
+from .judge import Checked, judge
+from .kinds import CLASSES, RESULTS, Mutant, Outcome
+from .quoted import changed_answers, changed_inputs
+from .runs import Project, check_documents, copy_project
+
+__all__ = (
+    "CLASSES",
+    "RESULTS",
+    "Checked",
+    "Mutant",
+    "Outcome",
+    "Project",
+    "check_documents",
+    "copy_project",
+    "judge",
+    "mutants",
+)
+
+
+def _truths(exam: Exam, document: Document) -> Iterable[Mutant]:
+    """Each tested true/false answer flipped (its verdict names the claim's directive)."""
+    for block in exam.blocks:
+        if isinstance(block, ClaimBlock) and block.answer and block.test:
+            flipped = "True" if block.answer == "False" else "False"
+            line = document.options(block.location.line).get("answer")
+            text = document.replaced((line, block.answer, flipped)) if line else None
+            if line is not None and text is not None:
+                description = f"{block.part}: {block.answer} -> {flipped}"
+                yield Mutant("truth", description, text, (line, block.location.line))
+
+
+def _drawn(found: dict[str, list[Mutant]], per_class: int, chooser: random.Random) -> list[Mutant]:
+    chosen: list[Mutant] = []
+    for kind in CLASSES:
+        every = found.get(kind, [])
+        chosen += every if len(every) <= per_class else chooser.sample(every, per_class)
+    return chosen
+
+
+def mutants(exam: Exam, text: str, per_class: int = 40, seed: int = 2013) -> list[Mutant]:
+    """Up to ``per_class`` mutants of each class of a document, drawn with a fixed seed
+    (runs agree)."""
+    chooser = random.Random(seed)
+    document = Document(text)
+    found = {kind: list(edited_lines(exam, document, kind)) for kind in ("sign", "symbol", "form")}
+    found["answer"] = list(changed_answers(exam, document, chooser))
+    found["input"] = list(changed_inputs(exam, document, chooser))
+    found["truth"] = list(_truths(exam, document))
+    found["relation"] = list(edited_relations(exam, document))
+    return _drawn(found, per_class, chooser)

@@ -1,0 +1,52 @@
+"""What the benchmark plants and what it finds: the classes, a mutant, an outcome."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+__all__ = ("ANYWHERE", "CLASSES", "RESULTS", "Mutant", "Outcome")
+
+#: Each class of mutant, by its short name, with its title.
+CLASSES = {
+    "sign": "a sign flipped in an equation line",
+    "symbol": "a declared symbol swapped for another",
+    "form": "an exponent changed, a factor 2 added or dropped, a fraction inverted",
+    "answer": "a quoted answer changed by 1-5 %",
+    "input": "an input changed by 2-5 %",
+    "truth": "a true/false answer flipped",
+    "relation": "an inline relation of the prose altered",
+}
+
+#: Classes whose mistake any check may see, not only one at a mutated line: an input is
+#: read wherever the document uses it.
+ANYWHERE = frozenset({"input"})
+
+#: What a judge may find, in the order the report lists them.
+RESULTS = ("caught", "weakened", "precision", "equivalent", "survived")
+
+
+@dataclass(frozen=True)
+class Mutant:
+    kind: str
+    """One of :data:`CLASSES`."""
+    description: str
+    text: str
+    """The whole mutated document."""
+    lines: tuple[int, ...]
+    """The (1-based) lines of the document whose checks say whether it was caught: those it
+    changed, and those whose verdict names what it changed."""
+    latex: tuple[str, str] | None = None
+    """For an equation or relation: the line before and after, to tell an equivalent mutant."""
+    input: str | None = None
+    """For a changed input: its name, to find the checks that read it."""
+
+
+@dataclass(frozen=True)
+class Outcome:
+    mutant: Mutant
+    result: str
+    """One of :data:`RESULTS`: ``caught``; ``weakened`` (a verdict now checks less: verified
+    to unchecked or an input, which only ``verify --changed`` reports); ``precision`` (the
+    changed number still meets its recomputation, by the interval shown); ``equivalent``
+    (the change says the same); ``survived`` (a hole)."""
+    reason: str
