@@ -80,6 +80,9 @@ EXPECTED = {
     "input": [("", "caught")],
     "truth": [("", "caught")],
     "relation": [("", "caught")],
+    "unit": [("v-low", "caught"), ("k:", "caught")],
+    "erratum": [("", "caught")],
+    "digit": [("v-low", "caught"), ("k:", "precision")],
 }
 
 
@@ -126,6 +129,13 @@ def test_each_class_comes_to_its_outcome(outcomes) -> None:  # type: ignore[no-u
         f"{o.mutant.kind}: {o.mutant.description}: {o.result}, {o.reason}" for o in outcomes
     )
     assert got == wanted, shown
+
+
+def test_a_survivor_within_precision_shows_its_interval(outcomes) -> None:  # type: ignore[no-untyped-def]
+    [met] = [o for o in outcomes if o.result == "precision"]
+    assert met.reason == (
+        "45.160 stands for [45.1595, 45.1605], the input K is 45.16: they meet on [45.16, 45.16]"
+    )
 
 
 def _record(status: str, **fields: object) -> dict[str, object]:

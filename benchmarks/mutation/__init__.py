@@ -18,7 +18,7 @@ from .edits import Document
 from .equations import edited_lines, edited_relations
 from .judge import Checked, judge
 from .kinds import CLASSES, RESULTS, Mutant, Outcome
-from .quoted import changed_answers, changed_inputs
+from .quoted import changed_answers, changed_inputs, changed_units, errata, more_digits
 from .runs import Project, check_documents, copy_project
 
 __all__ = (
@@ -65,4 +65,7 @@ def mutants(exam: Exam, text: str, per_class: int = 40, seed: int = 2013) -> lis
     found["input"] = list(changed_inputs(exam, document, chooser))
     found["truth"] = list(_truths(exam, document))
     found["relation"] = list(edited_relations(exam, document))
+    found["unit"] = list(changed_units(exam, document))
+    found["erratum"] = list(errata(exam, document, chooser))
+    found["digit"] = list(more_digits(exam, document))
     return _drawn(found, per_class, chooser)

@@ -10,7 +10,7 @@ import re
 from collections.abc import Iterator
 from decimal import Decimal
 
-__all__ = ("Document", "scaled")
+__all__ = ("Document", "one_more_digit", "scaled")
 
 _OPTION = re.compile(r"^:(?P<key>[\w.-]+):")
 
@@ -64,3 +64,8 @@ def scaled(written: str, percent: float) -> str:
         if shown != value:
             return str(shown)
     return str(value + 1)
+
+
+def one_more_digit(written: str) -> str:
+    """``6157`` -> ``6157.0``, ``1.922`` -> ``1.9220``: the same value, one digit finer."""
+    return f"{written}0" if "." in written else f"{written}.0"

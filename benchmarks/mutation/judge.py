@@ -39,7 +39,7 @@ Record = dict[str, Any]
 _WORSE = {"failed": {"verified", "input", "unchecked", "erratum", None}}
 _WORSE["erratum"] = {"verified", "input", "unchecked", None}
 _WEAKER = {"unchecked": {"verified", "erratum", "input"}, "input": {"verified", "erratum"}}
-_NUMBERS = frozenset({"answer", "input"})
+_NUMBERS = frozenset({"answer", "input", "digit", "unit", "erratum"})
 
 
 @dataclass(frozen=True)

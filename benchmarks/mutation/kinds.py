@@ -15,6 +15,9 @@ CLASSES = {
     "input": "an input changed by 2-5 %",
     "truth": "a true/false answer flipped",
     "relation": "an inline relation of the prose altered",
+    "unit": "a quoted number's unit changed (m/s -> km/s), in the text and its directive",
+    "erratum": "an erratum's correction replaced by another wrong number",
+    "digit": "a quoted number given one more digit, in the text and its directive",
 }
 
 #: Classes whose mistake any check may see, not only one at a mutated line: an input is
@@ -34,7 +37,8 @@ class Mutant:
     """The whole mutated document."""
     lines: tuple[int, ...]
     """The (1-based) lines of the document whose checks say whether it was caught: those it
-    changed, and those whose verdict names what it changed."""
+    changed, and those whose verdict names what it changed (an equation's line for a
+    correction of it)."""
     latex: tuple[str, str] | None = None
     """For an equation or relation: the line before and after, to tell an equivalent mutant."""
     input: str | None = None
