@@ -81,7 +81,10 @@ EXPECTED = {
     "truth": [("", "caught")],
     "relation": [("", "caught")],
     "unit": [("v-low", "caught"), ("k:", "caught")],
+    "unread": [("{missing}", "survived")],
     "erratum": [("", "caught")],
+    "claim": [("", "survived")],
+    "nomenclature": [("unit", "caught"), ("meaning", "survived")],
     "digit": [("v-low", "caught"), ("k:", "precision")],
 }
 

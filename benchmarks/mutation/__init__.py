@@ -2,7 +2,7 @@
 and whether the checker catches each.
 
 :data:`CLASSES` names the classes. :func:`mutants` plants them (``equations``,
-``quoted``); :mod:`.runs` checks them as ``verify`` does, and :func:`judge` says what
+``quoted``, ``prose``); :mod:`.runs` checks them as ``verify`` does, and :func:`judge` says what
 became of each (:mod:`.judge`).
 """
 
@@ -18,6 +18,7 @@ from .edits import Document
 from .equations import edited_lines, edited_relations
 from .judge import Checked, judge
 from .kinds import CLASSES, RESULTS, Mutant, Outcome
+from .prose import edited_claims, edited_nomenclature, unread_numbers
 from .quoted import changed_answers, changed_inputs, changed_units, errata, more_digits
 from .runs import Project, check_documents, copy_project
 
@@ -66,6 +67,9 @@ def mutants(exam: Exam, text: str, per_class: int = 40, seed: int = 2013) -> lis
     found["truth"] = list(_truths(exam, document))
     found["relation"] = list(edited_relations(exam, document))
     found["unit"] = list(changed_units(exam, document))
+    found["unread"] = list(unread_numbers(exam, document))
     found["erratum"] = list(errata(exam, document, chooser))
+    found["claim"] = list(edited_claims(exam, document))
+    found["nomenclature"] = list(edited_nomenclature(exam, document))
     found["digit"] = list(more_digits(exam, document))
     return _drawn(found, per_class, chooser)

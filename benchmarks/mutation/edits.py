@@ -10,7 +10,7 @@ import re
 from collections.abc import Iterator
 from decimal import Decimal
 
-__all__ = ("Document", "one_more_digit", "scaled")
+__all__ = ("Document", "another_digit", "one_more_digit", "scaled")
 
 _OPTION = re.compile(r"^:(?P<key>[\w.-]+):")
 
@@ -69,3 +69,11 @@ def scaled(written: str, percent: float) -> str:
 def one_more_digit(written: str) -> str:
     """``6157`` -> ``6157.0``, ``1.922`` -> ``1.9220``: the same value, one digit finer."""
     return f"{written}0" if "." in written else f"{written}.0"
+
+
+def another_digit(written: str) -> str:
+    """``written`` with its last digit changed (``0.8`` -> ``0.9``, ``-15`` -> ``-16``,
+    ``19`` -> ``10``)."""
+    last = max(i for i, c in enumerate(written) if c.isdigit())
+    digit = (int(written[last]) + 1) % 10
+    return written[:last] + str(digit) + written[last + 1 :]

@@ -16,13 +16,18 @@ CLASSES = {
     "truth": "a true/false answer flipped",
     "relation": "an inline relation of the prose altered",
     "unit": "a quoted number's unit changed (m/s -> km/s), in the text and its directive",
+    "unread": "a digit changed in a number of a heading, note, caption, table cell or "
+    "figure option",
     "erratum": "an erratum's correction replaced by another wrong number",
+    "claim": "a claim's statement edited: a negation inserted, a key word swapped",
+    "nomenclature": "a nomenclature entry's unit or meaning changed",
     "digit": "a quoted number given one more digit, in the text and its directive",
 }
 
-#: Classes whose mistake any check may see, not only one at a mutated line: an input is
-#: read wherever the document uses it.
-ANYWHERE = frozenset({"input"})
+#: Classes whose mistake any check may see, not only one at a mutated line: an input, a
+#: nomenclature entry and a number no directive names are read wherever the document
+#: uses them.
+ANYWHERE = frozenset({"input", "nomenclature", "unread"})
 
 #: What a judge may find, in the order the report lists them.
 RESULTS = ("caught", "weakened", "precision", "equivalent", "survived")
