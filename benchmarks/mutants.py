@@ -86,11 +86,18 @@ def _benchmark(document: Path, args: argparse.Namespace, scratch: Path) -> list[
     [base] = check_documents(project, registry, [None], args.jobs)
     _say(f"{document.name}: the original checked in {time.perf_counter() - started:.0f} s")
     planted = mutants(exam, document.read_text("utf-8"), args.per_class)
-    _say(f"{document.name}: {len(planted)} mutants on {args.jobs} processes ...")
+    twins = [m.twin for m in planted if m.twin is not None]
+    _say(
+        f"{document.name}: {len(planted)} mutants (and {len(twins)} twins of cover-ups) on "
+        f"{args.jobs} processes ..."
+    )
     started = time.perf_counter()
-    texts = list(dict.fromkeys(m.text for m in planted))
+    # A twin is often a mutant of the sign class too: each text is checked once.
+    texts = list(dict.fromkeys(m.text for m in [*planted, *twins]))
     of = dict(zip(texts, check_documents(project, registry, texts, args.jobs), strict=True))
-    outcomes = [judge(m, base, of[m.text], registry) for m in planted]
+    outcomes = [
+        judge(m, base, of[m.text], registry, of[m.twin.text] if m.twin else None) for m in planted
+    ]
     _say(f"{document.name}: mutants checked in {time.perf_counter() - started:.0f} s")
     return outcomes
 

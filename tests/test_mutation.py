@@ -85,7 +85,9 @@ EXPECTED = {
     "erratum": [("", "caught")],
     "claim": [("", "survived")],
     "nomenclature": [("unit", "caught"), ("meaning", "survived")],
+    "label": [("targets", "caught"), ("labels", "survived")],
     "digit": [("v-low", "caught"), ("k:", "precision")],
+    "cover-up": [("", "weakened")],
 }
 
 
@@ -109,9 +111,13 @@ def outcomes(project, registry):  # type: ignore[no-untyped-def]
     for kind, wanted in EXPECTED.items():
         for word, _ in wanted:
             chosen.append(next(m for m in every if m.kind == kind and word in m.description))
-    texts = [m.text for m in chosen]
+    twins = [m.twin for m in chosen if m.twin is not None]
+    texts = [m.text for m in [*chosen, *twins]]
     checked = dict(zip(texts, mutation.check_documents(made, registry, texts, jobs=1), strict=True))
-    return [mutation.judge(m, base, checked[m.text], registry) for m in chosen]
+    return [
+        mutation.judge(m, base, checked[m.text], registry, checked[m.twin.text] if m.twin else None)
+        for m in chosen
+    ]
 
 
 def test_the_document_itself_verifies(project) -> None:  # type: ignore[no-untyped-def]
@@ -132,6 +138,11 @@ def test_each_class_comes_to_its_outcome(outcomes) -> None:  # type: ignore[no-u
         f"{o.mutant.kind}: {o.mutant.description}: {o.result}, {o.reason}" for o in outcomes
     )
     assert got == wanted, shown
+
+
+def test_a_cover_up_is_weakened_and_verify_changed_warns(outcomes) -> None:  # type: ignore[no-untyped-def]
+    [cover] = [o for o in outcomes if o.mutant.kind == "cover-up"]
+    assert "was verified on the original, now unchecked" in cover.reason
 
 
 def test_a_survivor_within_precision_shows_its_interval(outcomes) -> None:  # type: ignore[no-untyped-def]

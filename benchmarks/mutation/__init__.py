@@ -15,7 +15,7 @@ from reentry_exams.document.exam import Exam
 from reentry_exams.document.model import ClaimBlock
 
 from .edits import Document
-from .equations import edited_lines, edited_relations
+from .equations import cover_ups, edited_lines, edited_relations, exchanged_labels
 from .judge import Checked, judge
 from .kinds import CLASSES, RESULTS, Mutant, Outcome
 from .prose import edited_claims, edited_nomenclature, unread_numbers
@@ -71,5 +71,7 @@ def mutants(exam: Exam, text: str, per_class: int = 40, seed: int = 2013) -> lis
     found["erratum"] = list(errata(exam, document, chooser))
     found["claim"] = list(edited_claims(exam, document))
     found["nomenclature"] = list(edited_nomenclature(exam, document))
+    found["label"] = list(exchanged_labels(exam, document))
     found["digit"] = list(more_digits(exam, document))
+    found["cover-up"] = list(cover_ups(exam, document))
     return _drawn(found, per_class, chooser)

@@ -99,13 +99,28 @@ def _weakened(mutant: Mutant, base: Checked, checked: Checked, weaker: list[Reco
     return Outcome(mutant, "weakened", f"{shown}; {changed}")
 
 
-def judge(mutant: Mutant, base: Checked, checked: Checked, registry: Registry) -> Outcome:
-    """Whether ``mutant`` (checked as ``checked``) was caught, beside the original (``base``)."""
+def judge(
+    mutant: Mutant,
+    base: Checked,
+    checked: Checked,
+    registry: Registry,
+    twin: Checked | None = None,
+) -> Outcome:
+    """Whether ``mutant`` (checked as ``checked``) was caught, beside the original
+    (``base``); a cover-up's ``twin`` is its mistake not covered up."""
     malformed = _caught_malformed(mutant, checked)
     if malformed is not None:
         return malformed
     if base.exam is None:
         raise ValueError("the original did not read")
+    if twin is not None:
+        uncovered = judge(mutant.twin or mutant, base, twin, registry)
+        if uncovered.result != "caught":
+            return Outcome(
+                mutant,
+                "survived",
+                f"its twin, not covered up, is not caught either: {uncovered.reason}",
+            )
     by_place = {_place(r): r for r in base.records}
     by_id = {r["id"]: r for r in base.records}
     bound = _bound(mutant)
@@ -131,6 +146,8 @@ def judge(mutant: Mutant, base: Checked, checked: Checked, registry: Registry) -
         if met is not None:
             return Outcome(mutant, "precision", met)
     same = _equivalent(mutant, base, checked, registry)
+    if same is None and mutant.kind == "label":
+        same = _retargeted(paired)
     if same is not None:
         return Outcome(mutant, "equivalent", same)
     statuses = sorted({f"{r['id']} {r['status']}" for _, r in paired if _line(r) in mutant.lines})
@@ -201,3 +218,13 @@ def _equivalent(mutant: Mutant, base: Checked, checked: Checked, registry: Regis
     if all(equivalent(a, b, 20, positive) for a, b in zip(old.pairs(), new.pairs(), strict=True)):
         return "the changed line says the same, pair by pair"
     return None
+
+
+def _retargeted(paired: list[tuple[Record | None, Record]]) -> str | None:
+    """For bindings' targets exchanged: the evidence that each line still holds against the
+    target it now names, or None."""
+    moved = [(b, r) for b, r in paired if b is not None and b.get("step") != r.get("step")]
+    if not moved or any(b["status"] != r["status"] for b, r in paired if b is not None):
+        return None
+    shown = ", ".join(f"{r['id']} holds against {r['step']} (was {b['step']})" for b, r in moved)
+    return f"each line still holds against the target it now names: {shown}"

@@ -21,7 +21,9 @@ CLASSES = {
     "erratum": "an erratum's correction replaced by another wrong number",
     "claim": "a claim's statement edited: a negation inserted, a key word swapped",
     "nomenclature": "a nomenclature entry's unit or meaning changed",
+    "label": "two equation labels, or two bindings' targets, exchanged",
     "digit": "a quoted number given one more digit, in the text and its directive",
+    "cover-up": "a wrong line rebound as unchecked",
 }
 
 #: Classes whose mistake any check may see, not only one at a mutated line: an input, a
@@ -48,6 +50,9 @@ class Mutant:
     """For an equation or relation: the line before and after, to tell an equivalent mutant."""
     input: str | None = None
     """For a changed input: its name, to find the checks that read it."""
+    twin: Mutant | None = None
+    """For a cover-up: the same mistake not covered up, checked beside it to show that the
+    line it rebinds is wrong."""
 
 
 @dataclass(frozen=True)
