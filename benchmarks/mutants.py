@@ -1,15 +1,17 @@
 """The mutation benchmark: how many planted mistakes the checker catches, per class.
 
-From each document of ``solutions/`` it plants mistakes a student editing it would make
-(``mutation/`` says which, and what counts as caught), checks every mutant as ``verify``
-does (the pipeline's process pool and cache), and prints the detection rate per class,
-then every mutant that was not caught, with its line and reason.
+From each document of ``solutions/`` and the derivations it rests on it plants mistakes a
+student editing them would make (``mutation/`` says which, and what counts as caught),
+checks every mutant as ``verify`` does (the pipeline's process pool and cache; a
+derivation edit by the command line on a copy of the project), and prints the detection
+rate per class, then every mutant that was not caught, with its line and reason.
 Outcomes the checker cannot or should not count as caught are apart: *weakened* (a
 verdict checks less: plain ``verify`` passes it, ``verify --changed`` warns), *within
 stated precision* (by the intervals shown) and *equivalent* (the change says the same).
 Any other survivor is a hole: the exit status is 1.
 
-Run with ``make mutants`` (``--per-class N``, default 40; ``-j N``).
+Run with ``make mutants`` (``--per-class N``, default 40; ``--derivation-edits N``,
+default 12, each a cold check of a copy of the project; ``-j N``).
 """
 
 from __future__ import annotations
@@ -28,8 +30,10 @@ from mutation import (  # noqa: E402
     CLASSES,
     Outcome,
     check_documents,
+    check_modules,
     copy_project,
     judge,
+    module_mutants,
     mutants,
 )
 
@@ -69,8 +73,9 @@ def _report(outcomes: list[Outcome], caught: bool = False) -> int:
         if shown:
             print(f"\n{_TITLES[result]}:")
             for o in shown:
+                where = o.mutant.module or "line"
                 lines = ", ".join(map(str, o.mutant.lines))
-                print(f"  line {lines} [{o.mutant.kind}] {o.mutant.description}: {o.reason}")
+                print(f"  {where} {lines} [{o.mutant.kind}] {o.mutant.description}: {o.reason}")
     return 1 if any(o.result == "survived" for o in outcomes) else 0
 
 
@@ -88,8 +93,8 @@ def _benchmark(document: Path, args: argparse.Namespace, scratch: Path) -> list[
     planted = mutants(exam, document.read_text("utf-8"), args.per_class)
     twins = [m.twin for m in planted if m.twin is not None]
     _say(
-        f"{document.name}: {len(planted)} mutants (and {len(twins)} twins of cover-ups) on "
-        f"{args.jobs} processes ..."
+        f"{document.name}: {len(planted)} document mutants (and {len(twins)} twins of "
+        f"cover-ups) on {args.jobs} processes ..."
     )
     started = time.perf_counter()
     # A twin is often a mutant of the sign class too: each text is checked once.
@@ -98,13 +103,22 @@ def _benchmark(document: Path, args: argparse.Namespace, scratch: Path) -> list[
     outcomes = [
         judge(m, base, of[m.text], registry, of[m.twin.text] if m.twin else None) for m in planted
     ]
-    _say(f"{document.name}: mutants checked in {time.perf_counter() - started:.0f} s")
+    _say(f"{document.name}: document mutants checked in {time.perf_counter() - started:.0f} s")
+    edits = module_mutants(project.root, registry, exam, args.derivation_edits)
+    _say(f"{document.name}: {len(edits)} derivation edits, {args.jobs} copies at a time ...")
+    started = time.perf_counter()
+    for mutant, result in zip(edits, check_modules(project, edits, args.jobs), strict=True):
+        outcomes.append(judge(mutant, base, result, registry))
+    _say(f"{document.name}: derivation edits checked in {time.perf_counter() - started:.0f} s")
     return outcomes
 
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--per-class", type=int, default=40, help="mutants per class at most")
+    parser.add_argument(
+        "--derivation-edits", type=int, default=12, help="edits of the derivations at most"
+    )
     parser.add_argument("-j", "--jobs", type=int, default=pool.default_jobs())
     parser.add_argument(
         "--show-caught", action="store_true", help="list the caught mutants too, with the check"

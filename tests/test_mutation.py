@@ -1,6 +1,6 @@
-"""The mutation benchmark in small: mistakes of every class planted in a hand-made document,
-checked as the benchmark checks them, each with the outcome its class should have.
-(``make mutants`` runs the whole benchmark on the real exam.)"""
+"""The mutation benchmark in small: mistakes of every class planted in a hand-made document
+(and its derivations), checked as the benchmark checks them, each with the outcome its
+class should have. (``make mutants`` runs the whole benchmark on the real exam.)"""
 
 from __future__ import annotations
 
@@ -128,7 +128,7 @@ def test_the_document_itself_verifies(project) -> None:  # type: ignore[no-untyp
 
 
 def test_every_class_is_planted() -> None:
-    assert set(EXPECTED) == set(mutation.CLASSES)
+    assert set(EXPECTED) | {"derivation"} == set(mutation.CLASSES)
 
 
 def test_each_class_comes_to_its_outcome(outcomes) -> None:  # type: ignore[no-untyped-def]
@@ -149,6 +149,31 @@ def test_a_survivor_within_precision_shows_its_interval(outcomes) -> None:  # ty
     [met] = [o for o in outcomes if o.result == "precision"]
     assert met.reason == (
         "45.160 stands for [45.1595, 45.1605], the input K is 45.16: they meet on [45.16, 45.16]"
+    )
+
+
+def test_derivation_edits_are_checked_by_the_command_line(project, registry) -> None:  # type: ignore[no-untyped-def]
+    made, base = project
+    exam = read_document(made.document, registry)
+    [edit] = mutation.module_mutants(made.root, registry, exam, count=1)
+    path = made.root / "derivations" / "skipping.py"
+    source = path.read_text("utf-8")
+    typo = mutation.Mutant(
+        "derivation",
+        "a step named by a typo",
+        source.replace("source=weightless,", "source=weightles,", 1),
+        (1,),
+        module="derivations/skipping.py",
+    )
+    outcomes = [
+        mutation.judge(m, base, c, registry)
+        for m, c in zip(
+            [edit, typo], mutation.check_modules(made, [edit, typo], jobs=2), strict=True
+        )
+    ]
+    assert [o.result for o in outcomes] == ["caught", "caught"], outcomes
+    assert outcomes[1].reason.startswith("derivations refused to load: derivations/skipping.py:"), (
+        outcomes[1].reason
     )
 
 

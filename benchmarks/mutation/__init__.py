@@ -1,16 +1,19 @@
-"""Mistakes planted in a solution document, the way a student editing it would make them,
-and whether the checker catches each.
+"""Mistakes planted in a solution document and in the derivations it rests on, the way a
+student editing them would make them, and whether the checker catches each.
 
-:data:`CLASSES` names the classes. :func:`mutants` plants them (``equations``,
-``quoted``, ``prose``); :mod:`.runs` checks them as ``verify`` does, and :func:`judge` says what
-became of each (:mod:`.judge`).
+:data:`CLASSES` names the classes. :func:`mutants` plants those of a document
+(``equations``, ``quoted``, ``prose``), :func:`module_mutants` those of the derivation
+modules (``modules``); :mod:`.runs` checks them as ``verify`` does, and :func:`judge`
+says what became of each (:mod:`.judge`).
 """
 
 from __future__ import annotations
 
 import random
 from collections.abc import Iterable
+from pathlib import Path
 
+from reentry_exams.derive.registry import Registry
 from reentry_exams.document.exam import Exam
 from reentry_exams.document.model import ClaimBlock
 
@@ -18,9 +21,10 @@ from .edits import Document
 from .equations import cover_ups, edited_lines, edited_relations, exchanged_labels
 from .judge import Checked, judge
 from .kinds import CLASSES, RESULTS, Mutant, Outcome
+from .modules import module_edits
 from .prose import edited_claims, edited_nomenclature, unread_numbers
 from .quoted import changed_answers, changed_inputs, changed_units, errata, more_digits
-from .runs import Project, check_documents, copy_project
+from .runs import Project, check_documents, check_modules, copy_project
 
 __all__ = (
     "CLASSES",
@@ -30,8 +34,10 @@ __all__ = (
     "Outcome",
     "Project",
     "check_documents",
+    "check_modules",
     "copy_project",
     "judge",
+    "module_mutants",
     "mutants",
 )
 
@@ -75,3 +81,23 @@ def mutants(exam: Exam, text: str, per_class: int = 40, seed: int = 2013) -> lis
     found["digit"] = list(more_digits(exam, document))
     found["cover-up"] = list(cover_ups(exam, document))
     return _drawn(found, per_class, chooser)
+
+
+def module_mutants(
+    root: Path, registry: Registry, exam: Exam, count: int = 12, seed: int = 2013
+) -> list[Mutant]:
+    """Up to ``count`` edits of the derivation modules under ``root`` that ``exam``'s checks
+    rest on, drawn with a fixed seed, as many of each kind of edit (sign, exponent, symbol,
+    constant) as there are."""
+    chooser = random.Random(seed)
+    by_kind: dict[str, list[Mutant]] = {}
+    for kind, mutant in module_edits(root, registry, exam):
+        by_kind.setdefault(kind, []).append(mutant)
+    for found in by_kind.values():
+        chooser.shuffle(found)
+    chosen: list[Mutant] = []
+    while len(chosen) < count and any(by_kind.values()):
+        for found in by_kind.values():
+            if found and len(chosen) < count:
+                chosen.append(found.pop())
+    return chosen

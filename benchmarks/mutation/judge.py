@@ -3,14 +3,14 @@
 A mutant's check is paired with the original's at the same place (its kind, its line, its
 index among the relations of its block and its pair), not by id: an edited inline
 relation gets a new id (a digest of its LaTeX), and a label names an equation's checks.
-A check at a mutated line (anywhere, for the classes of :data:`.kinds.ANYWHERE`) is
-caught when it got worse: verified, an input or unchecked to an erratum or failed, an
-erratum to failed. A check that could not finish (a time limit, a killed worker) got
-worse by no finding: the mutant is not caught by it. A mutant whose verdicts check less
-than the original's (verified to unchecked or an input) is *weakened*: plain ``verify``
-passes it, ``verify --changed`` warns of it. A survivor is *within stated precision* only
-with the intervals that allow it, computed; *equivalent* only with the evidence that it
-says the same.
+A check at a mutated line (anywhere, for the classes of :data:`.kinds.ANYWHERE`; for a
+derivation edit, a step or a check that rests on the edited module) is caught when it got
+worse: verified, an input or unchecked to an erratum or failed, an erratum to failed. A
+check that could not finish (a time limit, a killed worker) got worse by no finding: the
+mutant is not caught by it. A mutant whose verdicts check less than the original's
+(verified to unchecked or an input) is *weakened*: plain ``verify`` passes it, ``verify
+--changed`` warns of it. A survivor is *within stated precision* only with the intervals
+that allow it, computed; *equivalent* only with the evidence that it says the same.
 """
 
 from __future__ import annotations
@@ -24,7 +24,7 @@ from reentry_exams.checks.verdict import Check
 from reentry_exams.derive.equivalence import equivalent
 from reentry_exams.derive.registry import Registry
 from reentry_exams.document.exam import Exam
-from reentry_exams.document.model import NumberBlock
+from reentry_exams.document.model import ClaimBlock, NumberBlock
 from reentry_exams.errors import ReadingError
 from reentry_exams.latex.reading import read_equation
 from reentry_exams.output.findings import lapsed_sentence
@@ -53,6 +53,10 @@ class Checked:
     exam: Exam | None = None
     malformed: tuple[int, tuple[int, ...], str] | None = None
     """A document that did not read: (line, related lines, message)."""
+    refused: str | None = None
+    """Derivations that did not load: the message (``derivations/x.py:12: ...``)."""
+    unfinished: str | None = None
+    """Why the run could not finish."""
 
 
 def _line(record: Record) -> int | None:
@@ -72,8 +76,23 @@ def _finished(record: Record) -> bool:
     return "timed out after" not in detail and "could not finish" not in detail
 
 
-def _bound(mutant: Mutant) -> Callable[[Record], bool]:
-    """Which checks a mutant's mistake may show in: those at its lines (or anywhere)."""
+def _bound(mutant: Mutant, base: Exam, registry: Registry) -> Callable[[Record], bool]:
+    """Which checks a mutant's mistake may show in: a derivation edit's, the steps and the
+    checks resting on the edited module; another's, those at its lines (or anywhere)."""
+    if mutant.module is not None:
+        module = mutant.module.removeprefix("derivations/").removesuffix(".py")
+        owned = {name for name, owner in registry.modules.items() if owner == module}
+        tests = {
+            b.location.line
+            for b in base.blocks
+            if isinstance(b, ClaimBlock) and (b.test or "").split(".")[0] == module
+        }
+        return lambda r: (
+            r["kind"] == "step"
+            or r.get("derivation") in owned
+            or str(r.get("formula") or "").split(".")[0] == module
+            or (r["kind"] == "claim" and _line(r) in tests)
+        )
     if mutant.kind in ANYWHERE:
         return lambda r: True
     return lambda r: _line(r) in mutant.lines
@@ -108,6 +127,12 @@ def judge(
 ) -> Outcome:
     """Whether ``mutant`` (checked as ``checked``) was caught, beside the original
     (``base``); a cover-up's ``twin`` is its mistake not covered up."""
+    if checked.unfinished is not None:
+        return Outcome(mutant, "survived", f"the run could not finish: {checked.unfinished}")
+    if checked.refused is not None:
+        if mutant.module is not None and f"{mutant.module}:" in checked.refused:
+            return Outcome(mutant, "caught", f"derivations refused to load: {checked.refused}")
+        return Outcome(mutant, "survived", f"refused elsewhere: {checked.refused}")
     malformed = _caught_malformed(mutant, checked)
     if malformed is not None:
         return malformed
@@ -123,14 +148,15 @@ def judge(
             )
     by_place = {_place(r): r for r in base.records}
     by_id = {r["id"]: r for r in base.records}
-    bound = _bound(mutant)
+    bound = _bound(mutant, base.exam, registry)
     paired = [
         (by_place.get(_place(r)) or by_id.get(r["id"]), r) for r in checked.records if bound(r)
     ]
     worse = [
         (b, r) for b, r in paired if (b["status"] if b else None) in _WORSE.get(r["status"], set())
     ]
-    found = [(b, r) for b, r in worse if _finished(r)]
+    # A derivation edit's own steps first: they say where the edit broke the derivation.
+    found = sorted(((b, r) for b, r in worse if _finished(r)), key=lambda p: p[1]["kind"] != "step")
     if found:
         b, r = found[0]
         was = f" (was {b['status']})" if b else ""
@@ -205,6 +231,12 @@ def _within(mutant: Mutant, checked: Checked, bound: Callable[[Record], bool]) -
 
 def _equivalent(mutant: Mutant, base: Checked, checked: Checked, registry: Registry) -> str | None:
     """The evidence that the mutant says what the original says, or None."""
+    if mutant.module is not None:
+        keys = ("id", "status", "latex", "computed", "detail")
+        seen = [{k: r.get(k) for k in keys} for r in checked.records]
+        if seen == [{k: r.get(k) for k in keys} for r in base.records]:
+            return "every verdict, each step's result included, reads as the original's"
+        return None
     if mutant.latex is None or base.exam is None:
         return None
     table = base.exam.symbols

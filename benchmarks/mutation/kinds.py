@@ -15,6 +15,8 @@ CLASSES = {
     "input": "an input changed by 2-5 %",
     "truth": "a true/false answer flipped",
     "relation": "an inline relation of the prose altered",
+    "derivation": "a sign, exponent, symbol or constant edited in a derivation step's "
+    "result or a formula",
     "unit": "a quoted number's unit changed (m/s -> km/s), in the text and its directive",
     "unread": "a digit changed in a number of a heading, note, caption, table cell or "
     "figure option",
@@ -41,7 +43,7 @@ class Mutant:
     """One of :data:`CLASSES`."""
     description: str
     text: str
-    """The whole mutated document."""
+    """The whole mutated file: the document, or for a derivation edit the module."""
     lines: tuple[int, ...]
     """The (1-based) lines of the document whose checks say whether it was caught: those it
     changed, and those whose verdict names what it changed (an equation's line for a
@@ -50,6 +52,8 @@ class Mutant:
     """For an equation or relation: the line before and after, to tell an equivalent mutant."""
     input: str | None = None
     """For a changed input: its name, to find the checks that read it."""
+    module: str | None = None
+    """For a derivation edit: the module it edits, ``derivations/skipping.py``."""
     twin: Mutant | None = None
     """For a cover-up: the same mistake not covered up, checked beside it to show that the
     line it rebinds is wrong."""
