@@ -50,6 +50,7 @@ clean:
 golden: $(STAMP)
 	REENTRY_EXAMS_UPDATE_GOLDEN=1 $(BIN)/python -m pytest -q tests/test_golden.py
 
-# The mutation benchmark: planted mistakes, the detection rate per class, every survivor.
+# The mutation benchmark: planted mistakes, the detection rate per class, every mutant not
+# caught. Exits 1 while a survivor (a hole) remains; CI does not run it.
 mutants: $(STAMP)
 	$(BIN)/python benchmarks/mutants.py
