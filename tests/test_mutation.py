@@ -56,7 +56,7 @@ The parachute's constant is 45.16m^2/s.
 ```
 
 ```{missing}
-The figure of the 12 cases is lost.
+The figure of the cases is lost.
 ```
 
 ```{claim} 1a
@@ -71,6 +71,17 @@ The figure of the 12 cases is lost.
     "($d\\gamma/dt \\neq 0$)",
 )
 
+#: The small document: an input's provenance, which no check reads, quotes a number (the
+#: unread class's survivor).
+SMALL = (
+    HEADER.replace(
+        "K | 45.16 m^2/s | exact | from the document",
+        "K | 45.16 m^2/s | exact | from the document, eq. (18) at 45.16",
+    )
+    + BODY
+)
+assert SMALL != HEADER + BODY
+
 #: What each class's planted mistakes should come to, by a word of their description.
 EXPECTED = {
     "sign": [("", "caught")],
@@ -81,7 +92,7 @@ EXPECTED = {
     "truth": [("", "caught")],
     "relation": [("", "caught")],
     "unit": [("v-low", "caught"), ("k:", "caught")],
-    "unread": [("{missing}", "survived")],
+    "unread": [("provenance", "survived")],
     "erratum": [("", "caught")],
     "claim": [("", "survived")],
     "nomenclature": [("unit", "caught"), ("meaning", "survived")],
@@ -96,7 +107,7 @@ def project(registry, tmp_path_factory):  # type: ignore[no-untyped-def]
     source = tmp_path_factory.mktemp("source")
     document = source / "solutions" / "small.md"
     document.parent.mkdir()
-    document.write_text(HEADER + BODY, encoding="utf-8")
+    document.write_text(SMALL, encoding="utf-8")
     made = mutation.copy_project(ROOT, document, tmp_path_factory.mktemp("mutants") / "project")
     [base] = mutation.check_documents(made, registry, [None], jobs=1)
     return made, base
@@ -240,4 +251,4 @@ def test_a_survivor_is_within_precision_only_with_its_intervals(project, registr
 def test_the_project_copy_holds_the_derivations_and_the_document(project) -> None:  # type: ignore[no-untyped-def]
     made, _ = project
     assert (made.root / "derivations" / "symbols.py").is_file()
-    assert Path(made.document).read_text("utf-8") == HEADER + BODY
+    assert Path(made.document).read_text("utf-8") == SMALL
