@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import argparse
 import os
-import resource
 import shutil
 import socket
 import statistics
@@ -128,9 +127,21 @@ def _serve(scratch: Path) -> list[float]:
     return times
 
 
-def _peak() -> float:
-    """MB: the largest resident set of any finished child (workers included)."""
-    return resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024
+#: Runs a command and prints the largest resident set of it and its workers, in kB: the
+#: benchmark's own children include the 20 copies and the baseline's runs, so the peak of
+#: one build is taken in a process of its own.
+_PEAK = (
+    "import resource, subprocess, sys; subprocess.run(sys.argv[1:], "
+    "capture_output=True); print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)"
+)
+
+
+def _peak(arguments: list[str]) -> float:
+    """MB: the largest resident set of any process of one run of ``arguments``."""
+    done = subprocess.run(
+        [sys.executable, "-c", _PEAK, *arguments], capture_output=True, text=True, check=True
+    )
+    return int(done.stdout.split()[-1]) / 1024
 
 
 def _cold(verb: str, documents: dict[str, list[Path]]) -> Callable[[Side, Path], list[str]]:
@@ -244,7 +255,7 @@ def main(argv: list[str] | None = None) -> int:
         verify = [*_command("verify", "--quiet", "--build-dir", build), str(one)]
         build_args = ["build", "--quiet", "--no-pdf", "--build-dir", build]
         cold_build = _repeat(lambda _: None, [*_command(*build_args, "--no-cache"), str(one)])
-        peak = _peak()
+        peak = _peak([*_command(*build_args, "--no-cache"), str(one)])
         if not args.baseline:
             cold_build_wall = statistics.median(cold_build)
             rows.append(_row("cold build --no-pdf --no-cache", cold_build, ""))
