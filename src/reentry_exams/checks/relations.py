@@ -225,11 +225,19 @@ def _substitution_holds(
         return Outcome(False, substitution_wording.no_number_written(block))
     sides: list[sp.Expr] = []
     results: list[Quantity] = []
+    # A lone number opposite the result's name (V_{F,1} = 4737 m/s) writes the result
+    # again: like a correction's result, it is judged by its interval, as the number it
+    # repeats is, not by its point.
+    named_result = any(side in result_names for side in pair)
     for side in pair:
         if side in result_names:  # names the result: V = 8000 exp(...), V_{F,1} = ...
             sides.append(value)
-        elif correction and side in reading.numbers and not results:
-            # the corrected result, by its interval; a second lone number stays as written
+        elif (
+            (correction or (named_result and side not in quoted))
+            and side in reading.numbers
+            and not results
+        ):
+            # the (corrected) result, by its interval; a second lone number stays as written
             results.append(reading.numbers[side])
             sides.append(value)
         else:
@@ -247,7 +255,9 @@ def _substitution_holds(
                 )
             other = _other_correction(checker, block, result)
             if other is not None:
-                said = substitution_wording.result_corrected_otherwise(block, result, *other)
+                said = substitution_wording.result_corrected_otherwise(
+                    block, result, *other, correction
+                )
                 return Outcome(False, said)
     difference = (sides[0] - sides[1]).doit()
     size = abs(complex(difference.evalf(30))) if not difference.free_symbols else None

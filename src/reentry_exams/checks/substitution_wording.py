@@ -88,14 +88,15 @@ def result_misses(block: NumberBlock, result: Quantity, written: object, span: o
 
 
 def result_corrected_otherwise(
-    block: NumberBlock, result: Quantity, other: str, erratum: bool
+    block: NumberBlock, result: Quantity, other: str, erratum: bool, correction: bool = True
 ) -> Text:
-    """A correction that writes the result otherwise than the number's own verdict: the page
-    would show two corrections of one number."""
+    """A line that writes the result otherwise than the number's own verdict: the page
+    would show two values of one number (two corrections of it, in a correction)."""
     said = f"corrected to {other} by its erratum" if erratum else f"{other}, which verifies"
+    rule = "corrected one way" if correction else "written one way"
     return text(
         f"writes the result {result.number.text}, but the number of {block.ref} is {said}: "
-        "a number is corrected one way, wherever it is written"
+        f"a number is {rule}, wherever it is written"
     )
 
 
