@@ -44,3 +44,10 @@ def test_a_rounding_written_in_the_wrong_unit_says_what_the_document_wrote(
     )
     right = _verdict(write_doc, tmp_path / "rad", ROUNDED.format(v="-0.262rad"))
     assert right["status"] == "verified", right["detail"]
+
+
+def test_a_wrong_zero_is_no_unit_slip(write_doc, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    """0 m/s meets a thousandfold unit's zero as well: that is no slip to name."""
+    answer = _answer(write_doc, tmp_path, "0")
+    assert answer["status"] == "failed"
+    assert "the unit is the slip" not in answer["detail"]

@@ -73,3 +73,7 @@ def test_the_shorter_form_of_an_integer_changes_unit_since_every_digit_counts() 
     assert undecided(_block("35390", "m"), 35385.0, 35394.0) is None  # 9 units: decided
     decimals = undecided(_block("3645.00", "m/s"), 3642.8, 3647.2)  # type: ignore[arg-type]
     assert decimals is not None and decimals.suggestion == "3645"
+    # Decided only to the kilometre: 35 km, not 35000 m (whose every digit would count).
+    coarse = undecided(_block("35392", "m"), 34000.0, 36500.0)  # type: ignore[arg-type]
+    assert coarse is not None and coarse.suggestion == "35 km"
+    assert undecided(_block("35", "km"), 34.0, 36.5) is None  # type: ignore[arg-type]

@@ -178,3 +178,13 @@ def test_a_line_failing_against_a_broken_derivation_names_the_derivations_file_a
     assert checked["status"] == "failed"
     assert "the derivation does not hold there itself" in checked["detail"]
     assert f"rests on the one at derivations/skipping.py:{line - 1}" in checked["detail"]
+
+
+def test_a_symbol_defined_twice_otherwise_is_refused() -> None:
+    """Two branches defining LD as L/D and as 2L/D would let a step rest on both."""
+    start = Step("start", Given("a balance"), system((D, m * g)))
+    once = Step("once", Substitute({L: LD * D}, Definition(LD, L / D, "L/D")), source=start)
+    twice = Definition(LD, 2 * L / D, "2 L/D")
+    other = Step("twice", Substitute({L: LD * D / 2}, twice), source=start)
+    with pytest.raises(DerivationError, match="defined twice"):
+        Derivation("d", "d", (), (start, once, other))

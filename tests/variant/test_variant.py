@@ -192,3 +192,6 @@ def test_a_rescaled_number_takes_its_unit_where_the_text_writes_one() -> None:
     assert placed("4.94 km/s", "\\,\\mathrm{m/s}}") == ("4.94\\,\\mathrm{km/s", 13)
     assert placed("4.94 km/s", " \\cdot 0.970") == ("4.94 km/s", 0)  # bare: the unit added
     assert placed("4.94", " m/s") == ("4.94", 0)
+    # A word that starts with the unit's letters is no unit: the new unit is written.
+    assert placed("35.40 km", " more than") == ("35.40 km", 0)
+    assert placed("35.40 km", "meters") == ("35.40 km", 0)

@@ -37,8 +37,11 @@ _SET_ASIDE = re.compile(r"[\s$]|\\left|\\right|\\,")
 
 def normal(statement: str) -> str:
     """A statement as the comparison sees it: its bindings, whitespace, ``$``, sizing and
-    case set aside, and a full stop or the parentheses around it."""
-    bare = _SET_ASIDE.sub("", _BINDING.sub("", statement)).lower().rstrip(".")
+    the case of its words set aside (not of its math: ``$M > m$`` is not ``$m > M$``), and
+    a full stop or the parentheses around it."""
+    pieces = _BINDING.sub("", statement).split("$")
+    cased = "".join(p if i % 2 else p.lower() for i, p in enumerate(pieces))
+    bare = _SET_ASIDE.sub("", cased).rstrip(".")
     return bare[1:-1] if bare.startswith("(") and bare.endswith(")") else bare
 
 

@@ -67,6 +67,8 @@ def unit_slip(block: NumberBlock, formula: Formula, computed: iv.mpf) -> Unit | 
     """The unit the quoted digits are right in, when it is not the quoted one: the
     formula's own unit, or the quoted one scaled by a power of a thousand; None when the
     digits are wrong in all of them."""
+    if block.number.value == 0:  # a zero meets every unit's zero: no slip to name
+        return None
     written = block.number.interval()
     candidates = [parse_unit(formula.unit)] if formula.unit else []
     for factor in _SLIPS:
@@ -75,12 +77,14 @@ def unit_slip(block: NumberBlock, formula: Formula, computed: iv.mpf) -> Unit | 
     for unit in candidates:
         if unit.factor != block.unit.factor and meets(written * to_interval(unit.factor), computed):
             named = unit if unit.text else _named(unit, formula)
-            return named
+            if named is not None:
+                return named
     return None
 
 
-def _named(unit: Unit, formula: Formula) -> Unit:
-    """A scaled unit with a name, when the formula's unit, prefixed, is one (``km/s``)."""
+def _named(unit: Unit, formula: Formula) -> Unit | None:
+    """A scaled unit with a name, when the formula's unit, prefixed, is one (``km/s``);
+    None when it has none (a slip to a unit nobody writes is no diagnosis)."""
     base = parse_unit(formula.unit) if formula.unit else None
     for prefix in ("k", "M", "G", "m", "µ", "n", ""):
         try:
@@ -89,4 +93,4 @@ def _named(unit: Unit, formula: Formula) -> Unit:
             continue
         if found is not None and found.factor == unit.factor:
             return found
-    return Unit(f"{unit.factor} SI units", unit.factor, unit.dimension)
+    return None

@@ -62,16 +62,25 @@ def undecided(block: NumberBlock, low: float, high: float) -> Undecided | None:
 
 
 def _written(block: NumberBlock, decided: Decimal) -> tuple[str, str | None]:
+    """The number to the digit ``decided``: in its unit while that digit is below ten of
+    it, else in the first unit a power of a thousand larger (k, M, G) in which the digit
+    is a decimal; the rounded number in its own unit when no such unit exists (its last
+    digits then say nothing: the verdict says to which digit the inputs decide it)."""
     value = block.number.value
     same = format(value.quantize(decided, rounding=ROUND_HALF_UP), "f")
     if decided < 10 or not block.unit.text:
         return same, None
-    larger = f"k{block.unit.text}"
-    try:
-        thousand = parse_unit(larger).factor / block.unit.factor
-    except UnitError:
-        return same, None
-    if thousand != 1000 or decided >= 1000:
-        return same, None
-    scaled = (value / 1000).quantize(decided / 1000, rounding=ROUND_HALF_UP)
-    return format(scaled, "f"), larger
+    for power, prefix in enumerate(("k", "M", "G"), 1):
+        scale = Decimal(1000) ** power
+        if decided / scale >= 10:
+            continue
+        larger = f"{prefix}{block.unit.text}"
+        try:
+            ratio = parse_unit(larger).factor / block.unit.factor
+        except UnitError:
+            return same, None
+        if ratio != 1000**power:
+            return same, None
+        scaled = (value / scale).quantize(min(decided / scale, Decimal(1)), rounding=ROUND_HALF_UP)
+        return format(scaled, "f"), larger
+    return same, None

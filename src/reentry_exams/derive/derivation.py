@@ -94,6 +94,10 @@ class Derivation:
     positive: tuple[sp.Expr, ...] = ()
     """Expressions positive on the physical domain (``1 - x`` below circular velocity), which
     lets ``log(a/b)`` split; one of :attr:`assumptions` must say why."""
+    _defined: dict[sp.Symbol, Definition] = field(
+        default_factory=dict, init=False, repr=False, compare=False
+    )
+    """The definitions its substitutions give, by the symbol each defines (one each)."""
 
     def __post_init__(self) -> None:
         names = [step.name for step in self.steps]
@@ -145,7 +149,14 @@ class Derivation:
                 )
             if isinstance(reason, Definition):
                 before = [s for s in self.steps[:index] if isinstance(s.operation, Given)]
-                meaning = [*self.input_of(index), *(eq for s in before for eq in s.result)]
+                used = [eq for s in step.operation.uses for eq in s.result]
+                meaning = [*self.input_of(index), *used, *(eq for s in before for eq in s.result)]
+                other = self._defined.setdefault(reason.symbol, reason)
+                if other.value != reason.value:
+                    raise DerivationError(
+                        f"{where}: {reason.symbol} is defined twice, as {other.value} and as "
+                        f"{reason.value}: a symbol is defined once"
+                    )
                 if any(reason.symbol in eq.free_symbols for eq in meaning):
                     raise DerivationError(
                         f"{where}: {reason.symbol} already stands in the equations before "

@@ -72,10 +72,14 @@ class Definition:
 @dataclass(frozen=True)
 class Identity:
     """A mathematical identity, ``statement`` in the document's words: the engine proves each
-    replacement that cites it."""
+    replacement that cites it (it has no math of its own to follow from: math that nobody
+    proves would be an assumption)."""
 
     statement: str
-    math: Equations = ()
+
+    @property
+    def math(self) -> Equations:
+        return ()
 
 
 Reason = Assumption | Definition | Identity

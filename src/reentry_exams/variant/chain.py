@@ -131,6 +131,8 @@ def _recompute(exam: Exam, registry: Registry, inputs: dict[str, NewInput]) -> d
             written[block.id] = Number(text)
         elif block.same_as is not None:
             written[block.id] = written[block.same_as]
+            if block.same_as in values.units:  # a rescaled number's repeat: its unit too
+                values.units[block.id] = values.units[block.same_as]
         else:
             written[block.id] = block.number
     return written

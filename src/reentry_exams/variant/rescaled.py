@@ -45,6 +45,7 @@ def placed(new: str, after: str) -> tuple[str, int]:
     old = unit[1:]
     gap = _UNIT_START.match(after)
     at = gap.end() if gap else 0
-    if old and after[at:].startswith(old):
+    rest = after[at + len(old) :]
+    if old and after[at:].startswith(old) and not (rest[:1].isalpha() or rest[:1] == "^"):
         return digits + after[:at] + unit, at + len(old)
     return f"{digits} {unit}", 0
