@@ -326,8 +326,7 @@ def _range_grows_without_bound() -> ClaimResult:
 CLAIMS = {
     "range_infinite_at_circular": Claim(
         "range_infinite_at_circular",
-        # In the document's words, which write V_E and V_c as plain text.
-        "when the entry velocity V_E approaches the circular velocity V_c, the flight range "
+        "when the entry velocity $V_E$ approaches the circular velocity $V_c$, the flight range "
         "approaches infinity",
         (SHALLOW, CONSTANT_LD, ENDS_AT_REST, SURFACE_ORBIT),
         _range_grows_without_bound,
