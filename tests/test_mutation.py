@@ -96,7 +96,7 @@ EXPECTED = {
     "erratum": [("", "caught")],
     "claim": [("", "survived")],
     "nomenclature": [("unit", "caught"), ("meaning", "survived")],
-    "label": [("targets", "caught"), ("labels", "survived")],
+    "label": [("targets", "caught"), ("labels", "caught")],
     "digit": [("v-low", "caught"), ("k:", "precision")],
     "cover-up": [("", "weakened")],
 }

@@ -52,6 +52,26 @@ def _check_anchors(context: Context) -> None:
         first[block.anchor] = (block.called, line)
 
 
+_NUMBERED = re.compile(r"^\((\d+)\)$")
+
+
+def _check_order(context: Context) -> None:
+    """Equations numbered ``(N)`` stand in the order of their numbers: two exchanged labels
+    would otherwise pass, each equation checked under the other's number."""
+    last: tuple[int, str, int] | None = None
+    for block in context.blocks:
+        if not isinstance(block, EquationBlock) or not (match := _NUMBERED.match(block.label)):
+            continue
+        number = int(match.group(1))
+        if last is not None and number <= last[0]:
+            raise context.error(
+                block.location.line,
+                f"equation {block.label} stands after equation {last[1]} (line {last[2]}): "
+                "equations are numbered in the order they stand",
+            )
+        last = (number, block.label, block.location.line)
+
+
 def _check_value(context: Context, name: str, bound: str, line: int, seen: dict[str, int]) -> None:
     if bound.startswith("@"):
         if bound[1:] not in seen:
@@ -220,6 +240,7 @@ def _check_plots(context: Context) -> None:
 def check_references(context: Context) -> None:
     """Every anchor once, every name resolved; raises the first :class:`DocumentError`."""
     _check_anchors(context)
+    _check_order(context)
     _check_numbers(context)
     _check_bindings(context)
     _check_claims(context)
