@@ -16,7 +16,8 @@ import sympy as sp
 
 from ..errors import DerivationError
 from .equivalence import Positive, identical, residual, says_nothing, vanishes
-from .operations import Assumption, Equations, Given, Neglect, Operation, Substitute, equation
+from .grounds import check_reasons, named, rests_on
+from .operations import Assumption, Equations, Given, Operation, Substitute, equation
 from .reasons import Definition, Identity
 from .solutions import solutions
 
@@ -117,7 +118,7 @@ class Derivation:
                     f"is no earlier step of it (earlier: {', '.join(names[:index]) or 'none'})"
                 )
             if isinstance(step.operation, Substitute):
-                self._check_reasons(index)
+                check_reasons(self, index)
             if step.result:
                 continue
             if isinstance(step.operation, Given) or index == 0:
@@ -127,42 +128,6 @@ class Derivation:
                 )
             object.__setattr__(step, "result", step.operation.apply(self.input_of(index)))
             object.__setattr__(step, "computed", True)
-
-    def _check_reasons(self, index: int) -> None:
-        """Refuse, when the module loads, a substitution resting on an assumption this
-        derivation does not list or that states no math, or on a definition of a symbol
-        that already means something where it is used: in the equations it works on or a
-        given equation before it (a definition there would be a claim, not a name)."""
-        step = self.steps[index]
-        assert isinstance(step.operation, Substitute)
-        where = f"derivation {self.name!r}, step {step.name!r}"
-        for reason in step.operation.reasons:
-            if isinstance(reason, Assumption) and reason not in self.assumptions:
-                raise DerivationError(
-                    f"{where}: the assumption {reason.name!r} is not among the derivation's "
-                    "assumptions; list it there, so that the report shows it"
-                )
-            if isinstance(reason, Assumption) and not reason.math:
-                raise DerivationError(
-                    f"{where}: the assumption {reason.name!r} states no math (math=...), so "
-                    "no substitution can follow from it"
-                )
-            if isinstance(reason, Definition):
-                before = [s for s in self.steps[:index] if isinstance(s.operation, Given)]
-                used = [eq for s in step.operation.uses for eq in s.result]
-                meaning = [*self.input_of(index), *used, *(eq for s in before for eq in s.result)]
-                other = self._defined.setdefault(reason.symbol, reason)
-                if other.value != reason.value:
-                    raise DerivationError(
-                        f"{where}: {reason.symbol} is defined twice, as {other.value} and as "
-                        f"{reason.value}: a symbol is defined once"
-                    )
-                if any(reason.symbol in eq.free_symbols for eq in meaning):
-                    raise DerivationError(
-                        f"{where}: {reason.symbol} already stands in the equations before "
-                        "this step, so a definition cannot name it; say what the "
-                        "substitution rests on as an Assumption, or cite a step with using="
-                    )
 
     def broken_near(self, step: Step, limit: float) -> Step | None:
         """The first of ``step`` and the steps that work on it (its input, or a step its
@@ -184,7 +149,7 @@ class Derivation:
     def rests_on(self, step: Step) -> tuple[Assumption, ...]:
         """The assumptions ``step``'s result rests on: those its operation and the steps
         before it (its input, and the steps its substitutions use) name, in order."""
-        return _rests_on(self, step)
+        return rests_on(self, step)
 
     def step(self, name: str) -> Step:
         for step in self.steps:
@@ -236,54 +201,28 @@ class Derivation:
             if proved and vanishes(old - new, limit, self.positive):
                 continue
             if not any(_solves(line, old, new, limit, self.positive) for line in lines):
-                return StepOutcome(False, unbacked=(old, new, _named(substitute)))
+                return StepOutcome(False, unbacked=(old, new, named(substitute)))
         return None
 
 
-def _named(substitute: Substitute) -> str:
-    """What a substitution says it rests on, for a replacement that follows from none of it."""
-    named = [f"step {used.ref}" for used in substitute.uses]
-    for reason in substitute.reasons:
-        if isinstance(reason, Assumption):
-            named.append(f"the assumption {reason.name!r}")
-        elif isinstance(reason, Definition):
-            named.append(f"the definition of {reason.symbol}")
-        else:
-            named.append("an identity, which this replacement is not")
-    return ", ".join(named)
+_ENGINE = Path(__file__).resolve().parent.parent
 
 
-def _rests_on(derivation: Derivation, step: Step) -> tuple[Assumption, ...]:
-    found: dict[Assumption, None] = {}
-    seen: set[int] = set()
-    todo = [(derivation, step)]
-    while todo:
-        owner, current = todo.pop()
-        if id(current) in seen:
-            continue
-        seen.add(id(current))
-        operation = current.operation
-        if isinstance(operation, Neglect):
-            found[operation.assumption] = None
-        if isinstance(operation, Substitute):
-            found.update((r, None) for r in operation.reasons if isinstance(r, Assumption))
-            todo.extend((u.owner, u) for u in operation.uses if u.owner is not None)
-        index = owner.steps.index(current)
-        if not isinstance(operation, Given) and index > 0:
-            before = current.source or owner.steps[index - 1]
-            todo.append((owner, before))
-    listed = derivation.assumptions
-    return tuple(sorted(found, key=lambda a: listed.index(a) if a in listed else len(listed)))
+@lru_cache(maxsize=512)
+def _outside_engine(filename: str) -> bool:
+    """Whether a frame's file is a module of its own (a derivation), not this package's:
+    resolved once a file, since every step of every module asks at import."""
+    path = Path(filename)
+    return path.suffix == ".py" and not path.resolve().is_relative_to(_ENGINE)
 
 
 def _caller() -> str:
     """``<folder>/<module>.py:<line>`` of the first frame outside this package: where a
     derivation module makes the step."""
     frame = sys._getframe(2)
-    engine = Path(__file__).resolve().parent.parent
     while frame is not None:
-        path = Path(frame.f_code.co_filename)
-        if not path.resolve().is_relative_to(engine) and path.suffix == ".py":
+        if _outside_engine(frame.f_code.co_filename):
+            path = Path(frame.f_code.co_filename)
             return f"{path.parent.name}/{path.name}:{frame.f_lineno}"
         frame = frame.f_back  # type: ignore[assignment]
     return ""

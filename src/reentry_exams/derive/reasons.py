@@ -59,7 +59,7 @@ class Definition:
                 f"Definition({self.symbol!r}, ...): a definition names one symbol, alone on "
                 "its side; an expression equal to another is an Identity or an Assumption"
             )
-        if self.symbol in sp.sympify(self.value).free_symbols:
+        if self.symbol in getattr(self.value, "free_symbols", ()):
             raise DerivationError(
                 f"Definition({self.symbol}, {self.value}): the symbol it defines is in its value"
             )
