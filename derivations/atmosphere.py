@@ -72,5 +72,6 @@ CLAIMS = {
         "the exponential atmosphere rests on a constant temperature and a constant gravity",
         (HYDROSTATIC, IDEAL_GAS, CONSTANT_T),
         _assumes_constant_temperature_and_gravity,
+        reasons=(("it only assumes constant temperature", False),),
     ),
 }

@@ -225,6 +225,7 @@ CLAIMS = {
         "the maximum deceleration of a ballistic entry depends on the drag coefficient",
         (NO_LIFT, NO_GRAVITY, STRAIGHT, EXPONENTIAL, EMPTY_TOP),
         _max_deceleration_depends_on_drag_coefficient,
+        reasons=(("maximum deceleration independent of drag coefficient", False),),
     ),
     "flight_path_angle_changes": Claim(
         "flight_path_angle_changes",
@@ -232,5 +233,6 @@ CLAIMS = {
         r"($d\gamma/dt \neq 0$)",
         (NO_LIFT, NO_GRAVITY),
         _flight_path_angle_changes,
+        reasons=((r"($\frac{d\gamma}{dt} = 0$ for ballistic flight)", False),),
     ),
 }

@@ -127,5 +127,6 @@ CLAIMS = {
         "the density at the lowest point of a skip does not depend on the entry velocity",
         (skipping.NO_WEIGHT, skipping.CONSTANT_CL, skipping.ISOTHERMAL, skipping.EMPTY_TOP),
         _density_free_of_entry_velocity,
+        reasons=(("this is independent of the entrance velocity", True),),
     ),
 }

@@ -327,5 +327,8 @@ CLAIMS = {
         r"$-\gamma_E$",
         (NO_WEIGHT, CONSTANT_CL, ISOTHERMAL, EMPTY_TOP),
         _exit_angle_is_minus_entry_angle,
+        reasons=(
+            (r"thus $\cos(\gamma) - \cos(\gamma_E) = 0$, leading to $\gamma = -\gamma_E$", True),
+        ),
     ),
 }

@@ -20,7 +20,7 @@ BODY = (
     ":with: V_E=V_E, gamma=0 rad, gamma_E=gamma_E_rad, LD=LD\n```\n\n"
     "```{claim} 1a\n:answer: False\n:test: ballistic.flight_path_angle_changes\n"
     ":statement: in ballistic flight the flight-path angle changes along the trajectory "
-    "($d\\gamma/dt \\neq 0$)\n(dgamma/dt = 0)\n```\n"
+    "($d\\gamma/dt \\neq 0$)\n:unchecked-reason: a note in the margin\n(dgamma/dt = 0)\n```\n"
 )
 
 

@@ -8,7 +8,7 @@ from ..derive.library import Claim, ClaimResult
 from ..derive.operations import Equations, Operation
 from ..latex.text import Math, Text, authored, joined, sentence, sentences, text
 
-__all__ = ("Text",)
+__all__ = ("Text", "sentences")
 
 
 # -- claims -----------------------------------------------------------------------------------
@@ -57,10 +57,40 @@ def claim_other_statement(said: str, claim: Claim) -> Text:
     )  # fmt: skip
 
 
-def with_reason_unchecked(detail: Text) -> Text:
-    """A claim's verdict, and that the text the document gives for it (beside the statement
-    its test decides) is not checked."""
-    return sentences(detail, text("the reason the document gives is not checked"))
+def with_reason_unchecked(detail: Text, why: str) -> Text:
+    """A claim's verdict, and that the reason the document gives for it is not read."""
+    return sentences(detail, text("the reason the document gives is not checked: ", authored(why)))
+
+
+def _says(holds: bool) -> str:
+    return "holds" if holds else "does not hold"
+
+
+def with_reason(detail: Text, reason: str, holds: bool) -> Text:
+    """A claim's verdict, and what the reason the document gives says of its statement."""
+    return sentences(
+        detail,
+        text("the document's reason, “", authored(reason.strip()), f"”, says it {_says(holds)}"),
+    )
+
+
+def claim_reason_unread(reason: str, claim: Claim) -> Text:
+    """The body gives a reason in words that the claim's derivation does not know."""
+    return sentence(
+        "the document's reason, “", authored(reason.strip()), "”, is neither the statement its "
+        "test decides (“", authored(claim.statement), "”) nor a reason that the claim "
+        f"{claim.name} knows: it says what no test decides (:unchecked-reason: says why, when "
+        "it is not to be read)",
+    )  # fmt: skip
+
+
+def claim_reason_contradicts(reason: str, holds: bool, answer: str) -> Text:
+    """The reason in the body says the opposite of the answer."""
+    stand = f"the document answers “{answer.lower()}”" if answer else "the document argues it"
+    return sentence(
+        stand, ", but its reason, “", authored(reason.strip()),
+        f"”, says the statement {_says(holds)}",
+    )  # fmt: skip
 
 
 def claim_erratum_but_holds(detail: Text) -> Text:

@@ -98,9 +98,15 @@ class ClaimResult:
 
 @dataclass(frozen=True)
 class Claim:
-    """A statement (a true/false reason, a limit the text argues) tested by a computation."""
+    """A statement (a true/false reason, a limit the text argues) tested by a computation.
+
+    ``reasons`` are the reasons documents give for their answer, as they write them (in the
+    document's notation, compared as statements are), each with whether it says that the
+    statement holds: a document's reason is read only when it is one of them.
+    """
 
     name: str
     statement: str
     assumptions: tuple[Assumption, ...]
     test: Callable[[], ClaimResult] = field(repr=False)
+    reasons: tuple[tuple[str, bool], ...] = ()

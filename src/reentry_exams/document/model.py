@@ -221,6 +221,8 @@ class ClaimBlock(_Writes):
     relations: tuple[Relation, ...] = ()
     statement: str | None = None
     """The statement a true/false answer decides (``:statement:``), as the exam asks it."""
+    unchecked_reason: str | None = None
+    """Why the reason in the body is not read (``:unchecked-reason:``)."""
 
     @property
     def anchor(self) -> str:

@@ -4,7 +4,7 @@ Every other byte is the original's: prose, equations, directives and their order
 erratum is corrected, not carried: an equation is written as its correction says (and
 loses its ``:correct-:``, ``:erratum-:`` and ``:changes-:`` options), a number is written
 recomputed (and loses ``:erratum:`` and ``:changes:``), a true/false claim takes the
-other answer with the erratum's explanation as its reason.
+other answer with the erratum's explanation as its reason (which it says is not read).
 """
 
 from __future__ import annotations
@@ -181,7 +181,12 @@ def _claim(
         )
     right = "False" if block.answer == "True" else "True"
     answer = options["answer"]
-    edits[answer] = f"{_indent(source[answer - 1])}:answer: {right}"
+    # The erratum's explanation becomes the reason: prose that no claim knows, said so.
+    indent = _indent(source[answer - 1])
+    edits[answer] = (
+        f"{indent}:answer: {right}\n"
+        f"{indent}:unchecked-reason: the original's erratum, which no test reads"
+    )
     edits[options["erratum"]] = None
     for line in body:
         edits[line] = None

@@ -1,7 +1,8 @@
 """``{claim} 1a``: a true/false answer or a limit the text argues; the body is its reason.
 
 A true/false answer names the statement it decides (``:statement:``); a claim argued
-without an answer states it in its body."""
+without an answer states it in its body. A reason in the body is read when the claim's
+derivation knows its words; ``:unchecked-reason:`` says why one is not."""
 
 from __future__ import annotations
 
@@ -28,6 +29,7 @@ def read(directive: Directive, context: Context) -> None:
             context.at(directive.line),
             relations(reason, context.at(first), directive.argument.strip(), context.relations),
             directive.get("statement"),
+            directive.get("unchecked-reason"),
         )
     )
 
@@ -41,5 +43,6 @@ SPEC = Spec(
         "unchecked": note,
         "erratum": note,
         "statement": note,
+        "unchecked-reason": note,
     },
 )
