@@ -63,7 +63,7 @@ The figure of the cases is lost.
 :answer: False
 :test: ballistic.flight_path_angle_changes
 :statement: STATEMENT
-(dgamma/dt = 0 for ballistic flight)
+($\\frac{d\\gamma}{dt} = 0${=unchecked the claim tests it} for ballistic flight)
 ```
 """.replace(
     "STATEMENT",
@@ -92,10 +92,10 @@ EXPECTED = {
     "truth": [("", "caught")],
     "relation": [("", "caught")],
     "unit": [("v-low", "caught"), ("k:", "caught")],
-    "unread": [("provenance", "survived")],
+    "unread": [("provenance", "caught")],
     "erratum": [("", "caught")],
-    "claim": [("", "survived")],
-    "nomenclature": [("unit", "caught"), ("meaning", "survived")],
+    "claim": [("", "caught")],
+    "nomenclature": [("unit", "caught"), ("meaning", "caught")],
     "label": [("targets", "caught"), ("labels", "caught")],
     "digit": [("v-low", "caught"), ("k:", "precision")],
     "cover-up": [("", "weakened")],
@@ -135,6 +135,9 @@ def test_the_document_itself_verifies(project) -> None:  # type: ignore[no-untyp
     _, base = project
     statuses = {r["id"]: r["status"] for r in base.records}
     assert statuses.pop("answer-v-slip") == "erratum"
+    # The relation in 1a's reason is the claim's to test, and bound unchecked.
+    (reason,) = (i for i in statuses if i.startswith("relation-1a-"))
+    assert statuses.pop(reason) == "unchecked"
     assert statuses and set(statuses.values()) <= {"verified", "input"}, statuses
 
 

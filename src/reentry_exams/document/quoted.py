@@ -29,10 +29,11 @@ from .model import (
     input_named,
 )
 
-__all__ = ("BINDING", "block_lines", "quoted_spans", "unaccounted_numbers")
+__all__ = ("BINDING", "LABEL", "block_lines", "quoted_spans", "unaccounted_numbers")
 
 _NUMBER = re.compile(r"(?<![\w.\\])[+-]?\d+(?:\.\d+)?")
-_LABEL = re.compile(r"\(\d+(?:\.\d+)?(?:\[\d+\])?\)")
+#: The label of an equation cited in text, ``(28)`` or ``(10.32[1])``: not a quoted number.
+LABEL = re.compile(r"\(\d+(?:\.\d+)?(?:\[\d+\])?\)")
 _LIST_MARKER = re.compile(r"^[ \t]*\d+[.)]\s", re.MULTILINE)
 #: An address: a scheme of a few letters before ://, so the pattern cannot backtrack long.
 _URL = re.compile(r"[A-Za-z][A-Za-z0-9+.-]{0,15}://\S*")
@@ -90,7 +91,7 @@ def _quoting(block: Block, inputs: frozenset[str]) -> Iterator[tuple[str, int]]:
 def quoted_spans(text: str) -> Iterator[re.Match[str]]:
     """Each number of ``text`` the accounting sees, as a match of ``text`` itself: labels,
     list markers, addresses and bindings aside."""
-    cleaned = _blank(BINDING, _blank(_URL, _blank(_LIST_MARKER, _blank(_LABEL, text))))
+    cleaned = _blank(BINDING, _blank(_URL, _blank(_LIST_MARKER, _blank(LABEL, text))))
     return _NUMBER.finditer(cleaned)
 
 

@@ -42,6 +42,10 @@ def _directive(context: Context, token: Token, start: int, end: int) -> None:
     spec.read(Directive(spec.name, match["arg"], line, options, body), context)
 
 
+#: A section number: ``4``, ``0.1``.
+_SECTION = re.compile(r"\d+(?:\.\d+)*(?![\w.])")
+
+
 def _heading(context: Context, token: Token, inline: Token, line: int) -> None:
     # Stripped first: a pattern that itself skips the spaces backtracks on a long run of them.
     content = inline.content.rstrip()
@@ -49,6 +53,12 @@ def _heading(context: Context, token: Token, inline: Token, line: int) -> None:
     if found is None:
         raise context.error(line, "a heading needs an id, e.g. '## a. {#2a}'")
     text = content[: found.start()].strip()
+    number = _SECTION.match(text)
+    if number and _SECTION.fullmatch(found["id"]) and number[0] != found["id"]:
+        # A section number is the heading's id: a reader cites one, a link the other.
+        raise context.error(
+            line, f"the heading is numbered {number[0]}, but its id is {found['id']}: {content!r}"
+        )
     context.part = found["id"]
     context.blocks.append(Heading(int(token.tag[1]), text, found["id"], context.at(line)))
 

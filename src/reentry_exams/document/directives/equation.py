@@ -2,7 +2,8 @@
 
 ``:1:`` ... say what each line is checked against, one binding per ``=``, separated
 by ``|``; an erratum is ``:correct-L-P:`` with ``:erratum-L-P:`` (line L, pair P) and
-``:changes-L-P:``, the changes it makes (``V_e → V_c``), which the engine checks.
+``:changes-L-P:``, the changes it makes (``V_e → V_c``), which the engine checks. A
+label numbered as a reference numbers it, ``(10.32[1])``, cites that reference (``:cite:``).
 """
 
 from __future__ import annotations
@@ -80,6 +81,12 @@ def read(directive: Directive, context: Context) -> None:
     for key, option in directive.options.items():
         if key not in used:
             raise context.error(option.line, f"option :{key}: of {label} matches no line")
+    if (source := _NUMBERED_IN.search(label)) and directive.get("cite") is None:
+        raise context.error(
+            directive.line,
+            f"equation {label} is numbered as in reference [{source[1]}], but cites no "
+            "reference: add :cite: <its key in the .bib>",
+        )
     context.blocks.append(
         EquationBlock(
             label,
@@ -89,6 +96,10 @@ def read(directive: Directive, context: Context) -> None:
             directive.get("taken-from"),
         )
     )
+
+
+#: A label that numbers an equation as a reference does: ``(10.32[1])``.
+_NUMBERED_IN = re.compile(r"\[(\d+)\]\)$")
 
 
 SPEC = Spec(

@@ -1,18 +1,37 @@
 """``{inputs}``: the values checks start from, rows ``name | value unit | kind | provenance``;
-``:range-NAME:`` options say where a variant draws them (:mod:`..ranges`)."""
+``:range-NAME:`` options say where a variant draws them (:mod:`..ranges`).
+
+A number that a provenance quotes (``$V_E = 0.8 V_c$``) is the row's own value, or the
+value it rounds, sign aside (a range it was drawn from is no value): nothing else checks
+it."""
 
 from __future__ import annotations
 
 import re
+from decimal import Decimal
 
 from ...quantities.units import same_dimension
 from ..context import Context
 from ..converters import note, quantity, text
 from ..exam import Input
 from ..options import Directive, Spec
+from ..quoted import LABEL
 from ..ranges import read_ranges
 
 _ROUNDED = re.compile(r"rounded\((?P<of>.+)\)")
+#: A range a variant drew the value from (``drawn from 4000..8000 km``): not one value.
+_RANGE = re.compile(r"[+-]?\d+(?:\.\d+)?\.\.[+-]?\d+(?:\.\d+)?")
+#: A number a provenance quotes: not a digit of a name (``AE4870B``, ``WGS-84``).
+_QUOTED = re.compile(r"(?<![\w.\\])(?<![A-Za-z]-)\d+(?:\.\d+)?")
+
+
+def _foreign_number(provenance: str, values: tuple[Decimal, ...]) -> str | None:
+    """The first number of two or more digits in ``provenance`` that is none of
+    ``values`` (sign aside), or None."""
+    for found in _QUOTED.finditer(_RANGE.sub(" ", LABEL.sub(" ", provenance))):
+        if len(found[0]) > 1 and Decimal(found[0]) not in values:
+            return found[0]
+    return None
 
 
 def read(directive: Directive, context: Context) -> None:
@@ -40,6 +59,13 @@ def read(directive: Directive, context: Context) -> None:
         if rounds is not None and not same_dimension(rounds[1].dimension, unit.dimension):
             raise context.error(
                 row, f"input {name!r} is in {unit.text} but rounds {rounds[1].text}: another kind"
+            )
+        own = tuple(abs(n.value) for n in (number, *(rounds[:1] if rounds else ())))
+        if (foreign := _foreign_number(provenance, own)) is not None:
+            raise context.error(
+                row,
+                f"the provenance of input {name!r} quotes {foreign}, but the row's value is "
+                f"{number.text}: a provenance quotes the row's own value",
             )
         context.inputs.append(Input(name, number, unit, kind, rounds, provenance, context.at(row)))
     ranges = [

@@ -1,4 +1,7 @@
-"""``{symbols}``: the nomenclature, rows ``latex | name | unit | depends | meaning``."""
+"""``{symbols}``: the nomenclature, rows ``latex | name | unit | depends | meaning``.
+
+A meaning is the row's own (no other symbol has it), and names no quantity its unit
+cannot measure (:mod:`..meanings`)."""
 
 from __future__ import annotations
 
@@ -7,6 +10,7 @@ from ...latex.symbols import SymbolEntry, forbidden
 from ...latex.tokens import canonical
 from ...quantities.units import parse_unit
 from ..context import Context
+from ..meanings import named_dimension, same_meaning
 from ..options import Directive, Spec
 
 
@@ -32,6 +36,7 @@ def read(directive: Directive, context: Context) -> None:
             raise context.error(
                 row, f"symbol '{latex}' is declared twice (as '{twice.latex}' at line {twice.line})"
             )
+        _check_meaning(context, latex, meaning, parsed.text or "1", parsed.dimension, row)
         context.symbols.append(SymbolEntry(latex, vocabulary[name], meaning, parsed, vary, row))
     names = {str(e.symbol) for e in context.symbols}
     for entry in context.symbols:
@@ -42,6 +47,31 @@ def read(directive: Directive, context: Context) -> None:
                 f"symbol '{entry.latex}' varies with {unknown[0]!r}, which is not declared "
                 "(write - for a constant, var for an independent variable)",
             )
+
+
+def _check_meaning(
+    context: Context, latex: str, meaning: str, unit: str, dimension: object, row: int
+) -> None:
+    """Refuse a meaning that another symbol has, or that names a quantity of another
+    dimension than the row's unit."""
+    if not meaning.strip():
+        return
+    other = next(
+        (e for e in context.symbols if same_meaning(e.meaning) == same_meaning(meaning)), None
+    )
+    if other is not None:
+        raise context.error(
+            row,
+            f"symbol '{latex}' means '{meaning}', as '{other.latex}' does (line {other.line}): "
+            "two symbols, one meaning",
+        )
+    named = named_dimension(meaning)
+    if named is not None and named[1] != dimension:
+        raise context.error(
+            row,
+            f"symbol '{latex}' has the unit {unit}, but its meaning, '{meaning}', names "
+            f"{'an' if named[0][0] in 'aeiou' else 'a'} {named[0]}, which {unit} does not measure",
+        )
 
 
 SPEC = Spec("symbols", read)
