@@ -135,7 +135,7 @@ def test_without_tex_the_pdf_is_skipped_with_the_way_to_install_it(
     code = main(["build", "--root", str(ROOT), "--build-dir", str(tmp_path), "-j", "1", str(path)])
     out = capsys.readouterr().out
     assert code == 0
-    assert "PDF skipped" in out and "texlive-latex-recommended" in out and "latexmk" in out
+    assert "PDF skipped" in out and "texlive-latex-recommended" in out and "pdflatex" in out
     assert not (tmp_path / "test-exam" / "report.pdf").exists()
 
 
@@ -251,7 +251,7 @@ def test_math_that_tex_or_the_page_would_read_otherwise_is_refused(
     assert refusal in capsys.readouterr().err
 
 
-@pytest.mark.skipif(not pdf.tex_available(), reason="needs latexmk and pdflatex")
+@pytest.mark.skipif(not pdf.tex_available(), reason="needs pdflatex")
 def test_tex_cannot_touch_the_site(write_doc, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
     # A code block that tries to close the verbatim and write over the page.
     hostile = (
@@ -374,7 +374,7 @@ def test_a_terminated_serve_stops_its_server(write_doc, tmp_path: Path) -> None:
 def test_a_tex_error_of_the_pdf_names_the_document_line(write_doc, tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
     # x__1 passes the math gate and MathML, but TeX stops at it ("Double subscript").
     if not pdf.tex_available():
-        pytest.skip("no latexmk/pdflatex here")
+        pytest.skip("no pdflatex here")
     path = write_doc(GOOD + "\nA subscript written twice, $x__1$, in the prose.\n")
     line = path.read_text().splitlines().index("A subscript written twice, $x__1$, in the prose.")
     build = tmp_path / "build"
@@ -419,7 +419,7 @@ def test_a_build_without_the_pdf_draws_no_pdf_figure(write_doc, tmp_path: Path, 
     assert not (folder / "figures" / "radius.pdf").exists()
     assert (folder / "report.tex").is_file()
     if not pdf.tex_available():
-        pytest.skip("no latexmk/pdflatex here: the PDF figure is drawn only for report.pdf")
+        pytest.skip("no pdflatex here: the PDF figure is drawn only for report.pdf")
     assert main([*arguments, "--cache-dir", str(cache), str(path)]) == 0
     assert (folder / "figures" / "radius.pdf").read_bytes().startswith(b"%PDF")
     assert (folder / "report.pdf").is_file()
