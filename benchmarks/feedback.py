@@ -300,7 +300,7 @@ def main(argv: list[str] | None = None) -> int:
         print(*rows[-1], sep=" | ", flush=True)
         pdf = _pdf(scratch)
         if pdf:
-            rows.append(_row("PDF step (latexmk on report.tex)", pdf, "(TeX's own time)"))
+            rows.append(_row("PDF step (pdflatex passes on report.tex)", pdf, "(TeX's own time)"))
     print()
     if compared:
         print("\n".join(_ab_table(compared, args.baseline)))

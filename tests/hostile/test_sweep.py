@@ -116,7 +116,7 @@ def test_a_hostile_document(name: str, project: Path, browser: Any) -> None:
     assert expected["message"] in page.read_text(encoding="utf-8")
     for built in (run.build / "index.html", page):
         _assert_no_script_runs(browser, built)
-    if shutil.which("latexmk") and shutil.which("pdftotext"):
+    if shutil.which("pdflatex") and shutil.which("pdftotext"):
         harness.assert_pdf_honest(folder)
 
 

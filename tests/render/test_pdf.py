@@ -1,10 +1,10 @@
-"""report.tex through the real TeX: latexmk compiles it cleanly and reproducibly, and the PDF
-holds the exam. Skips, with the reason, only when TeX or poppler is not installed."""
+"""report.tex through the real TeX: its passes of pdflatex compile it cleanly and
+reproducibly, and the PDF holds the exam. Skips, with the reason, only when TeX or poppler
+is not installed."""
 
 from __future__ import annotations
 
 import calendar
-import os
 import re
 import shutil
 import subprocess
@@ -12,6 +12,8 @@ import time
 from pathlib import Path
 
 import pytest
+
+from reentry_exams.render import pdf
 
 from ..conftest import EXAM
 from .conftest import EXAM_ID
@@ -34,10 +36,11 @@ def _squash(text: str) -> str:
     return re.sub(r"\s+", " ", text.replace("\u00ad", "")).strip()
 
 
-def test_report_tex_compiles_cleanly(site: Path, tmp_path: Path) -> None:
-    latexmk = shutil.which("latexmk")
-    if latexmk is None:
-        pytest.skip("latexmk is not installed: cannot compile report.tex")
+def test_report_tex_compiles_cleanly(
+    site: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    if not pdf.tex_available():
+        pytest.skip("pdflatex is not installed: cannot compile report.tex")
     built = site / EXAM_ID
     assert (built / "report.pdf").is_file(), (
         "the build wrote no report.pdf although TeX is installed"
@@ -49,36 +52,14 @@ def test_report_tex_compiles_cleanly(site: Path, tmp_path: Path) -> None:
     for stale in ("report.pdf", "report.aux", "report.log", "report.toc", "report.out"):
         (folder / stale).unlink(missing_ok=True)
     # max_print_line: keep each log message on one line, so the searches below see it whole
-    env = {
-        **os.environ,
-        "openin_any": "p",
-        "openout_any": "p",
-        "max_print_line": "10000",
-        # As the build sets them: then the PDF must come out the same, byte for byte.
-        "SOURCE_DATE_EPOCH": str(calendar.timegm(time.strptime(_exam_date(), "%Y-%m-%d"))),
-        "FORCE_SOURCE_DATE": "1",
-    }
-    result = subprocess.run(
-        [
-            latexmk,
-            "-pdf",
-            "-interaction=nonstopmode",
-            "-halt-on-error",
-            "-no-shell-escape",
-            "report.tex",
-        ],
-        cwd=folder,
-        env=env,
-        capture_output=True,
-        text=True,
-        timeout=600,
-        check=False,
-    )
+    monkeypatch.setenv("max_print_line", "10000")
+    # The build's own passes, in this folder, so that their log stays to be read; with the
+    # build's SOURCE_DATE_EPOCH the PDF must come out the same, byte for byte.
+    epoch = calendar.timegm(time.strptime(_exam_date(), "%Y-%m-%d"))
+    result = pdf._passes(folder, epoch, 600)
     log_path = folder / "report.log"
     log = log_path.read_text("latin-1") if log_path.is_file() else ""
-    assert result.returncode == 0, (
-        f"latexmk exited {result.returncode}\n{result.stdout[-3000:]}\n{log[-3000:]}"
-    )
+    assert result.status == "built", f"{result.message}\n{log[-3000:]}"
     assert (folder / "report.pdf").is_file()
     errors = [line for line in log.splitlines() if line.startswith("! ")]
     assert not errors, "TeX errors:\n" + "\n".join(errors)
@@ -94,22 +75,22 @@ def test_report_tex_compiles_cleanly(site: Path, tmp_path: Path) -> None:
     ]
     assert not dangling, "PDF links to missing destinations:\n" + "\n".join(dangling)
     rerun = [line for line in log.splitlines() if "Rerun to get" in line]
-    assert not rerun, "labels still changing after latexmk:\n" + "\n".join(rerun)
+    assert not rerun, "labels still changing after the last pass:\n" + "\n".join(rerun)
     assert (folder / "report.pdf").read_bytes() == (built / "report.pdf").read_bytes(), (
         "a second compilation of report.tex gives another PDF"
     )
 
 
 def test_report_pdf_has_the_exam_sections(site: Path) -> None:
-    if shutil.which("latexmk") is None:
-        pytest.skip("latexmk is not installed: the build writes no report.pdf")
+    if not pdf.tex_available():
+        pytest.skip("pdflatex is not installed: the build writes no report.pdf")
     pdftotext = shutil.which("pdftotext")
     if pdftotext is None:
         pytest.skip("pdftotext is not installed: cannot read the PDF's text")
-    pdf = site / EXAM_ID / "report.pdf"
-    assert pdf.is_file(), "the build wrote no report.pdf although TeX is installed"
+    report = site / EXAM_ID / "report.pdf"
+    assert report.is_file(), "the build wrote no report.pdf although TeX is installed"
     text = subprocess.run(
-        [pdftotext, "-enc", "UTF-8", str(pdf), "-"],
+        [pdftotext, "-enc", "UTF-8", str(report), "-"],
         capture_output=True,
         text=True,
         timeout=120,

@@ -1,4 +1,4 @@
-"""The guard around latexmk takes the whole process group down with it."""
+"""The guard around pdflatex takes the whole process group down with it."""
 
 from __future__ import annotations
 
@@ -29,7 +29,7 @@ def _grandchildren(tmp_path: Path) -> list[int]:
 
 
 def _guard(tmp_path: Path) -> subprocess.Popen[bytes]:
-    # A command that leaves a process of its own behind, as latexmk leaves pdflatex.
+    # A command that leaves a process of its own behind, as pdflatex may leave a font maker.
     script = f"sleep 300 & echo $! >{tmp_path}/pids.new; echo $$ >>{tmp_path}/pids.new; "
     script += f"mv {tmp_path}/pids.new {tmp_path}/pids; wait"
     return subprocess.Popen(
@@ -76,4 +76,4 @@ def test_the_group_dies_with_the_build(tmp_path: Path) -> None:
     pids = _grandchildren(tmp_path)
     parent.kill()
     parent.wait(10)
-    assert _gone(pids), "latexmk's stand-in outlived the build"
+    assert _gone(pids), "pdflatex's stand-in outlived the build"

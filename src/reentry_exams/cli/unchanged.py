@@ -115,7 +115,7 @@ class Run:
             "time_limit": args.time_limit,
             "quiet": args.quiet,
             "no_pdf": getattr(args, "no_pdf", None),
-            "tex": [shutil.which(tool) for tool in ("latexmk", "pdflatex")],
+            "tex": shutil.which("pdflatex"),
             "python": sys.version,
         }
         parts = [json.dumps(options, sort_keys=True).encode(), *map(str.encode, _packages())]

@@ -1,9 +1,10 @@
 """Run one command in a process group of its own, and take the whole group down with it.
 
-``python -m reentry_exams.render.texguard COMMAND...``: latexmk starts pdflatex, and a
-killed latexmk would leave pdflatex running. This guard starts the command in a new
-process group, dies when its parent dies (``PR_SET_PDEATHSIG``, as SIGTERM), and on
-SIGTERM (its parent gone, or the build's time limit) kills the group before it exits.
+``python -m reentry_exams.render.texguard COMMAND...``: pdflatex would outlive a killed
+build, and may start programs of its own (kpathsea's font makers) that would outlive a
+killed pdflatex. This guard starts the command in a new process group, dies when its
+parent dies (``PR_SET_PDEATHSIG``, as SIGTERM), and on SIGTERM (its parent gone, or the
+build's time limit) kills the group before it exits.
 """
 
 from __future__ import annotations
