@@ -231,7 +231,7 @@ def test_a_value_written_where_no_bookkeeping_reaches_is_named(
     # The nomenclature's meanings are words, not quoted numbers: the one place left where
     # a number stands that the bookkeeping does not read (a heading's is read since).
     document = _copy(tmp_path, "R | R | m | - | range\n", "R | R | m | - | range, 6000 km in 2d\n")
-    assert _run(document, tmp_path / "out", cache, "--seed", "1") == 0
+    assert _run(document, tmp_path / "out", cache, "--seed", "5") == 0
     out = capsys.readouterr().out
     assert "numbers left as written (look at them):" in out
     assert "6000 is left as written; the variant writes 6000 as" in out
@@ -259,8 +259,8 @@ def test_an_indented_claim_without_a_reason_and_a_parenthesised_value(
         "Now since $V_E", "With (0.8) squared, and since $V_E"
     )
     document.write_text(text, encoding="utf-8")
-    assert _run(document, tmp_path / "out", cache, "--seed", "4") == 0
+    assert _run(document, tmp_path / "out", cache, "--seed", "5") == 0
     out = capsys.readouterr().out
-    written = (tmp_path / "out" / f"{EXAM}-variant-4.md").read_text(encoding="utf-8")
+    written = (tmp_path / "out" / f"{EXAM}-variant-5.md").read_text(encoding="utf-8")
     assert "  :answer: True\n" in written and ":erratum:" not in written
     assert "(0.8) is left as written, as a label would be" in out
