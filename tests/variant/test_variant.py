@@ -17,7 +17,7 @@ import sympy as sp
 from reentry_exams import variant as variant_module
 from reentry_exams.checks.cache import CheckCache
 from reentry_exams.checks.verdict import Status
-from reentry_exams.defaults import default_jobs
+from reentry_exams.defaults import DEFAULT_LIMIT, default_jobs
 from reentry_exams.derive import assuming
 from reentry_exams.derive.registry import Registry
 from reentry_exams.document import read_document
@@ -36,6 +36,16 @@ def exam(registry: Registry) -> Exam:
     return read_document(EXAM, registry)
 
 
+@pytest.fixture(scope="module")
+def cache(warm_cache) -> Path:  # type: ignore[no-untyped-def]
+    """A copy of the cache the session's build of the real exam filled, shared by this
+    module's checks: a variant's blocks that read no drawn input are the original's, and
+    the 20 variants' verdicts are there for the one planted wrong (seed 4 is one of them).
+    These tests are about the variants' verdicts, not about checking them cold; a block
+    with a failed check is never stored, so it is checked again whatever the cache holds."""
+    return warm_cache()  # type: ignore[no-any-return]
+
+
 def _written(exam: Exam, registry: Registry, seeds: range, folder: Path) -> list[Path]:
     paths = []
     for seed in seeds:
@@ -49,27 +59,32 @@ def _written(exam: Exam, registry: Registry, seeds: range, folder: Path) -> list
 
 
 def _statuses(paths: list[Path], folder: Path) -> dict[str, Counter[Status]]:
+    """The verdicts of ``paths``, with the cache in ``folder`` (the build's own limit, which
+    its entries are keyed by)."""
     registry, exams = load(ROOT, paths)
-    cache = CheckCache(folder / ".cache", ROOT, 10.0)
-    checked = verify(exams, registry, ROOT, limit=10.0, jobs=default_jobs(), cache=cache).checked
+    cache = CheckCache(folder, ROOT, DEFAULT_LIMIT)
+    checked = verify(exams, registry, ROOT, limit=DEFAULT_LIMIT, jobs=default_jobs(), cache=cache)
+    checked = checked.checked
     return {e.id: Counter(c.status for c in checked.of(e)) for e in exams}
 
 
-def test_twenty_variants_verify_with_no_erratum(exam: Exam, registry: Registry, tmp_path) -> None:  # type: ignore[no-untyped-def]
+def test_twenty_variants_verify_with_no_erratum(
+    exam: Exam, registry: Registry, cache: Path, tmp_path: Path
+) -> None:
     paths = _written(exam, registry, SEEDS, tmp_path)
     texts = {p.read_text(encoding="utf-8") for p in paths}
     assert len(texts) == len(SEEDS)  # each seed its own exam
     for text in texts:
         assert ":erratum" not in text and ":correct-" not in text and ":changes" not in text
-    for exam_id, statuses in _statuses(paths, tmp_path).items():
+    for exam_id, statuses in _statuses(paths, cache).items():
         assert statuses[Status.FAILED] == 0, exam_id
         assert statuses[Status.ERRATUM] == 0, exam_id
         assert statuses[Status.VERIFIED] > 200, exam_id
 
 
 def test_a_number_planted_wrong_in_a_variant_is_caught(
-    exam: Exam, registry: Registry, tmp_path
-) -> None:  # type: ignore[no-untyped-def]
+    exam: Exam, registry: Registry, cache: Path, tmp_path: Path
+) -> None:
     """The variant's verdicts come from the checker, not from the variant: change one of
     its recomputed numbers, in its directive and in the text, and it fails. (By 0.1: the
     variant writes 2d's V_E^2/V_c^2 at the original's two decimals, and 0.01 more L/D lies
@@ -82,7 +97,7 @@ def test_a_number_planted_wrong_in_a_variant_is_caught(
     path.write_text(variant.text.replace(value, wrong), encoding="utf-8")
     assert exam.bibliography is not None
     shutil.copyfile(exam.bibliography, path.with_suffix(".bib"))
-    (statuses,) = _statuses([path], tmp_path).values()
+    (statuses,) = _statuses([path], cache).values()
     assert statuses[Status.FAILED] > 0
 
 
