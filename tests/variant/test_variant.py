@@ -140,7 +140,8 @@ def test_a_seed_gives_the_same_bytes_in_another_process(exam: Exam, registry: Re
         capture_output=True,
         text=True,
         check=True,
-        env={"PYTHONHASHSEED": "12345", "PATH": "/usr/bin:/bin"},
+        # The code this process imports, not whatever the interpreter has installed.
+        env={"PYTHONHASHSEED": "12345", "PATH": "/usr/bin:/bin", "PYTHONPATH": str(ROOT / "src")},
     ).stdout.strip()
     assert here == there
 
