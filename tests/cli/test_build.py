@@ -142,7 +142,12 @@ def test_without_tex_the_pdf_is_skipped_with_the_way_to_install_it(
 def test_serve_rebuilds_and_keeps_the_last_good_build(write_doc, tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
     path = write_doc(GOOD)
     args = argparse.Namespace(
-        build_dir=tmp_path / "build", time_limit=20.0, jobs=1, no_pdf=True, quiet=True
+        build_dir=tmp_path / "build",
+        cache_dir=CACHE,  # it is about serving, not about checking
+        time_limit=20.0,
+        jobs=1,
+        no_pdf=True,
+        quiet=True,
     )
     preview = Preview(args, ROOT, [path])
     assert preview.rebuild() == 0
@@ -353,6 +358,7 @@ def test_a_terminated_serve_stops_its_server(write_doc, tmp_path: Path) -> None:
         port = probe.getsockname()[1]
     command = [sys.executable, "-m", "reentry_exams", "serve", "--no-pdf", "--port", str(port)]
     command += ["--root", str(ROOT), "--build-dir", str(tmp_path / "build"), "-j", "1"]
+    command += ["--cache-dir", str(CACHE)]  # it is about the process, not about checking
     server = subprocess.Popen([*command, str(write_doc(GOOD))], stderr=subprocess.DEVNULL)
     url = f"http://127.0.0.1:{port}/"
     try:
