@@ -104,7 +104,58 @@ def pytest_configure(config: pytest.Config) -> None:
     os.environ.setdefault(JOBS, "1")
 
 
+#: The modules with the most test-seconds, each run whole on one worker (``--dist
+#: loadscope`` shares a module's fixtures): they start first, longest first, so that the
+#: many short modules after them even out the workers' ends, instead of one worker running a
+#: slow module alone at the end. The first ones do not wait for the session's build of the
+#: real exam, which runs beside them. A module not listed keeps its place, after these.
+SLOW_FIRST = (
+    # Not waiting for the session's build.
+    "cli/test_build.py",
+    "derive/test_derivations.py",
+    "test_authoring.py",
+    "test_mutation.py",
+    # Reading the session's build, or a copy of its cache.
+    "checks/test_cache.py",
+    "cli/test_variant.py",
+    "cli/test_pre_commit.py",
+    "variant/test_variant.py",
+    "render/test_browser.py",
+    "dynamics/test_model.py",
+    "document/test_reader.py",
+    "cli/test_changed.py",
+    "checks/test_deadline.py",
+    "checks/test_pool.py",
+    "cli/test_init_ci.py",
+    "render/test_validators.py",
+    "cli/test_changed_base.py",
+    "checks/test_plan.py",
+    "derive/test_reasons.py",
+    "render/test_calculators.py",
+    "render/test_pdf.py",
+    "output/test_formats.py",
+    "report/test_figures.py",
+    "latex/test_parser.py",
+)
+
+
+def _slow_first(items: list[pytest.Item]) -> None:
+    """``items`` with the modules of :data:`SLOW_FIRST` first, in its order; each module's
+    tests keep their order, and so does everything else (a stable sort)."""
+    rank = {name: place for place, name in enumerate(SLOW_FIRST)}
+
+    def place(item: pytest.Item) -> int:
+        try:
+            module = item.path.relative_to(ROOT / "tests").as_posix()
+        except ValueError:
+            return len(SLOW_FIRST)
+        return rank.get(module, len(SLOW_FIRST))
+
+    items.sort(key=place)
+
+
 def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    _slow_first(items)
     wanted = {name for item in items for name in getattr(item, "fixturenames", ())}
     for name, build in BUILDS.items():
         build.place(config)
