@@ -76,7 +76,8 @@ def test_the_written_sign_is_kept() -> None:
 
 def test_subscripts_and_powers_of_ten_are_not_the_exams_numbers() -> None:
     text = r"V_{f,10} = 10 m/s and R_{p,10} = 4.52 \cdot 10^{3} m, at 10^\circ"
-    assert renumbered(text, {"10": "9", "4.52": "5.02"}) == (
+    # 4.52 \cdot 10^{3} is the number 4.52e3: its mantissa is rewritten, its power kept.
+    assert renumbered(text, {"10": "9", "4.52e3": "5.02e3", "4.52": "7"}) == (
         r"V_{f,10} = 9 m/s and R_{p,10} = 5.02 \cdot 10^{3} m, at 9^\circ"
     )
 

@@ -22,6 +22,7 @@ from ..latex.misreading import Rewrite
 from ..latex.notation import Notation
 from ..latex.symbols import SymbolEntry
 from ..latex.text import Math, Text, authored, joined, sentence, sentences, text
+from ..quantities.units import unit_tex
 
 __all__ = ("Text", "formula_shown", "quantity_tex")
 
@@ -29,12 +30,16 @@ __all__ = ("Text", "formula_shown", "quantity_tex")
 
 
 def quantity_tex(number: str, unit: str) -> str:
-    """``6000\\ \\mathrm{km}``, ``-15^{\\circ}``, ``0.8``: a value with its unit set upright."""
+    """``6000\\ \\mathrm{km}``, ``-15^{\\circ}``, ``0.8``, ``1.988 \\times 10^{6}\\
+    \\mathrm{W/m^{2}}``: a value with its unit set upright."""
+    mantissa, _, power = number.lower().partition("e")
+    if power:
+        number = f"{mantissa} \\times 10^{{{int(power)}}}"
     if unit in ("", "1"):
         return number
     if unit == "deg":
         return f"{number}^{{\\circ}}"
-    return f"{number}\\ \\mathrm{{{unit}}}"
+    return f"{number}\\ \\mathrm{{{unit_tex(unit)}}}"
 
 
 def formula_shown(notation: Notation, formula: Formula) -> Math:

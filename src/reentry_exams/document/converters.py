@@ -7,7 +7,7 @@ import re
 
 from ..errors import MathMLError
 from ..latex.mathml import to_mathml
-from ..quantities.numbers import Number
+from ..quantities.numbers import Number, scientific
 from ..quantities.units import Unit, parse_unit
 
 __all__ = (
@@ -26,7 +26,7 @@ __all__ = (
 #: Ids and citation keys end up in anchors, file names and TeX labels: a safe alphabet only.
 _NAME = re.compile(r"[A-Za-z0-9][\w.-]*")
 _DOTTED = re.compile(r"[A-Za-z_]\w*\.[A-Za-z_]\w*")
-_QUANTITY = re.compile(r"^(?P<number>[+-]?\d+(?:\.\d+)?)\s*(?P<unit>.*)$")
+_QUANTITY = re.compile(r"^(?P<number>[+-]?\d+(?:\.\d+)?(?:[eE][+-]?\d{1,4})?)(?P<unit>.*)$")
 
 
 def text(value: str) -> str:
@@ -74,11 +74,15 @@ def unit(value: str) -> Unit:
 
 
 def quantity(value: str) -> tuple[Number, Unit]:
-    """A number with its unit: ``6378.137 km``, ``-15 deg``, ``0.8``."""
+    """A number with its unit: ``6378.137 km``, ``-15 deg``, ``0.8``, ``1.988e6 W/m^2``,
+    ``1.988 \\times 10^{6} W/m^2``."""
     match = _QUANTITY.match(value.strip())
     if match is None:
         raise ValueError(f"expected a number with its unit, got {value!r}")
-    return Number(match["number"]), parse_unit(match["unit"] or "1")
+    number, unit = match["number"], match["unit"]
+    if "e" not in number.lower() and (powered := scientific(number, unit)) is not None:
+        number, unit = powered[0], unit[powered[1] :]
+    return Number(number), parse_unit(unit.strip() or "1")
 
 
 def date(value: str) -> str:

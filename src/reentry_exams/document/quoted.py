@@ -18,6 +18,7 @@ import re
 from collections.abc import Iterator, Sequence
 
 from ..latex.tokens import split_chain
+from ..quantities.numbers import POWER_OF_TEN, scientific
 from .model import (
     Block,
     ClaimBlock,
@@ -29,9 +30,18 @@ from .model import (
     input_named,
 )
 
-__all__ = ("BINDING", "LABEL", "block_lines", "quoted_spans", "unaccounted_numbers")
+__all__ = (
+    "BINDING",
+    "LABEL",
+    "block_lines",
+    "quoted_number",
+    "quoted_spans",
+    "unaccounted_numbers",
+)
 
-_NUMBER = re.compile(r"(?<![\w.\\])[+-]?\d+(?:\.\d+)?")
+_NUMBER = re.compile(
+    rf"(?<![\w.\\])[+-]?\d+(?:\.\d+)?(?:{POWER_OF_TEN}|[eE][+-]?\d{{1,4}}(?![\w.]))?"
+)
 #: The label of an equation cited in text, ``(28)`` or ``(10.32[1])``: not a quoted number.
 LABEL = re.compile(r"\(\d+(?:\.\d+)?(?:\[\d+\])?\)")
 _LIST_MARKER = re.compile(r"^[ \t]*\d+[.)]\s", re.MULTILINE)
@@ -95,8 +105,13 @@ def quoted_spans(text: str) -> Iterator[re.Match[str]]:
     return _NUMBER.finditer(cleaned)
 
 
-def _digits(text: str) -> str:
-    return text.lstrip("+-")
+def quoted_number(text: str) -> str:
+    """A quoted number as a directive writes it: unsigned, a power of ten in e-notation."""
+    bare = text.lstrip("+-")
+    mantissa = re.match(r"\d+(?:\.\d+)?", bare)
+    if mantissa is not None and (powered := scientific(mantissa[0], bare[mantissa.end() :])):
+        return powered[0]
+    return bare
 
 
 def unaccounted_numbers(
@@ -114,9 +129,9 @@ def unaccounted_numbers(
         for following in blocks[index + 1 :]:
             if not isinstance(following, NumberBlock):
                 break
-            named.append(_digits(following.number.text))
+            named.append(quoted_number(following.number.text))
         for text, line in _quoting(block, inputs):
             for match in quoted_spans(text):
-                digits = _digits(match.group())
+                digits = quoted_number(match.group())
                 if len(digits) > 1 and digits not in named:
                     yield match.group(), line

@@ -15,7 +15,7 @@ from itertools import product
 import sympy as sp
 
 from ..errors import ReadingError, UnitError
-from ..quantities.numbers import Number
+from ..quantities.numbers import Number, scientific
 from ..quantities.units import DIMENSIONLESS, Unit, parse_unit, unit_after_number
 from .symbols import SymbolEntry, SymbolTable, differential
 from .tokens import GREEK, latex_tokens
@@ -25,7 +25,9 @@ __all__ = ("Normaliser", "Placeholders", "Quantity")
 _SPACING = re.compile(r"\\[,;!: ]|\\quad|\\qquad")
 _TAG = re.compile(r"\\tag\s*\{[^{}]*\}")
 #: A number over a number, ``1/2``: one fraction, as a reader takes ``1/2 \cos x``.
-_NUMBER_FRACTION = re.compile(r"(?<![\w.}^_])(\d+(?:\.\d+)?)\s*/\s*(\d+(?:\.\d+)?)(?![\w.])")
+_NUMBER_FRACTION = re.compile(
+    r"(?<![\w.}^_])(?<!\^\{)(\d+(?:\.\d+)?)\s*/\s*(\d+(?:\.\d+)?)(?![\w.])"
+)
 Tokens = list[tuple[str, int]]
 
 
@@ -139,6 +141,11 @@ class Normaliser:
 
     def _number(self, latex: str, tokens: Tokens, index: int) -> tuple[str, int]:
         token, offset = tokens[index]
+        after = offset + len(token)
+        # 1.988 \times 10^{6}: one number, in powers of ten, its unit after the power.
+        powered = scientific(token, latex[after:])
+        if powered is not None:
+            token, after = powered[0], after + powered[1]
         number = Number(token)
 
         def whole(end: int) -> bool:
@@ -147,9 +154,10 @@ class Normaliser:
 
         try:
             found = unit_after_number(
-                latex, offset + len(token), lambda name: self.table.lookup(name) is not None, whole
+                latex, after, lambda name: self.table.lookup(name) is not None, whole
             )
-            if found is None and "." not in token and len(token.lstrip("0")) < 2:
+            plain = powered is None and "." not in token and len(token.lstrip("0")) < 2
+            if found is None and plain:
                 return token, index + 1  # a digit of a formula (2 V^2): a quoted number has two
             unit = parse_unit(found[0]) if found else DIMENSIONLESS
         except UnitError as error:
@@ -158,8 +166,8 @@ class Normaliser:
         end = index + 1
         if found:
             self.holders.quantities.append(quantity)
-            while end < len(tokens) and tokens[end][1] < found[1]:
-                end += 1
+        while end < len(tokens) and tokens[end][1] < (found[1] if found else after):
+            end += 1
         # Held as a symbol, so that SymPy cannot fold -2 * 0.9408 into one number.
         held = sp.Symbol(f"{number.text} {unit.text}".strip())
         self.holders.numbers[held] = quantity

@@ -1,8 +1,9 @@
-"""A physical dimension: the exponents of mass, length, time and temperature.
+"""A physical dimension: the exponents of the seven SI base quantities.
 
-A re-entry solution needs four base dimensions and exact rational exponents (a square
-root halves them), nothing else: SymPy's unit system, which costs 0.15 s to import, is not
-needed to tell a density from a speed. Angles are dimensionless, as in the SI.
+Exact rational exponents (a square root halves them, the Sutton-Graves constant is in
+kg^(1/2)/m). The vocabulary (:mod:`.vocabulary`) takes each unit's dimension from SymPy's
+unit system once; the algebra a check does on them thousands of times is this small
+value type's. Angles are dimensionless, as in the SI.
 """
 
 from __future__ import annotations
@@ -13,7 +14,7 @@ from typing import Any
 
 __all__ = ("BASE", "DIMENSIONLESS", "Dimension")
 
-BASE = ("mass", "length", "time", "temperature")
+BASE = ("mass", "length", "time", "temperature", "current", "amount", "luminous")
 
 
 @dataclass(frozen=True, slots=True)
@@ -23,8 +24,12 @@ class Dimension:
     exponents: tuple[Fraction, ...] = (Fraction(0),) * len(BASE)
 
     @classmethod
-    def of(cls, mass: int = 0, length: int = 0, time: int = 0, temperature: int = 0) -> Dimension:
-        return cls(tuple(Fraction(e) for e in (mass, length, time, temperature)))
+    def of(cls, **exponents: Any) -> Dimension:
+        """``Dimension.of(mass=1, length=-3)``: the exponents by base name (rationals too)."""
+        unknown = set(exponents) - set(BASE)
+        if unknown:
+            raise TypeError(f"no base dimension {sorted(unknown)[0]!r}")
+        return cls(tuple(_fraction(exponents.get(name, 0)) for name in BASE))
 
     def __mul__(self, other: Dimension) -> Dimension:
         return Dimension(tuple(a + b for a, b in zip(self.exponents, other.exponents, strict=True)))
@@ -34,9 +39,7 @@ class Dimension:
 
     def __pow__(self, power: Any) -> Dimension:
         """A rational power: an int, a Fraction, or a SymPy rational (``p``/``q``)."""
-        if hasattr(power, "p") and hasattr(power, "q"):
-            power = Fraction(int(power.p), int(power.q))
-        exponent = Fraction(power)
+        exponent = _fraction(power)
         return Dimension(tuple(e * exponent for e in self.exponents))
 
     @property
@@ -46,6 +49,13 @@ class Dimension:
     def __str__(self) -> str:
         pairs = zip(BASE, self.exponents, strict=True)
         return "*".join(f"{n}^{e}" if e != 1 else n for n, e in pairs if e) or "1"
+
+
+def _fraction(power: Any) -> Fraction:
+    """An exponent as a Fraction: an int, a Fraction, or a SymPy rational (``p``/``q``)."""
+    if hasattr(power, "p") and hasattr(power, "q"):
+        return Fraction(int(power.p), int(power.q))
+    return Fraction(power)
 
 
 DIMENSIONLESS = Dimension()

@@ -10,7 +10,15 @@ from .dimension import BASE, Dimension
 
 __all__ = ("dimension_name",)
 
-_SYMBOL = {"mass": "kg", "length": "m", "time": "s", "temperature": "K"}
+_SYMBOL = {
+    "mass": "kg",
+    "length": "m",
+    "time": "s",
+    "temperature": "K",
+    "current": "A",
+    "amount": "mol",
+    "luminous": "cd",
+}
 _SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
 
 #: Names of the dimensions a re-entry solution meets, by their (M, L, T, Θ) exponents.
@@ -59,7 +67,8 @@ def dimension_name(dimension: object) -> str:
         return "dimensionless"
     exponents = dimension.exponents
     whole = all(e.denominator == 1 for e in exponents)
-    named = _NAMES.get(tuple(int(e) for e in exponents)) if whole else None
+    mechanical = not any(exponents[4:])
+    named = _NAMES.get(tuple(int(e) for e in exponents[:4])) if whole and mechanical else None
     if named is not None:
         return f"{named[0]} ({named[1]})"
     return f"of dimension {_si(dimension)}"

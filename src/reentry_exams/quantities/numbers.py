@@ -2,8 +2,10 @@
 
 A quoted number stands for the closed interval of its last digit: ``6157`` is
 [6156.5, 6157.5], ``0.262`` is [0.2615, 0.2625]. Every written digit counts, so
-``6000`` is [5999.5, 6000.5]. Bounds are built from the decimal string and
-rounded outward by ``mpmath.iv``, never through a binary float.
+``6000`` is [5999.5, 6000.5]. A number in powers of ten (``1.988e6``, which a document
+writes ``1.988 \\times 10^{6}``) stands for the interval of its mantissa's last digit:
+[1.9875e6, 1.9885e6]. Bounds are built from the decimal string and rounded outward by
+``mpmath.iv``, never through a binary float.
 """
 
 from __future__ import annotations
@@ -18,10 +20,25 @@ from mpmath import iv
 
 from ..errors import NumberError
 
-__all__ = ("Number", "meets")
+__all__ = ("POWER_OF_TEN", "Number", "meets", "scientific")
 
 iv.prec = 113
-_DECIMAL = re.compile(r"^[+-]?(\d+(\.\d*)?|\.\d+)$")
+_DECIMAL = re.compile(r"^[+-]?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d{1,4})?$")
+#: A power of ten after a number in TeX: `` \\times 10^{6}``, ``\\cdot 10^{-3}``, ``\\times10^6``.
+POWER_OF_TEN = (
+    r"\s*\\(?:times|cdot)\s*10\s*\^\s*(?:\{\s*(?P<power>[+-]?\d{1,4})\s*\}|(?P<digit>\d))"
+)
+_POWER_OF_TEN = re.compile(POWER_OF_TEN)
+
+
+def scientific(mantissa: str, tail: str) -> tuple[str, int] | None:
+    """``("1.988", " \\times 10^{6} W")`` -> ``("1.988e6", 14)``: the number in e-notation
+    and how many characters of ``tail`` its power of ten took; None without one."""
+    match = _POWER_OF_TEN.match(tail)
+    if match is None:
+        return None
+    power = int(match["power"] or match["digit"])
+    return f"{mantissa}e{power}", match.end()
 
 
 @dataclass(frozen=True, slots=True)
@@ -64,14 +81,23 @@ class Number:
         numerator, denominator = self.value.as_integer_ratio()
         return sp.Rational(numerator, denominator)
 
+    @property
+    def power(self) -> int:
+        """The power of ten it was written with (``1.988e6``: 6), 0 for plain decimals."""
+        _, _, power = self.text.lower().partition("e")
+        return int(power) if power else 0
+
     def round_like(self, value: float | mpmath.mpf) -> str:
-        """``value`` written with as many decimals as this number was, in plain decimals
-        (never ``4.9E-7``), however large or small it is."""
+        """``value`` written as this number was: with as many decimals in plain decimals
+        (never ``4.9E-7``), however large or small it is, or with as many decimals of the
+        mantissa in the same power of ten (``1.988e6``)."""
         with localcontext() as context:
             context.prec = 120
             exponent = Decimal(1).scaleb(self.value.as_tuple().exponent)  # type: ignore[arg-type]
             rounded = Decimal(mpmath.nstr(value, 30)).quantize(exponent, rounding=ROUND_HALF_UP)
-            return format(rounded, "f")
+            if not self.power:
+                return format(rounded, "f")
+            return f"{format(rounded.scaleb(-self.power), 'f')}e{self.power}"
 
 
 def meets(a: iv.mpf, b: iv.mpf) -> bool:

@@ -1,8 +1,11 @@
 """Units: one vocabulary for number directives, inputs and equations alike.
 
-A unit is written as factors ``name[^int]`` joined by ``*`` or ``/`` (``kg/m^3``,
-``m^2/s``), ``1`` for a pure number, in plain text or in TeX's spellings
-(``\\text{m/s}``, ``\\mathrm{km}``, ``^\\circ``, ``^o``, ``^{2}``). The numeric core
+A unit is written as factors ``name[^power]`` joined by ``*``, a space or ``/`` (left to
+right; one level of parentheses groups a denominator, ``J/(kg K)``), ``1`` for a pure
+number, in plain text or in TeX's spellings (``\\text{m/s}``, ``\\mathrm{km}``,
+``^\\circ``, ``^o``, ``^{2}``, ``\\mu m``). A power is an integer, a fraction (``kg^(1/2)``,
+``kg^{1/2}``) or a decimal (``kg^0.5``), negative too. The names are every SI unit with
+every SI prefix and the units accepted beside them (:mod:`.vocabulary`). The numeric core
 works in SI: a unit is only its SI factor and its dimension.
 """
 
@@ -11,60 +14,57 @@ from __future__ import annotations
 import re
 from collections.abc import Callable
 from dataclasses import dataclass
-from functools import lru_cache
+from fractions import Fraction
+from functools import cache, lru_cache
 
 import sympy as sp
 
 from ..errors import UnitError
 from .dimension import Dimension
+from .vocabulary import MICRO, units
 
 __all__ = (
     "DIMENSIONLESS",
     "MAX_POWER",
-    "UNITS",
     "Unit",
     "parse_unit",
     "same_dimension",
     "unit_after_number",
+    "unit_tex",
 )
 
-_LENGTH, _MASS, _TIME = Dimension.of(length=1), Dimension.of(mass=1), Dimension.of(time=1)
-_FORCE = Dimension.of(mass=1, length=1, time=-2)
-#: Every unit a document may write: its value in SI and its dimension.
-UNITS: dict[str, tuple[sp.Expr, Dimension]] = {
-    "m": (sp.Integer(1), _LENGTH),
-    "km": (sp.Integer(1000), _LENGTH),
-    "cm": (sp.Rational(1, 100), _LENGTH),
-    "s": (sp.Integer(1), _TIME),
-    "min": (sp.Integer(60), _TIME),
-    "kg": (sp.Integer(1), _MASS),
-    "g": (sp.Rational(1, 1000), _MASS),
-    "N": (sp.Integer(1), _FORCE),
-    "kN": (sp.Integer(1000), _FORCE),
-    "Pa": (sp.Integer(1), Dimension.of(mass=1, length=-1, time=-2)),
-    "kPa": (sp.Integer(1000), Dimension.of(mass=1, length=-1, time=-2)),
-    "J": (sp.Integer(1), Dimension.of(mass=1, length=2, time=-2)),
-    "W": (sp.Integer(1), Dimension.of(mass=1, length=2, time=-3)),
-    "K": (sp.Integer(1), Dimension.of(temperature=1)),
-    "rad": (sp.Integer(1), Dimension()),
-    "deg": (sp.pi / 180, Dimension()),
-}
-_FACTOR = re.compile(r"^(?P<name>[A-Za-z]+)(?:\^(?P<power>-?\d+))?$")
-_NAMES = "|".join(sorted(UNITS, key=len, reverse=True))
-_POWER = r"(?:\^(?:\{-?\d+\}|-?\d))?"
-#: A unit written after a number in an equation: TeX's spellings, or factors of the vocabulary
-#: joined by ``/`` that no letter follows (``6157m/s``, ``0.262rad``, ``5000 N``).
-_AFTER_NUMBER = re.compile(
-    r"\s*(?:\\(?:text|mathrm)\{\s*(?P<text>[A-Za-z/^0-9*]+)\s*\}"
-    r"|(?P<deg>\^\s*o(?![A-Za-z])|\^\s*\{\s*\\circ\s*\}|\^\s*\\circ(?![A-Za-z]))"
-    rf"|(?P<plain>(?:{_NAMES}){_POWER}(?:/(?:{_NAMES}){_POWER})*)(?![A-Za-z\\]))"
-)
+_FACTOR = re.compile(r"^(?P<name>[A-Za-z\u00b5]+)(?:\^(?P<power>-?\d+(?:\.\d+)?|\(-?\d+/\d+\)))?$")
+#: A power after a unit in an equation: ``^2``, ``^{-3}``, ``^{1/2}``.
+_POWER = r"(?:\^(?:\{-?\d+(?:/\d+)?\}|-?\d))?"
+
+
+@cache
+def _after_number() -> re.Pattern[str]:
+    """A unit written after a number in an equation: TeX's spellings, or factors of the
+    vocabulary joined by ``/`` that no letter, backslash or subscript follows (``6157m/s``,
+    ``0.262rad``, ``5000 N``; not ``15.2 g_0``, a symbol). Deci- and deca- stand only in
+    ``\\mathrm{}`` there: ``2 dV`` is a differential."""
+    names = sorted(
+        (n for n in units() if not (n.startswith("d") and len(n) > 1 and n[1:] in units())),
+        key=len,
+        reverse=True,
+    )
+    alternatives = "|".join(re.escape(n) for n in names)
+    return re.compile(
+        r"\s*(?:\\(?:text|mathrm)\{\s*(?P<text>(?:[^{}]|\{[^{}]*\})+?)\s*\}"
+        r"|(?P<deg>\^\s*o(?![A-Za-z])|\^\s*\{\s*\\circ\s*\}|\^\s*\\circ(?![A-Za-z]))"
+        rf"|(?P<plain>(?:{alternatives}){_POWER}(?:/(?:{alternatives}){_POWER})*)(?![A-Za-z\\_]))"
+    )
+
+
 #: TeX's spellings of a whole unit, as a number directive or an input may write them, after
 #: the spacing an equation may put between number and unit (``\\ ``, ``\\,``, ``\\;``, ``~``).
 _SPACING = re.compile(r"^(?:\s|\\[ ,;:!]|~)*")
-_SPELLED = re.compile(r"^\s*\\(?:text|mathrm)\{\s*(?P<unit>[^{}]*?)\s*\}\s*$")
-_POWER_OUTSIDE = re.compile(r"^\s*\\(?:text|mathrm)\{[^{}]*\}\s*\^")
+_SPELLED = re.compile(r"^\s*\\(?:text|mathrm)\{\s*(?P<unit>(?:[^{}]|\{[^{}]*\})*?)\s*\}\s*$")
+_POWER_OUTSIDE = re.compile(r"^\s*\\(?:text|mathrm)\{(?:[^{}]|\{[^{}]*\})*\}\s*\^")
 _DEGREE = re.compile(r"^\s*\^\s*(?:o|\\circ|\{\s*\\circ\s*\})\s*$")
+#: The micro prefix as TeX and Greek write it (``\\mu m``, ``μm``): the sign ``µ``.
+_MU = re.compile(r"\\mu(?:\{\}|\s+|(?=[A-Za-z]))|\u03bc")
 
 
 @dataclass(frozen=True, slots=True)
@@ -80,57 +80,130 @@ class Unit:
 
 
 def _plain(text: str) -> str:
-    """A unit's TeX spellings in the plain grammar: ``^\\circ`` -> ``deg``, ``^{2}`` -> ``^2``."""
+    """A unit's TeX spellings in the plain grammar: ``^\\circ`` -> ``deg``, ``^{2}`` -> ``^2``,
+    ``^{1/2}`` -> ``^(1/2)``, ``\\mu`` -> ``µ``."""
     text = _SPACING.sub("", text)
     if _DEGREE.match(text):
         return "deg"
     if _POWER_OUTSIDE.match(text):
         raise UnitError(_OUTSIDE.format(text.strip()))
     spelled = _SPELLED.match(text)
-    inner = spelled["unit"] if spelled else text
-    return re.sub(r"\^\{(-?\d+)\}", r"^\1", inner)
+    inner = _MU.sub(MICRO, spelled["unit"] if spelled else text)
+    inner = re.sub(r"\\(?:,|;|:|!|\s)", " ", inner).replace("\\cdot", "*")
+    inner = re.sub(r"\^\{(-?\d+/\d+)\}", r"^(\1)", inner)
+    return re.sub(r"\^\{(-?\d+(?:\.\d+)?)\}", r"^\1", inner)
 
 
 _OUTSIDE = (
     "the power after {!r} would apply to the whole unit, or to the number: write it inside "
     "the unit, as \\text{{m/s^2}}"
 )
+_KNOWN = (
+    "every SI unit with every SI prefix (m, kg, s, K, N, Pa, J, W, MJ, kW, MPa, µm, ...), "
+    "and min, h, d, deg, L, t, bar, eV"
+)
 
 MAX_POWER = 12
 """The largest power a unit may carry (``m^12``); physics needs a few, a hostile one more."""
 
 
+def _power(written: str | None, text: str) -> Fraction:
+    if written is None:
+        return Fraction(1)
+    written = written.strip("()")
+    if len(written) > 12:
+        raise UnitError(f"unit {_short(text)!r}: a unit's power is at most {MAX_POWER}")
+    try:
+        power = Fraction(written)
+    except ZeroDivisionError:
+        raise UnitError(f"unit {_short(text)!r}: a power of zero denominator") from None
+    if abs(power) > MAX_POWER:
+        raise UnitError(f"unit {_short(text)!r}: a unit's power is at most {MAX_POWER}")
+    return power
+
+
+def _short(text: str) -> str:
+    return text if len(text) <= 40 else text[:40] + "..."
+
+
+#: A factor (a name with its power, ``kg^(1/2)``, or ``1``), an operator or a parenthesis.
+_TOKEN = re.compile(
+    r"\s*(?:(?P<factor>[^\s*/()^]+(?:\^(?:\(-?\d+/\d+\)|-?\d+(?:\.\d+)?))?)|(?P<sign>[*/()]))"
+)
+
+
+def _tokens(cleaned: str, text: str) -> list[str]:
+    """``J/(kg K)`` -> ``["J", "/", "(", "kg", "*", "K", ")"]``: factors, operators and
+    parentheses, a space between two factors a product."""
+    tokens: list[str] = []
+    position = 0
+    while position < len(cleaned):
+        match = _TOKEN.match(cleaned, position)
+        if match is None or match.end() == position:
+            raise UnitError(f"unknown unit {cleaned[position:].strip()!r} in {_short(text)!r}")
+        token = match["factor"] or match["sign"]
+        if tokens and token not in "*/)" and tokens[-1] not in "*/(":
+            tokens.append("*")
+        tokens.append(token)
+        position = match.end()
+    return tokens
+
+
+def _factor(part: str, text: str) -> tuple[sp.Expr, Dimension]:
+    if part == "1":  # "1/m"
+        return sp.Integer(1), Dimension()
+    match = _FACTOR.match(part)
+    vocabulary = units()
+    if match is None or match["name"] not in vocabulary:
+        raise UnitError(f"unknown unit {part!r} in {_short(text)!r} (known: {_KNOWN})")
+    power = _power(match["power"], text)
+    si, of = vocabulary[match["name"]]
+    return si ** sp.Rational(power.numerator, power.denominator), of**power
+
+
 @lru_cache(maxsize=1024)
 def parse_unit(text: str) -> Unit:
-    """Parse ``"kg/m^3"``, ``"m^2/s"``, ``"km"``, ``"^\\circ"``, ``"1"`` ... into a :class:`Unit`.
-
-    Grammar: factors ``name[^int]`` joined by ``*`` or ``/`` (left to right),
-    ``1`` or ``""`` for a pure number.
-    """
+    """Parse ``"kg/m^3"``, ``"m^2/s"``, ``"MJ/m^2"``, ``"kg^(1/2)/m"``, ``"J/(kg K)"``,
+    ``"km"``, ``"^\\circ"``, ``"1"`` ... into a :class:`Unit`."""
     cleaned = _plain(text).strip()
     if cleaned in ("", "1", "-"):  # a pure number
         return Unit(cleaned if cleaned != "-" else "", sp.Integer(1), Dimension())
-    dimension = Dimension()
-    scale: sp.Expr = sp.Integer(1)
-    pieces = re.split(r"([*/])", cleaned.replace(" ", "*"))
-    for operator, part in zip(["*", *pieces[1::2]], pieces[0::2], strict=True):
-        if part == "1":  # "1/m"
+    tokens = _tokens(cleaned, text)
+    stack: list[tuple[sp.Expr, Dimension, str]] = [(sp.Integer(1), Dimension(), "*")]
+    operator = "*"
+    for token in tokens:
+        if token in "*/":
+            operator = token
             continue
-        match = _FACTOR.match(part)
-        if match is None or match["name"] not in UNITS:
-            known = ", ".join(sorted(UNITS))
-            raise UnitError(f"unknown unit {part!r} in {text!r} (known: {known})")
-        written = match["power"] or "1"
-        power = int(written) if len(written) <= 4 else MAX_POWER + 1
-        if abs(power) > MAX_POWER:
-            shown = text if len(text) <= 40 else text[:40] + "..."
-            raise UnitError(f"unit {shown!r}: a unit's power is at most {MAX_POWER}")
-        si, of = UNITS[match["name"]]
-        si, of = si**power, of**power
-        scale, dimension = (
-            (scale / si, dimension / of) if operator == "/" else (scale * si, dimension * of)
-        )
-    return Unit(cleaned, scale, dimension)
+        if token == "(":
+            if len(stack) > 1:
+                raise UnitError(f"unit {_short(text)!r}: one level of parentheses at most")
+            stack.append((sp.Integer(1), Dimension(), operator))
+            operator = "*"
+            continue
+        if token == ")":
+            if len(stack) == 1:
+                raise UnitError(f"unit {_short(text)!r}: a ')' that no '(' opened")
+            si, of, before = stack.pop()
+        else:
+            (si, of), before = _factor(token, text), operator
+        scale, dimension, outer = stack[-1]
+        if before == "/":
+            stack[-1] = (scale / si, dimension / of, outer)
+        else:
+            stack[-1] = (scale * si, dimension * of, outer)
+        operator = "*"
+    if len(stack) != 1:
+        raise UnitError(f"unit {_short(text)!r}: a '(' that no ')' closes")
+    return Unit(" ".join(cleaned.split()), stack[0][0], stack[0][1])
+
+
+def unit_tex(text: str) -> str:
+    """A unit's text as TeX inside ``\\mathrm{}``: ``kg^(1/2)/m`` -> ``kg^{1/2}/m``,
+    ``m^-1`` -> ``m^{-1}``, ``µm`` -> ``\\mu m`` (``m/s^2`` as it is)."""
+    shown = re.sub(r"\^\((-?\d+/\d+)\)", r"^{\1}", text)
+    shown = re.sub(r"\^(-?\d+\.\d+|-\d+|\d\d+)", r"^{\1}", shown)
+    return shown.replace(MICRO, "\\mu ")
 
 
 def unit_after_number(
@@ -138,11 +211,12 @@ def unit_after_number(
 ) -> tuple[str, int] | None:
     """The unit written at ``offset`` of an equation, right after a number, and where it ends.
 
-    A lone factor that names a declared symbol (``2 g``, ``2W``) is the symbol, not the
-    unit, unless the number and it are the whole side (``h_p = 35392m``): ``whole(end)``
-    says whether nothing but the number comes before ``offset`` and nothing after ``end``.
+    A lone factor that names a declared symbol (``2 g``, ``2W``), or letters that each
+    name one (``2mg``), is the symbol, not the unit, unless the number and it are the
+    whole side (``h_p = 35392m``): ``whole(end)`` says whether nothing but the number
+    comes before ``offset`` and nothing after ``end``.
     """
-    match = _AFTER_NUMBER.match(latex, offset)
+    match = _after_number().match(latex, offset)
     if match is None:
         return None
     if match["deg"]:
@@ -152,7 +226,10 @@ def unit_after_number(
             raise UnitError(_OUTSIDE.format(latex[offset:].strip()))
         return _plain(match["text"]), match.end()
     plain = match["plain"]
-    if "/" not in plain and is_symbol(re.sub(r"\^.*", "", plain)) and not whole(match.end()):
+    name = re.sub(r"\^.*", "", plain)
+    # A declared symbol wins over a unit's name: 2 g is twice g, 2mg is 2 m g (not milligrams).
+    declared = is_symbol(name) or all(is_symbol(letter) for letter in name)
+    if "/" not in plain and declared and not whole(match.end()):
         return None
     return _plain(plain), match.end()
 

@@ -24,7 +24,7 @@ from ..document.model import (
     Prose,
     input_named,
 )
-from ..document.quoted import BINDING, REFERENCES, quoted_spans
+from ..document.quoted import BINDING, REFERENCES, quoted_number, quoted_spans
 from ..errors import DocumentError
 from ..quantities.numbers import Number
 from .rescaled import placed, written_text
@@ -184,7 +184,16 @@ def _scripted(before: str) -> bool:
 def _replace(text: str, mapping: Mapping, spans: Sequence[re.Match[str]]) -> str:
     out, at = [], 0
     for match in spans:
-        digits = match.group().lstrip("+-")
+        written = match.group().lstrip("+-")
+        digits = quoted_number(written)
+        if digits != written:  # 4.52 \cdot 10^{3}: the mantissa is rewritten, the power kept
+            mantissa, _, power = mapping.get(digits, "").partition("e")
+            if not power or int(power) != Number(digits).power:
+                continue
+            start = match.end() - len(written)
+            out += [text[at:start], mantissa]
+            at = start + len(re.match(r"\d+(?:\.\d+)?", written)[0])  # type: ignore[index]
+            continue
         if digits not in mapping or not _standalone(match, digits, text):
             continue
         start = match.end() - len(digits)

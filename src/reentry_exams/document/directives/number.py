@@ -1,11 +1,14 @@
-"""``{number} <as written>``: a number the block before it quotes, and how it is checked."""
+"""``{number} <as written>``: a number the block before it quotes, and how it is checked.
+
+As written: ``{number} 6157m/s``, ``{number} 1.988 \\times 10^{6} W/m^2`` (the number
+1.988e6, in powers of ten)."""
 
 from __future__ import annotations
 
 import re
 
 from ...errors import UnitError
-from ...quantities.numbers import Number
+from ...quantities.numbers import Number, scientific
 from ...quantities.units import parse_unit
 from ..context import Context
 from ..converters import bindings, dotted, name, note, text, unit
@@ -40,7 +43,10 @@ def read(directive: Directive, context: Context) -> None:
     match = _LEADING.match(quoted)
     if match is None:
         raise context.error(line, f"{quoted!r} does not start with a number")
-    written = quoted[match.end() :].strip()
+    digits, written = match.group(), quoted[match.end() :]
+    if (powered := scientific(digits, written)) is not None:  # 1.988 \times 10^{6} W/m^2
+        digits, written = powered[0], written[powered[1] :]
+    written = written.strip()
     if "unit" not in directive.options and not written:
         raise context.error(
             line, f"{quoted!r} has no unit: write it, or add :unit: (1 for a pure number)"
@@ -63,7 +69,7 @@ def read(directive: Directive, context: Context) -> None:
     context.blocks.append(
         NumberBlock(
             quoted=quoted,
-            number=Number(match.group()),
+            number=Number(digits),
             unit=quoted_unit,
             id=directive.get("id"),
             ref=previous.label if isinstance(previous, EquationBlock) else context.part,
