@@ -15,6 +15,7 @@ from .bibliography import check_citations
 from .context import Context
 from .dimensions import check_dimensions
 from .exam import Exam
+from .inferred import with_inferred_numbers
 from .math import check_math
 from .quoted import unaccounted_numbers
 from .reader import read_blocks
@@ -39,6 +40,7 @@ def read_document(path: Path, registry: Registry) -> Exam:
     check_math(context)  # first: a command TeX must not see is the first thing to say
     check_references(context)
     check_dimensions(context)
+    context.blocks[:] = with_inferred_numbers(context.blocks, context.inputs)
     inputs = frozenset(i.name for i in context.inputs)
     for quoted, line in unaccounted_numbers(context.blocks, inputs):
         raise context.error(

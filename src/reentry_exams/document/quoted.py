@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Iterator, Sequence
+from dataclasses import dataclass
 
 from ..latex.tokens import split_chain
 from ..quantities.numbers import POWER_OF_TEN, scientific
@@ -36,7 +37,9 @@ __all__ = (
     "block_lines",
     "quoted_number",
     "quoted_spans",
+    "Unnamed",
     "unaccounted_numbers",
+    "unnamed",
 )
 
 _NUMBER = re.compile(
@@ -114,11 +117,24 @@ def quoted_number(text: str) -> str:
     return bare
 
 
-def unaccounted_numbers(
-    blocks: Sequence[Block], inputs: frozenset[str] = frozenset()
-) -> Iterator[tuple[str, int]]:
-    """(number as written, line) of each quoted number that no ``{number}`` directive names
-    and no binding checks (``inputs`` are the names of the exam's inputs)."""
+@dataclass(frozen=True, slots=True)
+class Unnamed:
+    """A quoted number that no directive names and no binding checks, where it stands."""
+
+    index: int
+    """The position of its block among the document's blocks."""
+    part: str
+    """The id of the heading above it."""
+    text: str
+    """The source line it stands on, as the accounting reads it."""
+    line: int
+    match: re.Match[str]
+    """The number, a match of ``text``."""
+
+
+def unnamed(blocks: Sequence[Block], inputs: frozenset[str] = frozenset()) -> Iterator[Unnamed]:
+    """Each quoted number that no ``{number}`` directive after its block names and no
+    binding checks (``inputs`` are the names of the exam's inputs)."""
     part = ""
     for index, block in enumerate(blocks):
         if isinstance(block, Heading):
@@ -134,4 +150,13 @@ def unaccounted_numbers(
             for match in quoted_spans(text):
                 digits = quoted_number(match.group())
                 if len(digits) > 1 and digits not in named:
-                    yield match.group(), line
+                    yield Unnamed(index, part, text, line, match)
+
+
+def unaccounted_numbers(
+    blocks: Sequence[Block], inputs: frozenset[str] = frozenset()
+) -> Iterator[tuple[str, int]]:
+    """(number as written, line) of each quoted number that no ``{number}`` directive names
+    and no binding checks (``inputs`` are the names of the exam's inputs)."""
+    for number in unnamed(blocks, inputs):
+        yield number.match.group(), number.line

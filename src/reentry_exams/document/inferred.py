@@ -1,0 +1,108 @@
+"""What the reader infers, so that a document need not write it: a number that is question
+data.
+
+A number of two or more digits that no directive names, written with a unit (or none)
+that is exactly an input of the table, the same digits in the same unit (``Minimum range
+to cover: 6000 km.`` with ``R_min | 6000 km``), is that input: the reader adds the
+``{number}`` directive a document would write for it (``:input: R_min``), with the id
+``data-R_min`` (``data-R_min-2`` for its second quote, and so on). Its verdict is the
+input's, as for the written directive. A number that is no input's, or is several inputs'
+at once, still needs its directive.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+
+from ..errors import UnitError
+from ..quantities.numbers import Number
+from ..quantities.units import DIMENSIONLESS, Unit, parse_unit
+from .exam import Input
+from .location import Location
+from .model import Block, NumberBlock
+from .quoted import quoted_number, unnamed
+
+__all__ = ("with_inferred_numbers",)
+
+#: The unit a sentence writes after a number: TeX's spellings, a degree, or a plain unit
+#: up to the space or punctuation that ends it (``6000 km.``, ``8 m/s gives``).
+_UNIT = re.compile(
+    r"(?:\s|\\[ ,;])*(?P<unit>\\(?:text|mathrm)\{(?:[^{}]|\{[^{}]*\})*\}"
+    r"|\^\s*\\circ|\^\s*\{\s*\\circ\s*\}|\^o(?![A-Za-z])|°"
+    r"|[A-Za-zµ][A-Za-z0-9µ^/*()-]*(?<![.,;:)-]))"
+)
+
+
+def _unit_after(text: str, end: int) -> tuple[Unit, int]:
+    """The unit written at ``end`` of ``text`` and where it ends: a pure number's when
+    there is none that the vocabulary knows."""
+    match = _UNIT.match(text, end)
+    if match is not None:
+        written = "deg" if match["unit"] == "°" else match["unit"]
+        try:
+            return parse_unit(written), match.end()
+        except UnitError:
+            pass
+    return DIMENSIONLESS, end
+
+
+def _same(inp: Input, digits: str, unit: Unit) -> bool:
+    return (
+        quoted_number(inp.number.text) == quoted_number(digits)
+        and inp.number.text.startswith("-") == digits.startswith("-")
+        and inp.unit.factor == unit.factor
+        and inp.unit.dimension == unit.dimension
+        # A pure number is not an angle in radians, though both are dimensionless.
+        and (not unit.dimension.dimensionless or _pure(inp.unit) == _pure(unit))
+    )
+
+
+def _pure(unit: Unit) -> str:
+    return "" if unit.text in ("", "1") else unit.text
+
+
+def with_inferred_numbers(blocks: Sequence[Block], inputs: Sequence[Input]) -> list[Block]:
+    """``blocks`` with a ``{number} … :input:`` directive after each block (and after the
+    directives it has) for each of its unnamed numbers that is exactly one input."""
+    inferred: dict[int, list[NumberBlock]] = {}
+    quotes: dict[str, int] = {}
+    for number in unnamed(blocks, frozenset(i.name for i in inputs)):
+        match = number.match
+        unit, end = _unit_after(number.text, match.end())
+        signed = match.group()
+        digits = ("-" if signed.startswith("-") else "") + quoted_number(signed)
+        found = [i for i in inputs if _same(i, digits, unit)]
+        if len(found) != 1:
+            continue
+        (inp,) = found
+        quotes[inp.name] = quotes.get(inp.name, 0) + 1
+        count = quotes[inp.name]
+        inferred.setdefault(number.index, []).append(
+            NumberBlock(
+                quoted=number.text[match.start() : end].strip(),
+                number=Number(digits),
+                unit=unit,
+                id=f"data-{inp.name}" + (f"-{count}" if count > 1 else ""),
+                ref=number.part,
+                formula=None,
+                arguments=(),
+                input=inp.name,
+                same_as=None,
+                unchecked=None,
+                erratum=None,
+                location=Location(blocks[number.index].location.path, number.line),
+            )
+        )
+    out: list[Block] = []
+    index = 0
+    while index < len(blocks):
+        quoting = index
+        out.append(blocks[index])
+        index += 1
+        if quoting in inferred:
+            while index < len(blocks) and isinstance(blocks[index], NumberBlock):
+                out.append(blocks[index])
+                index += 1
+            out += inferred[quoting]
+    return out
