@@ -89,12 +89,22 @@ def _power(expr: sp.Pow, dims: Dimensions, show: Callable[[sp.Expr], object]) ->
     return base_dim**exponent
 
 
+#: The limits that have the dimension of whatever they bound: an integral to infinity runs
+#: to an infinite density, time or altitude, as ``d\rho`` says.
+_UNBOUNDED = (sp.oo, -sp.oo)
+
+
+def _limit_dimension(bound: sp.Expr, dims: Dimensions, show: Callable[[sp.Expr], object]) -> object:
+    """The dimension of a limit of integration: None (any, so the variable's) for ``±∞``."""
+    return None if bound in _UNBOUNDED else dimension_of(bound, dims, show)
+
+
 def _integral(expr: sp.Integral, dims: Dimensions, show: Callable[[sp.Expr], object]) -> object:
     total = dimension_of(expr.function, dims, show)
     for limits in expr.limits:
         variable_dim = dimension_of(limits[0], dims, show)
         for bound in limits[1:]:
-            if not agree(dimension_of(bound, dims, show), variable_dim):
+            if not agree(_limit_dimension(bound, dims, show), variable_dim):
                 raise ValueError(f"a limit of {show(limits[0])} has another dimension")
         if total is None or variable_dim is None:
             return None
