@@ -207,3 +207,22 @@ def test_pi_is_the_constant(table: SymbolTable) -> None:
 def test_a_dimension_clash_is_named(table: SymbolTable) -> None:
     reading = read_equation(r"m\frac{dV}{dt} = -D - m\sin(\gamma)", table)
     assert reading.dimension_error is not None and "adds" in reading.dimension_error
+
+
+@pytest.mark.parametrize(
+    "latex",
+    [
+        r"V = V_E\sin|\gamma_E|",
+        r"V = V_E\sin\left|\gamma_E\right|",
+        r"V = V_E\sin\left| \gamma_E \right|",
+    ],
+)
+def test_a_sized_absolute_value_reads_as_a_bare_one(latex: str, table: SymbolTable) -> None:
+    """SymPy's grammar has no rule for ``\\left|x\\right|``: read as ``|x|``, not cut short."""
+    assert read_equation(latex, table).pairs() == [(V, V_E * sp.sin(sp.Abs(gamma_E)))]
+
+
+def test_an_evaluation_bar_is_no_absolute_value(table: SymbolTable) -> None:
+    """``\\right|`` closing ``\\left.`` is an evaluation bar, left to the parser as written."""
+    with pytest.raises(ReadingError):
+        read_equation(r"V = \left. V_E h \right|_{0}", table)

@@ -225,6 +225,7 @@ class Normaliser:
     def normalise(self, latex: str) -> str:
         latex = _SPACING.sub(" ", _TAG.sub("", latex))
         latex = _NUMBER_FRACTION.sub(r"\\frac{\1}{\2}", latex)
+        latex = _plain_bars(latex)
         tokens = latex_tokens(latex)
         out: list[str] = []
         index = 0
@@ -254,6 +255,36 @@ class Normaliser:
                 out.append(found[0])
                 index = found[1]
         return "".join(out)
+
+
+def _plain_bars(latex: str) -> str:
+    """``\\left|x\\right|`` as ``|x|``: the same absolute value, only sized, which SymPy's
+    grammar has no rule for (it drops the rest of the side). A ``\\right|`` that closes
+    another ``\\left`` (the evaluation bar of ``\\left. F \\right|_a^b``) stays as written."""
+    tokens = latex_tokens(latex)
+    out: list[str] = []
+    opened: list[bool] = []  # per \left not yet closed: whether it opened a bar
+    index = 0
+    while index < len(tokens):
+        token = tokens[index][0]
+        if token in (r"\left", r"\right"):
+            after = index + 1
+            while after < len(tokens) and tokens[after][0].isspace():
+                after += 1
+            bar = after < len(tokens) and tokens[after][0] == "|"
+            if token == r"\left":
+                opened.append(bar)
+            elif opened:
+                bar = opened.pop() and bar
+            else:
+                bar = False
+            if bar:
+                out.append("|")
+                index = after + 1
+                continue
+        out.append(token)
+        index += 1
+    return "".join(out)
 
 
 def _text(tokens: Tokens, start: int, end: int | None) -> str:

@@ -10,7 +10,8 @@ parser never sees a document's symbols. Before parsing, and only in this order:
 
 1. ``\\tag{...}`` and spacing commands (``\\,`` ``\\;`` ``\\!``) are stripped, and a number
    over a number (``1/2``) becomes one fraction: the parser alone reads ``1/2 \\cos x`` as
-   ``1/(2 cos x)``;
+   ``1/(2 cos x)``; an absolute value sized ``\\left|x\\right|`` becomes ``|x|``, which
+   the parser reads (it has no rule for the sized bars, and dropped what followed them);
 2. a chain ``a = b = c`` is split into its sides, each read on its own;
 3. ``\\frac{dX}{dY}`` (or with ``\\partial``) of declared variables becomes dX/dY,
    ``d`` before a declared variable its differential dX, except the differential
