@@ -14,7 +14,7 @@ from ..latex.symbols import differential
 from .calculus import ChangeVariable, Differentiate, Integrate, Limit, Separate
 from .derivation import Derivation, Step, system
 from .library import Claim, ClaimResult, Formula
-from .names import assuming, positive, real, vocabulary
+from .names import assuming, negative, positive, real, vocabulary
 from .operations import (
     Assumption,
     Definition,
@@ -50,6 +50,7 @@ __all__ = (
     "Limit",
     "Multiply",
     "Neglect",
+    "negative",
     "Operation",
     "Plot",
     "PlotFunction",

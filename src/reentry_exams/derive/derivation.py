@@ -19,6 +19,7 @@ from .equivalence import Positive, identical, residual, says_nothing, vanishes
 from .grounds import check_reasons, named, rests_on
 from .operations import Assumption, Equations, Given, Operation, Substitute, equation
 from .reasons import Definition, Identity
+from .signs import under_signs
 from .solutions import solutions
 
 __all__ = ("Derivation", "Step", "StepOutcome", "system")
@@ -126,7 +127,7 @@ class Derivation:
                     f"derivation {self.name!r}, step {step.name!r}: a given step states its "
                     "equations (only an operation's result can be computed)"
                 )
-            object.__setattr__(step, "result", step.operation.apply(self.input_of(index)))
+            object.__setattr__(step, "result", self._apply(index))
             object.__setattr__(step, "computed", True)
 
     def broken_near(self, step: Step, limit: float) -> Step | None:
@@ -171,20 +172,29 @@ class Derivation:
         if isinstance(step.operation, Given):
             for number, stated in enumerate(step.result, 1):
                 # A given equation is hardly ever an identity: a witness settles it first.
-                if says_nothing(residual(stated), limit, self.positive):
+                if says_nothing(residual(stated, self.positive), limit, self.positive):
                     return StepOutcome(False, (), number, identity=True)
             return StepOutcome(True)
         if isinstance(step.operation, Substitute):
             problem = self._use_problem(step.operation, limit)
             if problem is not None:
                 return problem
-        produced = step.operation.apply(self.input_of(index))
+        produced = self._apply(index)
         if len(produced) != len(step.result):
             return StepOutcome(False, produced)
         for number, (got, stated) in enumerate(zip(produced, step.result, strict=True), 1):
             if not identical(got, stated, limit, self.positive):
                 return StepOutcome(False, produced, number)
         return StepOutcome(True, produced)
+
+    def _apply(self, index: int) -> Equations:
+        """What step ``index``'s operation gives, with what the derivation's signs decide of
+        it decided (``|e|``, the branch of a ``Piecewise``: :mod:`.signs`)."""
+        produced = self.steps[index].operation.apply(self.input_of(index))
+        return tuple(
+            equation(under_signs(eq.lhs, self.positive), under_signs(eq.rhs, self.positive))
+            for eq in produced
+        )
 
     def _use_problem(self, substitute: Substitute, limit: float) -> StepOutcome | None:
         """Why ``substitute`` may not rest on the steps it uses: one fails, or a replacement
@@ -241,7 +251,7 @@ def _solves(line: sp.Eq, old: sp.Expr, new: sp.Expr, limit: float, positive: Pos
     positive). Where ``old``'s own assumptions admit no solution (``dh/dt = 0`` for the
     differential ``dh``, nonzero), the solutions without them count. A line that is an
     identity says nothing, and backs nothing."""
-    difference = residual(line)
+    difference = residual(line, positive)
     if says_nothing(difference, limit, positive):
         return False
     try:

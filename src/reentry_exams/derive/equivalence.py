@@ -22,6 +22,7 @@ import sympy.physics.units  # noqa: F401
 from ..latex.symbols import differentials
 from .refutation import refuted
 from .samples import DIGITS, sample_point
+from .signs import under_signs
 from .timelimit import DEFAULT_LIMIT, within
 
 __all__ = (
@@ -49,10 +50,14 @@ def carry_out(expr: sp.Expr) -> sp.Expr:
     return expr.replace(lambda e: isinstance(e, sp.Integral), integrate).doit()
 
 
-def residual(equation: sp.Eq | tuple[sp.Expr, sp.Expr]) -> sp.Expr:
-    """``lhs - rhs`` with integrals carried out."""
+def residual(
+    equation: sp.Eq | tuple[sp.Expr, sp.Expr], positive: tuple[sp.Expr, ...] = ()
+) -> sp.Expr:
+    """``lhs - rhs`` with integrals carried out, and what the declared signs decide of it
+    decided: ``|e|`` and the branch of a ``Piecewise`` (:mod:`.signs`), under the symbols'
+    assumptions and the ``positive`` expressions of a derivation."""
     lhs, rhs = (equation.lhs, equation.rhs) if isinstance(equation, sp.Eq) else equation
-    return carry_out(lhs - rhs)
+    return under_signs(carry_out(lhs - rhs), positive)
 
 
 Positive = tuple[sp.Expr, ...]
@@ -119,14 +124,16 @@ def _witness(expr: sp.Expr, positive: Positive = ()) -> bool:
 
 @lru_cache(maxsize=_MEMO)
 def vanishes(expr: sp.Expr, limit: float = DEFAULT_LIMIT, positive: Positive = ()) -> bool:
-    """Whether ``expr`` is identically zero: cheap form, then witness, then simplify."""
+    """Whether ``expr`` is identically zero: cheap form, then witness, then simplify; what
+    the declared signs decide of it (``|e|``, a ``Piecewise``) decided first."""
 
     def compute() -> bool:
-        if _cheap(expr, positive) == 0:
+        decided = under_signs(expr, positive)
+        if _cheap(decided, positive) == 0:
             return True
-        if _witness(expr, positive):
+        if _witness(decided, positive):
             return False
-        return bool(sp.simplify(_split_logs(expr, positive)) == 0)
+        return bool(sp.simplify(_split_logs(decided, positive)) == 0)
 
     return within(limit, compute)
 
@@ -196,7 +203,7 @@ def equivalent(
     """
 
     def compute() -> bool:
-        first, second = residual(a), residual(b)
+        first, second = residual(a, positive), residual(b, positive)
         first_zero = says_nothing(first, limit, positive)
         second_zero = says_nothing(second, limit, positive)
         if first_zero or second_zero:
@@ -236,7 +243,7 @@ def identical(
     """
 
     def compute() -> bool:
-        first, second = residual(a), residual(b)
+        first, second = residual(a, positive), residual(b, positive)
         return vanishes(first - second, limit, positive) or vanishes(
             first + second, limit, positive
         )
@@ -260,7 +267,7 @@ def doubtful_factor(
     """
 
     def compute() -> sp.Expr | None:
-        first, second = residual(a), residual(b)
+        first, second = residual(a, positive), residual(b, positive)
         if says_nothing(first, limit, positive) or says_nothing(second, limit, positive):
             return None
         doubtful = []

@@ -4,6 +4,7 @@
 
     m = positive("m")
     gamma = real("gamma")
+    gamma_E = negative("gamma_E")
     SYMBOLS = vocabulary(globals())
 
 A derivation module then writes ``from derivations.symbols import m, gamma``, and a
@@ -18,12 +19,18 @@ import sympy as sp
 
 from ..errors import DerivationError
 
-__all__ = ("assuming", "positive", "real", "vocabulary")
+__all__ = ("assuming", "negative", "positive", "real", "vocabulary")
 
 
 def positive(name: str) -> sp.Symbol:
     """A magnitude: a speed, a mass, a density."""
     return sp.Symbol(name, positive=True)
+
+
+def negative(name: str) -> sp.Symbol:
+    """A quantity below zero wherever the course uses it, such as the flight-path angle of
+    an entry from above: SymPy then knows ``|gamma_E| = -gamma_E``."""
+    return sp.Symbol(name, negative=True)
 
 
 def real(name: str) -> sp.Symbol:
