@@ -17,6 +17,11 @@ from reentry_exams.latex.misreading import rewrites
         ),
         (r"a = \sin\gamma_E (1+x)", r"a = \sin(\gamma_E) (1+x)", r"\sin\left(\gamma_E(1+x)\right)"),
         (
+            r"a = V\sin\gamma_E\frac{dV}{dh} + 1",
+            r"a = V\sin(\gamma_E)\frac{dV}{dh} + 1",
+            r"\sin\left(\gamma_E\frac{dV}{dh}\right)",
+        ),
+        (
             r"k = \frac{1}{\ln 1 - 0.64}",
             r"k = \frac{1}{\ln\left(1 - 0.64\right) }",
             r"\ln(1) - 0.64",
@@ -42,3 +47,11 @@ def test_a_bare_argument_gets_its_parentheses(latex: str, rewritten: str, read: 
 )
 def test_a_delimited_or_single_argument_has_no_other_reading(latex: str) -> None:
     assert list(rewrites(latex)) == []
+
+
+def test_what_the_parser_took_into_the_argument_is_named() -> None:
+    """The fraction, up to the sign that ends the product: the sine's argument as read."""
+    (found,) = rewrites(r"a = V\sin\gamma_E\frac{dV}{dh} + \cos\gamma")
+    assert (found.taken, found.meant) == (r"\frac{dV}{dh}", r"\sin(\gamma_E)\frac{dV}{dh}")
+    (short,) = rewrites(r"y = \ln x - 1")
+    assert short.taken == ""

@@ -150,7 +150,7 @@ def _verdict(
 ) -> Outcome:
     if error is not None or reading is None or index >= len(reading.pairs()):
         return Outcome(False, (error or wording.unreadable(),))
-    problem = _misreading(checker, reading, binding)
+    problem = _misreading(checker, reading, index, binding)
     if problem is not None:
         return problem
     try:
@@ -162,16 +162,39 @@ def _verdict(
         return Outcome(False, wording.equivalence_timed_out(timeout))
 
 
-def _misreading(checker: Checker, reading: Reading, binding: str) -> Outcome | None:
+def _misreading(checker: Checker, reading: Reading, index: int, binding: str) -> Outcome | None:
     """What keeps a line from being checked as read: a symbol the nomenclature does not
-    declare, or sides of different dimensions; None if nothing does."""
+    declare, or sides of different dimensions (with the parentheses that would make them
+    agree, if some do); None if nothing does."""
     if reading.undeclared:
         expected = expected_symbols(checker, binding)
         table = checker.exam.symbols
         near = [(name, nearest(name, table, expected)) for name in reading.undeclared]
         return Outcome(False, wording.undeclared(near))
     if reading.dimension_error:
-        return Outcome(False, wording.inconsistent(reading.dimension_error))
+        said = _consistent_if(checker, reading, index, binding)
+        return Outcome(False, said or wording.inconsistent(reading.dimension_error))
+    return None
+
+
+def _consistent_if(checker: Checker, reading: Reading, index: int, binding: str) -> Text | None:
+    """A line inconsistent as read that is consistent once a function's argument has the
+    parentheses perhaps meant (``\\sin\\gamma_E\\frac{dV}{dh}``, read as the sine of the
+    product): what the parser took in, the line as meant, and whether it then holds."""
+    for rewrite in rewrites(reading.latex):
+        other, _ = _read(checker, rewrite.latex)
+        if other is None or other.undeclared or other.dimension_error:
+            continue
+        if len(other.pairs()) != len(reading.pairs()):
+            continue
+        meant = None
+        if input_named(binding) is None and index < len(other.pairs()):
+            try:
+                outcome = pair_holds(checker, other, index, binding)
+            except CheckTimeout:
+                outcome = Outcome(False, ())
+            meant = _with_number(checker, outcome)[1] if outcome.holds else None
+        return wording.misread_dimension(reading.dimension_error or "", rewrite, meant)
     return None
 
 
@@ -224,7 +247,7 @@ def _check_pair(
     if name is not None:
         if reading is None:
             return Check(status=Status.FAILED, detail=(error or wording.unreadable(),), **common)
-        problem = _misreading(checker, reading, binding)
+        problem = _misreading(checker, reading, index, binding)
         if problem is not None:
             return Check(
                 status=Status.FAILED, detail=wording.line(common["kind"], problem.detail), **common

@@ -111,6 +111,22 @@ def misread(rewrite: Rewrite, meant: Text) -> Text:
     )
 
 
+def misread_dimension(error: str, rewrite: Rewrite, meant: Text | None) -> Text:
+    r"""``is dimensionally inconsistent: sin of $\gamma_E \frac{dV}{dh}$, which has a
+    dimension; it is read as $\sin(\gamma_E\frac{dV}{dh})$: the parser took
+    $\frac{dV}{dh}$ into the sine's argument; if $\sin(\gamma_E)\frac{dV}{dh}$ is meant,
+    give the sine's argument its parentheses`` (``: the line then follows ...`` when it
+    does)."""
+    name = _FUNCTION_NAMES[rewrite.function]
+    head = text(inconsistent(error), "; it is read as ", Math(rewrite.read))
+    if rewrite.taken:
+        head = text(head, ": the parser took ", Math(rewrite.taken), f" into the {name}'s argument")
+    advice = text(
+        head, "; if ", Math(rewrite.meant), f" is meant, give the {name}'s argument its parentheses"
+    )
+    return advice if meant is None else text(advice, ": the line then ", meant)
+
+
 def inconsistent(error: str) -> Text:
     """The reader's dimension error, its math (between ``$``) in the document's notation."""
     return text("is dimensionally inconsistent: ", authored(error))

@@ -23,6 +23,12 @@ _FUNCTIONS = frozenset([r"\sin", r"\cos", r"\tan", r"\ln", r"\log", r"\exp"])
 #: A symbol: a letter or a Greek command, with its subscript.
 _SYMBOL = re.compile(r"\s*(\\[A-Za-z]+|[A-Za-z])(_\{[^{}]*\}|_[A-Za-z0-9])?")
 _OPEN = re.compile(r"\s*(\\left\s*\(|\()")
+#: What, right after the symbol, the parser takes into the argument too: a bracket, or a
+#: fraction (``\\sin\\gamma_E\\frac{dV}{dh}`` is the sine of the product, as the parser
+#: reads a function's bare argument up to the next sign or function).
+_TAKEN = re.compile(r"\s*(\\left\s*\(|\(|\\[dt]?frac\b)")
+#: Where the product a bare argument runs on to ends, at the top of the text after it.
+_PRODUCT_ENDS = frozenset(["+", "-", "=", "<", ">", r"\leq", r"\geq", ","]) | _FUNCTIONS
 
 
 @dataclass(frozen=True, slots=True)
@@ -40,6 +46,9 @@ class Rewrite:
     swallowed: bool
     """Whether the parser took more than the symbol as the argument (``\\cos\\gamma(…)``);
     otherwise it took less than was meant (``\\ln 1 - x``)."""
+    taken: str = ""
+    """What the parser took into the argument beside the symbol, as TeX (``\\frac{dV}{dh}``);
+    empty when it took less than was meant."""
 
 
 def _closing(latex: str, start: int) -> int:
@@ -68,17 +77,38 @@ def _group_end(latex: str, start: int) -> int:
     return len(latex)
 
 
+def _product_end(latex: str, start: int) -> int:
+    """Where the product that starts at ``start`` ends: at a sign, a relation or a function
+    outside brackets, or at the bracket that closes the group it stands in."""
+    depth = 0
+    for token, offset in latex_tokens(latex[start:]):
+        if token in ("{", "(", r"\left"):
+            depth += 1
+        elif token in ("}", ")", r"\right"):
+            if depth == 0:
+                return start + offset
+            depth -= 1
+        elif depth == 0 and token in _PRODUCT_ENDS:
+            return start + offset
+    return len(latex)
+
+
 def _swallowing(latex: str, name: str, after: int) -> Rewrite | None:
-    """``\\cos\\gamma\\left(…\\right)``: a symbol, then a bracket the parser takes in too."""
+    """``\\cos\\gamma\\left(…\\right)``, ``\\sin\\gamma_E\\frac{dV}{dh}``: a symbol, then a
+    bracket or a fraction the parser takes into the argument too."""
     symbol = _SYMBOL.match(latex, after)
-    if symbol is None or symbol.group(1) in _FUNCTIONS or not _OPEN.match(latex, symbol.end()):
+    if symbol is None or symbol.group(1) in _FUNCTIONS or not _TAKEN.match(latex, symbol.end()):
         return None
     argument = symbol.group().strip()
-    end = _group_end(latex, symbol.end())
-    group = latex[symbol.end() : end].strip()
+    if _OPEN.match(latex, symbol.end()):
+        end = _group_end(latex, symbol.end())
+    else:
+        end = _product_end(latex, symbol.end())
+    taken = latex[symbol.end() : end].strip()
     written = latex[: after - len(name)] + f"{name}({argument})" + latex[symbol.end() :]
-    read = f"{name}\\left({argument}{group}\\right)"
-    return Rewrite(written, name, read, f"{name}({argument}){group}", swallowed=True)
+    read = f"{name}\\left({argument}{taken}\\right)"
+    meant = f"{name}({argument}){taken}"
+    return Rewrite(written, name, read, meant, swallowed=True, taken=taken)
 
 
 def _short(latex: str, name: str, after: int) -> Rewrite | None:
