@@ -232,9 +232,10 @@ def gliding_range(*, R_e: float, R: float, k: float, x: float, quoted: float) ->
         textcoords="offset points",
         fontsize=8,
     )
+    verdict = _quoted_verdict(quoted, needed, k * math.log(1 - x))
     axes.plot([quoted], [data["range-at-quoted"] / 1e3], "x", color="tab:red", markersize=7)
     axes.annotate(
-        f"the document's {quoted:g} (erratum)",
+        f"the document's {quoted:g}" + ("" if verdict is None else " (erratum)"),
         (quoted, data["range-at-quoted"] / 1e3),
         xytext=(-8, 8),
         textcoords="offset points",
@@ -248,20 +249,37 @@ def gliding_range(*, R_e: float, R: float, k: float, x: float, quoted: float) ->
     axes.set_ylim(bottom=0)
     axes.grid(True, linewidth=0.3)
     axes.legend(fontsize=8, loc="upper left", bbox_to_anchor=(0.0, 0.93))
+    reached = data["range-at-needed"] >= R
     caption = (
         "Range of an equilibrium glide, $R = -R_e \\frac{L}{D} \\frac{1}{2} "
         "\\ln(1 - V_E^2/V_c^2)$, against $L/D$ for several $V_E/V_c$, with the assumed "
         f"$R_e = {R_e / 1e3:.10g}$ km. For the case of 2d ($V_E/V_c = {case:g}$) the dot marks "
         f"the $L/D = {needed:.4g}$ that eq. (12) gives from the document's $-2R/R_e = {k:g}$ "
-        f"(a range of {data['range-at-needed'] / 1e3:.5g} km, the rounded ratio falling just "
-        f"short of {R / 1e3:g} km); the cross marks the document's {quoted:g}, which multiplies "
-        "by the logarithm where it should divide."
+        f"(a range of {data['range-at-needed'] / 1e3:.5g} km, which "
+        f"{'reaches' if reached else 'falls short of'} {R / 1e3:g} km); the cross marks the "
+        f"document's {quoted:g}, {verdict or 'which is that ratio as rounded'}."
     )
+    larger = "larger" if quoted > needed else "smaller"
     alt = (
         "Straight lines of range against lift-to-drag ratio, steeper for higher entry "
-        "velocity, with the needed ratio and the document's larger one marked on the 0.8 line."
+        f"velocity, with the needed ratio and the document's {larger} one marked on the "
+        f"{case:g} line."
     )
     return Plot(figure, caption, data, alt)
+
+
+def _quoted_verdict(quoted: float, needed: float, multiplied: float) -> str | None:
+    """What the caption says of the document's ratio: None when it is the needed one as
+    rounded to its digits, else what it is (the ratio multiplied by the logarithm where
+    the law divides, when it is that)."""
+    written = repr(quoted)
+    decimals = len(written.split(".")[1]) if "." in written and "e" not in written else 0
+    half = 0.5 * 10.0**-decimals
+    if abs(quoted - needed) <= half:
+        return None
+    if abs(quoted - multiplied) <= half:
+        return "which multiplies by the logarithm where eq. (12) divides by it"
+    return f"which is not the recomputed {needed:.{decimals}f}"
 
 
 PLOTS = {

@@ -84,3 +84,24 @@ def test_a_plot_without_its_units_is_refused_when_the_derivations_load(tmp_path:
         f"{module}: plot parachute_radius of PLOTS does not say the unit of the values it "
         'takes: decorate it with @plot(V_E="m/s", LD="1", ...) from reentry_exams.derive\n'
     )
+
+
+def test_the_gliding_figure_says_of_the_quoted_ratio_what_the_numbers_say() -> None:
+    """The caption is computed from the values it draws, not written for one exam: a
+    variant whose quoted L/D is the right one is not called an erratum."""
+    import math
+
+    from derivations import figures
+
+    k, x, radius = -1.8816, 0.64, 6378137.0
+    needed = k / math.log(1 - x)
+    right = figures.gliding_range(R_e=radius, R=6.0e6, k=k, x=x, quoted=round(needed, 3))
+    assert "multiplies" not in right.caption and "not the recomputed" not in right.caption
+    assert "as rounded" in right.caption
+    multiplied = figures.gliding_range(
+        R_e=radius, R=6.0e6, k=k, x=x, quoted=round(k * math.log(1 - x), 3)
+    )
+    assert "multiplies by the logarithm" in multiplied.caption
+    other = figures.gliding_range(R_e=radius, R=6.0e6, k=k, x=x, quoted=2.5)
+    assert "which is not the recomputed 1.8" in other.caption and "larger" in other.alt
+    assert "smaller" in figures.gliding_range(R_e=radius, R=6.0e6, k=k, x=x, quoted=1.0).alt
