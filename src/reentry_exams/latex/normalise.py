@@ -14,7 +14,7 @@ from itertools import product
 
 import sympy as sp
 
-from ..errors import ReadingError, UnitError
+from ..errors import NumberError, ReadingError, UnitError
 from ..quantities.numbers import Number, scientific
 from ..quantities.units import DIMENSIONLESS, Unit, parse_unit, unit_after_number
 from .symbols import SymbolEntry, SymbolTable, differential
@@ -146,7 +146,10 @@ class Normaliser:
         powered = scientific(token, latex[after:])
         if powered is not None:
             token, after = powered[0], after + powered[1]
-        number = Number(token)
+        try:
+            number = Number(token)
+        except NumberError as error:
+            raise ReadingError(str(error)) from error
 
         def whole(end: int) -> bool:
             before = latex[:offset].strip()

@@ -20,10 +20,15 @@ from mpmath import iv
 
 from ..errors import NumberError
 
-__all__ = ("POWER_OF_TEN", "Number", "meets", "scientific")
+__all__ = ("MAX_DIGITS", "MAX_POWER_OF_TEN", "POWER_OF_TEN", "Number", "meets", "scientific")
 
 iv.prec = 113
 _DECIMAL = re.compile(r"^[+-]?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d{1,4})?$")
+MAX_DIGITS = 40
+"""The most digits a number may be written with: no measurement has more than a few tens."""
+MAX_POWER_OF_TEN = 99
+"""The largest power of ten a number may be written with (``1e99``): physics needs a few
+tens, a hostile document more, which interval and decimal arithmetic cannot hold."""
 #: A power of ten after a number in TeX: `` \\times 10^{6}``, ``\\cdot 10^{-3}``, ``\\times10^6``.
 POWER_OF_TEN = (
     r"\s*\\(?:times|cdot)\s*10\s*\^\s*(?:\{\s*(?P<power>[+-]?\d{1,4})\s*\}|(?P<digit>\d))"
@@ -51,6 +56,16 @@ class Number:
     def __post_init__(self) -> None:
         if not _DECIMAL.match(self.text):
             raise NumberError(f"{self.text!r} is not a decimal number")
+        if len(self.value.as_tuple().digits) > MAX_DIGITS:
+            raise NumberError(
+                f"{self.text[:20]}...: a number is written with at most {MAX_DIGITS} digits "
+                "(write a large one in powers of ten, 1.988e6)"
+            )
+        if abs(self.power) > MAX_POWER_OF_TEN:
+            raise NumberError(
+                f"{self.text!r}: a power of ten is at most {MAX_POWER_OF_TEN} in size "
+                "(a physical quantity in SI units needs far less)"
+            )
 
     @property
     def value(self) -> Decimal:

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import re
 
-from ...errors import UnitError
+from ...errors import NumberError, UnitError
 from ...quantities.numbers import Number, scientific
 from ...quantities.units import parse_unit
 from ..context import Context
@@ -64,12 +64,13 @@ def read(directive: Directive, context: Context) -> None:
         )
     try:
         quoted_unit = directive.get("unit") or parse_unit(written)
-    except UnitError as error:
+        number = Number(digits)
+    except (UnitError, NumberError) as error:
         raise context.error(line, str(error)) from None
     context.blocks.append(
         NumberBlock(
             quoted=quoted,
-            number=Number(digits),
+            number=number,
             unit=quoted_unit,
             id=directive.get("id"),
             ref=previous.label if isinstance(previous, EquationBlock) else context.part,
