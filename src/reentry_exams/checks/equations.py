@@ -20,6 +20,7 @@ from . import substitution_wording, wording
 from .context import Checker
 from .numbers import number_verdict
 from .relations import Outcome, bound_to, expected_symbols, pair_holds, quotes_input
+from .search import SEARCHED, Found, search_step
 from .verdict import Check, Status
 
 __all__ = ("check_equation", "check_relations", "unfinished")
@@ -231,6 +232,19 @@ def _with_number(checker: Checker, outcome: Outcome) -> tuple[Status, Text, str 
     return Status.FAILED, said, None
 
 
+def _searched(checker: Checker, line: EquationLine, index: int, reading: Reading | None) -> Found:
+    """The step that pair ``index`` of ``line`` states; for an erratum, the step its
+    correction states, which the line as written is then checked against."""
+    pairs = reading.pairs() if reading is not None else []
+    found = Found(None) if index >= len(pairs) else search_step(checker, pairs[index])
+    correction = line.corrections.get(index)
+    if found.binding is None and correction is not None:
+        fixed, _ = _read(checker, correction)
+        if fixed is not None and len(fixed.pairs()) == 1:
+            return search_step(checker, fixed.pairs()[0])
+    return found
+
+
 def _check_pair(
     checker: Checker,
     line: EquationLine,
@@ -254,10 +268,20 @@ def _check_pair(
             )
         same, detail = quotes_input(checker, reading, index, name)
         return Check(status=Status.INPUT if same else Status.FAILED, detail=detail, **common)
+    searched = binding == SEARCHED
+    if searched:
+        step = _searched(checker, line, index, reading)
+        if step.binding is None:
+            near = None if step.nearest is None else checker.notation(step.nearest)
+            detail = wording.no_step_states(near)
+            return Check(status=Status.FAILED, detail=(error,) if error else detail, **common)
+        binding = step.binding
     common = dict(common, **bound_to(checker, binding))
     status, detail, corrected = _with_number(
         checker, _verdict(checker, reading, index, binding, error)
     )
+    if searched:
+        detail = wording.found_by_search(detail)
     correction = line.corrections.get(index)
     if correction is None:
         said = wording.line(common["kind"], detail)

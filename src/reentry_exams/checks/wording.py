@@ -142,6 +142,19 @@ def identity(holds: bool, residual: str | None = None) -> Text:
     return text("is not an identity: the two sides differ by ", Math(residual or "?"))
 
 
+def no_step_states(nearest: str | None) -> Text:
+    """No step of the derivations states a line bound to none in particular."""
+    said = "no step of the derivations states this line"
+    if nearest is None:
+        return sentence(said)
+    return sentence(said, "; the nearest is ", Math(nearest))
+
+
+def found_by_search(detail: Text) -> Text:
+    """A line bound to no step in particular, and the step found for it."""
+    return text(detail, " (the step found for the line among the derivations)")
+
+
 def follows(
     notation: Notation,
     target: sp.Eq,

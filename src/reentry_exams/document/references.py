@@ -138,7 +138,7 @@ def _step_problem(registry: Registry, binding: str) -> str | None:
     if match is None:
         return (
             f"binding {binding!r}: expected derivation/step[line], identity, "
-            "@number or unchecked <reason>"
+            "step, @number or unchecked <reason>"
         )
     derivation = registry.derivations.get(match["derivation"])
     if derivation is None:
@@ -186,7 +186,7 @@ def _check_bindings(context: Context) -> None:
     inputs = {i.name for i in context.inputs}
     for bindings, line in _bound(context):
         for binding in bindings:
-            if binding == "identity" or binding.startswith("unchecked "):
+            if binding in ("identity", "step") or binding.startswith("unchecked "):
                 continue
             problem: str | None
             if binding == "unchecked":

@@ -1,7 +1,8 @@
 """``{equation} (N)``: a numbered display equation, one LaTeX line per body line.
 
 ``:1:`` ... say what each line is checked against, one binding per ``=``, separated
-by ``|``; an erratum is ``:correct-L-P:`` with ``:erratum-L-P:`` (line L, pair P) and
+by ``|``; a line without one is checked against the step it states, searched (``step``).
+An erratum is ``:correct-L-P:`` with ``:erratum-L-P:`` (line L, pair P) and
 ``:changes-L-P:``, the changes it makes (``V_e → V_c``), which the engine checks. A
 label numbered as a reference numbers it, ``(10.32[1])``, cites that reference (``:cite:``).
 """
@@ -12,6 +13,7 @@ import re
 
 from ...latex.difference import changes as differences
 from ...latex.difference import pair_text, shown
+from ...latex.tokens import split_chain
 from ..context import Context
 from ..converters import name, note, text
 from ..model import EquationBlock, EquationLine
@@ -31,14 +33,17 @@ def read(directive: Directive, context: Context) -> None:
     lines = []
     for number, (latex, row) in enumerate(body, 1):
         binding = directive.options.get(str(number))
-        if binding is None or not binding.value:
+        if binding is not None and not binding.value:
             raise context.error(
                 row,
-                f"line {number} of {label} has no :{number}: option "
-                "saying what it is checked against",
+                f"line {number} of {label} has an empty :{number}: option: say what it is "
+                "checked against, or leave the option out for the step it states",
             )
         used.add(str(number))
-        bindings = tuple(b.strip() for b in binding.value.split("|"))
+        if binding is None:  # the step each '=' states, searched among the derivations
+            bindings = ("step",) * max(1, len(split_chain(latex)) - 1)
+        else:
+            bindings = tuple(b.strip() for b in binding.value.split("|"))
         corrections: dict[int, str] = {}
         errata: dict[int, str] = {}
         changes: dict[int, str] = {}
