@@ -81,3 +81,17 @@ def test_the_reference_list_quotes_no_numbers(write_doc, registry) -> None:  # t
         write_doc("# References {#references}\n\n[1] A. Author, page 15, 2019-04-27.\n"),
         registry,
     )
+
+
+def test_a_meaning_in_the_courses_own_terms_is_not_refused() -> None:
+    """A ballistic coefficient is in kg/m², a load factor in units of g_0 is a number: the
+    meaning rule names neither a quantity its unit cannot measure (a new user's false
+    refusals)."""
+    from reentry_exams.document.meanings import named_dimension
+
+    assert named_dimension("ballistic coefficient") is None
+    assert named_dimension("drag coefficient of the parachute") is None
+    assert named_dimension("deceleration in units of standard gravity") is None
+    assert named_dimension("entry velocity relative to the circular velocity") is None
+    named = named_dimension("exit velocity of the first skip")
+    assert named is not None and named[0] == "velocity"

@@ -2,12 +2,13 @@
 of the derivations that it states, found by search.
 
 The candidates are the equations of every step of the project's derivations: those of
-the derivations the exam names elsewhere (a binding, a formula, a claim) first. A cheap fingerprint comes first: a candidate must name the
-same symbols as the line (after each derivation's definitions). Then the proof, by the
-rule an explicit binding is checked by (:func:`..derive.equivalence.equivalent`, under
-the derivation's positive expressions). The first proven candidate is the line's step:
-any proven one states the same thing. None proven: the line fails, and the verdict names
-the candidate nearest to it, the one sharing the most symbols with it.
+the derivations the exam names elsewhere (a binding, a formula, a claim) first. A cheap
+fingerprint comes first: a candidate must name the same symbols as the line (after each
+derivation's definitions). Then the proof, by the rule an explicit binding is checked by
+(:func:`..derive.equivalence.equivalent`, under the derivation's positive expressions).
+The first proven candidate is the line's step: any proven one states the same thing.
+None proven: the line fails, and the verdict names the candidate nearest to it, the one
+sharing the most symbols with it.
 """
 
 from __future__ import annotations

@@ -23,7 +23,7 @@ from .location import Location
 from .model import Block, NumberBlock
 from .quoted import quoted_number, unnamed
 
-__all__ = ("with_inferred_numbers",)
+__all__ = ("unit_written_after", "with_inferred_numbers")
 
 #: The unit a sentence writes after a number: TeX's spellings, a degree, or a plain unit
 #: up to the space or punctuation that ends it (``6000 km.``, ``8 m/s gives``).
@@ -34,7 +34,7 @@ _UNIT = re.compile(
 )
 
 
-def _unit_after(text: str, end: int) -> tuple[Unit, int]:
+def unit_written_after(text: str, end: int) -> tuple[Unit, int]:
     """The unit written at ``end`` of ``text`` and where it ends: a pure number's when
     there is none that the vocabulary knows."""
     match = _UNIT.match(text, end)
@@ -69,7 +69,7 @@ def with_inferred_numbers(blocks: Sequence[Block], inputs: Sequence[Input]) -> l
     quotes: dict[str, int] = {}
     for number in unnamed(blocks, frozenset(i.name for i in inputs)):
         match = number.match
-        unit, end = _unit_after(number.text, match.end())
+        unit, end = unit_written_after(number.text, match.end())
         signed = match.group()
         digits = ("-" if signed.startswith("-") else "") + quoted_number(signed)
         found = [i for i in inputs if _same(i, digits, unit)]

@@ -6,9 +6,12 @@ checked all the same, because a meaning copied from the wrong row breaks them:
 
 - two symbols do not share one meaning (after case and spacing are set aside);
 - when the meaning names a quantity of a known dimension, its unit measures that
-  dimension: "mass" in kg, "velocity" in m/s, "inverse scale height" in 1/m. The quantity
-  is the last known word before the meaning's first preposition ("drag coefficient of the
-  parachute" is a coefficient); a meaning whose words name none says nothing here.
+  dimension: "mass" in kg, "velocity" in m/s, "inverse scale height" in 1/m. The
+  quantity is the last word before the meaning's first preposition, when it names one
+  ("exit velocity of the first skip" is a velocity, a "drag coefficient" no force); a
+  meaning whose words name none, or that names a quantity in other terms ("in units of
+  g_0", a ratio), says nothing here. A coefficient is no quantity of one kind: a drag
+  coefficient is a number, a ballistic coefficient kg/m².
 """
 
 from __future__ import annotations
@@ -38,8 +41,6 @@ _QUANTITIES = {
     "time": "s",
     "duration": "s",
     "angle": "rad",
-    "coefficient": "1",
-    "ratio": "1",
     "altitude": "m",
     "height": "m",
     "radius": "m",
@@ -57,6 +58,9 @@ _PREPOSITIONS = frozenset(
     + ("between", "after", "before", "during", "when")
 )
 _WORD = re.compile(r"[A-Za-z][A-Za-z-]*")
+#: Words after which a meaning names a quantity in other terms than its own unit:
+#: "deceleration in units of standard gravity", "velocity relative to V_c".
+_RESCALED = re.compile(r"\b(?:in units of|relative to|normali[sz]ed|divided by|over|ratio)\b")
 
 
 def same_meaning(meaning: str) -> str:
@@ -67,18 +71,20 @@ def same_meaning(meaning: str) -> str:
 def named_dimension(meaning: str) -> tuple[str, Dimension] | None:
     """The quantity ``meaning`` names and its dimension, or None when it names none known.
 
-    "inverse" before the quantity inverts it ("inverse scale height": 1/m).
+    "inverse" before the quantity inverts it ("inverse scale height": 1/m). A meaning in
+    other terms ("in units of", "relative to", a ratio) names none: its unit is its own.
     """
+    if _RESCALED.search(meaning.lower()):
+        return None
     head: list[str] = []
     for word in _WORD.findall(meaning.lower()):
         if word in _PREPOSITIONS:
             break
         head.append(word)
-    for place in range(len(head) - 1, -1, -1):
-        word = head[place].rsplit("-", 1)[-1]
-        if word in _QUANTITIES:
-            dimension = parse_unit(_QUANTITIES[word]).dimension
-            if "inverse" in head[:place]:
-                return f"inverse {word}", Dimension() / dimension
-            return word, dimension
-    return None
+    word = head[-1].rsplit("-", 1)[-1] if head else ""
+    if word not in _QUANTITIES:  # "drag coefficient": the coefficient, not the drag
+        return None
+    dimension = parse_unit(_QUANTITIES[word]).dimension
+    if "inverse" in head[:-1]:
+        return f"inverse {word}", Dimension() / dimension
+    return word, dimension

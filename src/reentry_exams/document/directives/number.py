@@ -12,12 +12,36 @@ from ...quantities.numbers import Number, scientific
 from ...quantities.units import parse_unit
 from ..context import Context
 from ..converters import bindings, dotted, name, note, text, unit
+from ..inferred import unit_written_after
 from ..model import EquationBlock, NumberBlock
 from ..options import Directive, Spec
-from ..quoted import block_lines
+from ..quoted import block_lines, quoted_number, quoted_spans
 
 _KINDS = ("formula", "input", "same-as", "unchecked")
 _LEADING = re.compile(r"^[+-]?\d+(?:\.\d+)?")
+
+
+def _written_otherwise(quoted: str, searched: list[tuple[str, int]]) -> bool:
+    """Whether the block writes the number ``quoted`` names in another spelling of the same
+    unit: ``5.087 \\times 10^{6}\\ \\mathrm{W/m^2}`` for ``5.087 \\times 10^{6} W/m^2``."""
+    match = _LEADING.match(quoted)
+    if match is None:
+        return False
+    digits, written = match.group(), quoted[match.end() :]
+    if (powered := scientific(digits, written)) is not None:
+        digits, written = powered[0], written[powered[1] :]
+    try:
+        unit = parse_unit(written.strip())
+    except UnitError:
+        return False
+    for line_text, _ in searched:
+        for span in quoted_spans(line_text):
+            if quoted_number(span.group()) != quoted_number(digits):
+                continue
+            found, _ = unit_written_after(line_text, span.end())
+            if found.factor == unit.factor and found.dimension == unit.dimension:
+                return True
+    return False
 
 
 def read(directive: Directive, context: Context) -> None:
@@ -28,7 +52,9 @@ def read(directive: Directive, context: Context) -> None:
     previous = next((b for b in reversed(context.blocks) if not isinstance(b, NumberBlock)), None)
     searched = [] if previous is None else list(block_lines(previous))
     around = "\n".join(t for t, _ in searched)
-    if quoted.replace(" ", "") not in around.replace(" ", ""):
+    if quoted.replace(" ", "") not in around.replace(" ", "") and not _written_otherwise(
+        quoted, searched
+    ):
         rows = sorted({row for _, row in searched})
         where = (
             f", lines {rows[0]}-{rows[-1]}"
