@@ -3,10 +3,10 @@
 ``make bench`` compares the engine with a baseline commit on the same machine in the same
 run (the machine's speed drifts from day to day, and a ratio measured side by side does
 not). :class:`Side` is one of the two: a project folder (its ``solutions/``,
-``derivations/`` and ``templates/``) and the engine that runs it, the working tree's or
-the baseline's ``src/`` put first on ``PYTHONPATH``. Both use this virtual environment,
-so the libraries are the same. The baseline is a detached ``git worktree`` in a temporary
-folder, removed afterwards.
+``derivations/``, and ``templates/`` where it has them) and the engine that runs it, the
+working tree's or the baseline's ``src/`` put first on ``PYTHONPATH``. Both use this
+virtual environment, so the libraries are the same. The baseline is a detached ``git
+worktree`` in a temporary folder, removed afterwards.
 """
 
 from __future__ import annotations

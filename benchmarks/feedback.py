@@ -199,10 +199,9 @@ def _ci_run(scratch: Path, cold_build: float) -> tuple[str, str, str, str]:
     restores it), and a pull request that edits one: the workflow's lint, verify of what
     changed, and build of the site."""
     course = scratch / "course"
-    for folder in ("derivations", "templates"):
-        shutil.copytree(
-            ROOT / folder, course / folder, ignore=shutil.ignore_patterns("__pycache__")
-        )
+    shutil.copytree(
+        ROOT / "derivations", course / "derivations", ignore=shutil.ignore_patterns("__pycache__")
+    )
     documents = [_copy(course / "solutions", f"exam-{i:02d}") for i in range(20)]
     git = ["git", "-C", str(course), "-c", "user.name=b", "-c", "user.email=b@b"]
     for step in (["init", "-q", "-b", "main"], ["add", "."], ["commit", "-q", "-m", "course"]):

@@ -1,4 +1,4 @@
-"""A course repository for the CI tests: the project's derivations and templates and the
+"""A course repository for the CI tests: the project's derivations and the
 real exam in a folder of their own, committed on ``main`` in a fresh git repository."""
 
 from __future__ import annotations
@@ -26,10 +26,9 @@ def course_repository(project: Path, top: Path | None = None, real: bool = True)
     """``project`` made a reentry-exams project (with the real exam unless not ``real``),
     and ``top`` (``project`` itself by default) a git repository holding it on ``main``.
     Anything written into ``project`` before the call is committed too."""
-    for folder in ("derivations", "templates"):
-        shutil.copytree(
-            ROOT / folder, project / folder, ignore=shutil.ignore_patterns("__pycache__")
-        )
+    shutil.copytree(
+        ROOT / "derivations", project / "derivations", ignore=shutil.ignore_patterns("__pycache__")
+    )
     (project / "solutions").mkdir(exist_ok=True)
     if real:
         for suffix in (".md", ".bib"):

@@ -1,9 +1,9 @@
 """docs/authoring.md, followed literally: its commands run and its files written, in order.
 
-The guide's tutorial runs on a copy of the project (its derivations and templates, no
-solutions): each ``sh`` block is a script whose exit status is 0, or the one its last line
-announces (``# exits 1``); each block with ``file=PATH`` is written to that path. It must
-end in a built example exam, and its files must be the ones in ``examples/tutorial/``.
+The guide's tutorial runs on a copy of the project (its derivations, no solutions): each
+``sh`` block is a script whose exit status is 0, or the one its last line announces
+(``# exits 1``); each block with ``file=PATH`` is written to that path. It must end in a
+built example exam, and its files must be the ones in ``examples/tutorial/``.
 """
 
 from __future__ import annotations
@@ -32,10 +32,9 @@ def _blocks() -> list[tuple[str, str]]:
 
 def _project(tmp_path: Path) -> Path:
     project = tmp_path / "course"
-    for folder in ("derivations", "templates"):
-        shutil.copytree(
-            ROOT / folder, project / folder, ignore=shutil.ignore_patterns("__pycache__")
-        )
+    shutil.copytree(
+        ROOT / "derivations", project / "derivations", ignore=shutil.ignore_patterns("__pycache__")
+    )
     return project
 
 

@@ -30,6 +30,7 @@ from .output.dynamics import dynamics_json
 from .output.folder import write_build
 from .output.guard import SCRATCH, claimed, refuse_links
 from .output.verification import verification_json
+from .render.environment import stylesheet
 from .render.pages import render_index
 from .render.pdf import PdfResult, compile_pdf, tex_available
 from .render.site import site_files
@@ -230,14 +231,14 @@ def build(
         progress=progress,
         tick=tick,
     )
-    templates = root / "templates"
-    stylesheet = (templates / "html" / "style.css").read_text(encoding="utf-8")
+    templates = root / "templates"  # the project's overrides, if any
+    css = stylesheet(templates)
     rendered = []
     for exam in exams:
         checks = verified.checked.of(exam)
         simulated = verified.simulated.get(exam.id, [])
         report = make_report(exam, checks, registry, verified.drawn[exam.id], simulated)
-        files = site_files(report, templates, stylesheet)
+        files = site_files(report, templates, css)
         files["verification.json"] = verification_json(exam.id, checks)
         if simulated:
             files["dynamics.json"] = dynamics_json(exam.id, simulated)
@@ -254,5 +255,5 @@ def build(
             folder = write_build(build_dir, report.exam.id, files, finish)
             built.append(Built(report, folder, compiled[0] if compiled else None))
         write_file(build_dir / "index.html", render_index([r for r, _ in rendered], templates))
-        write_file(build_dir / "style.css", stylesheet)
+        write_file(build_dir / "style.css", css)
     return built

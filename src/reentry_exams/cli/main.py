@@ -52,7 +52,8 @@ def _parser() -> argparse.ArgumentParser:
             "--root",
             type=Path,
             default=Path.cwd(),
-            help="project folder holding solutions/, derivations/ and templates/ (default: .)",
+            help="project folder holding solutions/ and derivations/ (and templates/, to override "
+            "the engine's; default: .)",
         )
         command.add_argument(
             "--build-dir", type=Path, default=None, help="output folder (default: ROOT/build)"

@@ -2,13 +2,14 @@
 
 After a ``build`` or ``verify`` that ends with nothing failed, the run is recorded in
 ``BUILD_DIR/.cache/last-<command>.json``: a digest of everything the run read (the
-documents and their folders, ``derivations/``, ``templates/``, the engine's own source,
-the installed packages, the options and whether TeX is installed), the hash of every file it
-wrote, and the lines it printed. The next run with the same digest, whose files are all
-still there byte for byte, prints those lines again and stops, before SymPy, matplotlib or
-Jinja is imported. Anything else (an edit, a deleted or changed output, an unreadable or
-foreign record) is a full run. A record is never trusted beyond what it can show: it is
-only ever a shortcut to a result the full run gave for the same bytes.
+documents and their folders, ``derivations/``, the project's ``templates/``, the engine's
+own source and templates, the installed packages, the options and whether TeX is
+installed), the hash of every file it wrote, and the lines it printed. The next run with
+the same digest, whose files are all still there byte for byte, prints those lines again
+and stops, before SymPy, matplotlib or Jinja is imported. Anything else (an edit, a
+deleted or changed output, an unreadable or foreign record) is a full run. A record is
+never trusted beyond what it can show: it is only ever a shortcut to a result the full run
+gave for the same bytes.
 """
 
 from __future__ import annotations

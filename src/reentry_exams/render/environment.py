@@ -1,4 +1,9 @@
-"""The Jinja environments, one per output format, over the project's ``templates/`` folder.
+"""The Jinja environments, one per output format, over the engine's templates.
+
+The engine's own templates (``render/templates/``) render every project; a project may
+override any of them with a file of the same name in its own ``templates/`` folder
+(``templates/html/exam.html.j2``), which is looked in first. A project without one needs
+no templates of its own.
 
 HTML autoescapes everything; the only markup let through unescaped is what the
 renderers build themselves (MathML, prose, pybtex's escaped HTML), wrapped in
@@ -31,7 +36,10 @@ from .prose import (
     text_latex,
 )
 
-__all__ = ("environment",)
+__all__ = ("DEFAULT_TEMPLATES", "environment", "stylesheet")
+
+DEFAULT_TEMPLATES = Path(__file__).resolve().parent / "templates"
+"""The engine's templates, ``html/`` and ``tex/``: what a project does not override."""
 
 
 def relative_difference(check: Check) -> float | None:
@@ -68,8 +76,9 @@ def _html_filters() -> dict[str, Callable[..., Markup]]:
 
 @cache
 def environment(templates: Path, kind: str) -> jinja2.Environment:
-    """The environment of ``kind`` (``html`` or ``tex``) over ``templates/<kind>``."""
-    loader = jinja2.FileSystemLoader([templates / kind])
+    """The environment of ``kind`` (``html`` or ``tex``) over the project's
+    ``templates/<kind>`` (which need not exist), then the engine's."""
+    loader = jinja2.FileSystemLoader([templates / kind, DEFAULT_TEMPLATES / kind])
     if kind == "html":
         env = jinja2.Environment(
             loader=loader,
@@ -103,3 +112,11 @@ def environment(templates: Path, kind: str) -> jinja2.Environment:
         )
     env.globals.update(Status=Status, relative_difference=relative_difference, place=place)
     return env
+
+
+def stylesheet(templates: Path) -> str:
+    """The site's ``style.css``: the project's ``templates/html/style.css`` if it has one,
+    else the engine's."""
+    own = templates / "html" / "style.css"
+    chosen = own if own.is_file() else DEFAULT_TEMPLATES / "html" / "style.css"
+    return chosen.read_text(encoding="utf-8")
