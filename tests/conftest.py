@@ -1,12 +1,8 @@
 from __future__ import annotations
 
-import fcntl
 import os
-import shlex
 import shutil
-import subprocess
 import sys
-import time
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -17,6 +13,10 @@ from reentry_exams.defaults import JOBS
 from reentry_exams.derive.registry import Registry, load_registry
 
 from . import chromium, signals
+from .shared_build import SharedBuild
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "benchmarks"))
+from exams import projects  # noqa: E402  (benchmarks/exams.py: every exam and its project)
 
 ROOT = Path(__file__).resolve().parent.parent
 EXAM = ROOT / "solutions" / "ae4870b-2013-04-18.md"
@@ -34,66 +34,15 @@ def registry() -> Registry:
     return load_registry(ROOT)
 
 
-class SharedBuild:
-    """A whole build of the real exam, run as a user runs it, in a process of its own.
-
-    The builds a session needs start as soon as its tests are collected, so that they
-    run beside the unit tests; a test that reads one waits for it. Under pytest-xdist
-    every worker collects every test: the first to take the lock starts the build,
-    and all of them read the same folder.
-    """
-
-    def __init__(self, name: str, arguments: tuple[str, ...], command: str = "build") -> None:
-        self.name = name
-        self.arguments = arguments
-        self.command = command
-        self.home = Path()
-
-    def place(self, config: pytest.Config) -> None:
-        """Under pytest's own temporary folder of this run, which every worker shares (and
-        pytest removes with old runs)."""
-        base = config._tmp_path_factory.getbasetemp()  # type: ignore[attr-defined]
-        shared = base.parent if os.environ.get("PYTEST_XDIST_WORKER") else base
-        self.home = shared / f"reentry-exams-{self.name}"
-
-    @property
-    def folder(self) -> Path:
-        return self.home / "build"
-
-    @property
-    def cache(self) -> Path:
-        """The cache the build filled: empty when it started, so the build was cold."""
-        return self.home / "cache"
-
-    def start(self) -> None:
-        self.home.mkdir(parents=True, exist_ok=True)
-        with open(self.home / "lock", "w") as lock:
-            fcntl.flock(lock, fcntl.LOCK_EX)
-            if (self.home / "started").exists():
-                return
-            command = [sys.executable, "-m", "reentry_exams", self.command, "--quiet"]
-            command += ["--root", str(ROOT), "--build-dir", str(self.folder)]
-            command += ["--cache-dir", str(self.cache), *self.arguments]
-            script = f"{shlex.join(command)} >out 2>err; echo $? >status.new; mv status.new status"
-            subprocess.Popen(["sh", "-c", script], cwd=self.home, start_new_session=True)
-            (self.home / "started").touch()
-
-    def wait(self) -> Path:
-        self.start()
-        deadline = time.monotonic() + 600  # before the hang guard of pytest-timeout
-        while not (self.home / "status").exists():
-            assert time.monotonic() < deadline, "the build of the real exam did not finish"
-            time.sleep(0.1)
-        code = int((self.home / "status").read_text())
-        out, err = ((self.home / n).read_text() for n in ("out", "err"))
-        assert code != 2, f"the build found a malformed document:\n{err}"
-        made = "index.html" if self.command == "build" else "verification.json"
-        assert (self.folder / EXAM.stem / made).is_file(), f"exit {code}:\n{out}\n{err}"
-        return self.folder
-
-
 #: The session's runs on the real exam, by the fixture that reads them.
 BUILDS = {"real_build": SharedBuild("real_build", ())}
+#: Each example built in a copy of its own folder, from inside it (``example_builds``).
+EXAMPLE_BUILDS = {
+    root.relative_to(ROOT).as_posix(): SharedBuild(
+        f"example-{root.name}", ("--no-pdf",), project=root
+    )
+    for root in projects()[1:]
+}
 
 
 def pytest_configure(config: pytest.Config) -> None:
@@ -161,6 +110,10 @@ def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item
         build.place(config)
         if name in wanted:
             build.start()
+    for build in EXAMPLE_BUILDS.values():
+        build.place(config)
+        if "example_builds" in wanted:
+            build.start()
 
 
 def _session_build(config: pytest.Config) -> SharedBuild:
@@ -176,6 +129,17 @@ def real_build(pytestconfig: pytest.Config) -> Path:
     """The real exam built once for the whole session, cold (PDF included where TeX is
     installed): every test that reads the real exam's output reads this one."""
     return _session_build(pytestconfig).folder
+
+
+@pytest.fixture(scope="session")
+def example_builds(pytestconfig: pytest.Config) -> dict[str, SharedBuild]:
+    """Every example (``examples/tutorial``: its build) built once for the session, in a
+    copy of its folder, with ``reentry-exams build --no-pdf`` run inside it."""
+    for build in EXAMPLE_BUILDS.values():
+        if build.home == Path():
+            build.place(pytestconfig)
+        build.wait()
+    return EXAMPLE_BUILDS
 
 
 #: The kinds of cache entry a warm cache holds (not the records of the last run).

@@ -3,11 +3,16 @@
 The guide's tutorial runs on a copy of the project (its derivations, no solutions): each
 ``sh`` block is a script whose exit status is 0, or the one its last line announces
 (``# exits 1``); each block with ``file=PATH`` is written to that path. It must end in a
-built example exam, and its files must be the ones in ``examples/tutorial/``.
+built example exam, and its files must be the ones in ``examples/tutorial/``. The example
+is a project of its own (it builds as it stands, ``tests/test_examples.py``), so it also
+holds what the course's clone gives the tutorial: a ``derivations`` package with the
+symbols its exam uses, and nothing else.
 """
 
 from __future__ import annotations
 
+import ast
+import importlib.util
 import os
 import re
 import shutil
@@ -15,6 +20,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import sympy as sp
 from markdown_it import MarkdownIt
 
 from .conftest import ROOT
@@ -22,6 +28,9 @@ from .conftest import ROOT
 GUIDE = ROOT / "docs" / "authoring.md"
 EXAMPLE = ROOT / "examples" / "tutorial"
 EXAM = "tutorial-2030-01-01"
+#: What the example holds beyond the tutorial's files, which the course's clone gives the
+#: tutorial: what makes its folder a project (docs/authoring.md, "What a project holds").
+PROJECT_FILES = {"derivations/__init__.py", "derivations/symbols.py"}
 
 
 def _blocks() -> list[tuple[str, str]]:
@@ -67,6 +76,44 @@ def test_the_tutorial_ends_with_the_files_of_the_example() -> None:
     assert set(shown) == {"derivations/terminal.py", f"solutions/{EXAM}.md"}
     for relative, content in shown.items():
         assert (EXAMPLE / relative).read_text(encoding="utf-8") == content, relative
+    held = {
+        p.relative_to(EXAMPLE).as_posix()
+        for p in EXAMPLE.rglob("*")
+        if p.is_file() and not {"__pycache__", "build"} & set(p.relative_to(EXAMPLE).parts)
+    }
+    assert held == set(shown) | PROJECT_FILES
+
+
+def _symbols(path: Path) -> dict[str, sp.Symbol]:
+    """The ``SYMBOLS`` of a ``symbols.py``, loaded under a name of its own (both the
+    course's and the example's are ``derivations.symbols`` where they are used)."""
+    spec = importlib.util.spec_from_file_location(f"symbols_of_{path.parent.parent.name}", path)
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return dict(module.SYMBOLS)
+
+
+def _used() -> set[str]:
+    """The symbols the example's exam uses: its nomenclature's names, and what its
+    derivations import from ``derivations.symbols``."""
+    document = (EXAMPLE / "solutions" / f"{EXAM}.md").read_text(encoding="utf-8")
+    table = re.search(r"^```\{symbols\}\n(.*?)^```", document, re.M | re.S)
+    assert table is not None
+    names = {row.split("|")[1].strip() for row in table[1].splitlines() if row.strip()}
+    for module in (EXAMPLE / "derivations").glob("*.py"):
+        for node in ast.walk(ast.parse(module.read_text(encoding="utf-8"))):
+            if isinstance(node, ast.ImportFrom) and node.module == "derivations.symbols":
+                names |= {alias.name for alias in node.names}
+    return names
+
+
+def test_the_examples_symbols_are_the_courses_that_its_exam_uses() -> None:
+    own = _symbols(EXAMPLE / "derivations" / "symbols.py")
+    course = _symbols(ROOT / "derivations" / "symbols.py")
+    assert set(own) == _used()
+    for name, symbol in own.items():
+        assert symbol.assumptions0 == course[name].assumptions0, name
 
 
 def test_the_readme_links_the_guide() -> None:
