@@ -4,7 +4,8 @@ A directive line is a fence (```` ```{number} ````, the closing ```` ``` ````) o
 (``:id:``, ``:1:``, ``:with:`` ...): what the document says to the checker, as against what
 it says to a student (prose, the LaTeX lines of an equation, the rows of a table, a claim's
 reason). Run with ``make bench`` or ``python benchmarks/bookkeeping.py [DOCUMENT ...]``
-(default: every ``solutions/*.md``); the before/after counts in the README come from it.
+(default: every exam of the repository, the course's ``solutions/*.md`` and each
+example's, ``benchmarks/exams.py``); the before/after counts in the README come from it.
 """
 
 from __future__ import annotations
@@ -14,7 +15,8 @@ import sys
 from collections import Counter
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
+from exams import ROOT, exams
+
 _FENCE = re.compile(r"^(`{3,})\{(\w+)\}")
 _OPTION = re.compile(r"^:[\w-]+:")
 
@@ -44,11 +46,12 @@ def count(text: str) -> tuple[Counter[str], Counter[str], Counter[str]]:
 
 
 def main(paths: list[str]) -> int:
-    documents = [Path(p) for p in paths] or sorted((ROOT / "solutions").glob("*.md"))
+    documents = [Path(p).absolute() for p in paths] or [e.document for e in exams()]
     for document in documents:
         blocks, directive, content = count(document.read_text(encoding="utf-8"))
         total = sum(directive.values())
-        print(f"{document.name}: {total} directive lines in {sum(blocks.values())} blocks")
+        shown = document.relative_to(ROOT) if document.is_relative_to(ROOT) else document
+        print(f"{shown}: {total} directive lines in {sum(blocks.values())} blocks")
         for kind in sorted(blocks, key=lambda k: -directive[k]):
             print(
                 f"  {kind:<9} {blocks[kind]:>3} blocks {directive[kind]:>4} directive lines "

@@ -1,7 +1,9 @@
 """What the dynamics stage costs a build: cold (nothing cached) and cached.
 
 Cold is, in a fresh process, importing SciPy's integrator and integrating every case of
-the real exam, then drawing their figures; cached is reading the cases' records back.
+an exam, then drawing their figures; cached is reading the cases' records back. Every exam
+of the repository is measured (``benchmarks/exams.py``); one with no simulated case is
+named once, after one run.
 The figures are drawn in the process pool beside the checks, so a build pays them on
 the wall clock only where a core is free. Run with ``make bench``.
 """
@@ -12,20 +14,20 @@ import statistics
 import subprocess
 import sys
 import tempfile
-from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
+from exams import Exam, exams
+
 RUNS = 5
 _PROBE = """
 import sys, time
 from pathlib import Path
-root, cache_dir = Path(sys.argv[1]), Path(sys.argv[2])
+root, document, cache_dir = Path(sys.argv[1]), Path(sys.argv[2]), Path(sys.argv[3])
 from reentry_exams.derive.registry import load_registry
 from reentry_exams.document import read_document
 from reentry_exams.checks.cache import CheckCache
 from reentry_exams.dynamics.simulation import as_record, from_record
 registry = load_registry(root)
-exam = read_document((root / "solutions" / "ae4870b-2013-04-18.md").absolute(), registry)
+exam = read_document(document, registry)
 t0 = time.perf_counter()
 import scipy.integrate  # noqa: F401
 t1 = time.perf_counter()
@@ -44,32 +46,43 @@ t4 = time.perf_counter()
 for c in found:
     from_record(cache.get_simulation(cache.simulation_key(c.name, c.values)))
 t5 = time.perf_counter()
-print(t1 - t0, t2 - t1, t3 - t2, t5 - t4)
+print(t1 - t0, t2 - t1, t3 - t2, t5 - t4, len(found))
 """
 
 
-def main() -> int:
-    rows = []
-    for _ in range(RUNS):
+def _runs(exam: Exam) -> list[list[float]]:
+    """The probe's figures, run by run: RUNS runs, or one for an exam with no case."""
+    rows: list[list[float]] = []
+    while len(rows) < RUNS and (not rows or rows[0][-1] > 0):
         with tempfile.TemporaryDirectory() as cache:
             done = subprocess.run(
-                [sys.executable, "-c", _PROBE, str(ROOT), cache],
+                [sys.executable, "-c", _PROBE, str(exam.root), str(exam.document), cache],
                 capture_output=True, text=True, check=True,
             )  # fmt: skip
         rows.append([float(x) for x in done.stdout.split()])
-    names = (
-        "import scipy.integrate",
-        "integrate the 4 cases",
-        "draw their 4 figures",
-        "cached: read back",
-    )
-    print(f"dynamics stage of ae4870b-2013-04-18, median of {RUNS} fresh processes:")
-    for index, name in enumerate(names):
-        values = sorted(r[index] for r in rows)
-        spread = f"(min {values[0]:.3f}, max {values[-1]:.3f})"
-        print(f"  {name:<24} {statistics.median(values):7.3f} s  {spread}")
-    cold = statistics.median(r[0] + r[1] for r in rows)
-    print(f"  cold, without the figures: {cold:.3f} s (target: under 1 s)")
+    return rows
+
+
+def main() -> int:
+    for exam in exams():
+        rows = _runs(exam)
+        count = int(rows[0][-1])
+        if count == 0:
+            print(f"dynamics stage of {exam.id}: no simulated case")
+            continue
+        names = (
+            "import scipy.integrate",
+            f"integrate the {count} cases",
+            f"draw their {count} figures",
+            "cached: read back",
+        )
+        print(f"dynamics stage of {exam.id}, median of {RUNS} fresh processes:")
+        for index, name in enumerate(names):
+            values = sorted(r[index] for r in rows)
+            spread = f"(min {values[0]:.3f}, max {values[-1]:.3f})"
+            print(f"  {name:<24} {statistics.median(values):7.3f} s  {spread}")
+        cold = statistics.median(r[0] + r[1] for r in rows)
+        print(f"  cold, without the figures: {cold:.3f} s (target: under 1 s)")
     return 0
 
 

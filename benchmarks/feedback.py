@@ -7,6 +7,10 @@ Python's bytecode cache allowed, as on a user's machine (this machine's environm
 PYTHONDONTWRITEBYTECODE, which would add the compilation of every module to every run).
 Peak memory is the largest resident set of the main process or of any worker.
 Run with ``make bench``; the figures in the README come from it.
+
+The rows that edit, serve and compare with a baseline run on the real exam, whose text
+they edit and which the baseline commit has; the cold and no-op builds are measured for
+every exam of the repository too (``benchmarks/every_exam.py``).
 """
 
 from __future__ import annotations
@@ -26,6 +30,7 @@ from pathlib import Path
 
 from baseline import Side, checked_out, this_tree
 from comparison import Compared, compare, copies
+from every_exam import table
 
 ROOT = Path(__file__).resolve().parent.parent
 EXAM = ROOT / "solutions" / "ae4870b-2013-04-18.md"
@@ -300,6 +305,7 @@ def main(argv: list[str] | None = None) -> int:
         pdf = _pdf(scratch)
         if pdf:
             rows.append(_row("PDF step (pdflatex passes on report.tex)", pdf, "(TeX's own time)"))
+        every = table(scratch / "every-exam", RUNS, {EXAM: (cold_build, noop)})
     print()
     if compared:
         print("\n".join(_ab_table(compared, args.baseline)))
@@ -308,6 +314,8 @@ def main(argv: list[str] | None = None) -> int:
     print("|---|---|---|---|")
     for row in rows:
         print("| " + " | ".join(row) + " |")
+    print()
+    print("\n".join(every))
     return 0
 
 
