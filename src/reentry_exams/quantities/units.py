@@ -21,7 +21,7 @@ import sympy as sp
 
 from ..errors import UnitError
 from .dimension import Dimension
-from .vocabulary import MICRO, units
+from .vocabulary import MICRO, names, unit_named
 
 __all__ = (
     "DIMENSIONLESS",
@@ -44,12 +44,13 @@ def _after_number() -> re.Pattern[str]:
     vocabulary joined by ``/`` that no letter, backslash or subscript follows (``6157m/s``,
     ``0.262rad``, ``5000 N``; not ``15.2 g_0``, a symbol). Deci- and deca- stand only in
     ``\\mathrm{}`` there: ``2 dV`` is a differential."""
-    names = sorted(
-        (n for n in units() if not (n.startswith("d") and len(n) > 1 and n[1:] in units())),
+    written = names()
+    shown = sorted(
+        (n for n in written if not (n.startswith("d") and len(n) > 1 and n[1:] in written)),
         key=len,
         reverse=True,
     )
-    alternatives = "|".join(re.escape(n) for n in names)
+    alternatives = "|".join(re.escape(n) for n in shown)
     return re.compile(
         r"\s*(?:\\(?:text|mathrm)\{\s*(?P<text>(?:[^{}]|\{[^{}]*\})+?)\s*\}"
         r"|(?P<deg>\^\s*o(?![A-Za-z])|\^\s*\{\s*\\circ\s*\}|\^\s*\\circ(?![A-Za-z]))"
@@ -153,11 +154,11 @@ def _factor(part: str, text: str) -> tuple[sp.Expr, Dimension]:
     if part == "1":  # "1/m"
         return sp.Integer(1), Dimension()
     match = _FACTOR.match(part)
-    vocabulary = units()
-    if match is None or match["name"] not in vocabulary:
+    named = None if match is None else unit_named(match["name"])
+    if match is None or named is None:
         raise UnitError(f"unknown unit {part!r} in {_short(text)!r} (known: {_KNOWN})")
     power = _power(match["power"], text)
-    si, of = vocabulary[match["name"]]
+    si, of = named
     return si ** sp.Rational(power.numerator, power.denominator), of**power
 
 

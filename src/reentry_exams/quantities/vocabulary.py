@@ -20,7 +20,7 @@ import sympy as sp
 
 from .dimension import BASE, Dimension
 
-__all__ = ("MICRO", "units")
+__all__ = ("MICRO", "names", "unit_named")
 
 #: The one spelling of the micro prefix in a unit's text; ``u``, ``μ`` and ``\mu`` read as it.
 MICRO = "µ"
@@ -75,38 +75,64 @@ _BASE_OF = {
 }
 
 
-def _si(quantity: sp.Expr) -> tuple[sp.Expr, Dimension]:
-    """A SymPy unit's value in the SI (kilograms, not grams) and its dimension."""
+@cache
+def _si(name: str) -> tuple[sp.Expr, Dimension]:
+    """SymPy's unit ``name``'s value in the SI (kilograms, not grams) and its dimension,
+    asked once a process, and only for the units a document writes."""
+    from sympy.physics import units as sympy_units
     from sympy.physics.units.systems.si import SI
 
+    quantity = getattr(sympy_units, name)
     system = SI.get_dimension_system()
     dependencies = system.get_dimensional_dependencies(SI.get_quantity_dimension(quantity))
     exponents = dict.fromkeys(BASE, 0)
     for base, power in dependencies.items():
-        name = _BASE_OF.get(str(base.name))
-        if name is None:  # the steradian's solid angle: dimensionless, as the SI has it
+        named = _BASE_OF.get(str(base.name))
+        if named is None:  # the steradian's solid angle: dimensionless, as the SI has it
             continue
-        exponents[name] = power
-    mass = exponents["mass"]
+        exponents[named] = power
     # SymPy keeps mass in grams: a kilogram is 1000 of its units.
-    factor = sp.nsimplify(SI.get_quantity_scale_factor(quantity)) / sp.Integer(1000) ** mass
+    factor = SI.get_quantity_scale_factor(quantity) / sp.Integer(1000) ** exponents["mass"]
     return factor, Dimension.of(**exponents)
 
 
+#: How a document writes each unit: SymPy's name for it, and whether it takes a prefix.
+_WRITTEN = {written: (name, prefixable) for written, name, prefixable in _NAMED}
+
+
 @cache
-def units() -> dict[str, tuple[sp.Expr, Dimension]]:
-    """Every unit name a document may write: its value in SI and its dimension."""
-    from sympy.physics import units as sympy_units
+def _prefixes() -> dict[str, sp.Expr]:
+    """Each SI prefix as a document writes it, with its factor (``µ`` and ``u`` for micro)."""
     from sympy.physics.units.prefixes import PREFIXES
 
-    table: dict[str, tuple[sp.Expr, Dimension]] = {}
-    for written, name, prefixable in _NAMED:
-        factor, dimension = _si(getattr(sympy_units, name))
-        table.setdefault(written, (factor, dimension))
-        if not prefixable:
-            continue
-        for abbreviation, prefix in PREFIXES.items():
-            # An exact name wins over a prefixed one (cd is the candela, not a centiday).
-            for spelled in (MICRO, "u") if abbreviation == "mu" else (abbreviation,):
-                table.setdefault(f"{spelled}{written}", (factor * prefix.scale_factor, dimension))
-    return table
+    spelled: dict[str, sp.Expr] = {}
+    for abbreviation, prefix in PREFIXES.items():
+        for written in (MICRO, "u") if abbreviation == "mu" else (abbreviation,):
+            spelled[written] = prefix.scale_factor
+    return spelled
+
+
+@cache
+def names() -> tuple[str, ...]:
+    """Every unit name a document may write, an exact name before a prefixed one of the
+    same spelling (``cd`` is the candela, not a centiday)."""
+    written = list(_WRITTEN)
+    for prefix in _prefixes():
+        for base, (_, prefixable) in _WRITTEN.items():
+            if prefixable and prefix + base not in _WRITTEN:
+                written.append(prefix + base)
+    return tuple(dict.fromkeys(written))
+
+
+@cache
+def unit_named(written: str) -> tuple[sp.Expr, Dimension] | None:
+    """The SI value and the dimension of the unit a document writes as ``written``, or
+    None when the vocabulary has no such unit."""
+    if written in _WRITTEN:
+        return _si(_WRITTEN[written][0])
+    for prefix, factor in _prefixes().items():
+        base = written[len(prefix) :]
+        if written.startswith(prefix) and _WRITTEN.get(base, ("", False))[1]:
+            si, dimension = _si(_WRITTEN[base][0])
+            return factor * si, dimension
+    return None
