@@ -20,7 +20,7 @@ from . import substitution_wording, wording
 from .context import Checker
 from .numbers import number_verdict
 from .relations import Outcome, bound_to, expected_symbols, pair_holds, quotes_input
-from .search import SEARCHED, Found, search_step
+from .search import SEARCHED, Found, nearby, search_step
 from .verdict import Check, Status
 
 __all__ = ("check_equation", "check_relations", "unfinished")
@@ -236,12 +236,13 @@ def _searched(checker: Checker, line: EquationLine, index: int, reading: Reading
     """The step that pair ``index`` of ``line`` states; for an erratum, the step its
     correction states, which the line as written is then checked against."""
     pairs = reading.pairs() if reading is not None else []
-    found = Found(None) if index >= len(pairs) else search_step(checker, pairs[index])
+    prefer = nearby(checker.exam, line.location.line)
+    found = Found(None) if index >= len(pairs) else search_step(checker, pairs[index], prefer)
     correction = line.corrections.get(index)
     if found.binding is None and correction is not None:
         fixed, _ = _read(checker, correction)
         if fixed is not None and len(fixed.pairs()) == 1:
-            return search_step(checker, fixed.pairs()[0])
+            return search_step(checker, fixed.pairs()[0], prefer)
     return found
 
 
