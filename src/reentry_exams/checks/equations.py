@@ -281,8 +281,6 @@ def _check_pair(
     status, detail, corrected = _with_number(
         checker, _verdict(checker, reading, index, binding, error)
     )
-    if searched:
-        detail = wording.found_by_search(detail)
     correction = line.corrections.get(index)
     if correction is None:
         said = wording.line(common["kind"], detail)

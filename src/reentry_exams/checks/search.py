@@ -6,7 +6,8 @@ the derivations the exam names elsewhere (a binding, a formula, a claim) first. 
 fingerprint comes first: a candidate must name the same symbols as the line (after each
 derivation's definitions). Then the proof, by the rule an explicit binding is checked by
 (:func:`..derive.equivalence.equivalent`, under the derivation's positive expressions),
-the candidates most like the line as written first (a side in common), and of those the
+the candidates most like the line as written first (a side in common; the rule's cheap
+stage for all of them before its whole for any), and of those the
 ones of the derivations that the line's neighbours in its part name. The first proven
 candidate is the line's step: any proven one states the same thing.
 None proven: the line fails, and the verdict names the candidate nearest to it, the one
@@ -20,7 +21,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ..derive.derivation import Derivation
-from ..derive.equivalence import equivalent
+from ..derive.equivalence import equivalent, plainly_equivalent
 from ..document.exam import Exam
 from ..document.model import ClaimBlock, EquationBlock, EquationLine, Heading, Prose, Relation
 from .context import Checker
@@ -119,9 +120,12 @@ def _round(
             if nearest is None or shared > nearest[0]:
                 nearest = (shared, sp.Eq(*goal, evaluate=False))
     alike.sort(key=lambda c: c[:3])
-    for _, _, _, derivation, binding, mine, goal in alike:
-        if equivalent(mine, goal, checker.limit, derivation.positive):
-            return Found(binding), None
+    # The cheap stage of the rule for every candidate first (a line usually states its
+    # step in a form that differs by a plain factor), then the whole rule.
+    for proof in (plainly_equivalent, equivalent):
+        for _, _, _, derivation, binding, mine, goal in alike:
+            if proof(mine, goal, checker.limit, derivation.positive):
+                return Found(binding), None
     if alike:  # the same symbols, though no proof: nearer than any other
         return Found(None), (
             len(pair[0].free_symbols | pair[1].free_symbols) + 1,

@@ -150,11 +150,6 @@ def no_step_states(nearest: str | None) -> Text:
     return sentence(said, "; the nearest is ", Math(nearest))
 
 
-def found_by_search(detail: Text) -> Text:
-    """A line bound to no step in particular, and the step found for it."""
-    return text(detail, " (the step found for the line among the derivations)")
-
-
 def follows(
     notation: Notation,
     target: sp.Eq,

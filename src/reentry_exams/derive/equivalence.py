@@ -230,6 +230,30 @@ def equivalent(
 
 
 @lru_cache(maxsize=_MEMO)
+def plainly_equivalent(
+    a: sp.Eq | tuple[sp.Expr, sp.Expr],
+    b: sp.Eq | tuple[sp.Expr, sp.Expr],
+    limit: float = DEFAULT_LIMIT,
+    positive: Positive = (),
+) -> bool:
+    """Whether :func:`equivalent` proves ``a`` and ``b`` equivalent by its first, cheap
+    stage alone: their residuals' quotient, put in its cheap form, is never zero. True is
+    a proof; False says only that the cheap stage does not decide (a search tries these
+    first, and the full rule after)."""
+
+    def compute() -> bool:
+        first, second = residual(a, positive), residual(b, positive)
+        if says_nothing(first, limit, positive) or says_nothing(second, limit, positive):
+            return False
+        cheap = (_cheap(first, positive), _cheap(second, positive))
+        if _stationary(cheap[0]) is not None or _stationary(cheap[1]) is not None:
+            return False
+        return _never_zero(_cheap(first / second, positive), positive)
+
+    return within(limit, compute)
+
+
+@lru_cache(maxsize=_MEMO)
 def identical(
     a: sp.Eq | tuple[sp.Expr, sp.Expr],
     b: sp.Eq | tuple[sp.Expr, sp.Expr],
