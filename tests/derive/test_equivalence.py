@@ -236,3 +236,16 @@ def test_a_factor_the_derivation_declares_positive_is_never_zero() -> None:
     assert equivalent(line, (x, y), positive=declared)
     assert doubtful_factor(line, (x, y), positive=declared) is None
     assert not equivalent((x * sp.cos(gamma), y * sp.cos(gamma)), (x, y), positive=declared)
+
+
+def test_the_cheap_stage_proves_a_plain_factor_and_decides_nothing_else() -> None:
+    """A search tries it for every candidate first: a True is a proof, a False only hands
+    the candidate on to the whole rule, which may still prove it."""
+    from reentry_exams.derive.equivalence import plainly_equivalent
+
+    m, v, t, d = sp.symbols("m V t D", positive=True)
+    assert plainly_equivalent((m * v / t, -d), (v / t, -d / m))  # the factor m
+    assert not plainly_equivalent((m * v / t, -d), (v / t, d / m))  # another equation
+    x = sp.Symbol("x", positive=True)
+    trig = (v, sp.sin(2 * x)), (v, 2 * sp.sin(x) * sp.cos(x))
+    assert equivalent(*trig) and not plainly_equivalent(*trig)  # the whole rule's to prove
