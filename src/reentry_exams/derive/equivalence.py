@@ -186,6 +186,29 @@ def _never_zero(factor: sp.Expr, positive: Positive = ()) -> bool:
     return True
 
 
+def _first_stage(first: sp.Expr, second: sp.Expr, limit: float, positive: Positive) -> bool | None:
+    """What the cheap stage of :func:`equivalent` decides of two residuals: True or False,
+    or None when only the costly stage (refutation, then ``simplify``) can."""
+    first_zero = says_nothing(first, limit, positive)
+    second_zero = says_nothing(second, limit, positive)
+    if first_zero or second_zero:
+        return first_zero and second_zero
+    # Differentials are nonzero (Leibniz), so a ratio of them is a never-zero factor; but an
+    # equation that sets a differential to zero (dh/dt = 0, the lowest point) is not met
+    # under that rule at all: dt/dh = 0 would pass for dh/dt = 0. Such an equation is
+    # equivalent only to another that sets the same differentials to zero, whatever it
+    # divides them by (dh = 0, dh/dV = 0), beside a factor that differs by a never-zero one.
+    cheap = (_cheap(first, positive), _cheap(second, positive))
+    one, other = _stationary(cheap[0]), _stationary(cheap[1])
+    if one is not None or other is not None:
+        if one is None or other is None:
+            return False
+        return one[0] == other[0] and _never_zero(_cheap(one[1] / other[1], positive), positive)
+    if _never_zero(_cheap(first / second, positive), positive):
+        return True
+    return None
+
+
 @lru_cache(maxsize=_MEMO)
 def equivalent(
     a: sp.Eq | tuple[sp.Expr, sp.Expr],
@@ -204,23 +227,9 @@ def equivalent(
 
     def compute() -> bool:
         first, second = residual(a, positive), residual(b, positive)
-        first_zero = says_nothing(first, limit, positive)
-        second_zero = says_nothing(second, limit, positive)
-        if first_zero or second_zero:
-            return first_zero and second_zero
-        # Differentials are nonzero (Leibniz), so a ratio of them is a never-zero factor; but an
-        # equation that sets a differential to zero (dh/dt = 0, the lowest point) is not met
-        # under that rule at all: dt/dh = 0 would pass for dh/dt = 0. Such an equation is
-        # equivalent only to another that sets the same differentials to zero, whatever it
-        # divides them by (dh = 0, dh/dV = 0), beside a factor that differs by a never-zero one.
-        cheap = (_cheap(first, positive), _cheap(second, positive))
-        one, other = _stationary(cheap[0]), _stationary(cheap[1])
-        if one is not None or other is not None:
-            if one is None or other is None:
-                return False
-            return one[0] == other[0] and _never_zero(_cheap(one[1] / other[1], positive), positive)
-        if _never_zero(_cheap(first / second, positive), positive):
-            return True
+        decided = _first_stage(first, second, limit, positive)
+        if decided is not None:
+            return decided
         if refuted(first, second, positive):
             return False
         ratio = sp.simplify(_split_logs(sp.expand_log(first / second), positive))
@@ -236,21 +245,15 @@ def plainly_equivalent(
     limit: float = DEFAULT_LIMIT,
     positive: Positive = (),
 ) -> bool:
-    """Whether :func:`equivalent` proves ``a`` and ``b`` equivalent by its first, cheap
-    stage alone: their residuals' quotient, put in its cheap form, is never zero. True is
-    a proof; False says only that the cheap stage does not decide (a search tries these
-    first, and the full rule after)."""
-
-    def compute() -> bool:
-        first, second = residual(a, positive), residual(b, positive)
-        if says_nothing(first, limit, positive) or says_nothing(second, limit, positive):
-            return False
-        cheap = (_cheap(first, positive), _cheap(second, positive))
-        if _stationary(cheap[0]) is not None or _stationary(cheap[1]) is not None:
-            return False
-        return _never_zero(_cheap(first / second, positive), positive)
-
-    return within(limit, compute)
+    """Whether :func:`equivalent`'s first, cheap stage alone proves ``a`` and ``b``
+    equivalent. True is a proof; False says only that the cheap stage does not (a search
+    tries this for every candidate first, and the whole rule after)."""
+    return bool(
+        within(
+            limit,
+            lambda: _first_stage(residual(a, positive), residual(b, positive), limit, positive),
+        )
+    )
 
 
 @lru_cache(maxsize=_MEMO)
