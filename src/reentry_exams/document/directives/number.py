@@ -21,17 +21,28 @@ _KINDS = ("formula", "input", "same-as", "unchecked")
 _LEADING = re.compile(r"^[+-]?\d+(?:\.\d+)?")
 
 
-def _written_otherwise(quoted: str, searched: list[tuple[str, int]]) -> bool:
-    """Whether the block writes the number ``quoted`` names in another spelling of the same
-    unit: ``5.087 \\times 10^{6}\\ \\mathrm{W/m^2}`` for ``5.087 \\times 10^{6} W/m^2``."""
+def _split(quoted: str) -> tuple[str, str] | None:
+    """The number a directive quotes (in e-notation when written in powers of ten:
+    ``1.988 \\times 10^{6} W/m^2`` is ``1.988e6``) and the unit written after it; None when
+    it starts with no number."""
     match = _LEADING.match(quoted)
     if match is None:
-        return False
+        return None
     digits, written = match.group(), quoted[match.end() :]
     if (powered := scientific(digits, written)) is not None:
         digits, written = powered[0], written[powered[1] :]
+    return digits, written.strip()
+
+
+def _written_otherwise(quoted: str, searched: list[tuple[str, int]]) -> bool:
+    """Whether the block writes the number ``quoted`` names in another spelling of the same
+    unit: ``5.087 \\times 10^{6}\\ \\mathrm{W/m^2}`` for ``5.087 \\times 10^{6} W/m^2``."""
+    split = _split(quoted)
+    if split is None:
+        return False
+    digits, written = split
     try:
-        unit = parse_unit(written.strip())
+        unit = parse_unit(written)
     except UnitError:
         return False
     for line_text, _ in searched:
@@ -66,13 +77,10 @@ def read(directive: Directive, context: Context) -> None:
         raise context.error(
             line, f"{quoted!r} does not occur in the block before it{where}", tuple(rows)
         )
-    match = _LEADING.match(quoted)
-    if match is None:
+    split = _split(quoted)
+    if split is None:
         raise context.error(line, f"{quoted!r} does not start with a number")
-    digits, written = match.group(), quoted[match.end() :]
-    if (powered := scientific(digits, written)) is not None:  # 1.988 \times 10^{6} W/m^2
-        digits, written = powered[0], written[powered[1] :]
-    written = written.strip()
+    digits, written = split
     if "unit" not in directive.options and not written:
         raise context.error(
             line, f"{quoted!r} has no unit: write it, or add :unit: (1 for a pure number)"
