@@ -9,15 +9,12 @@ from __future__ import annotations
 
 from typing import Any
 
-import mpmath
 import sympy as sp
-from mpmath import iv
 
 from ..derive.library import Formula
 from ..derive.timelimit import within
 from ..document.model import NumberBlock
 from ..errors import CheckTimeout, NumberError
-from ..latex.difference import Change, same_changes
 from ..quantities.evaluate import evaluate_interval, evaluate_point, to_interval, to_point
 from ..quantities.numbers import Number, meets
 from ..quantities.units import Unit, parse_unit, same_dimension
@@ -25,18 +22,11 @@ from . import admissible, number_wording, wording
 from .bindings import Value, value_of
 from .context import Checker
 from .diagnosis import assumed_value, unit_slip
-from .precision import Undecided, undecided
+from .ending import check_ending
+from .judgement import as_float, described, judged, span
 from .verdict import Check, Status
 
 __all__ = ("check_number", "number_verdict")
-
-
-def _float(value: object) -> float:
-    return float(mpmath.mpf(value))
-
-
-def _range(value: iv.mpf) -> tuple[float, float]:
-    return (_float(value.a), _float(value.b))
 
 
 def _environment(
@@ -45,22 +35,6 @@ def _environment(
     """Each argument of the formula with the value the document binds it to."""
     by_name = {str(s): s for s in formula.arguments}
     return [(by_name[name], value_of(checker, bound)) for name, bound in block.arguments]
-
-
-def _used(
-    checker: Checker, arguments: list[tuple[sp.Symbol, Value]]
-) -> tuple[list[wording.Text], tuple[dict[str, str], ...]]:
-    """How the verdict names each value, and the machine-readable record of each."""
-    shown: list[wording.Text] = []
-    records: list[dict[str, str]] = []
-    for symbol, value in arguments:
-        name = checker.notation.name(symbol)
-        shown.append(number_wording.used(name, value))
-        records.append(
-            {"symbol": name, "value": value.number, "unit": value.unit or "1",
-             "kind": value.kind, "source_ref": value.source}
-        )  # fmt: skip
-    return shown, tuple(records)
 
 
 def number_verdict(checker: Checker, id: str) -> Check:
@@ -80,9 +54,9 @@ def check_number(checker: Checker, block: NumberBlock) -> Check:
         ref=block.ref,
         where=block.location.where(checker.root),
         block=block.anchor,
-        claimed=_float(block.number.rational()),
+        claimed=as_float(block.number.rational()),
         claimed_text=block.number.text,
-        claimed_interval=_range(block.number.interval()),
+        claimed_interval=span(block.number.interval()),
         unit=block.unit.text or "1",
     )
     if block.unchecked is not None:
@@ -91,6 +65,8 @@ def check_number(checker: Checker, block: NumberBlock) -> Check:
         return _check_input(checker, block, common)
     if block.same_as is not None:
         return _check_repeat(checker, block, common)
+    if block.ends is not None:
+        return check_ending(checker, block, common)
     return _check_formula(checker, block, common)
 
 
@@ -142,7 +118,7 @@ def _check_formula(checker: Checker, block: NumberBlock, common: dict[str, Any])
         arguments = _environment(checker, block, formula)
     except (ValueError, NumberError) as error:
         return Check(status=Status.FAILED, detail=(str(error),), **common)
-    used, records = _used(checker, arguments)
+    used, records = described(checker, arguments)
     common.update(
         formula=block.formula, step=formula.source, derivation=formula.derivation, inputs=records
     )
@@ -163,94 +139,19 @@ def _check_formula(checker: Checker, block: NumberBlock, common: dict[str, Any])
         return Check(
             status=Status.FAILED, detail=number_wording.formula_gives(formula, block.unit), **common
         )
-    scale = to_interval(block.unit.factor)
-    agrees = meets(block.number.interval() * scale, computed_range)
     in_quoted_unit = computed / to_point(block.unit.factor)
-    corrected = block.number.round_like(in_quoted_unit)
-    shown = _float(in_quoted_unit)
     detail = number_wording.recomputed(
         checker.notation, formula, used, in_quoted_unit, block.unit.text
     )
-    extra: dict[str, Any] = dict(computed=shown, computed_range=_range(computed_range / scale))
-    finer = undecided(block, *extra["computed_range"]) if agrees else None
-    if finer is not None:
-        return _undecided(block, finer, detail, common, extra)
-    if agrees and block.erratum is None:
-        return Check(status=Status.VERIFIED, detail=detail, **common, **extra)
-    if agrees:
-        return Check(
-            status=Status.FAILED,
-            detail=number_wording.erratum_but_verifies(detail),
-            **common,
-            **extra,
-        )
-    slip = unit_slip(block, formula, computed_range)
-    if slip is not None:
-        return _unit_slip(block, slip, detail, common, extra)
-    extra["corrected"] = corrected
-    said = number_wording.disagrees(
-        block.erratum,
+    return judged(
         block,
-        corrected,
-        number_wording.how_far(_float(block.number.rational()), shown),
+        computed,
+        computed_range,
         detail,
-        assumed_value(checker, block, formula, arguments),
+        common,
+        lambda: unit_slip(block, formula, computed_range),
+        lambda: assumed_value(checker, block, formula, arguments),
     )
-    return _finding(block, f"{block.number.text} → {corrected}", said, common, extra)
-
-
-def _finding(
-    block: NumberBlock,
-    found: str,
-    said: wording.Text,
-    common: dict[str, Any],
-    extra: dict[str, Any],
-) -> Check:
-    """A number wrong in the way ``said`` names, whose fix is the changes ``found``: an
-    erratum when the document records one naming them, stale when it names others, failed
-    when it records none."""
-    extra["changes"] = found
-    if block.erratum and not _names(block.changes, found):
-        detail = number_wording.number_stale(block.changes, found)
-        return Check(status=Status.FAILED, detail=detail, **common, **extra)
-    status = Status.ERRATUM if block.erratum else Status.FAILED
-    return Check(status=status, detail=said, **common, **extra)
-
-
-def _unit_slip(
-    block: NumberBlock,
-    right: Unit,
-    detail: wording.Text,
-    common: dict[str, Any],
-    extra: dict[str, Any],
-) -> Check:
-    """A number whose digits the recomputation gives in another unit: the unit is wrong."""
-    found = f"{block.number.text} {block.unit.text} → {block.number.text} {right.text}"
-    extra.update(corrected=block.number.text, corrected_unit=right.text)
-    said = number_wording.unit_slip(block.erratum, block, right, detail)
-    return _finding(block, found, said, common, extra)
-
-
-def _undecided(
-    block: NumberBlock,
-    finer: Undecided,
-    detail: wording.Text,
-    common: dict[str, Any],
-    extra: dict[str, Any],
-) -> Check:
-    """A number that meets its recomputation but claims digits the inputs cannot decide: a
-    finding, an erratum when the document records one naming the shorter form."""
-    extra.update(corrected=finer.number, corrected_unit=finer.unit)
-    said = number_wording.undecided(block.erratum, block, finer, detail)
-    return _finding(block, f"{block.number.text} → {finer.suggestion}", said, common, extra)
-
-
-def _names(declared: str | None, found: str) -> bool:
-    """Whether a number erratum's ``:changes:`` are the ones found (spaces and ``->`` aside)."""
-    if declared is None:
-        return False
-    old, _, new = found.partition(" → ")
-    return same_changes(declared, (Change(old, new),))
 
 
 def _check_rounding(
@@ -266,8 +167,8 @@ def _check_rounding(
     slip = own if status is Status.FAILED and meets(in_own, to_interval(exact)) else None
     return Check(
         status=status,
-        computed=_float(shown),
-        computed_range=(_float(shown), _float(shown)),
+        computed=as_float(shown),
+        computed_range=(as_float(shown), as_float(shown)),
         detail=number_wording.rounding(rounds, shown, block, status is Status.VERIFIED, slip),
         corrected=None if status is Status.VERIFIED else block.number.round_like(shown),
         **common,
