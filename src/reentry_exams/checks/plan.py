@@ -40,9 +40,11 @@ class Checked:
     exams: dict[str, list[Check]]
 
     def of(self, exam: Exam) -> list[Check]:
-        """The exam's checks in document order, then the steps of the derivations it uses."""
-        used = set(exam.derivations)
-        return self.exams[exam.id] + [c for c in self.steps if c.ref.split("/")[0] in used]
+        """The exam's checks in document order, then the steps of the derivations it uses:
+        those it names, and those its checks were found to rest on (a searched line's)."""
+        own = self.exams[exam.id]
+        used = set(exam.derivations) | {c.derivation for c in own if c.derivation}
+        return own + [c for c in self.steps if c.ref.split("/")[0] in used]
 
 
 def _steps(derivation: Derivation, limit: float) -> Result:
@@ -187,10 +189,10 @@ def plan(
     limit: float,
     cache: CheckCache | None = None,
 ) -> CheckPlan:
-    """The tasks of every check not in the cache: the steps of each derivation an exam uses,
-    each exam's numbers, and each of its blocks with equations, relations or a claim."""
-    used = {name for exam in exams for name in exam.derivations}
-    derivations = [name for name in registry.derivations if name in used]
+    """The tasks of every check not in the cache: the steps of every derivation (a line
+    bound to no step may state a step of any), each exam's numbers, and each of its blocks
+    with equations, relations or a claim."""
+    derivations = list(registry.derivations)
     result = CheckPlan(exams, derivations, cache=cache)
     grace = max(2.0, limit / 4)
     for name in derivations:

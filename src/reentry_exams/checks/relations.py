@@ -202,6 +202,8 @@ def _substitution_holds(
     its interval meets the recomputation's range.
     """
     block = checker.number(id)
+    if block is not None and block.ends is not None:  # the line is the number's formula
+        return Outcome(True, substitution_wording.ends_line(), id)
     if block is None or block.formula is None:
         raise KeyError(f"@{id}")
     formula = checker.registry.formulas[block.formula]

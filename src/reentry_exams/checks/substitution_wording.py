@@ -126,3 +126,9 @@ def quotes_factor(inp: Input) -> Text:
         f"an equation bound to input {inp.name} writes its number alone on a side, or as a "
         "factor of one; this one has it inside a sum or a function"
     )
+
+
+def ends_line() -> Text:
+    """How a line holds whose last number is recomputed from the side before it: as that
+    number does (its own verdict)."""
+    return text("ends in a number recomputed from the side before it, and holds as it does")

@@ -145,9 +145,13 @@ def identity(holds: bool, residual: str | None = None) -> Text:
 def no_step_states(nearest: str | None) -> Text:
     """No step of the derivations states a line bound to none in particular."""
     said = "no step of the derivations states this line"
+    hint = (
+        "if it is meant to state none, write what it is checked against: identity, "
+        "@number-id or unchecked <reason>"
+    )
     if nearest is None:
-        return sentence(said)
-    return sentence(said, "; the nearest is ", Math(nearest))
+        return sentences(sentence(said), sentence(hint))
+    return sentences(sentence(said, "; the nearest is ", Math(nearest)), sentence(hint))
 
 
 def follows(

@@ -14,6 +14,7 @@ from ..latex.symbols import SymbolTable
 from .bibliography import check_citations
 from .context import Context
 from .dimensions import check_dimensions
+from .ending import with_ending_numbers
 from .exam import Exam
 from .inferred import with_inferred_numbers
 from .math import check_math
@@ -40,6 +41,8 @@ def read_document(path: Path, registry: Registry) -> Exam:
     check_math(context)  # first: a command TeX must not see is the first thing to say
     check_references(context)
     check_dimensions(context)
+    table = SymbolTable(tuple(context.symbols))
+    context.blocks[:] = with_ending_numbers(context.blocks, table)
     context.blocks[:] = with_inferred_numbers(context.blocks, context.inputs)
     inputs = frozenset(i.name for i in context.inputs)
     for quoted, line in unaccounted_numbers(context.blocks, inputs):
@@ -53,7 +56,7 @@ def read_document(path: Path, registry: Registry) -> Exam:
         identity,
         path,
         context.metadata,
-        SymbolTable(tuple(context.symbols)),
+        table,
         tuple(context.inputs),
         tuple(context.blocks),
         derivations=derivations_used(context),

@@ -201,6 +201,9 @@ class NumberBlock(_Writes):
     formula's result otherwise."""
     changes: str | None = None
     """For an erratum: the written and the recomputed digits, ``1.922 → 1.841``."""
+    ends: str | None = None
+    """The line (its LaTeX) that the number ends, when nothing but that line says how it is
+    checked: it is then recomputed from the side before it (:mod:`.ending`)."""
 
     @property
     def anchor(self) -> str:

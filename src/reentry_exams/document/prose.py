@@ -117,11 +117,16 @@ def relation_name(ref: str, latex: str, seen: Counter[str]) -> str:
 def relations(text: str, at: Location, ref: str, seen: Counter[str]) -> tuple[Relation, ...]:
     """The inline relations of Markdown ``text`` written from ``at`` on: every math span with
     an ``=`` outside braces, and every span with a binding after it, each named
-    (:func:`relation_name`, counted in ``seen``)."""
+    (:func:`relation_name`, counted in ``seen``). A relation with no binding after it states
+    the step each ``=`` is searched for (``step``)."""
     found = []
     for span in math_of(text):
-        if len(split_chain(span.latex)) > 1 or span.binding is not None:
-            bindings = tuple(b.strip() for b in span.binding.split("|")) if span.binding else ()
+        sides = len(split_chain(span.latex))
+        if sides > 1 or span.binding is not None:
+            if span.binding:
+                bindings = tuple(b.strip() for b in span.binding.split("|"))
+            else:  # the step each '=' states, searched, as for a display line without :N:
+                bindings = () if span.display else ("step",) * (sides - 1)
             where = Location(at.path, at.line + span.line)
             name = relation_name(ref, span.latex, seen)
             found.append(Relation(span.latex, bindings, where, ref, name, span.display))

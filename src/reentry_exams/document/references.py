@@ -171,13 +171,6 @@ def _bound(context: Context) -> Iterator[tuple[tuple[str, ...], int]]:
                     relation.location.line,
                     f"a binding follows ${relation.latex}$, which has no '=' to check",
                 )
-            if not relation.bindings:
-                raise context.error(
-                    relation.location.line,
-                    f"the relation ${relation.latex}$ needs what it is checked against, right "
-                    "after it: ${=identity}, ${=derivation/step[line]}, ${=@number-id} or "
-                    "${=unchecked <reason>}",
-                )
             yield relation.bindings, relation.location.line
 
 

@@ -134,8 +134,12 @@ def make_report(
     entries = _with_calculators(entries, last, found)
     steps = {c.ref: c for c in checks if c.kind == "step"}
     notation = Notation.of(exam.symbols, registry.notation)
+    # The derivations the exam names, then those its searched lines were found in.
+    named = [*exam.derivations, *(ref.split("/")[0] for ref in steps)]
     derivations = tuple(
-        _derivation_view(registry.derivations[name], steps, notation) for name in exam.derivations
+        _derivation_view(registry.derivations[name], steps, notation)
+        for name in dict.fromkeys(named)
+        if name in registry.derivations
     )
     blocks = {b.anchor: b for b in exam.blocks}
     # Every exam's document may be called "Exam Solution": the title names the exam, the

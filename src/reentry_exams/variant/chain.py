@@ -7,26 +7,30 @@ rounded values decide (:mod:`..checks.precision`): then to the digit they decide
 unit a thousand times larger where that digit is ten or more of the quoted unit
 (:mod:`.rescaled`). Its interval then holds the recomputation, and the arithmetic a
 student redoes from the written numbers agrees with it. A quotation of an input writes the
-input's new value exactly; a repeat writes what it repeats; an unchecked number stays as
-written (the variant notes it).
+input's new value exactly; a repeat writes what it repeats; a number that ends its line is
+the side before it at the variant's values (:mod:`..checks.ending`); an unchecked number
+stays as written (the variant notes it).
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import replace
 
 import mpmath
 import sympy as sp
+from mpmath import iv
 
 from ..checks.admissible import contradictions
 from ..checks.bindings import value_of
+from ..checks.ending import recipe
 from ..checks.precision import undecided
 from ..derive.library import Formula
 from ..derive.registry import Registry
 from ..document.exam import Exam, Input
 from ..document.model import NumberBlock, of_kind
 from ..errors import DocumentError, NumberError
-from ..quantities.evaluate import evaluate_interval, to_interval
+from ..quantities.evaluate import evaluate_interval, to_interval, to_point
 from ..quantities.numbers import Number
 from ..quantities.units import Unit, parse_unit
 from ..solve import SolveError, evaluate, literal_si, si_value
@@ -63,13 +67,20 @@ class _Written:
 
 
 def _decided(
-    values: _Written, block: NumberBlock, formula: Formula, new: Number, unit: Unit
+    values: _Written,
+    block: NumberBlock,
+    expression: sp.Expr,
+    bound: Sequence[tuple[sp.Symbol, str]],
+    new: Number,
+    unit: Unit,
+    fixed: Mapping[sp.Symbol, iv.mpf] | None = None,
 ) -> Number:
-    """``new`` written no finer than the variant's rounded values decide."""
-    by_name = {str(s): s for s in formula.arguments}
+    """``new`` written no finer than the variant's rounded values decide: ``expression``
+    over the values ``bound`` (``:with:`` values) and the ``fixed`` ranges."""
     try:
-        ranges = {by_name[n]: value_of(values, b).interval for n, b in block.arguments}
-        span = evaluate_interval(formula.expression, ranges) / to_interval(unit.factor)
+        ranges = {symbol: value_of(values, b).interval for symbol, b in bound}
+        ranges.update(fixed or {})
+        span = evaluate_interval(expression, ranges) / to_interval(unit.factor)
     except (ValueError, ZeroDivisionError, NumberError, KeyError):
         return new
     finer = undecided(replace(block, number=new, unit=unit), float(span.a), float(span.b))
@@ -79,6 +90,32 @@ def _decided(
         return Number(finer.number)
     values.units[block.id] = parse_unit(finer.unit)
     return Rescaled(finer.number, finer.unit)
+
+
+def _ending(
+    values: _Written,
+    exam: Exam,
+    registry: Registry,
+    block: NumberBlock,
+    si: Callable[[str], mpmath.mpf],
+) -> Number:
+    """The variant's value of a number that ends its line: the side before it, at the
+    variant's values; as written when nothing gives the side a value (it fails as in the
+    original)."""
+    found = recipe(values, exam, registry, block)
+    if found is None or found.missing:
+        return block.number
+    points = {s: sp.Float(si(b), _DIGITS) for s, b in found.bound}
+    points.update({s: sp.Float(to_point(q.si), _DIGITS) for s, q in found.written})
+    result = sp.N(found.expression.xreplace(points), _DIGITS)
+    if not result.is_real or not result.is_finite:
+        raise Redraw(f"{block.ref}'s {block.quoted} is undefined for the drawn values")
+    rounded = block.number.round_like(
+        mpmath.mpf(result) / mpmath.mpf(sp.N(block.unit.factor, _DIGITS))
+    )
+    new = _same_sign(block, Number(rounded))
+    fixed = {s: q.number.interval() * to_interval(q.unit.factor) for s, q in found.written}
+    return _decided(values, block, found.expression, found.bound, new, block.unit, fixed)
 
 
 def recompute(exam: Exam, registry: Registry, inputs: dict[str, NewInput]) -> dict[str, Number]:
@@ -117,7 +154,8 @@ def _recompute(exam: Exam, registry: Registry, inputs: dict[str, NewInput]) -> d
             shown = block.unit if block.unit.text else parse_unit(formula.unit)
             rounded = block.number.round_like(result / mpmath.mpf(sp.N(shown.factor, _DIGITS)))
             new = _same_sign(block, Number(rounded))
-            written[block.id] = _decided(values, block, formula, new, shown)
+            bound = [(by_name[n], b) for n, b in block.arguments]
+            written[block.id] = _decided(values, block, formula.expression, bound, new, shown)
         elif block.input is not None:
             exact = value[block.input].rational() * unit[block.input].factor / block.unit.factor
             text = exact_text(exact, block.number.decimals) if exact.is_Rational else None
@@ -129,6 +167,8 @@ def _recompute(exam: Exam, registry: Registry, inputs: dict[str, NewInput]) -> d
                     "value is no decimal number: quote it in the input's unit",
                 )
             written[block.id] = Number(text)
+        elif block.ends is not None:
+            written[block.id] = _ending(values, exam, registry, block, si)
         elif block.same_as is not None:
             written[block.id] = written[block.same_as]
             if block.same_as in values.units:  # a rescaled number's repeat: its unit too

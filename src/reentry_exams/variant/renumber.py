@@ -14,6 +14,7 @@ from __future__ import annotations
 import re
 from collections.abc import Iterator, Sequence
 
+from ..checks.ending import repeated_numbers
 from ..document.exam import Exam
 from ..document.model import (
     Block,
@@ -85,6 +86,8 @@ def scopes(
                 _result(scope, quoted, numbers)
                 for name, bound in quoted.arguments:
                     _bound(scope, bound, inputs, numbers, f"{name} of {quoted.id}")
+                for id in repeated_numbers(exam, quoted) if quoted.ends else ():
+                    _bound(scope, f"@{id}", inputs, numbers, f"a number {quoted.id} rests on")
             elif (named := input_named(binding)) is not None:
                 _bound(scope, named, inputs, numbers, f"the input {named}")
         _single_digits(exam, block, scope)

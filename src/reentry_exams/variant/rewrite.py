@@ -242,5 +242,5 @@ def _number(
         for key, line in _options(source, fence):
             if key in ("erratum", "changes"):
                 edits[line] = None
-    if block.formula is None and block.input is None and block.same_as is None:
+    if block.formula is None and block.input is None and block.same_as is None and not block.ends:
         notes.append(f"{block.ref}: {block.quoted} ({block.id}) is unchecked and kept as written")
