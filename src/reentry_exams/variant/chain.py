@@ -23,12 +23,12 @@ from mpmath import iv
 
 from ..checks.admissible import contradictions
 from ..checks.bindings import value_of
-from ..checks.ending import recipe
 from ..checks.precision import undecided
 from ..derive.library import Formula
 from ..derive.registry import Registry
 from ..document.exam import Exam, Input
 from ..document.model import NumberBlock, of_kind
+from ..document.recipes import recipe
 from ..errors import DocumentError, NumberError
 from ..quantities.evaluate import evaluate_interval, to_interval, to_point
 from ..quantities.numbers import Number
@@ -102,7 +102,7 @@ def _ending(
     """The variant's value of a number that ends its line: the side before it, at the
     variant's values; as written when nothing gives the side a value (it fails as in the
     original)."""
-    found = recipe(values, exam, registry, block)
+    found = recipe(exam, registry, block)
     if found is None or found.missing:
         return block.number
     points = {s: sp.Float(si(b), _DIGITS) for s, b in found.bound}

@@ -14,7 +14,6 @@ from __future__ import annotations
 import re
 from collections.abc import Iterator, Sequence
 
-from ..checks.ending import repeated_numbers
 from ..document.exam import Exam
 from ..document.model import (
     Block,
@@ -26,6 +25,7 @@ from ..document.model import (
     input_named,
 )
 from ..document.quoted import BINDING, REFERENCES, quoted_number, quoted_spans
+from ..document.recipes import repeated_numbers
 from ..errors import DocumentError
 from ..quantities.numbers import Number
 from .rescaled import placed, written_text
