@@ -89,3 +89,29 @@ def test_a_rounded_input_that_no_number_quotes_is_named(write_doc, capsys) -> No
         "that has :input: gamma_E_rad"
     ) in out
     assert out.startswith(f"{path}:")
+
+
+def test_a_symbol_after_a_number_that_also_writes_a_unit_is_named(write_doc, capsys) -> None:  # type: ignore[no-untyped-def]
+    """``15.2\\,V\\cos\\gamma`` is 15.2 times the velocity V, which the nomenclature
+    declares; a reader may take it for 15.2 volt. ``2mg`` (a coefficient), ``35392m`` (the
+    whole side: the unit) and ``0.8V_c`` (subscripted) are not named, nor is a unit no
+    symbol shadows."""
+    body = (
+        "$V_c = 15.2\\,V\\cos\\gamma${=unchecked a multiple of V} and "
+        "$h = 35392m${=unchecked a height}, "
+        "$D = 2mg${=unchecked twice the weight}, $V_E = 15 km/s${=unchecked a speed}, "
+        "$V_E = 0.8V_c${=unchecked a ratio}.\n\n"
+        "```{number} 0.8\n:id: d\n:unit: 1\n:unchecked: a ratio\n```\n\n"
+        "```{number} 15.2\n:id: a\n:unit: 1\n:unchecked: a factor\n```\n\n"
+        "```{number} 35392m\n:id: b\n:unchecked: a height\n```\n\n"
+        "```{number} 15km/s\n:id: c\n:unchecked: a speed\n```\n" + ROUNDING
+    )
+    path = write_doc(EQUATION.format(options=":cite: notes\n") + body)
+    path.with_suffix(".bib").write_text(COMPLETE)
+    assert _lint(path, "--strict") == 1
+    out = capsys.readouterr().out.splitlines()
+    assert len(out) == 1, out
+    assert out[0].endswith(
+        ": error: $V_c = 15.2\\,V\\cos\\gamma$ reads 15.2 times the symbol V (velocity) "
+        "where 15.2 V might be meant: write 15.2\\,\\mathrm{V} for the unit"
+    )

@@ -1,5 +1,6 @@
 """``reentry-exams lint``: the course's rules a document may break and still build (its
-citations), and what it leaves unchecked without saying so (a rounding nothing quotes).
+citations), what it leaves unchecked without saying so (a rounding nothing quotes), and
+what a reader may take another way (a symbol after a number that also writes a unit).
 
 Each finding is one line, ``file:line: warning: ...`` (``error`` with ``--strict``), in the
 form editors and CI logs link to; the exit status is 1 only with ``--strict`` and a finding.
@@ -18,6 +19,7 @@ from ..document import read_document
 from ..document.bibliography import read_bibliography
 from ..document.citations import citation_findings
 from ..document.roundings import rounding_findings
+from ..document.shadows import shadow_findings
 
 __all__ = ("run_lint",)
 
@@ -30,7 +32,8 @@ def run_lint(args: argparse.Namespace, root: Path, documents: list[Path]) -> int
     for path in documents:
         exam = read_document(path.absolute(), registry)
         bib = read_bibliography(exam.bibliography) if exam.bibliography else BibliographyData()
-        for finding in [*citation_findings(exam, bib), *rounding_findings(exam)]:
+        findings = [*citation_findings(exam, bib), *rounding_findings(exam), *shadow_findings(exam)]
+        for finding in findings:
             print(f"{finding.location.where(root)}: {level}: {finding.message}")
             count += 1
     noun = "finding" if count == 1 else "findings"
