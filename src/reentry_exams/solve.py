@@ -1,7 +1,8 @@
 """Re-solve an exam with other inputs: the document's chain of numbers, recomputed.
 
 Every quoted number with a ``:formula:`` is recomputed in document order from its
-``:with:`` values: the inputs (as the exam gives them, or as ``--set`` changes them), the
+``:with:`` values, and every number that ends its line from the side before it
+(:mod:`.document.recipes`): the inputs (as the exam gives them, or as ``--set`` changes them), the
 earlier numbers at full precision (not as the solution rounded them), and literals. The
 formulas are the ones the checks use, so a re-solved answer is the one the checker would
 accept for those inputs.
@@ -22,6 +23,7 @@ from .derive.registry import Registry
 from .document.converters import quantity
 from .document.exam import Exam, Input
 from .document.model import NumberBlock, of_kind
+from .document.recipes import Computation, computation
 from .errors import ReentryExamsError
 from .latex.notation import Notation
 from .quantities.named import dimension_name
@@ -123,8 +125,9 @@ def _solve(exam: Exam, registry: Registry, part: str | None, settings: Sequence[
         inputs[inp.name], shown[inp.name] = value, (given, unit)
     numbers = list(of_kind(exam.blocks, NumberBlock))
     parts = exam.parts()
-    if part is not None and not any(parts[b.anchor] == part for b in numbers if b.formula):
-        known = ", ".join(dict.fromkeys(parts[b.anchor] for b in numbers if b.formula))
+    recomputed = [b for b in numbers if b.formula or b.ends]
+    if part is not None and not any(parts[b.anchor] == part for b in recomputed):
+        known = ", ".join(dict.fromkeys(parts[b.anchor] for b in recomputed))
         raise SolveError(f"part {part!r} quotes no computed answer (parts that do: {known})")
     notation = Notation.of(exam.symbols, registry.notation)
     values: dict[str, mpmath.mpf] = {}
@@ -132,10 +135,10 @@ def _solve(exam: Exam, registry: Registry, part: str | None, settings: Sequence[
     """How each input and each earlier number is shown where it is substituted."""
     answers = []
     for block in numbers:
-        if block.formula is not None:
-            formula = registry.formulas[block.formula]
+        computed = computation(exam, registry, block)
+        if computed is not None:
             answer, values[block.id] = _answer(
-                block, formula, (inputs, values, said), notation, settings
+                block, computed, (inputs, values, said), notation, settings
             )
             said[f"@{block.id}"] = _said(answer.value, answer.unit)
             if part is None or parts[block.anchor] == part:
@@ -151,13 +154,23 @@ def _solve(exam: Exam, registry: Registry, part: str | None, settings: Sequence[
             values[block.id] = si_value(block.number, block.unit)
             said[f"@{block.id}"] = block.quoted
     used = tuple((name, *shown[name]) for name in inputs)
-    return Solution(exam.id, part, used, tuple(answers), _unused(exam, numbers, settings))
-
-
-def _unused(exam: Exam, numbers: list[NumberBlock], settings: Sequence[str]) -> tuple[str, ...]:
-    """A note for each changed input that no number of the exam uses, naming the rounded
-    inputs the solution uses in its place."""
     bound = {b for block in numbers for _, b in block.arguments} | {b.input for b in numbers}
+    bound |= {
+        b for block in numbers if block.ends for _, b in _bound_by_line(exam, registry, block)
+    }
+    return Solution(exam.id, part, used, tuple(answers), _unused(exam, bound, settings))
+
+
+def _bound_by_line(
+    exam: Exam, registry: Registry, block: NumberBlock
+) -> tuple[tuple[sp.Symbol, str], ...]:
+    computed = computation(exam, registry, block)
+    return () if computed is None else computed.bound
+
+
+def _unused(exam: Exam, bound: set[str | None], settings: Sequence[str]) -> tuple[str, ...]:
+    """A note for each changed input that no number of the exam uses (``bound``: what the
+    numbers are computed from), naming the rounded inputs the solution uses in its place."""
     notes = []
     for text in settings:
         name = text.split("=", 1)[0].strip()
@@ -197,15 +210,18 @@ def _bound(bound: str, inputs: dict[str, mpmath.mpf], values: dict[str, mpmath.m
 
 
 def evaluate(
-    block: NumberBlock, formula: Formula, points: dict[sp.Symbol, mpmath.mpf], changed: str
+    block: NumberBlock,
+    computed: Formula | Computation,
+    points: dict[sp.Symbol, mpmath.mpf],
+    changed: str,
 ) -> mpmath.mpf:
-    """The SI value of ``block``'s formula at ``points``, or a SolveError, led by ``changed``
-    (what made the values), when they lie outside its domain."""
+    """The SI value of ``block``'s computation at ``points``, or a SolveError, led by
+    ``changed`` (what made the values), when they lie outside its domain."""
     at = {s: sp.Float(v, _DIGITS) for s, v in points.items()}
-    for condition, why in formula.domain:
+    for condition, why in computed.domain:
         if not sp.N(condition.subs(at)) > 0:
             raise SolveError(f"{changed}: {block.ref}'s {block.quoted} is undefined: {why}")
-    result = sp.N(formula.expression.subs(at), _DIGITS)
+    result = sp.N(computed.expression.subs(at), _DIGITS)
     if not result.is_real or not result.is_finite or not math.isfinite(float(result)):
         raise SolveError(f"{changed}: {block.ref}'s {block.quoted} is undefined for these values")
     return mpmath.mpf(result)
@@ -221,25 +237,31 @@ Known = tuple[dict[str, mpmath.mpf], dict[str, mpmath.mpf], dict[str, str]]
 
 def _answer(
     block: NumberBlock,
-    formula: Formula,
+    computed: Computation,
     known: Known,
     notation: Notation,
     settings: Sequence[str],
 ) -> tuple[Answer, mpmath.mpf]:
     inputs, values, said = known
-    by_name = {str(s): s for s in formula.arguments}
-    points = {by_name[n]: _bound(b, inputs, values) for n, b in block.arguments}
-    shown = {by_name[n]: said.get(b, b) for n, b in block.arguments}
+    points = {s: _bound(b, inputs, values) for s, b in computed.bound}
+    shown = {s: said.get(b, b) for s, b in computed.bound}
     changed = " ".join(f"--set {s}" for s in settings) or "the exam's inputs"
-    si = evaluate(block, formula, points, changed)
-    unit = block.unit if block.unit.text else parse_unit(formula.unit)
+    si = evaluate(block, computed, points, changed)
+    unit = block.unit if block.unit.text else parse_unit(computed.unit)
     shown_value = si / mpmath.mpf(sp.N(unit.factor, _DIGITS))
-    equation = notation(sp.Eq(formula.result, formula.expression, evaluate=False))
+    result = computed.result
+    if isinstance(result, sp.Symbol):
+        name = notation.name(result)
+        equation = notation(sp.Eq(result, computed.expression, evaluate=False))
+    else:  # the side before the number, as the document writes it
+        name = result or ""
+        side = computed.shown or notation(computed.expression)
+        equation = f"{name} = {side}" if name else side
     substituted = tuple((notation.name(symbol), shown[symbol]) for symbol in points)
     answer = Answer(
         block.id,
         block.ref,
-        notation.name(formula.result),
+        name,
         float(shown_value),
         unit.text or "1",
         block.quoted,

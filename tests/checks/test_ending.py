@@ -94,6 +94,8 @@ def test_only_a_number_ends_a_line() -> None:
     assert ending_number(" 4576 m/s", table) is not None
     assert ending_number("4737 \\cdot 0.966", table) is None
     assert ending_number("\\frac{45.16m^2/s}{V}", table) is None
+    assert ending_number(" 0", table) is None  # dq/d\rho = 0: a condition, not a quote
+    assert ending_number("-1", table) is None
     number, unit, written = ending_number("1.988 \\times 10^{6}\\,\\mathrm{W/m^2}", table) or (
         None,
         None,

@@ -283,3 +283,25 @@ def test_sign_and_range_assumptions_become_what_is_positive() -> None:
         assuming(x < 0)
     with pytest.raises(DerivationError, match="an =="):
         assuming(x == 1)  # type: ignore[arg-type]
+
+
+def test_a_formula_named_with_a_hyphen_is_refused_when_the_module_loads(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    """A new user named a formula ``q-peak``, as steps are named: a document could never
+    write ``:formula: added.q-peak``, so the module is refused, saying why."""
+    done = _load(
+        tmp_path,
+        "import sympy as sp\n"
+        "from reentry_exams.derive import Derivation, Formula, Given, Step, system\n"
+        "m, g = sp.symbols('m g', positive=True)\n"
+        "balance = Step('balance', Given('a steady descent'), system((m, g)))\n"
+        "DERIVATIONS = (\n"
+        "    Derivation(name='added', title='Added', assumptions=(), steps=(balance,)),\n"
+        ")\n"
+        "FORMULAS = {'q-peak': Formula.from_step('q-peak', balance, 'kg')}\n",
+    )
+    assert done.returncode == 2 and "Traceback" not in done.stderr
+    added = tmp_path / "course" / "derivations" / "added.py"
+    assert done.stderr.strip() == (
+        f"reentry-exams: {added}: FORMULAS name 'q-peak' is not a name a document can write "
+        "as module.name: letters, digits and _ (not -), starting with a letter"
+    )

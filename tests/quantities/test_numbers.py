@@ -82,3 +82,12 @@ def test_round_like_writes_plain_decimals_however_small_or_large() -> None:
     assert Number("0.00000078").round_like(mpmath.mpf("4.9e-7")) == "0.00000049"
     with mpmath.workdps(50):
         assert Number("35392").round_like(mpmath.mpf("1.5e40")) == "15" + "0" * 39
+
+
+def test_round_like_moves_the_power_of_ten_not_the_mantissas_point() -> None:
+    """A new user's wrong power, 13.7e5 for 1.374e7: the correction is 13.7e6, with the
+    digits the mantissa was written with, not 137.4e5."""
+    assert Number("13.7e5").round_like(mpmath.mpf("1.374e7")) == "13.7e6"
+    assert Number("1.988e6").round_like(mpmath.mpf("1.9876e6")) == "1.988e6"
+    assert Number("1.988e6").round_like(mpmath.mpf("2.0e5")) == "2.000e5"
+    assert Number("1.9e3").round_like(mpmath.mpf("9995")) == "1.0e4"

@@ -91,6 +91,17 @@ def _within(frame: traceback.FrameSummary, folder: Path) -> bool:
     return Path(frame.filename).resolve().is_relative_to(folder.resolve())
 
 
+def _named_as_written(module: ModuleType, attribute: str, key: object) -> None:
+    """A name of ``FORMULAS`` or ``CLAIMS`` is what a document writes after the module's
+    name (``:formula: terminal.speed``): a Python identifier."""
+    if not (isinstance(key, str) and key.isidentifier()):
+        where = getattr(module, "__file__", module.__name__)
+        raise DerivationError(
+            f"{where}: {attribute} name {key!r} is not a name a document can write as "
+            f"module.name: letters, digits and _ (not -), starting with a letter"
+        )
+
+
 def _check_source(registry: Registry, name: str, formula: Formula) -> None:
     """A formula comes from a step of a derivation that a module lists in ``DERIVATIONS``
     (a derivation left out of it would be checked by nothing)."""
@@ -126,7 +137,10 @@ def load_registry(root: Path) -> Registry:
             registry.modules[derivation.name] = short
             registry.definitions[derivation.name] = dict(getattr(module, "DEFINITIONS", {}))
         for attribute, table in (("FORMULAS", registry.formulas), ("CLAIMS", registry.claims)):
-            table.update({f"{short}.{k}": v for k, v in getattr(module, attribute, {}).items()})
+            entries = getattr(module, attribute, {})
+            for key in entries:
+                _named_as_written(module, attribute, key)
+            table.update({f"{short}.{k}": v for k, v in entries.items()})
         registry.notation.update(getattr(module, "NOTATION", {}))
         for name, plot in getattr(module, "PLOTS", {}).items():
             registry.plots[f"{short}.{name}"] = _declared(module, name, plot)

@@ -64,7 +64,10 @@ def name(value: str) -> str:
 def dotted(value: str) -> str:
     """``module.name`` of something a ``derivations/`` module defines."""
     if not _DOTTED.fullmatch(value):
-        raise ValueError(f"{value!r}: expected module.name")
+        hint = ""
+        if "-" in value:
+            hint = ": a name in FORMULAS or CLAIMS is a Python identifier, so - is _ there"
+        raise ValueError(f"{value!r}: expected module.name{hint}")
     return value
 
 

@@ -40,8 +40,9 @@ _NUMBER = re.compile(rf"\s*(?P<n>[+-]?\d+(?:\.\d+)?(?:{POWER_OF_TEN}|[eE][+-]?\d
 def ending_number(side: str, table: SymbolTable) -> tuple[Number, Unit, str] | None:
     """The number and unit that ``side`` is, and nothing else, and how it is written
     (``4576 m/s``, ``1.988 \\times 10^{6}\\,\\mathrm{W/m^2}``); None when it is more
-    than a number. A declared symbol is no unit: ``12 V`` is twelve times V when the
-    nomenclature has V."""
+    than a number, or a single digit (``dq/d\\rho = 0`` is a condition, and a single digit
+    no quoted number: :mod:`.quoted`). A declared symbol is no unit: ``12 V`` is twelve
+    times V when the nomenclature has V."""
     match = _NUMBER.match(side)
     if match is None:
         return None
@@ -49,6 +50,8 @@ def ending_number(side: str, table: SymbolTable) -> tuple[Number, Unit, str] | N
     if side[end:].strip() or table.lookup(side[match.end() : end].strip()) is not None:
         return None
     written = match["n"]
+    if re.fullmatch(r"[+-]?\d", written):  # 0 or 1: a condition or a factor, not a quote
+        return None
     digits = ("-" if written.startswith("-") else "") + quoted_number(written)
     return Number(digits), unit, side[match.start("n") : end].strip()
 

@@ -22,7 +22,7 @@ from ..latex.tokens import split_chain
 from .exam import Exam
 from .model import NumberBlock
 
-__all__ = ("Recipe", "recipe", "repeated_numbers")
+__all__ = ("Computation", "Recipe", "computation", "recipe", "repeated_numbers")
 
 
 #: How many times a symbol without a value may be replaced by its definition.
@@ -144,3 +144,44 @@ def _repeats(
 
 def _symbols(expr: sp.Expr) -> list[sp.Symbol]:
     return sorted((s for s in expr.free_symbols if isinstance(s, sp.Symbol)), key=str)
+
+
+@dataclass(frozen=True)
+class Computation:
+    """How a quoted number is recomputed, whichever way the document says: a formula of
+    the derivations with its ``:with:`` values, or the side before it in its line."""
+
+    expression: sp.Expr
+    """Over the symbols ``bound`` names; a number the side writes is in it, exactly."""
+    bound: tuple[tuple[sp.Symbol, str], ...]
+    """Each symbol with an input's name, ``@id`` of a quoted number or a literal."""
+    result: sp.Symbol | str | None
+    """What it computes: the formula's result, or the symbol the line names (its TeX)."""
+    unit: str
+    """The unit the computation gives, when the number is quoted without one."""
+    domain: tuple[tuple[sp.Expr, str], ...] = ()
+    shown: str | None = None
+    """The side as the document writes it, for a number that ends its line."""
+
+
+def computation(exam: Exam, registry: Registry, block: NumberBlock) -> Computation | None:
+    """How ``block`` is recomputed; None for a number quoted, repeated or unchecked, or one
+    whose line nothing gives a value to (its check fails, and says why)."""
+    if block.formula is not None:
+        formula = registry.formulas[block.formula]
+        by_name = {str(s): s for s in formula.arguments}
+        bound = tuple((by_name[n], b) for n, b in block.arguments)
+        return Computation(formula.expression, bound, formula.result, formula.unit, formula.domain)
+    if block.ends is None:
+        return None
+    found = recipe(exam, registry, block)
+    if found is None or found.missing:
+        return None
+    written = {s: q.si for s, q in found.written}
+    return Computation(
+        found.expression.xreplace(written),
+        found.bound,
+        block.symbol,
+        block.unit.text,
+        shown=found.shown,
+    )

@@ -112,7 +112,23 @@ class Number:
             rounded = Decimal(mpmath.nstr(value, 30)).quantize(exponent, rounding=ROUND_HALF_UP)
             if not self.power:
                 return format(rounded, "f")
-            return f"{format(rounded.scaleb(-self.power), 'f')}e{self.power}"
+            mantissa = rounded.scaleb(-self.power)
+            # The mantissa keeps as many digits before its point as the written one: the
+            # power of ten moves instead (13.7e5 for 137.4e5 is 13.7e6, not 137.4e5).
+            shift = _whole_digits(mantissa) - _whole_digits(self.value.scaleb(-self.power))
+            if shift == 0 or rounded == 0:
+                return f"{format(mantissa, 'f')}e{self.power}"
+            power = self.power + shift
+            places = Decimal(1).scaleb(int(self.value.as_tuple().exponent) - self.power)
+            again = Decimal(mpmath.nstr(value, 30)).scaleb(-power)
+            again = again.quantize(places, rounding=ROUND_HALF_UP)
+            return f"{format(again, 'f')}e{power}"
+
+
+def _whole_digits(value: Decimal) -> int:
+    """How many digits ``value`` has before its point (none for 0.2)."""
+    whole = int(abs(value))
+    return len(str(whole)) if whole else 0
 
 
 def meets(a: iv.mpf, b: iv.mpf) -> bool:

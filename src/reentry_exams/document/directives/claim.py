@@ -14,6 +14,12 @@ from ..prose import relations
 
 
 def read(directive: Directive, context: Context) -> None:
+    if not directive.argument.strip():
+        raise context.error(
+            directive.line,
+            "{claim} names the part whose answer it is, as the heading's id writes it: "
+            "```{claim} 1a",
+        )
     if ("test" in directive.options) == ("unchecked" in directive.options):
         raise context.error(directive.line, "{claim} needs exactly one of :test: and :unchecked:")
     reason = "\n".join(line for line, _ in directive.body).strip()
