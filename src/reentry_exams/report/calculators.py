@@ -1,15 +1,20 @@
 """Calculators on the exam page: each part's answers recomputed as a reader changes inputs.
 
 The script is generated at build time from the same SymPy formulas and ``:with:`` bindings
-the checks and ``solve`` use (``sympy.printing.jscode``). Every name and value of the
-document enters it as JSON, never as code; nothing is evaluated from text in the browser.
+the checks and ``solve`` use (``sympy.printing.jscode``). Everything the document names
+(its inputs, its numbers' ids, what each formula is given) enters the script in one JSON
+value, serialised once, and is read in the browser into ``Map`` objects: no name is code,
+an object key or a property of ``Object.prototype`` (``__proto__``, ``constructor``), and
+nothing is evaluated from text. The code around it is the formulas' and this module's own.
 The page without JavaScript shows each calculator filled in with the exam's values.
 """
 
 from __future__ import annotations
 
 import json
+import math
 from dataclasses import dataclass
+from typing import Any
 
 import sympy as sp
 from sympy.printing.jscode import jscode
@@ -62,7 +67,7 @@ def calculators(exam: Exam, registry: Registry) -> tuple[tuple[Calculator, ...],
     answers = {a.id: a for a in solve(exam, registry).answers}
     needs: dict[str, dict[str, str]] = {}
     """Per number, the inputs it rests on, each with the symbol a formula gives it."""
-    code = []
+    code, computed = [], []
     for block in numbers:
         needs[block.id] = {block.input: block.input} if block.input else {}
         if block.formula is None:
@@ -70,23 +75,22 @@ def calculators(exam: Exam, registry: Registry) -> tuple[tuple[Calculator, ...],
         formula = registry.formulas[block.formula]
         by_name = {str(s): s for s in formula.arguments}
         local = {by_name[n]: sp.Symbol(f"a{i}") for i, (n, _) in enumerate(block.arguments)}
-        arguments = []
+        references = []
         for name, bound in block.arguments:
-            arguments.append(_value_js(bound, by_id, exam))
+            references.append(_reference(bound, by_id, exam))
             if bound.startswith("@"):
                 needs[block.id].update(needs.get(bound[1:], {}))
             elif exam.input(bound) is not None:
                 needs[block.id].setdefault(bound, notation.name(by_name[name]))
         checks = "".join(
-            f"if (!(({jscode(c.xreplace(local))}) > 0)) throw new RangeError({json.dumps(why)});"
+            f"if (!(({jscode(c.xreplace(local))}) > 0)) throw new RangeError({_json(why)});"
             for c, why in formula.domain
         )
-        body = f"{checks}return {jscode(formula.expression.xreplace(local))};"
         params = ", ".join(str(s) for s in local.values())
-        code.append(
-            f"n[{json.dumps(block.id)}] = finite((function ({params}) {{{body}}})"
-            f"({', '.join(arguments)}));"
-        )
+        body = f"{checks}return {jscode(formula.expression.xreplace(local))};"
+        code.append(f"function ({params}) {{{body}}}")
+        unit = float(block.unit.factor) if block.unit.text else 1.0
+        computed.append({"id": block.id, "unit": _finite(unit), "with": references})
     parts = exam.parts()
     built = []
     for part in dict.fromkeys(parts[b.anchor] for b in formulas):
@@ -105,63 +109,98 @@ def calculators(exam: Exam, registry: Registry) -> tuple[tuple[Calculator, ...],
             for b in mine
         )  # fmt: skip
         built.append(Calculator(part, tuple(fields), results))
-    return tuple(built), _script(exam, code, numbers)
+    return tuple(built), _script(exam, code, computed)
 
 
-def _value_js(bound: str, by_id: dict[str, NumberBlock], exam: Exam) -> str:
-    """A ``:with:`` value as JavaScript: an input, an earlier number, or a constant."""
+def _reference(bound: str, by_id: dict[str, NumberBlock], exam: Exam) -> list[Any]:
+    """A ``:with:`` value as the script's data: ``["input", name]``, ``["number", id]`` (an
+    earlier number's result) or ``["value", SI value]`` (a constant)."""
     if bound.startswith("@"):
         block = by_id[bound[1:]]
         if block.formula is not None:
-            return f"n[{json.dumps(block.id)}]"
+            return ["number", block.id]
         if block.input is not None:
-            return f"v[{json.dumps(block.input)}]"
-        return repr(float(block.number.rational() * block.unit.factor))
+            return ["input", block.input]
+        return ["value", _finite(float(block.number.rational() * block.unit.factor))]
     if exam.input(bound) is not None:
-        return f"v[{json.dumps(bound)}]"
-    return repr(float(literal_si(bound)))  # the same reading of a literal as solve's
+        return ["input", bound]
+    return ["value", _finite(float(literal_si(bound)))]  # the same reading of a literal as solve's
 
 
-def _script(exam: Exam, code: list[str], numbers: list[NumberBlock]) -> str:
-    inputs = {
-        i.name: {"si": float(i.number.rational() * i.unit.factor), "factor": float(i.unit.factor)}
+def _finite(value: float) -> float | None:
+    """``value``, or None (JSON has no infinity; the script reads it as NaN)."""
+    return value if math.isfinite(value) else None
+
+
+def _json(value: object) -> str:
+    """``value`` as JSON that is also a safe JavaScript expression wherever the script is
+    put: no ``<`` (so no ``</script`` or ``<!--``), and U+2028/U+2029, which end a line in
+    older JavaScript, escaped with everything else outside ASCII."""
+    text = json.dumps(value, ensure_ascii=True, allow_nan=False, separators=(",", ":"))
+    return text.replace("<", "\\u003c")
+
+
+def _script(exam: Exam, code: list[str], computed: list[dict[str, Any]]) -> str:
+    inputs = [
+        [
+            i.name,
+            {
+                "si": _finite(float(i.number.rational() * i.unit.factor)),
+                "factor": _finite(float(i.unit.factor)),
+            },
+        ]
         for i in exam.inputs
-    }
-    units = {b.id: float(b.unit.factor) if b.unit.text else 1.0 for b in numbers}
+    ]
+    data = _json({"inputs": inputs, "numbers": computed})
+    formulas = "".join(f"  {function},\n" for function in code)
     return (
-        _PROLOGUE.replace("@INPUTS@", json.dumps(inputs)).replace("@UNITS@", json.dumps(units))
-        + "function compute(v) {\n  const n = {};\n  "
-        + "\n  ".join(code)
-        + "\n  return n;\n}\n"
-        + _EPILOGUE
+        f"{_PROLOGUE}const EXAM = {data};\n{_TABLES}const FORMULAS = [\n{formulas}];\n{_EPILOGUE}"
     )
 
 
 _PROLOGUE = """"use strict";
 // reentry-exams: each part's answers recomputed from its inputs, generated from the
-// derivations' formulas. Data enters as JSON; nothing is evaluated from text.
-const INPUTS_OF_THE_EXAM = @INPUTS@;
-const UNIT_OF = @UNITS@;
-function finite(x) {
+// derivations' formulas. The exam's names and values are the one JSON value EXAM, read
+// into Maps; nothing is evaluated from text.
+"""
+
+_TABLES = """const INPUTS = new Map(EXAM.inputs);
+const UNIT_OF = new Map(EXAM.numbers.map((number) => [number.id, number.unit]));
+"""
+
+_EPILOGUE = """function finite(x) {
   if (!Number.isFinite(x)) throw new RangeError("undefined for these values");
   return x;
 }
-"""
-
-_EPILOGUE = """function update(form, edited) {
-  const v = {};
-  for (const [name, input] of Object.entries(INPUTS_OF_THE_EXAM)) v[name] = input.si;
+function argument([kind, what], v, n) {
+  if (kind === "input") return v.get(what);
+  if (kind === "number") return n.get(what);
+  return what === null ? NaN : what;
+}
+function compute(v) {
+  const n = new Map();
+  EXAM.numbers.forEach((number, i) => {
+    const values = number.with.map((reference) => argument(reference, v, n));
+    n.set(number.id, finite(FORMULAS[i](...values)));
+  });
+  return n;
+}
+function update(form, edited) {
+  const v = new Map();
+  for (const [name, input] of INPUTS) v.set(name, input.si === null ? NaN : input.si);
   let bad = null;
   for (const field of form.querySelectorAll("input[name]")) {
     const message = form.querySelector(`[data-for="${CSS.escape(field.name)}"]`);
     if (message) message.textContent = "";
+    const input = INPUTS.get(field.name);
+    if (input === undefined) continue;
     const text = field.value.trim();
     const value = Number(text);
     if (text === "" || !Number.isFinite(value)) {
       bad = [field, text === "" ? "a value is needed" : "not a number"];
       continue;
     }
-    v[field.name] = value * INPUTS_OF_THE_EXAM[field.name].factor;
+    v.set(field.name, value * input.factor);
   }
   let n = null;
   if (bad === null) {
@@ -169,7 +208,7 @@ _EPILOGUE = """function update(form, edited) {
   }
   for (const output of form.querySelectorAll("output[data-number]")) {
     const id = output.dataset.number;
-    output.value = n === null ? "\\u2014" : (n[id] / UNIT_OF[id]).toPrecision(10);
+    output.value = n === null ? "\\u2014" : (n.get(id) / UNIT_OF.get(id)).toPrecision(10);
   }
   if (bad !== null && bad[0]) {
     const message = form.querySelector(`[data-for="${CSS.escape(bad[0].name)}"]`);

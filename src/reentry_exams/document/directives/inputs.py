@@ -3,7 +3,10 @@
 
 A number that a provenance quotes (``$V_E = 0.8 V_c$``) is the row's own value, or the
 value it rounds, sign aside (a range it was drawn from is no value): nothing else checks
-it."""
+it.
+
+An input's name is an identifier (``V_E``, ``gamma_E_rad``): it is a field's name on the page,
+a key of the calculators' data and a name on the command line (``solve --set``)."""
 
 from __future__ import annotations
 
@@ -12,12 +15,14 @@ from decimal import Decimal
 
 from ...quantities.units import same_dimension
 from ..context import Context
-from ..converters import note, quantity, text
+from ..converters import excerpt, note, quantity, text
 from ..exam import Input
 from ..options import Directive, Spec
 from ..quoted import LABEL
 from ..ranges import read_ranges
 
+#: An input's name: letters, digits and ``_``, not starting with a digit.
+_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 _ROUNDED = re.compile(r"rounded\((?P<of>.+)\)")
 #: A range a variant drew the value from (``drawn from 4000..8000 km``): not one value.
 _RANGE = re.compile(r"[+-]?\d+(?:\.\d+)?\.\.[+-]?\d+(?:\.\d+)?")
@@ -37,6 +42,12 @@ def _foreign_number(provenance: str, values: tuple[Decimal, ...]) -> str | None:
 def read(directive: Directive, context: Context) -> None:
     shape = "an input row is: name | value unit | kind | provenance"
     for (name, value, kind, provenance), row in context.rows(directive.body, shape):
+        if not _NAME.fullmatch(name):
+            raise context.error(
+                row,
+                f"input name {excerpt(name)!r}: use letters, digits and _, starting with a "
+                "letter or _ (V_E, gamma_E_rad)",
+            )
         try:
             number, unit = quantity(value)
             rounds = None
