@@ -4,10 +4,26 @@ from __future__ import annotations
 
 import os
 
-__all__ = ("DEFAULT_LIMIT", "FORMATS", "JOBS", "default_jobs", "jobs_setting_error")
+__all__ = (
+    "DEFAULT_BUDGET",
+    "DEFAULT_LIMIT",
+    "DEFAULT_MEMORY_BUDGET",
+    "FORMATS",
+    "JOBS",
+    "default_jobs",
+    "jobs_setting_error",
+)
 
 DEFAULT_LIMIT = 20.0
 """Seconds one SymPy operation (an equivalence, a step, a recomputation) may take."""
+
+DEFAULT_BUDGET = 600.0
+"""Seconds of CPU time all the tasks of one run may take together: ten times a cold build
+of 20 exams on the 2-core machine this was sized on (57 s), five minutes of both its cores."""
+
+DEFAULT_MEMORY_BUDGET = 8.0
+"""GB of memory the worker processes of one run may hold together: a third of that
+machine's 24 GB, which its other work shares; each worker takes its part, at most 4 GB."""
 
 FORMATS = ("table", "json", "github", "junit", "sarif")
 """What ``verify --format`` writes (:mod:`.output.formats`)."""

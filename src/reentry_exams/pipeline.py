@@ -18,6 +18,7 @@ from typing import Any
 
 from .atomic import write_file
 from .checks import pool
+from .checks.budget import Budget
 from .checks.cache import CheckCache
 from .checks.plan import Checked, plan
 from .derive.registry import Registry, load_registry
@@ -96,12 +97,14 @@ def verify(
     pdf: bool = False,
     progress: Progress = _quiet,
     tick: Tick | None = None,
+    budget: Budget | None = None,
 ) -> Verified:
     """Every check of every exam (cached verdicts reused) and, with ``draw``, every figure
-    (as SVG, and as PDF too for a build that compiles the PDF).
+    (as SVG, and as PDF too for a build that compiles the PDF), within the run's ``budget``.
 
     Figures need no verdict: they are drawn on the same processes as the checks.
     """
+    budget = budget or Budget()
     work = plan(exams, registry, root, limit, cache)
     nothing = FigurePlan({exam.id: {} for exam in exams})
     figures = plan_figures(exams, registry, cache, pdf) if draw else nothing
@@ -134,7 +137,7 @@ def verify(
         if tick is not None:
             tick(finished[0], len(whose), whose[index])
 
-    results = pool.run(tasks, jobs, told)
+    results = pool.run(tasks, jobs, told, budget)
     cases_end = groups + len(runs)
     drawn = figures.collect(results[:groups])
     for (exam, case), outcome in zip(runs, results[groups:cases_end], strict=True):
@@ -153,7 +156,8 @@ def verify(
         progress(f"checking {len(more)} blocks again, whose copies read other values ...")
         start = len(whose)
         whose.extend(name for name, _ in more)
-        return pool.run([task for _, task in more], jobs, lambda index: told(start + index))
+        tasks = [task for _, task in more]
+        return pool.run(tasks, jobs, lambda index: told(start + index), budget)
 
     return Verified(work.collect(results[cases_end:], rerun), drawn, simulated)
 
@@ -215,6 +219,7 @@ def build(
     cache: CheckCache | None = None,
     progress: Progress = _quiet,
     tick: Tick | None = None,
+    budget: Budget | None = None,
 ) -> list[Built]:
     """Check and render every document into ``build_dir/<exam>/``, and the index of all."""
     refuse_links(build_dir)
@@ -230,6 +235,7 @@ def build(
         pdf=pdf and tex_available(),
         progress=progress,
         tick=tick,
+        budget=budget,
     )
     templates = root / "templates"  # the project's overrides, if any
     css = stylesheet(templates)

@@ -12,7 +12,8 @@ seconds of the worker's CPU time, as the limit inside it is: on a busy machine a
 gets less of a core, not less of a chance. A worker that stops using CPU altogether (it
 can only be stuck) is killed at :data:`STUCK` times its deadline of wall time. A worker
 also dies with its parent (``PR_SET_PDEATHSIG``), so a killed build leaves no process
-behind.
+behind. The run's :class:`.Budget` bounds the CPU time of all the tasks together, and
+shares its memory out among the workers.
 """
 
 from __future__ import annotations
@@ -30,14 +31,15 @@ from multiprocessing.connection import Connection, wait
 from typing import Any
 
 from ..defaults import default_jobs
+from .budget import WORKER_MEMORY, Budget
 
-__all__ = ("STUCK", "Task", "cpu_seconds", "default_jobs", "die_with_parent", "run")
+__all__ = ("STUCK", "Budget", "Task", "cpu_seconds", "default_jobs", "die_with_parent", "run")
 
 #: The tasks of the current run; set in the parent before the workers fork.
 _TASKS: Sequence[Task] = ()
 _PR_SET_PDEATHSIG = 1
-#: The memory one worker may take: a check that needs more fails alone, the machine lives.
-MEMORY_BYTES = 4 * 1024**3
+#: The most memory one worker may take (the run's budget may give it less).
+MEMORY_BYTES = WORKER_MEMORY
 #: A task's wall time, in deadlines, after which its worker is taken for stuck.
 STUCK = 10
 _TICK = os.sysconf("SC_CLK_TCK") if hasattr(os, "sysconf") else 100
@@ -63,14 +65,15 @@ def die_with_parent() -> None:
         pass
 
 
-def _work(connection: Connection, parent: int) -> None:
-    """A worker: run the tasks the parent sends, send back each result or error."""
+def _work(connection: Connection, parent: int, memory: int) -> None:
+    """A worker: run the tasks the parent sends, send back each result or error; it may
+    take ``memory`` bytes."""
     die_with_parent()
     if os.getppid() != parent:  # the parent died before the kernel was asked to tell
         os._exit(0)
     _, hard = resource.getrlimit(resource.RLIMIT_DATA)
-    if hard == resource.RLIM_INFINITY or hard > MEMORY_BYTES:
-        resource.setrlimit(resource.RLIMIT_DATA, (MEMORY_BYTES, hard))
+    if hard == resource.RLIM_INFINITY or hard > memory:
+        resource.setrlimit(resource.RLIMIT_DATA, (memory, hard))
     while True:
         try:
             index = connection.recv()
@@ -79,7 +82,7 @@ def _work(connection: Connection, parent: int) -> None:
         try:
             reply = ("ok", index, _TASKS[index].run())
         except MemoryError:
-            reply = ("instead", index, f"ran out of its {MEMORY_BYTES // 1024**3} GB of memory")
+            reply = ("instead", index, f"ran out of its {memory / 1024**3:.3g} GB of memory")
         except RecursionError:  # an expression nested too deep for SymPy to walk
             reply = ("instead", index, "met an expression nested too deeply to compute")
         except Exception as error:  # noqa: BLE001 - sent to the parent, raised there
@@ -130,29 +133,30 @@ class _Worker:
         self.connection.close()
 
 
-def _start(context: Any) -> _Worker:
+def _start(context: Any, memory: int) -> _Worker:
     parent, child = context.Pipe()
-    process = context.Process(target=_work, args=(child, os.getpid()), daemon=True)
+    process = context.Process(target=_work, args=(child, os.getpid(), memory), daemon=True)
     process.start()
     child.close()
     return _Worker(process, parent)
 
 
 def run(
-    tasks: Sequence[Task], jobs: int, finished: Callable[[int], None] | None = None
+    tasks: Sequence[Task],
+    jobs: int,
+    finished: Callable[[int], None] | None = None,
+    budget: Budget | None = None,
 ) -> list[Any]:
     """The results of ``tasks``, in order, computed on up to ``jobs`` worker processes;
-    ``finished`` is told the index of each task as its result comes in."""
+    ``finished`` is told the index of each task as its result comes in. The tasks spend
+    ``budget`` (the run's, shared with its other pools; by default one of their own)."""
     global _TASKS
     if not tasks:
         return []
     told = finished or (lambda index: None)
+    budget = budget or Budget()
     if "fork" not in multiprocessing.get_all_start_methods():
-        done = []
-        for index, task in enumerate(tasks):  # no worker to kill: the signal limit only
-            done.append(task.run())
-            told(index)
-        return done
+        return _in_turn(tasks, told, budget)
     _TASKS = tasks
     # What the parent holds (SymPy, the registry, the documents) is moved out of the
     # collector's sight before the workers fork: a full collection in a worker would walk
@@ -162,32 +166,82 @@ def run(
     results: list[Any] = [None] * len(tasks)
     pending = list(range(len(tasks)))[::-1]
     workers: list[_Worker] = []
+    memory = budget.share(max(1, jobs))
     try:
-        workers = [_start(context) for _ in range(min(max(1, jobs), len(tasks)))]
-        _assign(workers, pending)
+        if budget.left() > 0:
+            workers = [_start(context, memory) for _ in range(min(max(1, jobs), len(tasks)))]
+            _assign(workers, pending)
         while any(w.task is not None for w in workers):
             busy = [w for w in workers if w.task is not None]
             soonest = min(w.remaining(tasks[w.task].deadline) for w in busy if w.task is not None)
+            # The tasks together spend the budget no faster than one CPU second a second each.
+            soonest = min(soonest, max(0.01, budget.left(_running(busy)) / len(busy)))
             ready = wait([w.connection for w in busy], timeout=soonest)
             for slot, worker in enumerate(workers):
                 if worker.task is None:
                     continue
                 index = worker.task
+                used = worker.used()
                 if worker.connection in ready:
                     alive = _receive(worker, tasks, results)
                 else:
                     alive = _expire(worker, tasks, results)
                 if worker.task is None:
+                    budget.spend(used)
                     told(index)
                 if not alive:  # dead or killed: a fresh worker takes its place
-                    workers[slot] = _start(context)
+                    workers[slot] = _start(context, memory)
+            if budget.left(_running(workers)) <= 0:
+                _stop(workers, tasks, results, budget, told)
+                break
             _assign(workers, pending)
+        for index in pending[::-1]:  # left when the budget was spent
+            results[index] = tasks[index].instead(budget.not_started)
+            told(index)
         return results
     finally:
         for worker in workers:
             worker.kill()
         _TASKS = ()
         gc.unfreeze()  # a long serve would otherwise never collect what it held here
+
+
+def _in_turn(tasks: Sequence[Task], told: Callable[[int], None], budget: Budget) -> list[Any]:
+    """The tasks run here, one after the other: no worker to kill, the signal limit only."""
+    done = []
+    for index, task in enumerate(tasks):
+        if budget.left() > 0:
+            started = time.process_time()
+            done.append(task.run())
+            budget.spend(time.process_time() - started)
+        else:
+            done.append(task.instead(budget.not_started))
+        told(index)
+    return done
+
+
+def _running(workers: Sequence[_Worker]) -> float:
+    """The CPU time the unfinished tasks of ``workers`` have used so far."""
+    return sum(w.used() for w in workers if w.task is not None)
+
+
+def _stop(
+    workers: list[_Worker],
+    tasks: Sequence[Task],
+    results: list[Any],
+    budget: Budget,
+    told: Callable[[int], None],
+) -> None:
+    """The budget is spent: every running task is stopped, its worker killed."""
+    for worker in workers:
+        index = worker.task
+        if index is None:
+            continue
+        budget.spend(worker.used())
+        results[index] = tasks[index].instead(budget.stopped)
+        worker.task = None
+        worker.kill()
+        told(index)
 
 
 def _assign(workers: list[_Worker], pending: list[int]) -> None:

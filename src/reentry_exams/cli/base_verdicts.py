@@ -16,6 +16,7 @@ import tempfile
 from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 
+from ..checks.budget import Budget
 from ..checks.cache import CheckCache
 from ..checks.lapsed import Lapsed, lapsed
 from ..checks.verdict import Check
@@ -41,6 +42,7 @@ def lapsed_since(
     cache: CheckCache | None,
     say: Callable[[str], None],
     tick: Tick | None = None,
+    budget: Budget | None = None,
 ) -> dict[str, list[Lapsed]]:
     """Per exam id, the checks of ``now`` (this run's verdicts) that ``base``'s version of
     the exam's document checked and that this version leaves unchecked or takes as an
@@ -58,6 +60,7 @@ def lapsed_since(
             cache=cache,
             progress=lambda message: say(f"{base.name}'s version: {message}"),
             tick=tick,
+            budget=budget,
         )
     return {
         old.id: found

@@ -10,6 +10,7 @@ from collections.abc import Callable, Iterator
 from pathlib import Path
 
 from ..atomic import write_file
+from ..checks.budget import Budget
 from ..checks.cache import CheckCache
 from ..checks.lapsed import Lapsed
 from ..checks.summary import summary
@@ -32,7 +33,7 @@ from .progress import Progress
 from .step_lines import step_lines
 from .unchanged import Run, record
 
-__all__ = ("cache_of", "run_build", "run_verify", "say")
+__all__ = ("budget_of", "cache_of", "run_build", "run_verify", "say")
 
 
 def say(message: str) -> None:
@@ -48,6 +49,18 @@ def cache_of(args: argparse.Namespace, root: Path) -> CheckCache | None:
     build_dir = getattr(args, "build_dir", None) or root / "build"
     folder = getattr(args, "cache_dir", None) or build_dir / ".cache"
     return CheckCache(folder, root, getattr(args, "time_limit", DEFAULT_LIMIT))
+
+
+def budget_of(args: argparse.Namespace) -> Budget:
+    """The run's budget the options set (``--budget``, ``--memory-budget``), else the
+    defaults."""
+    budget = Budget()
+    seconds = getattr(args, "budget", None)
+    memory = getattr(args, "memory_budget", None)
+    return Budget(
+        budget.seconds if seconds is None else seconds,
+        budget.memory if memory is None else int(memory * 1024**3),
+    )
 
 
 class _Said:
@@ -90,6 +103,7 @@ def run_verify(
     cache = cache_of(args, root)
     base: Base | None = None
     lapsed: dict[str, list[Lapsed]] = {}
+    budget = budget_of(args)  # one for the run: this version's checks and the base's
     with _conversions(cache):
         registry, exams = load(root, documents)
         if getattr(args, "changed", None) is not None:
@@ -107,10 +121,11 @@ def run_verify(
                 cache=cache,
                 progress=say,
                 tick=ticks,
+                budget=budget,
             )
         if base is not None:
             now = {exam.id: verified.checked.of(exam) for exam in exams}
-            lapsed = _lapsed(args, root, base, exams, now, registry, cache)
+            lapsed = _lapsed(args, root, base, exams, now, registry, cache, budget)
     if getattr(args, "changed", None) is None:
         _prune(args, cache, "checks", "mathml")
     failed = False
@@ -147,6 +162,7 @@ def _lapsed(
     now: dict[str, list[Check]],
     registry: Registry,
     cache: CheckCache | None,
+    budget: Budget,
 ) -> dict[str, list[Lapsed]]:
     """What the base's version of each exam checked that this run's verdicts do not (see
     :mod:`.base_verdicts`), with progress of its own."""
@@ -167,6 +183,7 @@ def _lapsed(
             cache=cache,
             say=say,
             tick=tick,
+            budget=budget,
         )
 
 
@@ -248,6 +265,7 @@ def run_build(
                 cache=cache,
                 progress=_ended(say, ticks),
                 tick=ticks,
+                budget=budget_of(args),
             )
         finally:
             if ticks is not None:

@@ -11,6 +11,7 @@ from .. import __version__
 from ..defaults import DEFAULT_LIMIT, FORMATS, JOBS, default_jobs, jobs_setting_error
 from ..errors import DerivationError, DocumentError, NewExamError, OutputError
 from . import unchanged
+from .budget_options import budget_options
 
 __all__ = ("main",)
 
@@ -65,6 +66,7 @@ def _parser() -> argparse.ArgumentParser:
             help="seconds of CPU time allowed for one SymPy operation (default "
             f"{DEFAULT_LIMIT:g}; a busy machine does not make a check fail)",
         )
+        budget_options(command)
         command.add_argument(
             "-j",
             "--jobs",

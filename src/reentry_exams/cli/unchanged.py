@@ -114,6 +114,7 @@ class Run:
             "root": str(root),
             "documents": [str(d.absolute()) for d in documents],
             "time_limit": args.time_limit,
+            "budget": [getattr(args, "budget", None), getattr(args, "memory_budget", None)],
             "quiet": args.quiet,
             "no_pdf": getattr(args, "no_pdf", None),
             "tex": shutil.which("pdflatex"),
