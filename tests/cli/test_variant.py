@@ -193,11 +193,11 @@ def test_a_draw_whose_figures_cannot_be_computed_is_drawn_again(
 ) -> None:  # type: ignore[no-untyped-def]
     real, calls = command._checked, []
 
-    def first_cannot(root, bibliography, variant, out, cache):  # type: ignore[no-untyped-def]
+    def first_cannot(root, bibliography, variant, out, cache, budget):  # type: ignore[no-untyped-def]
         calls.append(variant.attempt)
         if len(calls) == 1:
             return [], ["figure dynamics-skip: the flight never reached exit"]
-        return real(root, bibliography, variant, out, cache)
+        return real(root, bibliography, variant, out, cache, budget)
 
     monkeypatch.setattr(command, "_checked", first_cannot)
     assert _variant(tmp_path, cache, "--seed", "2") == 0

@@ -197,6 +197,7 @@ def _parser() -> argparse.ArgumentParser:
     variant.add_argument(
         "--root", type=Path, default=Path.cwd(), help="project folder (default: .)"
     )
+    budget_options(variant)
     _cache_options(variant, "ROOT/build/.cache")
     return parser
 

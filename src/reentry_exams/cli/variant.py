@@ -2,10 +2,13 @@
 
 The original is checked first: a variant corrects the errata the original records, and an
 original with an unrecorded mistake is refused. The variant is written to a scratch folder
-beside its destination and checked there as a build checks it: every check, every figure
-and every simulated case. A draw whose figures or cases cannot be computed (a vehicle
-that never leaves the atmosphere) is drawn again. The variant is moved into place only
-when nothing failed and no erratum was found.
+of the project's build folder, ``build/.scratch/variant-*`` (never where a build reads
+documents from), and checked there as a build checks it: every check, every figure and
+every simulated case. The variant holds the build folder's lock meanwhile, as a build
+does: a build does not clear its scratch under it, and the next build or variant clears
+what a killed one left. A draw whose figures or cases cannot be computed (a vehicle that
+never leaves the atmosphere) is drawn again. The variant is written to its destination
+only when nothing failed and no erratum was found.
 """
 
 from __future__ import annotations
@@ -17,15 +20,17 @@ import tempfile
 from pathlib import Path
 
 from ..atomic import write_file
+from ..checks.budget import Budget
 from ..checks.cache import CheckCache
 from ..checks.verdict import Status
 from ..defaults import DEFAULT_LIMIT, default_jobs
 from ..derive.registry import Registry
 from ..document.exam import Exam
-from ..errors import DerivationError, DocumentError, NumberError
+from ..errors import DerivationError, DocumentError, NumberError, OutputError
+from ..output.guard import SCRATCH, claimed
 from ..pipeline import load, verify
 from ..variant import Variant, VariantError, make_variant
-from .commands import cache_of, say
+from .commands import budget_of, cache_of, say
 from .solve import exam_document
 
 __all__ = ("run_variant",)
@@ -41,10 +46,11 @@ def run_variant(args: argparse.Namespace, root: Path) -> int:
     if path is None:
         return 2
     out = (args.out or root / "solutions").absolute()
+    budget = budget_of(args)  # one for the original's checks and every draw's
     try:
         registry, (exam,) = load(root, [path])
         cache = cache_of(args, root)
-        broken = _broken_original(root, registry, exam, cache)
+        broken = _broken_original(root, registry, exam, cache, budget)
         if broken:
             print(
                 f"reentry-exams: the original does not verify ({len(broken)} failed, the "
@@ -53,8 +59,8 @@ def run_variant(args: argparse.Namespace, root: Path) -> int:
                 file=sys.stderr,
             )
             return 1
-        return _write(args, root, registry, exam, out, cache)
-    except (VariantError, DocumentError, DerivationError, NumberError) as error:
+        return _write(args, root, registry, exam, out, cache, budget)
+    except (VariantError, DocumentError, DerivationError, NumberError, OutputError) as error:
         print(f"reentry-exams: {error}", file=sys.stderr)
         return 2
     except OSError as error:
@@ -63,9 +69,11 @@ def run_variant(args: argparse.Namespace, root: Path) -> int:
 
 
 def _broken_original(
-    root: Path, registry: Registry, exam: Exam, cache: CheckCache | None
+    root: Path, registry: Registry, exam: Exam, cache: CheckCache | None, budget: Budget
 ) -> list[str]:
-    checked = verify([exam], registry, root, limit=DEFAULT_LIMIT, jobs=default_jobs(), cache=cache)
+    checked = verify(
+        [exam], registry, root, limit=DEFAULT_LIMIT, jobs=default_jobs(), cache=cache, budget=budget
+    )
     return [f"{c.where} {c.ref}" for c in checked.checked.of(exam) if c.status is Status.FAILED]
 
 
@@ -76,6 +84,7 @@ def _write(
     exam: Exam,
     out: Path,
     cache: CheckCache | None,
+    budget: Budget,
 ) -> int:
     start, unbuilt = 0, []
     for _ in range(REDRAWS):
@@ -87,7 +96,7 @@ def _write(
         for why in variant.redrawn:
             say(f"redrawn: {why}")
         say(f"checking the variant of seed {args.seed} as a build would, before writing it ...")
-        failed, cannot = _checked(root, exam.bibliography, variant, out, cache)
+        failed, cannot = _checked(root, exam.bibliography, variant, out, cache, budget)
         if failed:
             print(
                 f"reentry-exams: the variant of seed {args.seed} does not verify, so it was "
@@ -130,48 +139,75 @@ def _refused(out: Path, variant: Variant, bibliography: Path | None, force: bool
 
 
 def _checked(
-    root: Path, bibliography: Path | None, variant: Variant, out: Path, cache: CheckCache | None
+    root: Path,
+    bibliography: Path | None,
+    variant: Variant,
+    out: Path,
+    cache: CheckCache | None,
+    budget: Budget,
 ) -> tuple[list[str], list[str]]:
-    """Check the variant in a scratch folder in ``out`` as a build checks it (with the
-    cache: its blocks that read nothing the draw changed are the original's) and, when it
-    verifies and builds, move it (and its .bib) into ``out``: the checks that failed, and
-    the figures and cases that could not be computed."""
-    out.mkdir(parents=True, exist_ok=True)
-    scratch = Path(tempfile.mkdtemp(prefix=".variant-", dir=out))
-    try:
-        document = scratch / f"{variant.id}.md"
-        write_file(document, variant.text)
-        if bibliography is not None:
-            write_file(document.with_suffix(".bib"), bibliography.read_bytes())
+    """Check the variant in a scratch folder of the build folder as a build checks it (with
+    the cache: its blocks that read nothing the draw changed are the original's) and, when
+    it verifies and builds, write it (and its .bib) into ``out``: the checks that failed,
+    and the figures and cases that could not be computed."""
+    with claimed(root / "build", say) as build:
+        (build / SCRATCH).mkdir(exist_ok=True)
+        scratch = Path(tempfile.mkdtemp(prefix="variant-", dir=build / SCRATCH))
         try:
-            registry, exams = load(root, [document])
-        except DocumentError as error:  # named where the variant would have been written
-            return [str(error).replace(str(scratch), str(out))], []
-        done = verify(
-            exams, registry, root, limit=DEFAULT_LIMIT, jobs=default_jobs(), cache=cache, draw=True
-        )
-        lines = variant.text.splitlines()
-        failed = [
-            f"line {line}: {c.ref} {c.status}: {lines[line - 1].strip()}"
-            if (line := c.place[1])
-            else f"{c.ref} {c.status}"
-            for c in done.checked.of(exams[0])
-            if c.status in (Status.FAILED, Status.ERRATUM)
-        ]
-        cannot = [
-            *(f"figure {d.name}: {d.error}" for d in done.drawn[variant.id].values() if d.error),
-            *(
-                f"{s.simulation.title}: {s.outcome.error}"
-                for s in done.simulated.get(variant.id, [])
-                if s.outcome.error
-            ),
-        ]
-        if not failed and not cannot:
-            for made in sorted(scratch.iterdir()):
-                made.replace(out / made.name)
-        return failed, cannot
-    finally:
-        shutil.rmtree(scratch, ignore_errors=True)
+            return _check_in(root, bibliography, variant, out, cache, budget, scratch)
+        finally:
+            shutil.rmtree(scratch, ignore_errors=True)
+
+
+def _check_in(
+    root: Path,
+    bibliography: Path | None,
+    variant: Variant,
+    out: Path,
+    cache: CheckCache | None,
+    budget: Budget,
+    scratch: Path,
+) -> tuple[list[str], list[str]]:
+    """:func:`_checked`, in the folder ``scratch``."""
+    document = scratch / f"{variant.id}.md"
+    write_file(document, variant.text)
+    if bibliography is not None:
+        write_file(document.with_suffix(".bib"), bibliography.read_bytes())
+    try:
+        registry, exams = load(root, [document])
+    except DocumentError as error:  # named where the variant would have been written
+        return [str(error).replace(str(scratch), str(out))], []
+    done = verify(
+        exams,
+        registry,
+        root,
+        limit=DEFAULT_LIMIT,
+        jobs=default_jobs(),
+        cache=cache,
+        draw=True,
+        budget=budget,
+    )
+    lines = variant.text.splitlines()
+    failed = [
+        f"line {line}: {c.ref} {c.status}: {lines[line - 1].strip()}"
+        if (line := c.place[1])
+        else f"{c.ref} {c.status}"
+        for c in done.checked.of(exams[0])
+        if c.status in (Status.FAILED, Status.ERRATUM)
+    ]
+    cannot = [
+        *(f"figure {d.name}: {d.error}" for d in done.drawn[variant.id].values() if d.error),
+        *(
+            f"{s.simulation.title}: {s.outcome.error}"
+            for s in done.simulated.get(variant.id, [])
+            if s.outcome.error
+        ),
+    ]
+    if not failed and not cannot:
+        out.mkdir(parents=True, exist_ok=True)
+        for made in sorted(scratch.iterdir()):  # each written whole, or not at all
+            write_file(out / made.name, made.read_bytes())
+    return failed, cannot
 
 
 def _report(seed: int, target: Path, bib: bool, variant: Variant) -> None:
