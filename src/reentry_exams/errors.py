@@ -14,6 +14,7 @@ __all__ = (
     "CheckTimeout",
     "DerivationError",
     "DocumentError",
+    "IntegrationError",
     "MathMLError",
     "NewExamError",
     "NumberError",
@@ -92,6 +93,11 @@ class OutputError(OSError, ReentryExamsError):
 class DerivationError(ValueError, ReentryExamsError):
     """A derivation module says something the engine can check is wrong when it loads: a
     step that works on a step that is not there, a formula from a step that is not there."""
+
+
+class IntegrationError(ArithmeticError, ReentryExamsError):
+    """A simulated case's flight left the numbers a float holds (a density past 1e308): the
+    message says when, and what went out of range."""
 
 
 class NewExamError(ValueError, ReentryExamsError):

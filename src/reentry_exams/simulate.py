@@ -10,7 +10,9 @@ not read from a document.
 from __future__ import annotations
 
 import functools
+import traceback
 from dataclasses import dataclass
+from pathlib import Path
 
 from .defaults import DEFAULT_LIMIT
 from .derive.registry import Registry
@@ -84,6 +86,16 @@ def run_case(case: Case, limit: float) -> Outcome:
         outcome: Outcome = within(limit, functools.partial(case.simulation.run, case.values))
     except CheckTimeout as timeout:
         return unfinished(str(timeout))
+    except OverflowError as error:  # 'math range error' alone says neither what nor where
+        return Outcome((), (), f"the case cannot be integrated with these values: {_where(error)}")
     except Exception as error:  # a case is an author's code: whatever it raises is its failure
         return Outcome((), (), f"the case cannot be integrated with these values: {error}")
     return outcome
+
+
+def _where(error: OverflowError) -> str:
+    """An overflow in a case's own code, said with the line that overflowed."""
+    frames = traceback.extract_tb(error.__traceback__)
+    last = frames[-1] if frames else None
+    at = f" in {Path(last.filename).name}, line {last.lineno} ({last.name})" if last else ""
+    return f"a number grew past the largest a float holds, about 1.8e308 ({error}){at}"

@@ -20,14 +20,14 @@ import sympy as sp
 
 from .derive.library import Formula
 from .derive.registry import Registry
-from .document.converters import quantity
+from .document.converters import excerpt, quantity
 from .document.exam import Exam, Input
 from .document.model import NumberBlock, of_kind
 from .document.recipes import Computation, computation
 from .errors import ReentryExamsError
 from .latex.notation import Notation
 from .quantities.named import dimension_name
-from .quantities.numbers import Number
+from .quantities.numbers import MAX_DIGITS, Number
 from .quantities.units import Unit, parse_unit, same_dimension
 
 __all__ = (
@@ -85,22 +85,31 @@ def _setting(exam: Exam, text: str) -> tuple[Input, mpmath.mpf, float, str]:
     match = _SETTING.match(text.strip())
     known = ", ".join(i.name for i in exam.inputs)
     if match is None:
-        raise SolveError(f"--set {text!r}: write NAME=VALUE[UNIT], e.g. R_min=7000km")
+        raise SolveError(f"--set {excerpt(text)!r}: write NAME=VALUE[UNIT], e.g. R_min=7000km")
     inp = exam.input(match["name"])
     if inp is None:
-        raise SolveError(f"--set {text}: no input {match['name']!r} (known: {known})")
+        raise SolveError(f"--set {excerpt(text)}: no input {match['name']!r} (known: {known})")
+    # Before mpmath reads it: 5000 digits would meet Python's limit on an integer's digits.
+    mantissa, _, power = match["number"].lower().partition("e")
+    if len(mantissa.lstrip("+-").replace(".", "").lstrip("0")) > MAX_DIGITS or len(power) > 5:
+        raise SolveError(
+            f"--set {excerpt(text)}: a value is written with at most {MAX_DIGITS} digits, "
+            "and a power of ten of at most 4 digits (7.5e3)"
+        )
     try:
         unit = parse_unit(match["unit"].strip()) if match["unit"].strip() else inp.unit
     except ValueError as error:
-        raise SolveError(f"--set {text}: {error}") from error
+        raise SolveError(f"--set {excerpt(text)}: {error}") from error
     if not same_dimension(unit.dimension, inp.unit.dimension):
         raise SolveError(
-            f"--set {text}: {inp.name} is {dimension_name(inp.unit.dimension)}; "
+            f"--set {excerpt(text)}: {inp.name} is {dimension_name(inp.unit.dimension)}; "
             f"{match['number']} {unit.text or '(no unit)'} is {dimension_name(unit.dimension)}"
         )
+    if not math.isfinite(float(match["number"])):
+        raise SolveError(f"--set {excerpt(text)}: {match['number']} is not a finite number")
     value = mpmath.mpf(match["number"]) * mpmath.mpf(sp.N(unit.factor, _DIGITS))
-    if not mpmath.isfinite(value) or not math.isfinite(float(match["number"])):
-        raise SolveError(f"--set {text}: {match['number']} is not a finite number")
+    if not mpmath.isfinite(value):
+        raise SolveError(f"--set {excerpt(text)}: {match['number']} is not a finite number")
     return inp, value, float(match["number"]), unit.text or inp.unit.text
 
 

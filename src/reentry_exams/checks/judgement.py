@@ -16,6 +16,7 @@ import sympy as sp
 from mpmath import iv
 
 from ..document.model import NumberBlock
+from ..errors import NumberError
 from ..latex.difference import Change, same_changes
 from ..quantities.evaluate import to_interval, to_point
 from ..quantities.numbers import meets
@@ -69,7 +70,11 @@ def judged(
     scale = to_interval(block.unit.factor)
     agrees = meets(block.number.interval() * scale, computed_range)
     in_quoted_unit = computed / to_point(block.unit.factor)
-    corrected = block.number.round_like(in_quoted_unit)
+    try:
+        corrected = block.number.round_like(in_quoted_unit)
+    except NumberError as error:  # no quotable value: 10^(10^35), say, from a tiny input
+        said = number_wording.unquotable(error, detail)
+        return Check(status=Status.FAILED, detail=said, **common)
     shown = as_float(in_quoted_unit)
     extra: dict[str, Any] = dict(computed=shown, computed_range=span(computed_range / scale))
     finer = undecided(block, *extra["computed_range"]) if agrees else None

@@ -144,6 +144,11 @@ def recomputed(
     )  # fmt: skip
 
 
+def unquotable(error: object, detail: Text) -> Text:
+    """A recomputation no document could quote (``10^(10^35)``): what it is, then how."""
+    return sentences((f"the recomputation cannot be compared with the document: {error}",), detail)
+
+
 def erratum_but_verifies(detail: Text) -> Text:
     return sentences(("an erratum is recorded, but the number verifies",), detail)
 

@@ -17,10 +17,13 @@ can be traced to the term that causes it.
 from __future__ import annotations
 
 import math
+import sys
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
+
+from ..errors import IntegrationError
 
 __all__ = ("Earth", "Flight", "Terms", "Vehicle", "equations", "fly")
 
@@ -111,7 +114,12 @@ def equations(
     mu = earth.g_0 * earth.radius**2
 
     def rates(t: float, y: np.ndarray) -> list[float]:
-        speed, angle, h = float(y[0]), float(y[1]), float(y[2])
+        try:
+            return _rates(float(y[0]), float(y[1]), float(y[2]))
+        except OverflowError:  # 'math range error' says nothing of the flight
+            raise IntegrationError(_out_of_range(t, y, earth)) from None
+
+    def _rates(speed: float, angle: float, h: float) -> list[float]:
         r = earth.radius + h if terms.curvature and terms.altitude else earth.radius
         drag = earth.density(h) * speed**2 / (2 * vehicle.ballistic)
         lift = vehicle.lift_to_drag * drag
@@ -126,6 +134,22 @@ def equations(
         ]
 
     return rates
+
+
+def _out_of_range(t: float, y: np.ndarray, earth: Earth) -> str:
+    """What went past the numbers a float holds at time ``t`` of a flight, in words."""
+    speed, angle, h = (float(v) for v in y[:3])
+    when = f"at t = {t:.4g} s the integration reached"
+    if -h / earth.scale_height > math.log(sys.float_info.max / max(earth.rho_0, 1e-300)):
+        return (
+            f"{when} an altitude of {h:.4g} m ({-h / 1000:.4g} km below the surface), where "
+            f"the air density rho_0 exp(-h/H), with H = {earth.scale_height:g} m, is too large "
+            "to compute: these values make the equations too stiff to integrate"
+        )
+    return (
+        f"{when} a speed of {speed:.4g} m/s (altitude {h:.4g} m, flight-path angle "
+        f"{angle:.4g} rad), too large to compute with"
+    )
 
 
 def fly(

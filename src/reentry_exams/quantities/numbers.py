@@ -20,7 +20,15 @@ from mpmath import iv
 
 from ..errors import NumberError
 
-__all__ = ("MAX_DIGITS", "MAX_POWER_OF_TEN", "POWER_OF_TEN", "Number", "meets", "scientific")
+__all__ = (
+    "MAX_DIGITS",
+    "MAX_POWER_OF_TEN",
+    "MAX_WRITTEN",
+    "POWER_OF_TEN",
+    "Number",
+    "meets",
+    "scientific",
+)
 
 iv.prec = 113
 _DECIMAL = re.compile(r"^[+-]?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d{1,4})?$")
@@ -29,6 +37,9 @@ MAX_DIGITS = 40
 MAX_POWER_OF_TEN = 99
 """The largest power of ten a number may be written with (``1e99``): physics needs a few
 tens, a hostile document more, which interval and decimal arithmetic cannot hold."""
+MAX_WRITTEN = 1000
+"""The most digits a value rounded as a quoted number may take (``1e999`` written as ``5``
+is): past it, the value is no answer a document could quote."""
 #: A power of ten after a number in TeX: `` \\times 10^{6}``, ``\\cdot 10^{-3}``, ``\\times10^6``.
 POWER_OF_TEN = (
     r"\s*\\(?:times|cdot)\s*10\s*\^\s*(?:\{\s*(?P<power>[+-]?\d{1,4})\s*\}|(?P<digit>\d))"
@@ -105,11 +116,29 @@ class Number:
     def round_like(self, value: float | mpmath.mpf) -> str:
         """``value`` written as this number was: with as many decimals in plain decimals
         (never ``4.9E-7``), however large or small it is, or with as many decimals of the
-        mantissa in the same power of ten (``1.988e6``)."""
+        mantissa in the same power of ten (``1.988e6``). A value too small for the last
+        written digit rounds to zero; one that is not finite, or would take more than
+        :data:`MAX_WRITTEN` digits, raises NumberError."""
+        if not mpmath.isfinite(value):
+            raise NumberError(f"the value is {mpmath.nstr(value, 5)}, not a finite number")
+        quantum = int(self.value.as_tuple().exponent)
+        power = int(mpmath.floor(mpmath.log10(abs(value)))) if value else 0
+        digits = power - quantum + 1
+        """How many digits the rounded value has, down to the last one written."""
+        if digits > MAX_WRITTEN:
+            raise NumberError(
+                f"the value, about {mpmath.nstr(value, 3)}, is too large to write out as "
+                f"{self.text} is written (it would take over {MAX_WRITTEN} digits)"
+            )
+        # A value under a tenth of the last digit rounds to zero (its sign kept); its
+        # exponent may be past what a Decimal holds.
+        exact = (
+            Decimal(mpmath.nstr(value, 30)) if digits >= 0 else Decimal(-0.0 if value < 0 else 0)
+        )
         with localcontext() as context:
-            context.prec = 120
-            exponent = Decimal(1).scaleb(self.value.as_tuple().exponent)  # type: ignore[arg-type]
-            rounded = Decimal(mpmath.nstr(value, 30)).quantize(exponent, rounding=ROUND_HALF_UP)
+            context.prec = max(120, digits + 2)
+            exponent = Decimal(1).scaleb(quantum)
+            rounded = exact.quantize(exponent, rounding=ROUND_HALF_UP)
             if not self.power:
                 return format(rounded, "f")
             mantissa = rounded.scaleb(-self.power)
@@ -118,11 +147,10 @@ class Number:
             shift = _whole_digits(mantissa) - _whole_digits(self.value.scaleb(-self.power))
             if shift == 0 or rounded == 0:
                 return f"{format(mantissa, 'f')}e{self.power}"
-            power = self.power + shift
-            places = Decimal(1).scaleb(int(self.value.as_tuple().exponent) - self.power)
-            again = Decimal(mpmath.nstr(value, 30)).scaleb(-power)
-            again = again.quantize(places, rounding=ROUND_HALF_UP)
-            return f"{format(again, 'f')}e{power}"
+            moved = self.power + shift
+            places = Decimal(1).scaleb(quantum - self.power)
+            again = exact.scaleb(-moved).quantize(places, rounding=ROUND_HALF_UP)
+            return f"{format(again, 'f')}e{moved}"
 
 
 def _whole_digits(value: Decimal) -> int:

@@ -23,7 +23,7 @@ from ..derive.registry import Registry
 from ..document.exam import Exam
 from ..document.model import NumberBlock, of_kind
 from ..latex.notation import Notation
-from ..solve import literal_si, solve
+from ..solve import SolveError, literal_si, solve
 
 __all__ = ("Calculator", "Field", "Result", "calculators")
 
@@ -57,14 +57,18 @@ class Calculator:
 
 
 def calculators(exam: Exam, registry: Registry) -> tuple[tuple[Calculator, ...], str | None]:
-    """Each part's calculator, and the script that runs them all (None if there are none)."""
+    """Each part's calculator, and the script that runs them all (None if there are none).
+    An exam with a number that cannot be recomputed at its own inputs has none."""
     numbers = list(of_kind(exam.blocks, NumberBlock))
     formulas = [b for b in numbers if b.formula is not None]
     if not formulas:
         return (), None
     notation = Notation.of(exam.symbols, registry.notation)
     by_id = {b.id: b for b in numbers}
-    answers = {a.id: a for a in solve(exam, registry).answers}
+    try:
+        answers = {a.id: a for a in solve(exam, registry).answers}
+    except SolveError:  # a number its checks fail (overflowing, say): no page to compute
+        return (), None
     needs: dict[str, dict[str, str]] = {}
     """Per number, the inputs it rests on, each with the symbol a formula gives it."""
     code, computed = [], []
