@@ -59,7 +59,7 @@ def check_ending(checker: Checker, block: NumberBlock, common: dict[str, Any]) -
         computed = within(checker.limit, lambda: evaluate_point(found.expression, points))
     except (ValueError, ZeroDivisionError, TypeError, NumberError, CheckTimeout) as error:
         return _failed(common, f"it cannot be recomputed from the side before it: {error}")
-    used, records = described(checker, arguments)
+    used, records = described(checker, arguments, found.repeats)
     common.update(inputs=records)
     in_quoted_unit = computed / to_point(block.unit.factor)
     said = text("recomputed from the side before it, ", shown)

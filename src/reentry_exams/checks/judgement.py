@@ -39,13 +39,16 @@ def span(value: iv.mpf) -> tuple[float, float]:
 
 
 def described(
-    checker: Checker, arguments: list[tuple[sp.Symbol, Value]]
+    checker: Checker,
+    arguments: list[tuple[sp.Symbol, Value]],
+    unnamed: frozenset[sp.Symbol] = frozenset(),
 ) -> tuple[list[wording.Text], tuple[dict[str, str], ...]]:
-    """How the verdict names each value, and the machine-readable record of each."""
+    """How the verdict names each value, and the machine-readable record of each; a value
+    ``unnamed`` is a number the line writes, named by its digits alone."""
     shown: list[wording.Text] = []
     records: list[dict[str, str]] = []
     for symbol, value in arguments:
-        name = checker.notation.name(symbol)
+        name = "" if symbol in unnamed else checker.notation.name(symbol)
         shown.append(number_wording.used(name, value))
         records.append(
             {"symbol": name, "value": value.number, "unit": value.unit or "1",

@@ -39,8 +39,10 @@ def origin(value: Value) -> str:
 
 
 def used(name: str, value: Value) -> Text:
-    """``$k = -1.881$ (as quoted in (11))``, ``$V_E = 8000\\ \\mathrm{m/s}$ (exam data)``."""
-    return text(Math(f"{name} = {quantity_tex(value.number, value.unit)}"), f" ({origin(value)})")
+    """``$k = -1.881$ (as quoted in (11))``, ``$V_E = 8000\\ \\mathrm{m/s}$ (exam data)``;
+    with no name, the value alone: ``$4737\\ \\mathrm{m/s}$ (as quoted in (31))``."""
+    written = quantity_tex(value.number, value.unit)
+    return text(Math(f"{name} = {written}" if name else written), f" ({origin(value)})")
 
 
 def listed(items: Sequence[Text]) -> Text:

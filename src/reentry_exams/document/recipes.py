@@ -45,6 +45,8 @@ class Recipe:
     """Each number written in the side that repeats no quoted one: its own interval."""
     missing: tuple[sp.Symbol, ...]
     """The symbols nothing gives a value."""
+    repeats: frozenset[sp.Symbol] = frozenset()
+    """The symbols of ``bound`` that hold a number the side writes, repeating a quoted one."""
 
 
 def recipe(exam: Exam, registry: Registry, block: NumberBlock) -> Recipe | None:
@@ -91,6 +93,7 @@ def recipe(exam: Exam, registry: Registry, block: NumberBlock) -> Recipe | None:
         tuple((s, b) for s, b in bound if s in used),
         tuple(written),
         tuple(missing),
+        frozenset(repeats),
     )
 
 

@@ -1,7 +1,8 @@
 """Calculators on the exam page: each part's answers recomputed as a reader changes inputs.
 
 The script is generated at build time from the same SymPy formulas and ``:with:`` bindings
-the checks and ``solve`` use (``sympy.printing.jscode``). Everything the document names
+the checks and ``solve`` use, or the side a number ends (:mod:`..document.recipes`)
+(``sympy.printing.jscode``). Everything the document names
 (its inputs, its numbers' ids, what each formula is given) enters the script in one JSON
 value, serialised once, and is read in the browser into ``Map`` objects: no name is code,
 an object key or a property of ``Object.prototype`` (``__proto__``, ``constructor``), and
@@ -13,6 +14,7 @@ from __future__ import annotations
 
 import json
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -22,6 +24,7 @@ from sympy.printing.jscode import jscode
 from ..derive.registry import Registry
 from ..document.exam import Exam
 from ..document.model import NumberBlock, of_kind
+from ..document.recipes import computation
 from ..latex.notation import Notation
 from ..solve import SolveError, literal_si, solve
 
@@ -60,7 +63,8 @@ def calculators(exam: Exam, registry: Registry) -> tuple[tuple[Calculator, ...],
     """Each part's calculator, and the script that runs them all (None if there are none).
     An exam with a number that cannot be recomputed at its own inputs has none."""
     numbers = list(of_kind(exam.blocks, NumberBlock))
-    formulas = [b for b in numbers if b.formula is not None]
+    computations = {b.id: c for b in numbers if (c := computation(exam, registry, b)) is not None}
+    formulas = [b for b in numbers if b.id in computations]
     if not formulas:
         return (), None
     notation = Notation.of(exam.symbols, registry.notation)
@@ -74,24 +78,23 @@ def calculators(exam: Exam, registry: Registry) -> tuple[tuple[Calculator, ...],
     code, computed = [], []
     for block in numbers:
         needs[block.id] = {block.input: block.input} if block.input else {}
-        if block.formula is None:
+        if block.id not in computations:
             continue
-        formula = registry.formulas[block.formula]
-        by_name = {str(s): s for s in formula.arguments}
-        local = {by_name[n]: sp.Symbol(f"a{i}") for i, (n, _) in enumerate(block.arguments)}
+        recipe = computations[block.id]
+        local = {s: sp.Symbol(f"a{i}") for i, (s, _) in enumerate(recipe.bound)}
         references = []
-        for name, bound in block.arguments:
-            references.append(_reference(bound, by_id, exam))
+        for symbol, bound in recipe.bound:
+            references.append(_reference(bound, by_id, computations, exam))
             if bound.startswith("@"):
                 needs[block.id].update(needs.get(bound[1:], {}))
             elif exam.input(bound) is not None:
-                needs[block.id].setdefault(bound, notation.name(by_name[name]))
+                needs[block.id].setdefault(bound, notation.name(symbol))
         checks = "".join(
             f"if (!(({jscode(c.xreplace(local))}) > 0)) throw new RangeError({_json(why)});"
-            for c, why in formula.domain
+            for c, why in recipe.domain
         )
         params = ", ".join(str(s) for s in local.values())
-        body = f"{checks}return {jscode(formula.expression.xreplace(local))};"
+        body = f"{checks}return {jscode(recipe.expression.xreplace(local))};"
         code.append(f"function ({params}) {{{body}}}")
         unit = float(block.unit.factor) if block.unit.text else 1.0
         computed.append({"id": block.id, "unit": _finite(unit), "with": references})
@@ -116,12 +119,14 @@ def calculators(exam: Exam, registry: Registry) -> tuple[tuple[Calculator, ...],
     return tuple(built), _script(exam, code, computed)
 
 
-def _reference(bound: str, by_id: dict[str, NumberBlock], exam: Exam) -> list[Any]:
+def _reference(
+    bound: str, by_id: dict[str, NumberBlock], computed: Mapping[str, object], exam: Exam
+) -> list[Any]:
     """A ``:with:`` value as the script's data: ``["input", name]``, ``["number", id]`` (an
     earlier number's result) or ``["value", SI value]`` (a constant)."""
     if bound.startswith("@"):
         block = by_id[bound[1:]]
-        if block.formula is not None:
+        if block.id in computed:
             return ["number", block.id]
         if block.input is not None:
             return ["input", block.input]
