@@ -3,9 +3,11 @@
 A directive line is a fence (```` ```{number} ````, the closing ```` ``` ````) or an option
 (``:id:``, ``:1:``, ``:with:`` ...): what the document says to the checker, as against what
 it says to a student (prose, the LaTeX lines of an equation, the rows of a table, a claim's
-reason). Run with ``make bench`` or ``python benchmarks/bookkeeping.py [DOCUMENT ...]``
-(default: every exam of the repository, the course's ``solutions/*.md`` and each
-example's, ``benchmarks/exams.py``); the before/after counts in the README come from it.
+reason). The binding after an inline relation, ``${=skipping/level}``, counts as one line
+of its own (the row ``inline``), since it is the same bookkeeping as a ``:N:`` option.
+Run with ``make bench`` or ``python benchmarks/bookkeeping.py [DOCUMENT ...]`` (default:
+every exam of the repository, the course's ``solutions/*.md`` and each example's,
+``benchmarks/exams.py``); the before/after counts in the README come from it.
 """
 
 from __future__ import annotations
@@ -19,6 +21,7 @@ from exams import ROOT, exams
 
 _FENCE = re.compile(r"^(`{3,})\{(\w+)\}")
 _OPTION = re.compile(r"^:[\w-]+:")
+_BINDING = re.compile(r"\$\{=[^}]*\}")
 
 
 def count(text: str) -> tuple[Counter[str], Counter[str], Counter[str]]:
@@ -34,6 +37,9 @@ def count(text: str) -> tuple[Counter[str], Counter[str], Counter[str]]:
                 fence, kind = opened.group(1), opened.group(2)
                 blocks[kind] += 1
                 directive[kind] += 1
+            elif bindings := len(_BINDING.findall(line)):
+                blocks["inline"] += bindings
+                directive["inline"] += bindings
             continue
         if line.strip() == fence:
             directive[kind] += 1
@@ -42,6 +48,9 @@ def count(text: str) -> tuple[Counter[str], Counter[str], Counter[str]]:
             directive[kind] += 1
         else:
             content[kind] += 1
+            if bindings := len(_BINDING.findall(line)):  # in a claim's reason
+                blocks["inline"] += bindings
+                directive["inline"] += bindings
     return blocks, directive, content
 
 
