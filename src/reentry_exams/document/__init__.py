@@ -11,6 +11,7 @@ from pathlib import Path
 from ..derive.registry import Registry
 from ..errors import DocumentError
 from ..latex.symbols import SymbolTable
+from .arguments import with_named_arguments
 from .bibliography import check_citations
 from .context import Context
 from .dimensions import check_dimensions
@@ -39,6 +40,7 @@ def read_document(path: Path, registry: Registry) -> Exam:
     if not context.blocks:
         raise DocumentError(path, 1, "the document has nothing but its {exam}, symbols and inputs")
     check_math(context)  # first: a command TeX must not see is the first thing to say
+    context.blocks[:] = with_named_arguments(context.blocks, context.inputs, registry)
     check_references(context)
     check_dimensions(context)
     table = SymbolTable(tuple(context.symbols))
