@@ -26,10 +26,8 @@ unreadable entry is ignored and computed again, and entries not read by a run ar
 
 from __future__ import annotations
 
-import functools
 import json
 from collections.abc import Iterable, Mapping, Sequence
-from dataclasses import fields, is_dataclass
 from importlib import metadata
 from pathlib import Path
 from typing import Any
@@ -39,8 +37,8 @@ from ..digest import digest
 from ..document.exam import Exam
 from ..document.location import Location
 from ..document.model import Block, NumberBlock
-from ..latex.symbols import SymbolTable
 from .context import Read
+from .portable import block_of, nomenclature, placed, portable, read_digest, unplaced
 from .verdict import Check, Status
 
 __all__ = ("CheckCache",)
@@ -50,11 +48,6 @@ FORMAT = 4
 """The entries' format: ``{"format": 4, "parts": [[record, ...], ...], "reads": [[kind, name,
 digest], ...]}``, a list of records for each block of the key, in order (reads: for a block's
 entry only); an entry of another format is not read."""
-#: A check's ``where`` in an entry, for the document's own path.
-_HERE = "<document>"
-#: A check's ``block`` in an entry, for the anchor of the block it is stored for.
-_BLOCK = "<block>"
-
 Result = list[tuple[int, list[Check]]]
 _LIBRARIES = ("sympy", "mpmath", "antlr4-python3-runtime")
 
@@ -99,16 +92,16 @@ class CheckCache:
     def numbers_key(self, exam: Exam) -> str:
         """The key of the task of all of ``exam``'s quoted numbers: its nomenclature, its
         inputs and every number."""
-        numbers = [_portable(exam, b) for b in exam.blocks if isinstance(b, NumberBlock)]
-        parts = [_nomenclature(exam.symbols, exam.path), _portable(exam, exam.inputs), *numbers]
+        numbers = [portable(exam, b) for b in exam.blocks if isinstance(b, NumberBlock)]
+        parts = [nomenclature(exam.symbols, exam.path), portable(exam, exam.inputs), *numbers]
         return _digest([self.base.encode(), b"numbers", *parts])
 
     def block_key(self, exam: Exam, block: Block) -> str:
         """The key of the task of one block: the nomenclature and the block as read, its lines
         counted from its first. What it reads beside them is in the entry (:meth:`get`)."""
         parts = [
-            _nomenclature(exam.symbols, exam.path),
-            _portable(exam, block, block.location.line),
+            nomenclature(exam.symbols, exam.path),
+            portable(exam, block, block.location.line),
         ]
         return _digest([self.base.encode(), b"block", *parts])
 
@@ -124,7 +117,7 @@ class CheckCache:
             if data["format"] != FORMAT:
                 return None
             if exam is not None and any(
-                _read_digest(exam, (kind, name)) != was for kind, name, was in data["reads"]
+                read_digest(exam, (kind, name)) != was for kind, name, was in data["reads"]
             ):
                 return None
             parts = data["parts"]
@@ -133,7 +126,10 @@ class CheckCache:
                 return None
             here = self._here(exam)
             return [
-                (index, [Check.from_record(_placed(r, here, _block(exam, index))) for r in records])
+                (
+                    index,
+                    [Check.from_record(placed(r, here, block_of(exam, index))) for r in records],
+                )
                 for index, records in zip(at, parts, strict=True)
             ]
         except (OSError, json.JSONDecodeError, KeyError, TypeError, ValueError):
@@ -150,11 +146,11 @@ class CheckCache:
         self._read.add(f"checks-{key}.json")
         here = self._here(exam)
         parts = [
-            [_unplaced(c.as_record(), here, _block(exam, index)) for c in checks]
+            [unplaced(c.as_record(), here, block_of(exam, index)) for c in checks]
             for index, checks in result
         ]
         digests = (
-            [[kind, name, _read_digest(exam, (kind, name))] for kind, name in sorted(reads)]
+            [[kind, name, read_digest(exam, (kind, name))] for kind, name in sorted(reads)]
             if exam is not None
             else []
         )
@@ -242,89 +238,3 @@ class CheckCache:
     def _put_record(self, kind: str, key: str, record: dict[str, Any]) -> None:
         self._read.add(f"{kind}-{key}.json")
         write_file(self.folder / f"{kind}-{key}.json", json.dumps({**record, "format": FORMAT}))
-
-
-def _portable(exam: Exam, value: object, origin: int | None = None) -> bytes:
-    """``value`` as a key part, with ``exam``'s path (which every location in it holds)
-    left out, and its lines counted from ``origin`` (left out when None): the same document
-    elsewhere, or with text inserted above, has the same key."""
-    return repr(_content(value, origin)).replace(repr(exam.path), _HERE).encode()
-
-
-@functools.lru_cache(maxsize=64)
-def _nomenclature(table: SymbolTable, path: Path) -> bytes:
-    """The nomenclature of the document at ``path`` as a key part (:func:`_portable`): every
-    block's key holds it, so a table is written out once, not once a block."""
-    return repr(_content(table, None)).replace(repr(path), _HERE).encode()
-
-
-def _content(value: object, origin: int | None) -> object:
-    """What ``value`` says, as nested tuples: each field ``line`` in it (a
-    :class:`Location`'s, a symbol's row) counted from ``origin``, or None when it is None."""
-    if is_dataclass(value) and not isinstance(value, type):
-        return (
-            type(value).__name__,
-            *(
-                (f.name, _line(getattr(value, f.name), origin))
-                if f.name == "line"
-                else (f.name, _content(getattr(value, f.name), origin))
-                for f in fields(value)
-                if f.repr
-            ),
-        )
-    if isinstance(value, tuple | list):
-        return tuple(_content(item, origin) for item in value)
-    if isinstance(value, dict):
-        return tuple((k, _content(item, origin)) for k, item in value.items())
-    return value
-
-
-def _line(value: object, origin: int | None) -> object:
-    """A line counted from ``origin``, or None when it is None."""
-    if not isinstance(value, int) or isinstance(value, bool):
-        return value
-    return None if origin is None else value - origin
-
-
-def _block(exam: Exam | None, index: int) -> Block | None:
-    """The block at ``index`` of ``exam``, which a part's verdicts stand in."""
-    return None if exam is None else exam.blocks[index]
-
-
-def _read_digest(exam: Exam, read: Read) -> str:
-    """A digest of what ``read`` names in ``exam`` now (None, when it is not there, too)."""
-    kind, name = read
-    found = exam.input(name) if kind == "input" else exam.number(name)
-    return _digest([kind.encode(), _portable(exam, found)])
-
-
-def _unplaced(record: dict[str, Any], here: str | None, block: Block | None) -> dict[str, Any]:
-    """A check's record as an entry holds it: in ``where``, its document's path left out and
-    its line counted from the first of ``block``, the block it is stored for; in ``block``,
-    that block's anchor left out (a paragraph's holds its line)."""
-    if here is None or block is None:
-        return record
-    return _moved(record, (here, _HERE), -block.location.line, (block.anchor, _BLOCK))
-
-
-def _placed(record: dict[str, Any], here: str | None, block: Block | None) -> dict[str, Any]:
-    """The inverse of :func:`_unplaced`, at ``block`` of the document ``here``."""
-    if here is None or block is None:
-        return record
-    return _moved(record, (_HERE, here), block.location.line, (_BLOCK, block.anchor))
-
-
-def _moved(
-    record: dict[str, Any], document: tuple[str, str], shift: int, anchor: tuple[str, str]
-) -> dict[str, Any]:
-    """``record`` with the document ``document[0]`` of its ``where`` replaced by
-    ``document[1]`` and the line moved by ``shift``, and a ``block`` ``anchor[0]`` by
-    ``anchor[1]``."""
-    moved = dict(record)
-    where = record.get("where")
-    path, _, line = where.rpartition(":") if isinstance(where, str) else ("", "", "")
-    if path == document[0] and line.removeprefix("-").isdigit():
-        moved["where"] = f"{document[1]}:{int(line) + shift}"
-    if record.get("block") == anchor[0]:
-        moved["block"] = anchor[1]
-    return moved
