@@ -15,6 +15,7 @@ from reentry_exams.cli import main
 from reentry_exams.cli.unchanged import Run, record
 from reentry_exams.document import read_document
 from reentry_exams.pipeline import verify
+from reentry_exams.seal import Seal
 
 from ..conftest import EXAM, ROOT, inserted_above
 
@@ -160,7 +161,8 @@ def test_a_corrupt_cache_entry_is_ignored_and_computed_again(
     _record(build).unlink()
     entries = sorted((build / ".cache").glob("checks-*.json"))
     entries[0].write_text(entries[0].read_text()[:40])  # truncated
-    entries[1].write_text(f'{{"format": {FORMAT}, "parts": [["x"]], "reads": []}}')  # no record
+    spoiled = f'{{"format": {FORMAT}, "parts": [["x"]], "reads": []}}'.encode()  # no record
+    entries[1].write_bytes(Seal.of_user().sealed(entries[1].name, spoiled))  # though sealed
     capsys.readouterr()
     assert _verify(path, build) == 0
     assert "parts from the cache" in capsys.readouterr().err  # those two computed again
@@ -207,9 +209,15 @@ def test_entries_no_key_reaches_are_pruned_after_a_run_over_every_document(
 def test_a_record_that_is_not_one_is_a_full_run(write_doc, tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
     path, build = write_doc(DOC), tmp_path / "build"
     assert _verify(path, build) == 0
-    record = json.loads(_record(build).read_text())
+    seal, name = Seal.of_user(), _record(build).name
+    opened = seal.opened(name, _record(build).read_bytes())
+    assert opened is not None
+    record = json.loads(opened)
     for outputs in ([], {"/etc/passwd": "x"}, {"../elsewhere": "x"}):
-        _record(build).write_text(json.dumps({**record, "outputs": outputs}))
+        # Sealed as this user's own: what is checked is the record, not its seal.
+        _record(build).write_bytes(
+            seal.sealed(name, json.dumps({**record, "outputs": outputs}).encode())
+        )
         capsys.readouterr()
         assert _verify(path, build) == 0
         assert "unchanged since the last run" not in capsys.readouterr().err

@@ -18,6 +18,7 @@ import pytest
 from reentry_exams.checks.cache import FORMAT
 from reentry_exams.document import read_document
 from reentry_exams.dynamics import Earth, Terms, Vehicle, fly
+from reentry_exams.seal import Seal
 from reentry_exams.simulate import cases, simulate
 
 from ..conftest import EXAM
@@ -175,9 +176,10 @@ def test_a_rebuild_takes_the_cases_from_the_cache(tmp_path, capsys, warm_cache) 
     assert main(command) == 0
     assert "integrating" not in _said(capsys)
     assert (out / "ae4870b-2013-04-18" / "dynamics.json").read_text("utf-8") == first
-    # A spoiled cache entry is integrated again, not trusted.
+    # A spoiled cache entry is integrated again, not trusted, though this user sealed it.
     for record in (out / ".cache").glob("simulation-*.json"):
-        record.write_text(f'{{"format": {FORMAT}, "derived": 1}}')
+        spoiled = f'{{"format": {FORMAT}, "derived": 1}}'.encode()
+        record.write_bytes(Seal.of_user().sealed(record.name, spoiled))
     copy.write_text(copy.read_text("utf-8").replace("intimidating", "initimidating"))
     assert main(command) == 0
     assert "integrating 4 cases" in _said(capsys)

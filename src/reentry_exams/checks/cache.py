@@ -22,6 +22,11 @@ another name, or the document with a paragraph inserted above shares its entries
 Any edit to what a key hashes makes a new key, so a cached verdict is never stale; an
 unreadable entry is ignored and computed again, and entries not read by a run are pruned
 (:meth:`CheckCache.prune`).
+
+Keys are predictable (they hash only what a pull request can read too), so an entry is
+not an input: each is sealed with this user's secret (:mod:`..seal`), and one that was not
+sealed by it, wherever it lies, is computed again as if it were not there. The MathML a
+cached conversion holds goes through the same gate as a fresh one (:mod:`..latex.mathml`).
 """
 
 from __future__ import annotations
@@ -37,6 +42,7 @@ from ..digest import digest
 from ..document.exam import Exam
 from ..document.location import Location
 from ..document.model import Block, NumberBlock
+from ..seal import Seal
 from .context import Read
 from .portable import block_of, nomenclature, placed, portable, read_digest, unplaced
 from .verdict import Check, Status
@@ -70,12 +76,13 @@ def _files(folder: Path) -> list[bytes]:
 
 
 class CheckCache:
-    """Verdicts stored as JSON under ``folder``, by content hash."""
+    """Verdicts stored as JSON under ``folder``, by content hash, each entry sealed."""
 
     def __init__(self, folder: Path, root: Path, limit: float) -> None:
         self.folder = folder
         self.root = root.resolve()
         self._read: set[str] = set()
+        self._seal = Seal.of_user(self.root)
         self.base = _digest(
             [
                 *_files(_ENGINE),
@@ -112,9 +119,9 @@ class CheckCache:
         read whole (it is then computed again)."""
         path = self.folder / f"checks-{key}.json"
         self._read.add(path.name)
+        data = self._load(path)
         try:
-            data = json.loads(path.read_text(encoding="utf-8"))
-            if data["format"] != FORMAT:
+            if not isinstance(data, dict) or data["format"] != FORMAT:
                 return None
             if exam is not None and any(
                 read_digest(exam, (kind, name)) != was for kind, name, was in data["reads"]
@@ -132,7 +139,7 @@ class CheckCache:
                 )
                 for index, records in zip(at, parts, strict=True)
             ]
-        except (OSError, json.JSONDecodeError, KeyError, TypeError, ValueError):
+        except (KeyError, TypeError, ValueError):
             return None
 
     def put(
@@ -155,7 +162,7 @@ class CheckCache:
             else []
         )
         entry = {"format": FORMAT, "parts": parts, "reads": digests}
-        write_file(self.folder / f"checks-{key}.json", json.dumps(entry))
+        self._store(self.folder / f"checks-{key}.json", entry)
 
     def _here(self, exam: Exam | None) -> str | None:
         """Where ``exam``'s checks say they stand, without the line: ``solutions/<file>``."""
@@ -190,10 +197,7 @@ class CheckCache:
     def get_mathml(self) -> dict[str, str]:
         """The TeX-to-MathML conversions this engine made before (none when unreadable)."""
         self._read.add(self._mathml.name)
-        try:
-            data = json.loads(self._mathml.read_text(encoding="utf-8"))
-        except (OSError, ValueError):
-            return {}
+        data = self._load(self._mathml)
         if not isinstance(data, dict) or data.get("format") != FORMAT:
             return {}
         entries = data.get("conversions")
@@ -203,7 +207,7 @@ class CheckCache:
 
     def put_mathml(self, conversions: dict[str, str]) -> None:
         self._read.add(self._mathml.name)
-        write_file(self._mathml, json.dumps({"format": FORMAT, "conversions": conversions}))
+        self._store(self._mathml, {"format": FORMAT, "conversions": conversions})
 
     def get_figure(self, key: str) -> dict[str, Any] | None:
         """A drawn figure's record (see :mod:`..report.figures`), or None."""
@@ -229,12 +233,21 @@ class CheckCache:
     def _get_record(self, kind: str, key: str) -> dict[str, Any] | None:
         path = self.folder / f"{kind}-{key}.json"
         self._read.add(path.name)
-        try:
-            data = json.loads(path.read_text(encoding="utf-8"))
-        except (OSError, ValueError):
-            return None
+        data = self._load(path)
         return data if isinstance(data, dict) and data.get("format") == FORMAT else None
 
     def _put_record(self, kind: str, key: str, record: dict[str, Any]) -> None:
         self._read.add(f"{kind}-{key}.json")
-        write_file(self.folder / f"{kind}-{key}.json", json.dumps({**record, "format": FORMAT}))
+        self._store(self.folder / f"{kind}-{key}.json", {**record, "format": FORMAT})
+
+    def _load(self, path: Path) -> Any:
+        """The JSON of the entry at ``path``; None when there is none, when it cannot be
+        read, or when this user's secret did not seal it (a file a pull request committed)."""
+        try:
+            body = self._seal.opened(path.name, path.read_bytes())
+            return None if body is None else json.loads(body)
+        except (OSError, ValueError):
+            return None
+
+    def _store(self, path: Path, data: object) -> None:
+        write_file(path, self._seal.sealed(path.name, json.dumps(data).encode()))

@@ -9,7 +9,9 @@ the same digest, whose files are all still there byte for byte, prints those lin
 and stops, before SymPy, matplotlib or Jinja is imported. Anything else (an edit, a
 deleted or changed output, an unreadable or foreign record) is a full run. A record is
 never trusted beyond what it can show: it is only ever a shortcut to a result the full run
-gave for the same bytes.
+gave for the same bytes. A pull request can compute the digest too and commit a record
+with the pages it claims: a record is sealed with this user's secret (:mod:`..seal`), and
+one it did not seal is a full run.
 """
 
 from __future__ import annotations
@@ -26,6 +28,7 @@ from pathlib import Path
 
 from ..atomic import write_file
 from ..digest import digest
+from ..seal import Seal
 
 __all__ = ("Run", "record", "replay")
 
@@ -86,6 +89,8 @@ class Run:
     command: str
     build_dir: Path
     inputs: str
+    root: Path | None = None
+    """The project: a secret kept inside it seals nothing (see :meth:`.Seal.of_user`)."""
 
     @property
     def path(self) -> Path:
@@ -123,15 +128,16 @@ class Run:
         parts = [json.dumps(options, sort_keys=True).encode(), *map(str.encode, _packages())]
         for path in (p for group in read for p in group):
             parts += [str(path).encode(), _content(path)]
-        return cls(command, build_dir, digest(parts))
+        return cls(command, build_dir, digest(parts), root)
 
 
 def replay(run: Run) -> int | None:
     """The exit status of the recorded run, its lines printed again; None when the record
     does not match the inputs or a file it wrote has changed or gone."""
     try:
-        data = json.loads(run.path.read_text(encoding="utf-8"))
-        if data["format"] != FORMAT or data["inputs"] != run.inputs:
+        body = Seal.of_user(run.root).opened(run.path.name, run.path.read_bytes())
+        data = json.loads(body) if body is not None else None
+        if not isinstance(data, dict) or data["format"] != FORMAT or data["inputs"] != run.inputs:
             return None
         outputs = data["outputs"]
         if not isinstance(outputs, dict) or not all(_inside(name) for name in outputs):
@@ -170,4 +176,5 @@ def record(run: Run, written: Iterable[Path], lines: Sequence[str], status: int,
     }
     data = {"format": FORMAT, "inputs": run.inputs, "outputs": outputs}
     data.update(lines=list(lines), status=status)
-    write_file(run.path, json.dumps(data, indent=1))
+    body = json.dumps(data, indent=1).encode()
+    write_file(run.path, Seal.of_user(run.root).sealed(run.path.name, body))
