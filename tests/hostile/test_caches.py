@@ -17,6 +17,9 @@ from pathlib import Path
 
 import pytest
 
+from reentry_exams.errors import MathMLError
+from reentry_exams.latex import mathml
+
 from ..conftest import HEADER
 from ..course import course_repository, git
 
@@ -205,6 +208,22 @@ def test_a_committed_mathml_cache_lets_no_tex_primitive_into_report_tex(
     assert (poisoned.returncode, poisoned.stderr) == (honest.returncode, honest.stderr)
     report = course / "build" / EXAM / "report.tex"
     assert not report.exists() or "pdfobj" not in report.read_text(encoding="utf-8")
+
+
+def test_a_remembered_conversion_passes_the_gate_as_a_fresh_one(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """Behind the seal: should an entry get through, its TeX and its markup are still
+    checked as a fresh conversion is."""
+    monkeypatch.setattr(mathml, "_KNOWN", {})
+    monkeypatch.setattr(mathml, "_REMEMBERED", {}, raising=False)
+    commented = HARMLESS.replace("<mi>", "<!-- --><mi>")
+    mathml.remember({"00Z_{q}": SCRIPT, "00" + PDFOBJ: HARMLESS, "00W_{q}": commented})
+    page = mathml.to_mathml("Z_{q}")
+    assert "onerror" not in page and "<img" not in page and "<mi>Z</mi>" in page
+    with pytest.raises(MathMLError, match="immediate"):
+        mathml.to_mathml(PDFOBJ)
+    assert "<!--" not in mathml.to_mathml("W_{q}")
 
 
 def test_a_committed_record_of_the_last_run_is_not_replayed(tmp_path: Path) -> None:

@@ -5,6 +5,12 @@ latex2mathml passes an unknown command on as text (``\\foo`` becomes
 every result is parsed as XML and accepted only when it is MathML elements
 alone, with no attribute that runs script and no TeX command left in its text;
 it is then serialised again from the parsed tree, which escapes all text.
+
+A conversion an earlier run kept (:func:`remember`) passes the same gate, TeX and
+markup, the first time it is asked for; one that does not is converted again. It was
+serialised from a tree when it was made, so it is used as it is, unless it holds what
+such a serialisation never writes (``<!``: a comment, a CDATA section or a DTD with its
+entities; ``<?``: a processing instruction), and then not at all.
 """
 
 from __future__ import annotations
@@ -96,19 +102,22 @@ def marked_tex(pieces: tuple[tuple[str, bool], ...], mark: str) -> str:
     return "".join(f"{{\\color{{{colour}}}{p}}}" if on else p for p, on in pieces)
 
 
-#: Conversions that passed, by ``(display, marked) + latex``: made in this process, or
-#: remembered from an earlier run of the same engine (:func:`remember`).
+#: Conversions that passed the gate in this process, by ``(display, marked) + latex``.
 _KNOWN: dict[str, str] = {}
+#: Conversions remembered from an earlier run (:func:`remember`), not yet through the gate.
+_REMEMBERED: dict[str, str] = {}
 
 
 def known() -> dict[str, str]:
-    """Every conversion that passed in this process, to remember for the next run."""
-    return dict(_KNOWN)
+    """Every conversion that passed in this process, and those remembered that it did not
+    need, to remember for the next run."""
+    return {**_REMEMBERED, **_KNOWN}
 
 
 def remember(conversions: dict[str, str]) -> None:
-    """Conversions an earlier run of this same engine and latex2mathml made (its cache)."""
-    _KNOWN.update(conversions)
+    """Conversions an earlier run of this same engine and latex2mathml made (its cache):
+    each is used only once it passes the gate, as a fresh one does."""
+    _REMEMBERED.update((k, v) for k, v in conversions.items() if k not in _KNOWN)
 
 
 def to_mathml(latex: str, display: bool = False, marked: bool = False) -> str:
@@ -120,23 +129,47 @@ def to_mathml(latex: str, display: bool = False, marked: bool = False) -> str:
     key = f"{int(display)}{int(marked)}{latex}"
     found = _KNOWN.get(key)
     if found is None:
-        found = _KNOWN[key] = _converted(latex, display, marked)
+        if not marked:
+            _gate(latex)
+        found = _recalled(key)
+        if found is None:
+            found = _converted(latex, display)
+        _KNOWN[key] = found
     return found
 
 
-def _converted(latex: str, display: bool, marked: bool) -> str:
-    if not marked:
-        _gate(latex)
+def _recalled(key: str) -> str | None:
+    """The remembered conversion under ``key``, checked as a fresh one is (its TeX passed the
+    gate); None when there is none or it is not clean MathML."""
+    markup = _REMEMBERED.pop(key, None)
+    if markup is None or "<!" in markup or "<?" in markup:
+        return None
+    try:
+        _tree(markup)
+    except MathMLError:
+        return None
+    return markup
+
+
+def _converted(latex: str, display: bool) -> str:
     try:
         markup = convert(latex, display="block" if display else "inline")
     except Exception as error:  # latex2mathml raises bare exceptions of many kinds
         raise MathMLError(f"latex2mathml cannot convert it: {error}") from error
+    return ET.tostring(_tree(markup), encoding="unicode", short_empty_elements=True)
+
+
+def _tree(markup: str) -> ET.Element:
+    """The tree of ``markup``, if it is one ``<math>`` element of MathML elements alone, with
+    no attribute that runs script and no TeX left in its text."""
     try:
         root = ET.fromstring(markup)
     except ET.ParseError as error:
         raise MathMLError(
             "it converts to markup that is not MathML (a '<' or '&' inside \\text{}?)"
         ) from error
+    if root.tag.removeprefix(_NS) != "math":
+        raise MathMLError(f"it converts to a <{root.tag.removeprefix(_NS)}>, not a <math>")
     for element in root.iter():
         name = element.tag.removeprefix(_NS)
         if name not in _ELEMENTS:
@@ -148,4 +181,4 @@ def _converted(latex: str, display: bool, marked: bool) -> str:
             left = _COMMAND.search(text or "")
             if left:
                 raise MathMLError(f"latex2mathml left the TeX command {left.group()} untranslated")
-    return ET.tostring(root, encoding="unicode", short_empty_elements=True)
+    return root
