@@ -18,6 +18,7 @@ INSTANCES = [
     errors.CheckTimeout(20.0),
     errors.OutputError("build is a symbolic link: the build folder must be a folder of its own"),
     errors.NewExamError("solutions/exam-1.md exists already; nothing was written"),
+    errors.RequirementError("--install 'x\\ny': not one pip requirement"),
     errors.DerivationError("formula typo.x: its source 'skipping/velocty' names no step"),
 ]
 

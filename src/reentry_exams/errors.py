@@ -21,6 +21,7 @@ __all__ = (
     "OutputError",
     "ReadingError",
     "ReentryExamsError",
+    "RequirementError",
     "UnitError",
 )
 
@@ -102,6 +103,10 @@ class IntegrationError(ArithmeticError, ReentryExamsError):
 
 class NewExamError(ValueError, ReentryExamsError):
     """A new exam's skeleton cannot be written: its id is not one, or its files exist."""
+
+
+class RequirementError(ValueError, ReentryExamsError):
+    """What ``init-ci --install`` names is not one pip requirement."""
 
 
 class CheckTimeout(TimeoutError, ReentryExamsError):

@@ -34,7 +34,8 @@ def test_the_workflow_passes_the_github_workflow_schema(tmp_path: Path, capsys) 
     jsonschema.Draft7Validator(schema).validate(data)
     runs = [step.get("run", "") for step in data["jobs"]["solutions"]["steps"]]
     assert "reentry-exams lint --strict" in runs
-    assert 'reentry-exams verify --changed="$BASE" --format github' in runs
+    site = '--build-dir "$RUNNER_TEMP/site"'
+    assert f'reentry-exams verify --changed="$BASE" --format github {site}' in runs
     assert any(
         step.get("uses", "").startswith("actions/upload-artifact")
         for step in data["jobs"]["solutions"]["steps"]
@@ -67,12 +68,13 @@ def test_the_install_spec_is_one_shell_word(tmp_path: Path) -> None:
     spec = "reentry-exams @ git+https://example.org/x.git ; python_version >= '3.11'"
     assert main(["init-ci", "--root", str(tmp_path), "--install", spec]) == 0
     (install,) = [
-        s["run"]
+        s
         for s in _workflow(tmp_path)["jobs"]["solutions"]["steps"]
         if s.get("name") == "Install reentry-exams"
     ]
     done = subprocess.run(
-        ["sh", "-c", install.replace("python -m pip install", "printf %s")],
+        ["sh", "-c", install["run"].replace("python -m pip install", "printf %s")],
+        env={**os.environ, **install["env"]},
         capture_output=True,
         text=True,
         check=True,
@@ -85,13 +87,14 @@ def test_its_commands_run_in_a_course_repository_on_a_pull_request(
 ) -> None:  # type: ignore[no-untyped-def]
     """Every `run:` step but the install (reentry-exams is installed here already), in a
     fresh git repository with the pull request's edit on a branch: lint, verify of what
-    changed (annotations for the errata), build. The course's cache holds what the
-    session's build of the real exam computed, as a CI job that restores its cache does."""
-    course = tmp_path / "course"
+    changed (annotations for the errata), build, into the runner's temporary folder. Its
+    cache holds what the session's build of the real exam computed, as a CI job that
+    restores its cache does."""
+    course, runner = tmp_path / "course", tmp_path / "runner-temp"
     course.mkdir()
     assert main(["init-ci", "--root", str(course)]) == 0
     course_repository(course)
-    warm_cache(course / "build" / ".cache")
+    warm_cache(runner / "site" / ".cache")
     git(course, "checkout", "-q", "-b", "pr")
     document = course / "solutions" / f"{REAL}.md"
     document.write_text(
@@ -99,7 +102,10 @@ def test_its_commands_run_in_a_course_repository_on_a_pull_request(
     )
     git(course, "commit", "-q", "-am", "a contribution")
     environment = dict(
-        os.environ, CI="true", PATH=f"{Path(sys.executable).parent}:{os.environ['PATH']}"
+        os.environ,
+        CI="true",
+        PATH=f"{Path(sys.executable).parent}:{os.environ['PATH']}",
+        RUNNER_TEMP=str(runner),
     )
     said = {}
     base = subprocess.run(
@@ -126,4 +132,5 @@ def test_its_commands_run_in_a_course_repository_on_a_pull_request(
         line for line in verify.stdout.splitlines() if line.startswith("::warning file=solutions/")
     ]
     assert warnings and all(line.startswith("::warning ") for line in verify.stdout.splitlines())
-    assert (course / "build" / REAL / "index.html").is_file()
+    assert (runner / "site" / REAL / "index.html").is_file()
+    assert not (course / "build").exists()
