@@ -17,10 +17,11 @@ from pathlib import Path
 
 import pytest
 
+from reentry_exams.checks.cache import CheckCache
 from reentry_exams.errors import MathMLError
 from reentry_exams.latex import mathml
 
-from ..conftest import HEADER
+from ..conftest import HEADER, ROOT
 from ..course import course_repository, git
 
 EXAM = "poisoned"
@@ -208,6 +209,27 @@ def test_a_committed_mathml_cache_lets_no_tex_primitive_into_report_tex(
     assert (poisoned.returncode, poisoned.stderr) == (honest.returncode, honest.stderr)
     report = course / "build" / EXAM / "report.tex"
     assert not report.exists() or "pdfobj" not in report.read_text(encoding="utf-8")
+
+
+def test_no_kind_of_entry_another_secret_sealed_is_read(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Verdicts, figures, simulated cases and MathML: each kind of entry the attacker's
+    machine wrote is whole (its own cache reads it back) and not read by the runner's."""
+    folder = tmp_path / "build" / ".cache"
+    figure = {"name": "f", "caption": [], "alt": "", "data": {}, "files": {}}
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "attacker"))
+    attacker = CheckCache(folder, ROOT, 20.0)
+    attacker.put("k", [(0, [])])
+    attacker.put_figure("k", figure)
+    attacker.put_simulation("k", {"derived": []})
+    attacker.put_mathml({"00x": HARMLESS})
+    assert attacker.get("k") == [(0, [])] and attacker.get_mathml() == {"00x": HARMLESS}
+    assert attacker.get_figure("k") is not None and attacker.get_simulation("k") is not None
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "runner"))
+    runner = CheckCache(folder, ROOT, 20.0)
+    assert runner.get("k") is None and runner.get_mathml() == {}
+    assert runner.get_figure("k") is None and runner.get_simulation("k") is None
 
 
 def test_a_remembered_conversion_passes_the_gate_as_a_fresh_one(
