@@ -10,6 +10,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+from .visible import visible
+
 __all__ = (
     "CheckTimeout",
     "DerivationError",
@@ -62,9 +64,11 @@ class DocumentError(ValueError, ReentryExamsError):
         super().__init__(str(self))
 
     def __str__(self) -> str:
-        text = f"{self.path}:{self.line}: {_shortened(self.message)}"
+        # Path, message and line are the document's (or its name's): each is shown on its
+        # own line, with nothing a terminal or a CI log would act on.
+        text = f"{visible(str(self.path))}:{self.line}: {visible(_shortened(self.message))}"
         if self.source is not None and self.source.strip():
-            text += f"\n    {_shortened(self.source.strip())}"
+            text += f"\n    {visible(_shortened(self.source.strip()))}"
         return text
 
     def __reduce__(self) -> tuple[Any, ...]:

@@ -231,7 +231,7 @@ def test_control_characters_in_a_note_keep_junit_readable(
     _verify(capsys, cache, tmp_path, document, "--format", "junit", "--output", str(output))
     JUnitXml.fromfile(str(output))  # parses
     _, out = _verify(capsys, cache, tmp_path, document, "--format", "github")
-    assert "\x1b" not in out and "\ufffd[31mred" in out
+    assert "\x1b" not in out and "\\x1b[31mred" in out
 
 
 def test_paths_are_the_repositorys_when_the_project_is_in_a_subfolder(tmp_path, capsys) -> None:  # type: ignore[no-untyped-def]

@@ -1,4 +1,8 @@
-"""What ``verify`` prints: one row per check, for a terminal."""
+"""What ``verify`` prints: one row per check, for a terminal.
+
+Every cell and reason is made visible (:mod:`..visible`): a document's text shows its
+control characters and separators spelled out, and starts no workflow command.
+"""
 
 from __future__ import annotations
 
@@ -7,12 +11,13 @@ from collections.abc import Sequence
 from ..checks.verdict import Check, Status
 from ..latex.text import dollars
 from ..report.errata import place
+from ..visible import visible
 
 __all__ = ("table",)
 
 
 def _cut(text: str | None, width: int) -> str:
-    text = (text or "").replace("\n", " ")
+    text = visible((text or "").replace("\n", " "))
     return text if len(text) <= width else text[: width - 1] + "…"
 
 
@@ -33,7 +38,13 @@ def table(checks: Sequence[Check]) -> str:
             f"{check.computed:.6g}" if check.computed is not None else ""
         )
         rows.append(
-            (ref, _cut(says, 44), _cut(check.parsed, 44), _cut(recomputed, 16), str(check.status))
+            (
+                visible(ref),
+                _cut(says, 44),
+                _cut(check.parsed, 44),
+                _cut(recomputed, 16),
+                str(check.status),
+            )
         )
     widths = [max(len(r[i]) for r in rows) for i in range(5)]
     lines = [
@@ -57,7 +68,7 @@ def _why(checks: Sequence[Check]) -> list[str]:
         said = (
             f"figure {check.ref} ({check.where})" if check.kind == "figure" else f"{where}, {noun}"
         )
-        out += [f"{said}: {check.status}", f"  {dollars(check.detail)}"]
+        out += [visible(f"{said}: {check.status}"), f"  {visible(dollars(check.detail))}"]
     return out
 
 

@@ -3,8 +3,10 @@ message, the same for GitHub annotations, JUnit and SARIF.
 
 Paths are relative to the repository (``prefix`` is where the project stands in it),
 since that is what a pull request's lines are. A derivation step shared by several exams
-is one finding, not one per exam. Control characters (an ESC in an author's note) are
-replaced: XML cannot hold them, and a CI log would run them. With ``verify --changed``,
+is one finding, not one per exam. Every text in a finding is made visible
+(:mod:`..visible`): an ESC in an author's note or a newline in a file name is spelled out,
+since XML cannot hold most control characters and a CI log would run them. With
+``verify --changed``,
 a check the base's version checked and this one no longer does carries its
 :class:`~..checks.lapsed.Lapsed`: each format reports it as a warning.
 """
@@ -19,10 +21,11 @@ from ..checks.lapsed import Lapsed
 from ..checks.verdict import Check, Status
 from ..latex.text import dollars
 from ..report.errata import place
+from ..visible import visible
 
-__all__ = ("Finding", "Lines", "findings", "lapsed_sentence", "printable")
+__all__ = ("Finding", "Lines", "findings", "lapsed_sentence")
 
-_CONTROL = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f\x7f\ufffe\uffff]")
+_SPACES = re.compile(r"[ \t\r\n]+")
 
 
 @dataclass(frozen=True, slots=True)
@@ -32,22 +35,22 @@ class Finding:
     check: Check
     file: str
     """Relative to the repository, with ``/`` (``solutions/x.md``), or absolute for a
-    document outside the project."""
+    document outside the project; visible."""
     line: int | None
     title: str
-    """``(28) failed``, ``2d erratum``: the check's label and status."""
+    """``(28) failed``, ``2d erratum``: the check's label and status, visible."""
     message: str
-    """The verdict's sentence on one line, its math between ``$``."""
+    """The verdict's sentence on one line, its math between ``$``, visible."""
     latex: str
-    """What the check read, printable."""
+    """What the check read, on one line, visible."""
     lapsed: Lapsed | None = None
     """With ``--changed``: what the base's version checked here that this one does not."""
 
 
-def printable(text: str) -> str:
-    """``text`` with each control character that XML 1.0 or a terminal would take badly
-    replaced by U+FFFD."""
-    return _CONTROL.sub("\ufffd", text)
+def _one_line(text: str) -> str:
+    """``text``'s lines and runs of spaces joined by one space (any other separator stays,
+    for :func:`visible` to spell out)."""
+    return _SPACES.sub(" ", text).strip(" ")
 
 
 Lines = Mapping[str, Sequence[tuple[str, int]]]
@@ -91,7 +94,7 @@ def lapsed_sentence(lapsed: Lapsed) -> str:
     else:
         at = check.kind
     where = f"{check.ref}, {at}" if at else check.ref
-    return printable(f"{where}: {lapsed.change}")
+    return visible(_one_line(f"{where}: {lapsed.change}"))
 
 
 def findings(
@@ -117,10 +120,10 @@ def findings(
                 steps.add(check.id)
                 owner = "derivations"
             file, line = _where(check, modules, prefix, lines or {})
-            message = " ".join(printable(dollars(check.detail)).split())
+            message = _one_line(dollars(check.detail))
             if check.status is Status.ERRATUM and check.corrected:
-                message += f" Corrected: {printable(check.corrected_text or '')}"
-            title = f"{_label(check)} {check.status}"
-            latex = printable(check.latex or "")
+                message += f" Corrected: {_one_line(check.corrected_text or '')}"
+            title = visible(f"{_label(check)} {check.status}")
+            latex = visible(_one_line(check.latex or ""))
             gone = since.get((exam, check.id))
-            yield Finding(owner, check, file, line, title, message, latex, gone)
+            yield Finding(owner, check, visible(file), line, title, visible(message), latex, gone)

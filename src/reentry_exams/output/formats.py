@@ -1,5 +1,6 @@
 """``verify --format``: the verdicts for a machine (json) or a CI platform (github, junit,
-sarif); ``table``, for a terminal, is :mod:`.console`'s."""
+sarif); ``table``, for a terminal, is :mod:`.console`'s. JSON keeps every value, with
+what a terminal or a CI log would act on as a ``\\u`` escape (:func:`..visible.visible_json`)."""
 
 from __future__ import annotations
 
@@ -9,6 +10,7 @@ from collections.abc import Mapping, Sequence
 from ..checks.lapsed import Lapsed
 from ..checks.verdict import Check
 from ..defaults import FORMATS
+from ..visible import visible_json
 from .findings import Lines, findings, lapsed_sentence
 from .github import workflow_commands
 from .junit import junit_xml
@@ -42,7 +44,7 @@ def formatted(
                 for exam, checks in verdicts
             ],
         }
-        return json.dumps(document, indent=2, ensure_ascii=False) + "\n"
+        return visible_json(json.dumps(document, indent=2, ensure_ascii=False)) + "\n"
     found = list(findings(verdicts, modules, prefix, lines, lapsed))
     if kind == "github":
         return workflow_commands(found)

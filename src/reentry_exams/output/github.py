@@ -3,8 +3,9 @@
 A failure is an ``::error``, an erratum a ``::warning``, each on the document's line, so
 the pull request shows it on the line a contributor changed; so is a check that lapsed
 since the base (``verify --changed``): a line verified there and left unchecked here is
-a ``::warning``. Values are escaped as the runner expects (``%``, ``\\r``, ``\\n``; in
-properties also ``:`` and ``,``).
+a ``::warning``. Every value is made visible (:mod:`..visible`; no line break, control
+character or separator of a document or a file name reaches the log) and then escaped as
+the runner expects (``%``, ``\\r``, ``\\n``; in properties also ``:`` and ``,``).
 """
 
 from __future__ import annotations
@@ -12,7 +13,8 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 from ..checks.verdict import Status
-from .findings import Finding, lapsed_sentence, printable
+from ..visible import visible
+from .findings import Finding, lapsed_sentence
 
 __all__ = ("error_command", "workflow_commands")
 
@@ -29,9 +31,8 @@ def _property(text: str) -> str:
 
 def error_command(file: str, line: int | None, title: str, message: str) -> str:
     """One ``::error`` command: for a malformed document, which has no verdicts."""
-    where = f"file={_property(file)}" + (f",line={line}" if line is not None else "")
-    text = " ".join(printable(message).split())
-    return f"::error {where},title={_property(title)}::{_data(text)}"
+    where = f"file={_property(visible(file))}" + (f",line={line}" if line is not None else "")
+    return f"::error {where},title={_property(visible(title))}::{_data(visible(message))}"
 
 
 def workflow_commands(found: Iterable[Finding]) -> str:
@@ -50,7 +51,7 @@ def workflow_commands(found: Iterable[Finding]) -> str:
         if finding.lapsed is not None:
             title = title.removesuffix(str(finding.check.status)) + "no longer checked"
             message = f"{lapsed_sentence(finding.lapsed)}. {message}"
-        title = _property(f"{title} ({finding.exam})")
+        title = _property(f"{title} ({visible(finding.exam)})")
         lines.append(f"::{level} {where},title={title}::{_data(message)}")
     return "\n".join(lines)
 

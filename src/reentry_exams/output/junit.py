@@ -5,6 +5,8 @@ verified check, an input and an erratum pass (an erratum is the document's recor
 mistake, not a broken build), the erratum with its correction in ``<system-out>``. Each
 case names its file and line, as pytest's JUnit files do. With ``verify --changed``, a
 check the base's version checked and this one does not says so first in its message.
+Every text is the finding's, made visible, so that the XML holds no character XML 1.0
+forbids, whatever a label holds.
 """
 
 from __future__ import annotations
@@ -14,6 +16,7 @@ from collections.abc import Iterable
 from xml.etree import ElementTree
 
 from ..checks.verdict import Status
+from ..visible import visible
 from .findings import Finding, lapsed_sentence
 
 __all__ = ("junit_xml",)
@@ -31,7 +34,7 @@ def junit_xml(found: Iterable[Finding]) -> str:
         suite = ElementTree.SubElement(
             root,
             "testsuite",
-            name=exam,
+            name=visible(exam),
             tests=str(len(cases)),
             failures=str(failures),
             errors="0",
@@ -51,8 +54,8 @@ def _case(suite: ElementTree.Element, finding: Finding) -> None:
     case = ElementTree.SubElement(
         suite,
         "testcase",
-        classname=f"{finding.exam}.{check.kind}",
-        name=f"{finding.title.rsplit(' ', 1)[0]} [{check.id}]",
+        classname=visible(f"{finding.exam}.{check.kind}"),
+        name=f"{finding.title.rsplit(' ', 1)[0]} [{visible(check.id)}]",
         file=finding.file,
     )
     if finding.line is not None:

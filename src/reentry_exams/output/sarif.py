@@ -16,6 +16,7 @@ from urllib.parse import quote
 
 from .. import __version__
 from ..checks.verdict import Status
+from ..visible import visible_json
 from .findings import Finding, lapsed_sentence
 
 __all__ = ("sarif_json",)
@@ -103,4 +104,4 @@ def sarif_json(found: Iterable[Finding]) -> str:
             }
         ],
     }
-    return json.dumps(log, indent=2, ensure_ascii=False) + "\n"
+    return visible_json(json.dumps(log, indent=2, ensure_ascii=False)) + "\n"
