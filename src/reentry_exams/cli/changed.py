@@ -7,7 +7,8 @@ sign assumptions are merged for every exam's identities and substitutions, and t
 symbols name every exam's nomenclature, so no module is one exam's alone. Without git,
 outside a repository or with an unknown REF, every exam is checked, and the reason is said.
 The commit compared with is the :class:`Base` whose version of a document
-:mod:`.base_verdicts` checks, and :func:`show` reads that version.
+:mod:`.base_verdicts` checks, and :func:`show` reads that version. A file's name is the
+pull request's to choose: each one said is made visible (``notes\\n::x``).
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..document.exam import Exam
+from ..visible import visible
 
 __all__ = ("Base", "repository_prefix", "select", "show")
 
@@ -131,7 +133,7 @@ def select(
         if p.is_relative_to(folder) and "__pycache__" not in p.parts
     )
     if derivations:
-        shown = ", ".join(f"derivations/{name}" for name in derivations[:3])
+        shown = ", ".join(f"derivations/{visible(name)}" for name in derivations[:3])
         more = f" and {len(derivations) - 3} more" if len(derivations) > 3 else ""
         return (
             list(exams),
@@ -145,7 +147,7 @@ def select(
     for exam in exams:
         own = [p for p in (exam.path, exam.path.with_suffix(".bib")) if p.resolve() in files]
         if own:
-            why = ", ".join(p.name for p in own)
+            why = ", ".join(visible(p.name) for p in own)
             said.append(f"checking {exam.id}: changed since {against}: {why}")
             chosen.append(exam)
         else:

@@ -27,10 +27,12 @@ from ..output.guard import claimed, refuse_links
 from ..output.verification import verification_json
 from ..pipeline import build, load, verify
 from ..render.pdf import PdfResult
+from ..visible import visible
 from .base_verdicts import lapsed_since
 from .changed import Base, repository_prefix, select
 from .progress import Progress
 from .step_lines import step_lines
+from .terminal import unescaped
 from .unchanged import Run, record
 
 __all__ = ("budget_of", "cache_of", "run_build", "run_verify", "say")
@@ -215,7 +217,9 @@ def _machine(
             raise OutputError(f"--output {args.output}: {error.strerror or error}") from None
         say(f"{args.format}: {args.output}")
     elif text:
-        print(text.rstrip("\n"), flush=True)
+        # Workflow commands are meant; every value in them is made visible by the format.
+        stream = unescaped(sys.stdout) if args.format == "github" else sys.stdout
+        print(text.rstrip("\n"), file=stream, flush=True)
 
 
 def _ended(say: Callable[[str], None], ticks: Progress | None) -> Callable[[str], None]:
@@ -240,7 +244,8 @@ def _pdf_failure(document: Path, root: Path, pdf: PdfResult) -> str:
     lines = document.read_text(encoding="utf-8", errors="replace").splitlines()
     text = lines[pdf.source_line - 1].strip() if pdf.source_line <= len(lines) else ""
     hint = f" (report.tex:{pdf.tex_line})" if pdf.tex_line else ""
-    return f"{where}:{pdf.source_line}: {pdf.message}{hint}\n    {text}"
+    said = f"{visible(str(where))}:{pdf.source_line}: {visible(pdf.message)}{hint}"
+    return f"{said}\n    {visible(text)}"
 
 
 def run_build(

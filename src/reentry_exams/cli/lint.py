@@ -20,6 +20,7 @@ from ..document.bibliography import read_bibliography
 from ..document.citations import citation_findings
 from ..document.roundings import rounding_findings
 from ..document.shadows import shadow_findings
+from ..visible import visible
 
 __all__ = ("run_lint",)
 
@@ -34,7 +35,8 @@ def run_lint(args: argparse.Namespace, root: Path, documents: list[Path]) -> int
         bib = read_bibliography(exam.bibliography) if exam.bibliography else BibliographyData()
         findings = [*citation_findings(exam, bib), *rounding_findings(exam), *shadow_findings(exam)]
         for finding in findings:
-            print(f"{finding.location.where(root)}: {level}: {finding.message}")
+            where, message = visible(finding.location.where(root)), visible(finding.message)
+            print(f"{where}: {level}: {message}")
             count += 1
     noun = "finding" if count == 1 else "findings"
     documents_said = "1 document" if len(documents) == 1 else f"{len(documents)} documents"

@@ -12,6 +12,7 @@ from ..defaults import DEFAULT_LIMIT, FORMATS, JOBS, default_jobs, jobs_setting_
 from ..errors import DerivationError, DocumentError, NewExamError, OutputError
 from . import unchanged
 from .budget_options import budget_options
+from .terminal import unescaped, visible_streams
 
 __all__ = ("main",)
 
@@ -219,6 +220,11 @@ def _cache_options(command: argparse.ArgumentParser, default: str) -> None:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Exit 0 when nothing failed, 1 when a check failed, 2 on a malformed document."""
+    with visible_streams():
+        return _command(argv)
+
+
+def _command(argv: Sequence[str] | None) -> int:
     parser = _parser()
     args = parser.parse_args(argv)
     jobs_error = jobs_setting_error()
@@ -257,7 +263,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     except (DocumentError, DerivationError, OutputError, FileNotFoundError) as error:
         print(f"reentry-exams: {error}", file=sys.stderr)
         if isinstance(error, DocumentError) and getattr(args, "format", "") == "github":
-            print(_malformed(error, root), flush=True)  # on the contributor's line, too
+            # On the contributor's line, too: a command, whose values are visible already.
+            print(_malformed(error, root), file=unescaped(sys.stdout), flush=True)
         return 2
 
 

@@ -13,6 +13,9 @@ import sys
 import time
 from typing import TextIO
 
+from ..visible import visible
+from .terminal import unescaped
+
 __all__ = ("Progress",)
 
 
@@ -29,9 +32,10 @@ class Progress:
 
     def __call__(self, done: int, total: int, whose: str) -> None:
         elapsed = time.monotonic() - self.started
+        whose = visible(whose)
         line = f"[{done:>{len(str(total))}}/{total}] {whose}, {elapsed:.1f} s"
-        if self.live:
-            self.stream.write("\r" + line.ljust(self.width))
+        if self.live:  # its own carriage return, under the made-visible stream
+            unescaped(self.stream).write("\r" + line.ljust(self.width))
             self.width = max(self.width, len(line))
             self.stream.flush()
             return
@@ -43,7 +47,7 @@ class Progress:
 
     def close(self) -> None:
         if self.live and self.width:
-            self.stream.write("\r" + " " * self.width + "\r")
+            unescaped(self.stream).write("\r" + " " * self.width + "\r")
             self.stream.flush()
             self.width = 0
 

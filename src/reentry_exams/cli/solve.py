@@ -11,6 +11,7 @@ from ..derive.registry import load_registry
 from ..document import read_document
 from ..errors import DerivationError, DocumentError
 from ..solve import Solution, SolveError, solve
+from ..visible import visible_json
 
 __all__ = ("exam_document", "run_solve")
 
@@ -74,4 +75,4 @@ def as_json(solution: Solution) -> str:
             for a in solution.answers
         ],
     }
-    return json.dumps(document, indent=2, ensure_ascii=False, allow_nan=False)
+    return visible_json(json.dumps(document, indent=2, ensure_ascii=False, allow_nan=False))

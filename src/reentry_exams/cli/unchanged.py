@@ -127,7 +127,7 @@ class Run:
         }
         parts = [json.dumps(options, sort_keys=True).encode(), *map(str.encode, _packages())]
         for path in (p for group in read for p in group):
-            parts += [str(path).encode(), _content(path)]
+            parts += [os.fsencode(path), _content(path)]
         return cls(command, build_dir, digest(parts), root)
 
 
