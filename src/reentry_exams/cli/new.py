@@ -17,7 +17,7 @@ from ..errors import NewExamError
 
 __all__ = ("new_exam",)
 
-_ID = re.compile(r"^[a-z0-9]+(?:-[a-z0-9]+)*$")
+_ID = re.compile(r"[a-z0-9]+(?:-[a-z0-9]+)*")
 
 _DOCUMENT = """\
 ```{exam}
@@ -95,7 +95,7 @@ _BIBLIOGRAPHY = """\
 def new_exam(root: Path, exam_id: str) -> list[Path]:
     """Write ``solutions/EXAM-ID.md`` and its ``.bib``; NewExamError when the id is not a
     lower-case, hyphenated name or either file exists (nothing is overwritten)."""
-    if not _ID.match(exam_id):
+    if not _ID.fullmatch(exam_id):  # not match with $, which lets a final newline by
         raise NewExamError(
             f"{exam_id!r} is not an exam id: lower-case letters and digits, words joined by "
             "hyphens (it names the document and its folder of the site), e.g. ae4870b-2014-01-30"
