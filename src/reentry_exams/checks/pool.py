@@ -68,6 +68,11 @@ def die_with_parent() -> None:
 def _work(connection: Connection, parent: int, memory: int) -> None:
     """A worker: run the tasks the parent sends, send back each result or error; it may
     take ``memory`` bytes."""
+    # Ctrl-C reaches the whole process group: the parent stops the run, kills the workers
+    # and says so in one line; a worker only ignores it (blocked since the fork, see
+    # :func:`_start`), so it prints no traceback of its own.
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
     die_with_parent()
     if os.getppid() != parent:  # the parent died before the kernel was asked to tell
         os._exit(0)
@@ -136,7 +141,11 @@ class _Worker:
 def _start(context: Any, memory: int) -> _Worker:
     parent, child = context.Pipe()
     process = context.Process(target=_work, args=(child, os.getpid(), memory), daemon=True)
-    process.start()
+    blocked = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    try:  # a Ctrl-C during the fork waits for the parent; the worker never sees it
+        process.start()
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, blocked)
     child.close()
     return _Worker(process, parent)
 

@@ -219,9 +219,14 @@ def _cache_options(command: argparse.ArgumentParser, default: str) -> None:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Exit 0 when nothing failed, 1 when a check failed, 2 on a malformed document."""
+    """Exit 0 when nothing failed, 1 when a check failed, 2 on a malformed document, 130
+    when stopped by Ctrl-C (what a command writes is written whole or not at all)."""
     with visible_streams():
-        return _command(argv)
+        try:
+            return _command(argv)
+        except KeyboardInterrupt:
+            print("reentry-exams: interrupted", file=sys.stderr)
+            return 130
 
 
 def _command(argv: Sequence[str] | None) -> int:
