@@ -32,30 +32,30 @@ REAL = "ae4870b-2013-04-18"
 
 
 def _interrupted(command: list[str], cwd: Path, started: str) -> tuple[int, str]:
-    """Run ``command`` until its stderr says ``started``, then Ctrl-C it; its exit status
-    and its stderr. Fails if a process it started outlives it."""
+    """Run ``command`` until it says ``started``, then Ctrl-C it; its exit status and what
+    it said (stdout and stderr). Fails if a process it started outlives it."""
     token = secrets.token_hex(8)
     env = {**os.environ, "CI": "true", "PYTHONDONTWRITEBYTECODE": "1", harness.MARKER: token}
     run = subprocess.Popen(
         [sys.executable, "-m", "reentry_exams", *command],
         cwd=cwd,
         env=env,
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.PIPE,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
         text=True,
         start_new_session=True,  # a group of its own, which the terminal would signal
     )
-    assert run.stderr is not None
+    assert run.stdout is not None
     said = ""
     with selectors.DefaultSelector() as waiting:
-        waiting.register(run.stderr, selectors.EVENT_READ)
+        waiting.register(run.stdout, selectors.EVENT_READ)
         deadline = time.monotonic() + 240
         while started not in said and time.monotonic() < deadline and run.poll() is None:
             if waiting.select(timeout=1):
-                said += run.stderr.readline()
+                said += run.stdout.readline()
     assert started in said, f"never said {started!r}: {said}"
     os.killpg(run.pid, signal.SIGINT)
-    rest = run.stderr.read()
+    rest = run.stdout.read()
     code = run.wait(timeout=120)
     harness.assert_no_process_left(token, grace=30)
     return code, said + rest
@@ -92,6 +92,16 @@ def test_ctrl_c_stops_a_variant_and_writes_none(tmp_path: Path) -> None:
     command = ["variant", REAL, "--seed", "3", "--no-cache", "--root", str(ROOT)]
     _assert_one_line(*_interrupted([*command, "--out", str(out)], tmp_path, "checking"))
     assert list(out.iterdir()) == []
+
+
+@pytest.mark.skipif(sys.platform != "linux", reason="the workers' signals are Linux's")
+def test_ctrl_c_stops_serve_and_its_server(tmp_path: Path) -> None:
+    (tmp_path / "solutions").mkdir()
+    document = tmp_path / "solutions" / f"{EXAM}.md"
+    document.write_text(DOCUMENT, encoding="utf-8")
+    command = ["serve", "--no-pdf", "--port", "0", "--root", str(ROOT), str(document)]
+    command += ["--build-dir", str(tmp_path / "build")]
+    _assert_one_line(*_interrupted(command, tmp_path, "serving http://127.0.0.1:"))
 
 
 @pytest.mark.parametrize("exam_id", ["abc-2030\n", "abc-2030\n\n", "abc-2030\r", "\nabc-2030"])

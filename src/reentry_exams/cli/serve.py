@@ -60,7 +60,8 @@ class Preview:
         return http.server.ThreadingHTTPServer(("127.0.0.1", port), handler)
 
     def watch(self, stop: threading.Event | None = None) -> None:
-        """Rebuild after every change, until ``stop`` is set or Ctrl-C."""
+        """Rebuild after every change, until ``stop`` is set or Ctrl-C (KeyboardInterrupt,
+        which :func:`..main` says in one line)."""
         # The project's folders, and the folder of each document named outside them.
         folders = {self.root / name for name in WATCHED if (self.root / name).is_dir()}
         folders |= {d.absolute().parent for d in self.documents}
@@ -68,7 +69,7 @@ class Preview:
             f for f in sorted(folders) if not any(f.is_relative_to(o) and f != o for o in folders)
         ]
         for changes in watchfiles.watch(
-            *paths, stop_event=stop, raise_interrupt=False, watch_filter=_Changes(self.build_dir)
+            *paths, stop_event=stop, raise_interrupt=True, watch_filter=_Changes(self.build_dir)
         ):
             changed = sorted({_shown(Path(p), self.root) for _, p in changes})
             print(f"changed: {', '.join(changed)}; rebuilding ...", file=sys.stderr, flush=True)
@@ -86,6 +87,14 @@ class _Changes(watchfiles.DefaultFilter):
         return bool(super().__call__(change, path)) and not Path(path).is_relative_to(
             self.build_dir
         )
+
+
+def _serve(httpd: http.server.ThreadingHTTPServer) -> None:
+    """The server's process: it leaves Ctrl-C (sent to the whole process group) to the
+    preview, which stops it, and so prints no traceback of its own."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
+    httpd.serve_forever()
 
 
 def _stop(signum: int, frame: object) -> None:
@@ -113,8 +122,12 @@ def serve(args: argparse.Namespace, root: Path, documents: Sequence[Path]) -> in
     preview.rebuild()
     # The server runs in a process of its own: rebuilds fork workers, and forking a
     # process with a server thread could copy a lock that thread holds.
-    server = multiprocessing.get_context("fork").Process(target=httpd.serve_forever, daemon=True)
-    server.start()
+    server = multiprocessing.get_context("fork").Process(target=_serve, args=(httpd,), daemon=True)
+    blocked = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    try:  # Ctrl-C is the preview's to answer; the server is stopped by it
+        server.start()
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, blocked)
     # A terminated preview (a benchmark, an editor's task runner) stops its server too: the
     # default SIGTERM would leave the forked server running, holding the port.
     signal.signal(signal.SIGTERM, _stop)
