@@ -6,9 +6,8 @@ since that is what a pull request's lines are. A derivation step shared by sever
 is one finding, not one per exam. Every text in a finding is made visible
 (:mod:`..visible`): an ESC in an author's note or a newline in a file name is spelled out,
 since XML cannot hold most control characters and a CI log would run them. With
-``verify --changed``,
-a check the base's version checked and this one no longer does carries its
-:class:`~..checks.lapsed.Lapsed`: each format reports it as a warning.
+``verify --changed``, a check the base's version checked and this one no longer does
+carries its :class:`~..checks.lapsed.Lapsed`: each format reports it as a warning.
 """
 
 from __future__ import annotations
