@@ -2,7 +2,8 @@
 
 A rebuild re-imports ``derivations/`` so edits to a derivation count. When an
 edit breaks a document the error is printed and the last good build stays
-served (a failed build writes nothing).
+served (a failed build writes nothing). The server runs in a process of its own that
+dies with the preview, and answers only this machine (:mod:`.local_site`).
 """
 
 from __future__ import annotations
@@ -11,6 +12,7 @@ import argparse
 import functools
 import http.server
 import multiprocessing
+import os
 import signal
 import sys
 import threading
@@ -19,17 +21,16 @@ from pathlib import Path
 
 import watchfiles
 
+from ..checks.pool import die_with_parent
 from ..errors import DocumentError
+from ..output.guard import refuse_foreign
 from .commands import run_build
+from .local_site import LocalSite
 
 __all__ = ("Preview", "serve")
 
 WATCHED = ("solutions", "derivations", "templates")
-
-
-class _Quiet(http.server.SimpleHTTPRequestHandler):
-    def log_message(self, format: str, *args: object) -> None:
-        """Requests are not news; rebuilds are."""
+_LAST_PORT = 65535
 
 
 class Preview:
@@ -56,7 +57,7 @@ class Preview:
 
     def server(self, port: int) -> http.server.ThreadingHTTPServer:
         self.build_dir.mkdir(parents=True, exist_ok=True)
-        handler = functools.partial(_Quiet, directory=str(self.build_dir))
+        handler = functools.partial(LocalSite, directory=str(self.build_dir.absolute()))
         return http.server.ThreadingHTTPServer(("127.0.0.1", port), handler)
 
     def watch(self, stop: threading.Event | None = None) -> None:
@@ -89,9 +90,13 @@ class _Changes(watchfiles.DefaultFilter):
         )
 
 
-def _serve(httpd: http.server.ThreadingHTTPServer) -> None:
-    """The server's process: it leaves Ctrl-C (sent to the whole process group) to the
-    preview, which stops it, and so prints no traceback of its own."""
+def _served(httpd: http.server.ThreadingHTTPServer, parent: int) -> None:
+    """The server's process: it dies with the preview, even one killed outright, and
+    leaves Ctrl-C (sent to the whole process group) to the preview, which stops it, and so
+    prints no traceback of its own."""
+    die_with_parent()
+    if os.getppid() != parent:  # the preview died before the kernel was asked to tell
+        os._exit(0)
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
     httpd.serve_forever()
@@ -109,7 +114,14 @@ def serve(args: argparse.Namespace, root: Path, documents: Sequence[Path]) -> in
     # Derivations are re-imported on every rebuild; a .pyc written in the same second as
     # an edit of the same size would be taken for current.
     sys.dont_write_bytecode = True
+    if not 0 <= args.port <= _LAST_PORT:
+        print(
+            f"reentry-exams: --port {args.port} is not a port: 0 to {_LAST_PORT} (0: any free one)",
+            file=sys.stderr,
+        )
+        return 2
     preview = Preview(args, root, documents)
+    refuse_foreign(preview.build_dir, root)  # an OutputError, said by main
     try:
         httpd = preview.server(args.port)
     except OSError as error:
@@ -122,7 +134,9 @@ def serve(args: argparse.Namespace, root: Path, documents: Sequence[Path]) -> in
     preview.rebuild()
     # The server runs in a process of its own: rebuilds fork workers, and forking a
     # process with a server thread could copy a lock that thread holds.
-    server = multiprocessing.get_context("fork").Process(target=_serve, args=(httpd,), daemon=True)
+    server = multiprocessing.get_context("fork").Process(
+        target=_served, args=(httpd, os.getpid()), daemon=True
+    )
     blocked = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
     try:  # Ctrl-C is the preview's to answer; the server is stopped by it
         server.start()

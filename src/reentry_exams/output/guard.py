@@ -15,12 +15,13 @@ import fcntl
 import os
 import re
 import shutil
+import stat
 from collections.abc import Callable, Iterator
 from pathlib import Path
 
 from ..errors import OutputError
 
-__all__ = ("SCRATCH", "claimed", "refuse_links")
+__all__ = ("SCRATCH", "claimed", "refuse_foreign", "refuse_links")
 
 SCRATCH = ".scratch"
 """The folder of the build's own scratch work (TeX), inside the build folder."""
@@ -42,6 +43,34 @@ def refuse_links(build: Path) -> None:
             raise OutputError(
                 f"{entry} is a symbolic link: the build folder holds nothing but its own output"
             )
+
+
+def refuse_foreign(build: Path, root: Path) -> None:
+    """Raise :class:`OutputError` unless ``build`` is the project's own to serve:
+    ``root/build``, or a folder that is new, empty or written by a build (it holds the lock
+    each build takes), and never ``root`` or a folder holding it (``--build-dir /``)."""
+    where = build.resolve()
+    if not build.is_symlink() and root.resolve().is_relative_to(where):
+        raise OutputError(f"{build} holds the project {root}: name a build folder of its own")
+    refuse_links(build)
+    if where == (root / "build").resolve():
+        return
+    if not where.exists():
+        return
+    try:
+        if stat.S_ISREG(os.lstat(where / _LOCK).st_mode):
+            return
+    except FileNotFoundError:
+        pass
+    try:
+        if not any(where.iterdir()):
+            return
+    except OSError as error:
+        raise OutputError(f"cannot read the build folder {build}: {error.strerror}") from None
+    raise OutputError(
+        f"{build} is not a build folder: it holds files and no {_LOCK} of a build; "
+        "name a new or empty folder, or one a build wrote"
+    )
 
 
 def _clear_leftovers(build: Path) -> list[str]:
