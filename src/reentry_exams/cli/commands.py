@@ -24,6 +24,7 @@ from ..output.console import table
 from ..output.findings import lapsed_sentence
 from ..output.formats import formatted
 from ..output.guard import claimed, refuse_links
+from ..output.named import write_named
 from ..output.verification import verification_json
 from ..pipeline import build, load, verify
 from ..render.pdf import PdfResult
@@ -212,7 +213,7 @@ def _machine(
     text = formatted(args.format, verdicts, modules, prefix, step_lines(root), lapsed)
     if args.output is not None:
         try:
-            write_file(args.output, text if text.endswith("\n") or not text else text + "\n")
+            write_named(args.output, text if text.endswith("\n") or not text else text + "\n")
         except OSError as error:
             raise OutputError(f"--output {args.output}: {error.strerror or error}") from None
         say(f"{args.format}: {args.output}")
