@@ -20,6 +20,7 @@ INSTANCES = [
     errors.NewExamError("solutions/exam-1.md exists already; nothing was written"),
     errors.RequirementError("--install 'x\\ny': not one pip requirement"),
     errors.DerivationError("formula typo.x: its source 'skipping/velocty' names no step"),
+    errors.ProjectError("solutions is a symbolic link: solutions/ is read from the project's"),
 ]
 
 

@@ -21,6 +21,7 @@ __all__ = (
     "NewExamError",
     "NumberError",
     "OutputError",
+    "ProjectError",
     "ReadingError",
     "ReentryExamsError",
     "RequirementError",
@@ -93,6 +94,11 @@ class MathMLError(ValueError, ReentryExamsError):
 
 class OutputError(OSError, ReentryExamsError):
     """The build folder cannot be written safely: a link where a folder of its own should be."""
+
+
+class ProjectError(ValueError, ReentryExamsError):
+    """A folder of the project cannot be read safely: a link where a folder of its own
+    should be (:mod:`.cli.project_folders`)."""
 
 
 class DerivationError(ValueError, ReentryExamsError):

@@ -9,9 +9,10 @@ from pathlib import Path
 
 from .. import __version__
 from ..defaults import DEFAULT_LIMIT, FORMATS, JOBS, default_jobs, jobs_setting_error
-from ..errors import DerivationError, DocumentError, NewExamError, OutputError
+from ..errors import DerivationError, DocumentError, NewExamError, OutputError, ProjectError
 from . import unchanged
 from .budget_options import budget_options
+from .project_folders import named_documents, refuse_links_out
 from .terminal import unescaped, visible_streams
 
 __all__ = ("main",)
@@ -245,6 +246,12 @@ def _command(argv: Sequence[str] | None) -> int:
     if getattr(args, "output", None) is not None and args.output.is_dir():
         parser.error(f"--output {args.output} is a folder; name the file to write")
     root = args.root.resolve()
+    try:
+        if args.command != "init-ci":
+            refuse_links_out(root, named_documents(args))
+    except ProjectError as error:
+        print(f"reentry-exams: {error}", file=sys.stderr)
+        return 2
     if args.command == "new":
         return _new(root, args.exam_id)
     if args.command == "solve":

@@ -22,10 +22,11 @@ from pathlib import Path
 import watchfiles
 
 from ..checks.pool import die_with_parent
-from ..errors import DocumentError
+from ..errors import DocumentError, ProjectError
 from ..output.guard import refuse_foreign
 from .commands import run_build
 from .local_site import LocalSite
+from .project_folders import refuse_links_out
 
 __all__ = ("Preview", "serve")
 
@@ -46,8 +47,9 @@ class Preview:
             del sys.modules[name]
         documents = self.documents or sorted((self.root / "solutions").glob("*.md"))
         try:
+            refuse_links_out(self.root, self.documents)  # a link may have come since
             return run_build(self.args, self.root, documents)
-        except (DocumentError, FileNotFoundError) as error:
+        except (DocumentError, ProjectError, FileNotFoundError) as error:
             message = str(error)
         except Exception as error:  # noqa: BLE001 - a half-edited derivation may raise anything
             message = f"{type(error).__name__} while building: {error}"

@@ -39,14 +39,16 @@ _ENGINE = Path(__file__).resolve().parent.parent
 
 
 def _files(folder: Path, outside: Path | None = None) -> list[Path]:
-    """Every file under ``folder``, in a fixed order; hidden folders, caches and the build
-    folder ``outside`` (a run's own output is not its input) left out."""
+    """Every file under ``folder``, in a fixed order; hidden folders, caches, links and the
+    build folder ``outside`` (a run's own output is not its input) left out."""
     if not folder.is_dir():
         return []
     found = []
     for path in folder.rglob("*"):
         parts = path.relative_to(folder).parts
         if any(p.startswith(".") or p == "__pycache__" for p in parts) or not path.is_file():
+            continue
+        if path.is_symlink():  # not the project's: never read (a document's is refused)
             continue
         if outside is not None and path.is_relative_to(outside):
             continue
