@@ -23,7 +23,7 @@ from reentry_exams.derive import Plot, plot
 _SAMPLES = skip_trajectory.SAMPLES
 
 
-# -- the dual skip (4b) -------------------------------------------------------------
+# -- the dual skip -----------------------------------------------------------------
 
 
 def _mark(axes: Any, x: float, y: float, label: str, offset: tuple[float, float] = (0, 8)) -> None:
@@ -62,7 +62,7 @@ def dual_skip(
     h_i: float,
     g_0: float,
 ) -> Plot:
-    """The dual-skip trajectory of 4b: altitude and velocity against downrange distance.
+    """The dual-skip trajectory: altitude and velocity against downrange distance.
 
     ``V_E2`` is skip 2's entry speed, bound to the quoted exit speed of skip 1 as the
     document substitutes it; both skips share ``gamma_E``, ``LD`` and ``rho_p``.
@@ -123,8 +123,8 @@ def dual_skip(
     figure.align_ylabels()
 
     caption = (
-        "Dual-skip trajectory of 4b, reconstructed from the velocity law (24) and the angle "
-        f"law (29) with $L/D = {LD:g}$, $\\gamma_E = {gamma_E:g}$ rad and "
+        "Dual-skip trajectory, reconstructed from the skip's velocity law and angle law "
+        f"with $L/D = {LD:g}$, $\\gamma_E = {gamma_E:g}$ rad and "
         f"$\\rho_p = {rho_p:g}$ kg/m$^3$ for both skips; skip 2 enters with the quoted "
         f"{V_E2:g} m/s. Assumed: an isothermal exponential atmosphere with "
         f"$\\rho_0 = {rho_0:g}$ kg/m$^3$ and $H = {H / 1e3:g}$ km; each skip starts and ends "
@@ -140,12 +140,12 @@ def dual_skip(
     return Plot(figure, caption, data, alt)
 
 
-# -- the parachute radius (3f) ------------------------------------------------------
+# -- the parachute radius -----------------------------------------------------------
 
 
 @plot(K="m^2/s", V_1="m/s", V_2="m/s", V_3="m/s")
 def parachute_radius(*, K: float, V_1: float, V_2: float, V_3: float) -> Plot:
-    """R_p = K/V against the impact speed, with the three speeds of 3f marked."""
+    """R_p = K/V against the impact speed, with the speeds the solution takes marked."""
     from matplotlib.figure import Figure
 
     radius = sp.lambdify((symbols.K, V), parachute.FORMULAS["radius"].expression, "numpy")
@@ -171,14 +171,14 @@ def parachute_radius(*, K: float, V_1: float, V_2: float, V_3: float) -> Plot:
     axes.set_ylim(bottom=0)
     axes.grid(True, linewidth=0.3)
     caption = (
-        f"Parachute radius $R_p = K/V$ of eq. (18) with the solution's $K = {K:g}$ m$^2$/s, "
-        "against the impact speed; the three speeds of 3f are marked."
+        f"Parachute radius $R_p = K/V$ with the solution's $K = {K:g}$ m$^2$/s, against the "
+        "impact speed; the three speeds the solution takes are marked."
     )
     alt = "A falling hyperbola of parachute radius against impact speed, three points marked."
     return Plot(figure, caption, data, alt)
 
 
-# -- the gliding range (2d) ---------------------------------------------------------
+# -- the gliding range --------------------------------------------------------------
 
 #: The V_E/V_c of the family of curves; the document's case is drawn on top of them.
 _VELOCITY_RATIOS = (0.6, 0.7, 0.8, 0.9)
@@ -186,9 +186,9 @@ _VELOCITY_RATIOS = (0.6, 0.7, 0.8, 0.9)
 
 @plot(R_e="m", R="m", k="1", x="1", quoted="1")
 def gliding_range(*, R_e: float, R: float, k: float, x: float, quoted: float) -> Plot:
-    """Range against L/D for several V_E/V_c, with the L/D that 2d needs for range R.
+    """Range against L/D for several V_E/V_c, with the L/D a glide needs for range R.
 
-    ``k`` and ``x`` are the -2R/R_e and V_E^2/V_c^2 the document substitutes in (12);
+    ``k`` and ``x`` are the -2R/R_e and V_E^2/V_c^2 the document substitutes;
     ``quoted`` is its (erroneous) answer, marked apart from the recomputed one.
     """
     from matplotlib.figure import Figure
@@ -253,8 +253,8 @@ def gliding_range(*, R_e: float, R: float, k: float, x: float, quoted: float) ->
     caption = (
         "Range of an equilibrium glide, $R = -R_e \\frac{L}{D} \\frac{1}{2} "
         "\\ln(1 - V_E^2/V_c^2)$, against $L/D$ for several $V_E/V_c$, with the assumed "
-        f"$R_e = {R_e / 1e3:.10g}$ km. For the case of 2d ($V_E/V_c = {case:g}$) the dot marks "
-        f"the $L/D = {needed:.4g}$ that eq. (12) gives from the document's $-2R/R_e = {k:g}$ "
+        f"$R_e = {R_e / 1e3:.10g}$ km. For the solution's case ($V_E/V_c = {case:g}$) the dot "
+        f"marks the $L/D = {needed:.4g}$ that the law gives from the document's $-2R/R_e = {k:g}$ "
         f"(a range of {data['range-at-needed'] / 1e3:.5g} km, which "
         f"{'reaches' if reached else 'falls short of'} {R / 1e3:g} km); the cross marks the "
         f"document's {quoted:g}, {verdict or 'which is that ratio as rounded'}."
@@ -278,7 +278,7 @@ def _quoted_verdict(quoted: float, needed: float, multiplied: float) -> str | No
     if abs(quoted - needed) <= half:
         return None
     if abs(quoted - multiplied) <= half:
-        return "which multiplies by the logarithm where eq. (12) divides by it"
+        return "which multiplies by the logarithm where the law divides by it"
     return f"which is not the recomputed {needed:.{decimals}f}"
 
 
