@@ -21,6 +21,7 @@ INSTANCES = [
     errors.RequirementError("--install 'x\\ny': not one pip requirement"),
     errors.DerivationError("formula typo.x: its source 'skipping/velocty' names no step"),
     errors.ProjectError("solutions is a symbolic link: solutions/ is read from the project's"),
+    errors.IntegrationError("at t = 150.3 s the integration reached an altitude of -3.6e72 m"),
 ]
 
 

@@ -2,19 +2,20 @@
 each planted in a copy of it, one at a time, fails the check it should, saying why.
 
 The copy is verified once first, so that each planted mistake reruns only the block it
-changes (the cache); the verdicts are read from verification.json.
+changes (the cache); each run is a process of its own, in the example's folder, and the
+verdicts are read from verification.json.
 """
 
 from __future__ import annotations
 
 import json
 import shutil
+import subprocess
+import sys
 from pathlib import Path
 from typing import Any
 
 import pytest
-
-from reentry_exams.cli.main import main
 
 from .conftest import ROOT
 
@@ -47,7 +48,13 @@ def project(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 
 def _verify(project: Path) -> int:
-    return main(["verify", "--quiet", "--root", str(project), str(project / DOCUMENT)])
+    """``verify`` in a process of its own, as an author runs it in the example's folder
+    (the course's ``derivations`` package may be imported in this one already)."""
+    done = subprocess.run(
+        [sys.executable, "-m", "reentry_exams", "verify", "--quiet", str(DOCUMENT)],
+        cwd=project, capture_output=True, text=True, check=False,
+    )  # fmt: skip
+    return done.returncode
 
 
 def _checks(project: Path) -> dict[str, dict[str, Any]]:

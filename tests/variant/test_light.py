@@ -7,9 +7,9 @@ from __future__ import annotations
 import math
 import re
 import shutil
+import subprocess
+import sys
 from pathlib import Path
-
-from reentry_exams.cli.main import main
 
 from ..conftest import ROOT
 
@@ -26,8 +26,11 @@ def test_a_light_number_is_recomputed_at_the_drawn_values(tmp_path: Path) -> Non
     )
     document.write_text(text, encoding="utf-8")
     out = tmp_path / "out"
-    arguments = ["--root", str(project), "--no-cache", "--out", str(out)]
-    assert main(["variant", "tutorial-2030-01-01", "--seed", "2", *arguments]) == 0
+    # In a process of its own: this one may hold the course's derivations package already.
+    command = [sys.executable, "-m", "reentry_exams", "variant", "tutorial-2030-01-01"]
+    arguments = ["--seed", "2", "--root", str(project), "--no-cache", "--out", str(out)]
+    done = subprocess.run([*command, *arguments], capture_output=True, text=True, check=False)
+    assert done.returncode == 0, done.stderr
     written = (out / "tutorial-2030-01-01-variant-2.md").read_text(encoding="utf-8")
     mass = float(re.search(r"^m \| (\d+) kg", written, re.MULTILINE)[1])  # type: ignore[index]
     assert mass != 500
