@@ -37,7 +37,7 @@ found = cases(exam, registry)
 outcomes = [run_case(c, 20.0) for c in found]
 t2 = time.perf_counter()
 for c in found:
-    draw(c.simulation.id, c.simulation.plot, c.values)
+    draw(c.id, c.simulation.plot, c.values)
 t3 = time.perf_counter()
 cache = CheckCache(cache_dir, root, 20.0)
 for c, o in zip(found, outcomes):

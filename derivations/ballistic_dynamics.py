@@ -1,4 +1,4 @@
-"""The claim of 1j against two ballistic entries integrated in full.
+"""Two ballistic entries integrated in full, against the Allen-Eggers maximum deceleration.
 
 Allen and Eggers neglect the weight; then the maximum deceleration of a straight
 ballistic entry, ``V_E^2 beta |sin(gamma_E)| / (2e)``, does not depend on the drag
@@ -14,14 +14,14 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from derivations.earth import EARTH_INPUTS, earth_of
+from derivations.earth import EARTH_ROLES, earth_of
 from reentry_exams.derive import Plot
 from reentry_exams.dynamics import (
     Comparison,
     Flight,
     Outcome,
+    Role,
     Simulation,
-    SimulationInput,
     Terms,
     Vehicle,
     fly,
@@ -59,7 +59,7 @@ def _entry(
         ("ground", lambda t, y: y[2], -1, 1),
         ("slow", lambda t, y: y[0] - 50.0, -1, 1),
     ]
-    start = [values["V_E_1j"], values["gamma_E_1j"], values["h_i"], 0.0]
+    start = [values["V_E"], values["gamma_E"], values["h_i"], 0.0]
     return fly(earth, vehicle, start, events, terms, duration=2000.0, spacing=spacing)
 
 
@@ -71,7 +71,7 @@ def _peak(values: Mapping[str, float], flight: Flight, name: str) -> float:
 
 def _run(values: Mapping[str, float]) -> Outcome:
     analytic = (
-        values["V_E_1j"] ** 2 * abs(math.sin(values["gamma_E_1j"])) / (2 * math.e * values["H"])
+        values["V_E"] ** 2 * abs(math.sin(values["gamma_E"])) / (2 * math.e * values["H"])
     ) / values["g_0"]
     comparisons = []
     for name in COEFFICIENTS:
@@ -102,8 +102,8 @@ def peaks(**values: float) -> Plot:
     axes.grid(alpha=0.3)
     axes.legend(fontsize="small")
     caption = (
-        f"Ballistic entries from the assumed $V_E = {values['V_E_1j']:g}$ m/s, "
-        f"$\\gamma_E = {math.degrees(values['gamma_E_1j']):g}^\\circ$ at two "
+        f"Ballistic entries from the assumed $V_E = {values['V_E']:g}$ m/s, "
+        f"$\\gamma_E = {math.degrees(values['gamma_E']):g}^\\circ$ at two "
         r"ballistic coefficients: the full dynamics (solid) and Allen-Eggers, weight "
         r"neglected (dashed). Without weight both peak at the same deceleration, at "
         r"different altitudes."
@@ -113,17 +113,15 @@ def peaks(**values: float) -> Plot:
 
 
 SIMULATIONS = {
-    "peak": Simulation(
-        id="peak",
-        ref="1j",
-        title="Two ballistic entries beside the claim of 1j",
-        inputs=(
-            SimulationInput("V_E_1j", "V_E", "m/s"),
-            SimulationInput("gamma_E_1j", r"\gamma_E", "rad"),
-            SimulationInput("B_1", "B_1", "kg/m^2"),
-            SimulationInput("B_2", "B_2", "kg/m^2"),
-            SimulationInput("h_i", "h_i", "m"),
-            *EARTH_INPUTS,
+    "peak_deceleration": Simulation(
+        title="Two ballistic entries",
+        roles=(
+            Role("V_E", "V_E", "m/s"),
+            Role("gamma_E", r"\gamma_E", "rad"),
+            Role("B_1", "B_1", "kg/m^2"),
+            Role("B_2", "B_2", "kg/m^2"),
+            Role("h_i", "h_i", "m"),
+            *EARTH_ROLES,
         ),
         end_condition="the ground, or the speed down to 50 m/s",
         run=_run,

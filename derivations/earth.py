@@ -1,18 +1,19 @@
-"""The Earth every simulated case flies over, from the inputs table: its radius, standard
-gravity and the solution's isothermal atmosphere (``*_dynamics`` modules)."""
+"""The Earth every simulated case flies over: its radius, standard gravity and the
+solution's isothermal atmosphere, four roles each case takes (``*_dynamics`` modules)."""
 
 from __future__ import annotations
 
 from collections.abc import Mapping
 
-from reentry_exams.dynamics import Earth, SimulationInput
+from reentry_exams.dynamics import Earth, Role
 
-#: The inputs-table rows the Earth is made of, as a case lists them.
-EARTH_INPUTS = (
-    SimulationInput("H", "H", "m"),
-    SimulationInput("rho_0", r"\rho_0", "kg/m^3"),
-    SimulationInput("R_e", "R_e", "m"),
-    SimulationInput("g_0", "g_0", "m/s^2"),
+#: The roles the Earth is made of, as a case lists them: the scale height, the density
+#: and gravity at sea level (gravity falls as 1/r^2 above it), the radius.
+EARTH_ROLES = (
+    Role("H", "H", "m"),
+    Role("rho_0", r"\rho_0", "kg/m^3"),
+    Role("R_e", "R_e", "m"),
+    Role("g_0", "g_0", "m/s^2"),
 )
 
 

@@ -1,8 +1,8 @@
-"""The glide of 2d integrated: the range of an equilibrium glide, flown in full.
+"""The range of an equilibrium glide, flown in full.
 
 The analytic range (``gliding``) assumes a shallow equilibrium glide: gamma and its rate
 near zero, the weight's component along the path dropped, g constant and r = R_e. Here
-the same glide is integrated from equilibrium at V_E = 0.8 V_c with the L/D that 2d
+the same glide is integrated from equilibrium at V_E/V_c with the L/D that the range R
 needs, in full, and again with those terms switched off (the rerun cannot switch off the
 equilibrium itself: what it leaves is the part of the difference that the shallow,
 quasi-steady glide accounts for).
@@ -13,7 +13,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 
-from derivations.earth import EARTH_INPUTS, earth_of
+from derivations.earth import EARTH_ROLES, earth_of
 from reentry_exams.derive import Plot
 from reentry_exams.dynamics import (
     Comparison,
@@ -21,8 +21,8 @@ from reentry_exams.dynamics import (
     Earth,
     Flight,
     Outcome,
+    Role,
     Simulation,
-    SimulationInput,
     Terms,
     Vehicle,
     fly,
@@ -43,17 +43,17 @@ CAUSE = (
 def _setting(values: Mapping[str, float]) -> tuple[Earth, Vehicle, float, float]:
     earth = earth_of(values)
     circular = math.sqrt(values["g_0"] * values["R_e"])  # V_c^2 = g R_e, as in (11)
-    x = values["ve_over_vc"] ** 2
-    ld = -2 * (values["R_min"] / values["R_e"]) / math.log(1 - x)  # eq. (12), recomputed
-    loading = values["w_glide"]
+    x = values["V_E_over_V_c"] ** 2
+    ld = -2 * (values["R"] / values["R_e"]) / math.log(1 - x)  # eq. (12), recomputed
+    loading = values["w"]
     return earth, Vehicle(ld * loading / values["g_0"], ld), circular, x
 
 
 def _glide(values: Mapping[str, float], terms: Terms, max_step: float = 5.0) -> Flight:
     """From equilibrium at V_E until V = 0.1 V_c (or the ground)."""
     earth, vehicle, circular, x = _setting(values)
-    speed = values["ve_over_vc"] * circular
-    g, ld, w = values["g_0"], vehicle.lift_to_drag, values["w_glide"]
+    speed = values["V_E_over_V_c"] * circular
+    g, ld, w = values["g_0"], vehicle.lift_to_drag, values["w"]
     # Equilibrium, L = m g (1 - V^2/V_c^2): rho = 2 (W/S)/C_L (1 - x)/V^2, and the angle
     # at which that altitude falls as V does: sin(gamma) = -(2 H g/(L/D)) (1/V_c^2 + (1-x)/V^2)
     height = -earth.scale_height * math.log(2 * w * (1 - x) / speed**2 / earth.rho_0)
@@ -71,7 +71,7 @@ def _run(values: Mapping[str, float]) -> Outcome:
     earth, vehicle, circular, x = _setting(values)
     full, shallow = _glide(values, FULL), _glide(values, SHALLOW)
     comparisons = []
-    for end in (e for e in ENDS if e < values["ve_over_vc"]):  # a glide ends slower
+    for end in (e for e in ENDS if e < values["V_E_over_V_c"]):  # a glide ends slower
         analytic = vehicle.lift_to_drag / 2 * values["R_e"] * math.log((1 - end**2) / (1 - x))
         reached = full.events[f"V={end}"]
         comparisons.append(
@@ -90,7 +90,7 @@ def _run(values: Mapping[str, float]) -> Outcome:
             "L/D",
             vehicle.lift_to_drag,
             "1",
-            f"recomputed from eq. (12) for $R = {values['R_min'] / 1000:g}$ km, "
+            f"recomputed from eq. (12) for $R = {values['R'] / 1000:g}$ km, "
             r"$L/D = -2 (R/R_e)/\ln(1 - V_E^2/V_c^2)$",
         ),
     )
@@ -114,13 +114,13 @@ def glide_versus_analytic(**values: float) -> Plot:
     speed.set_xlabel("range flown $s$ [km]")
     for axes in (height, speed):
         axes.grid(alpha=0.3)
-        axes.axvline(values["R_min"] / 1000, color="grey", linestyle=":", linewidth=1)
+        axes.axvline(values["R"] / 1000, color="grey", linestyle=":", linewidth=1)
     height.legend(fontsize="small")
     caption = (
-        f"The glide of 2d from equilibrium at $V_E = {values['ve_over_vc']:g} V_c$ with the "
+        f"The glide of 2d from equilibrium at $V_E = {values['V_E_over_V_c']:g} V_c$ with the "
         f"recomputed $L/D$, to $V = {ENDS[-1]:g} V_c$: in full (solid) and with the weight "
         r"along the path dropped and $g$, $r$ constant (dashed). The dotted line is the "
-        f"{values['R_min'] / 1000:g} km the analytic glide flies to rest."
+        f"{values['R'] / 1000:g} km the analytic glide flies to rest."
     )
     alt = "Altitude and speed against range for the glide of 2d, full and analytic."
     return Plot(figure, caption, {}, alt)
@@ -128,14 +128,12 @@ def glide_versus_analytic(**values: float) -> Plot:
 
 SIMULATIONS = {
     "glide": Simulation(
-        id="glide",
-        ref="2d",
-        title="The equilibrium glide of 2d",
-        inputs=(
-            SimulationInput("ve_over_vc", "V_E/V_c", "1"),
-            SimulationInput("R_min", "R", "m"),
-            SimulationInput("w_glide", r"(W/S)/C_L", "N/m^2"),
-            *EARTH_INPUTS,
+        title="An equilibrium glide",
+        roles=(
+            Role("V_E_over_V_c", "V_E/V_c", "1"),
+            Role("R", "R", "m"),
+            Role("w", r"(W/S)/C_L", "N/m^2"),
+            *EARTH_ROLES,
         ),
         end_condition="$V = 0.1 V_c$; the range at $0.3$ and $0.2 V_c$ shows how it depends on it",
         run=_run,

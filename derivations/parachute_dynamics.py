@@ -1,7 +1,7 @@
-"""The descent of 3f integrated: a parachute sized by eq. (15), falling through the air.
+"""Parachutes sized by eq. (15) for an impact speed, their fall through the air integrated.
 
-Eq. (15) gives the impact speed of a steady descent at one density. The parachute of 3f
-is sized for it at sea level; on its way down it falls through thinner air, where its
+Eq. (15) gives the impact speed of a steady descent at one density. Each parachute is
+sized for it at sea level; on its way down it falls through thinner air, where its
 terminal speed is higher, and its speed lags that terminal speed. Integrated from the
 opening of the parachute to the ground with the exponential atmosphere, and again in air
 of constant density, which must give back eq. (15): that rerun is what names the cause.
@@ -14,19 +14,19 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from derivations.earth import EARTH_INPUTS, earth_of
+from derivations.earth import EARTH_ROLES, earth_of
 from reentry_exams.derive import Plot
 from reentry_exams.dynamics import (
     Comparison,
     Flight,
     Outcome,
+    Role,
     Simulation,
-    SimulationInput,
     Vehicle,
     fly,
 )
 
-SPEEDS = ("V_f_8", "V_f_10", "V_f_12")
+SPEEDS = ("V_f_1", "V_f_2", "V_f_3")
 CAUSE = (
     "density taken constant in eq. (15): the parachute falls from thinner air, where its "
     "terminal speed is higher, and its speed lags the terminal speed of the air it is in"
@@ -106,16 +106,12 @@ def descent_versus_steady(**values: float) -> Plot:
 
 SIMULATIONS = {
     "descent": Simulation(
-        id="descent",
-        ref="3f",
-        title="The parachute descents of 3f",
-        inputs=(
-            SimulationInput("V_f_8", "V_f", "m/s"),
-            SimulationInput("V_f_10", "V_f", "m/s"),
-            SimulationInput("V_f_12", "V_f", "m/s"),
-            SimulationInput("h_open", r"h_{open}", "m"),
-            SimulationInput("V_open", r"V_{open}", "m/s"),
-            *EARTH_INPUTS,
+        title="Three parachute descents",
+        roles=(
+            *(Role(speed, "V_f", "m/s") for speed in SPEEDS),
+            Role("h_open", r"h_{open}", "m"),
+            Role("V_open", r"V_{open}", "m/s"),
+            *EARTH_ROLES,
         ),
         end_condition="the ground, $h = 0$",
         run=_run,

@@ -1,4 +1,4 @@
-"""The skip of 4b integrated with the full planar equations of motion.
+"""A dual skip integrated with the full planar equations of motion.
 
 The analytic skip (``skipping``, ``pull-up``) drops the weight: the terms
 ``m g sin(gamma)`` and ``m g cos(gamma) (1 - V^2/V_c^2)``, the second holding the
@@ -17,7 +17,7 @@ import numpy as np
 import sympy as sp
 
 from derivations import pull_up, skipping
-from derivations.earth import EARTH_INPUTS, earth_of
+from derivations.earth import EARTH_ROLES, earth_of
 from derivations.symbols import C_L, LD, V_E, W, beta, g, gamma, gamma_E, rho_p
 from derivations.symbols import S as S_ref
 from reentry_exams.derive import Plot
@@ -27,8 +27,8 @@ from reentry_exams.dynamics import (
     Earth,
     Flight,
     Outcome,
+    Role,
     Simulation,
-    SimulationInput,
     Terms,
     Vehicle,
     fly,
@@ -78,7 +78,7 @@ def _weightless(
 
 def _loading(values: Mapping[str, float]) -> float:
     """(W/S)/C_L from eq. (33) with the document's rho_p."""
-    known = {rho_p: values["rho_p_doc"], gamma_E: values["gamma_E"], g: values["g_0"]}
+    known = {rho_p: values["rho_p"], gamma_E: values["gamma_E"], g: values["g_0"]}
     return float(_loading_law().subs(known).subs(sp.Symbol("H", positive=True), values["H"]))
 
 
@@ -106,7 +106,7 @@ def _run(values: Mapping[str, float]) -> Outcome:
     exit_1 = velocity(values["V_E"], -entry, entry, ld)
     low_2 = velocity(exit_1, 0.0, entry, ld)
     exit_2 = velocity(exit_1, -entry, entry, ld)
-    h_p = altitude(values["H"], values["rho_0"], values["rho_p_doc"])
+    h_p = altitude(values["H"], values["rho_0"], values["rho_p"])
 
     def compare(
         quantity: str, unit: str, analytic: float, full_value: float, off: float
@@ -156,7 +156,7 @@ def skip_versus_full(**values: float) -> Plot:
 
     earth, vehicle, start = _setting(values)
     full = fly(earth, vehicle, start, _events(values["h_i"], 2), spacing=1.0)
-    entry, ld, rho_p = values["gamma_E"], values["LD"], values["rho_p_doc"]
+    entry, ld, rho_p = values["gamma_E"], values["LD"], values["rho_p"]
     figure = Figure(figsize=(6.5, 6.0), layout="constrained")
     height, angle = figure.subplots(2, 1, sharex=True)
     speed_in = values["V_E"]
@@ -195,17 +195,15 @@ def skip_versus_full(**values: float) -> Plot:
 
 
 SIMULATIONS = {
-    "skip": Simulation(
-        id="skip",
-        ref="4b",
-        title="The dual skip of 4b",
-        inputs=(
-            SimulationInput("V_E", "V_E", "m/s"),
-            SimulationInput("gamma_E", r"\gamma_E", "rad"),
-            SimulationInput("LD", "L/D", "1"),
-            SimulationInput("rho_p_doc", r"\rho_p", "kg/m^3"),
-            SimulationInput("h_i", "h_i", "m"),
-            *EARTH_INPUTS,
+    "dual_skip": Simulation(
+        title="A dual skip",
+        roles=(
+            Role("V_E", "V_E", "m/s"),
+            Role("gamma_E", r"\gamma_E", "rad"),
+            Role("LD", "L/D", "1"),
+            Role("rho_p", r"\rho_p", "kg/m^3"),
+            Role("h_i", "h_i", "m"),
+            *EARTH_ROLES,
         ),
         end_condition=(
             "the second exit (the altitude back at the interface $h_i$, climbing), or the "

@@ -141,13 +141,13 @@ def verify(
     cases_end = groups + len(runs)
     drawn = figures.collect(results[:groups])
     for (exam, case), outcome in zip(runs, results[groups:cases_end], strict=True):
-        simulated[exam].append(Simulated(case.name, case.simulation, case.inputs, outcome))
+        simulated[exam].append(Simulated(case, outcome))
         if cache is not None and outcome.error is None:
             cache.put_simulation(
                 cache.simulation_key(case.name, case.values), outcome_record(outcome)
             )
     for listed in simulated.values():
-        listed.sort(key=lambda s: s.name)
+        listed.sort(key=lambda s: (s.name, s.id))
 
     def rerun(more: list[tuple[str, pool.Task]]) -> list[Any]:
         """The parts that shared a key with a computed one but read other values."""
@@ -179,9 +179,7 @@ def _simulations(
             if outcome is None:
                 runs.append((exam.id, case))
             else:
-                simulated[exam.id].append(
-                    Simulated(case.name, case.simulation, case.inputs, outcome)
-                )
+                simulated[exam.id].append(Simulated(case, outcome))
     return runs, simulated
 
 

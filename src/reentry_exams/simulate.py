@@ -1,8 +1,8 @@
-"""The dynamics stage: each simulated case of the derivations, run on an exam's inputs.
+"""The dynamics stage: each simulated case an exam names, run on its inputs.
 
-A case applies to an exam whose inputs table declares every input it uses (by name); it
-reads their values in SI units, as the table writes them, and integrates. The reader has
-refused a row of another kind than the case needs (:mod:`.document.drawn_values`), so
+An exam runs the cases its ``{simulation}`` directives name, and no other: each takes the
+values of the inputs its roles are bound to, in SI units, and integrates. The reader has
+refused a binding of another kind than the role needs (:mod:`.document.cases`), so
 ``verify`` fails on it as ``build`` does; the same rule stands here for an exam that was
 not read from a document.
 """
@@ -17,8 +17,8 @@ from pathlib import Path
 from .defaults import DEFAULT_LIMIT
 from .derive.registry import Registry
 from .derive.timelimit import within
-from .document.drawn_values import case_misfit
-from .document.exam import Exam, Input
+from .document.cases import case_misfit
+from .document.exam import CaseUse, Exam, Input
 from .dynamics.simulation import Outcome, Simulation
 from .errors import CheckTimeout
 
@@ -26,50 +26,89 @@ __all__ = ("Case", "Simulated", "cases", "run_case", "simulate", "unfinished")
 
 
 @dataclass(frozen=True)
-class Simulated:
-    """One case run on one exam: the inputs it took, and what it found."""
+class Case:
+    """A case an exam runs, with the exam's values for it."""
 
-    name: str
-    """``module.name`` of the case."""
+    use: CaseUse
     simulation: Simulation
     inputs: tuple[tuple[str, Input], ...]
-    """(symbol as the page writes it, the exam's input) of each value the case used."""
-    outcome: Outcome
+    """(symbol as the page writes it, the exam's input) of each value the case takes."""
+    values: dict[str, float]
+    """Each value in SI units, by the role it is bound to."""
+    problem: str | None = None
+    """Why the exam's inputs do not fit the case (one of another dimension), if so."""
+
+    @property
+    def name(self) -> str:
+        """``module.name`` of the case."""
+        return self.use.case
+
+    @property
+    def id(self) -> str:
+        """The exam's name for the run: its box and its figure on the page."""
+        return self.use.name
+
+    @property
+    def ref(self) -> str:
+        """The part whose answers it tests, where its directive stands."""
+        return self.use.ref
+
+    @property
+    def title(self) -> str:
+        return self.use.title or self.simulation.title
 
 
 @dataclass(frozen=True)
-class Case:
-    """A case that applies to an exam, with the exam's values for it."""
+class Simulated:
+    """One case run on one exam: the case with its inputs, and what it found."""
 
-    name: str
-    simulation: Simulation
-    inputs: tuple[tuple[str, Input], ...]
-    values: dict[str, float]
-    """Each input's value in SI units, by its name in the inputs table."""
-    problem: str | None = None
-    """Why the exam's inputs do not fit the case (a row of another dimension), if so."""
+    case: Case
+    outcome: Outcome
+
+    @property
+    def name(self) -> str:
+        return self.case.name
+
+    @property
+    def simulation(self) -> Simulation:
+        return self.case.simulation
+
+    @property
+    def inputs(self) -> tuple[tuple[str, Input], ...]:
+        return self.case.inputs
+
+    @property
+    def id(self) -> str:
+        return self.case.id
+
+    @property
+    def ref(self) -> str:
+        return self.case.ref
+
+    @property
+    def title(self) -> str:
+        return self.case.title
+
+
+def _case(exam: Exam, use: CaseUse, simulation: Simulation) -> Case:
+    bound = dict(use.bindings)
+    used = [(role, exam.input(bound.get(role.name, ""))) for role in simulation.roles]
+    declared = [(role, inp) for role, inp in used if inp is not None]
+    values = {role.name: float(i.number.rational() * i.unit.factor) for role, i in declared}
+    problems = [p for p in (case_misfit(r, i) for r, i in declared) if p is not None]
+    problems += [f"the role {r.name} is bound to no input of the exam" for r, i in used if not i]
+    shown = tuple((role.symbol, inp) for role, inp in declared)
+    return Case(use, simulation, shown, values, problems[0] if problems else None)
 
 
 def cases(exam: Exam, registry: Registry) -> list[Case]:
-    """Every case whose inputs ``exam`` declares."""
-    found = []
-    for name, simulation in sorted(registry.simulations.items()):
-        used = [(i, exam.input(i.name)) for i in simulation.inputs]
-        declared = [(wanted, inp) for wanted, inp in used if inp is not None]
-        if len(declared) != len(used):
-            continue
-        values = {i.name: float(i.number.rational() * i.unit.factor) for _, i in declared}
-        problems = [p for p in (case_misfit(w, i) for w, i in declared) if p is not None]
-        shown = tuple((wanted.symbol, inp) for wanted, inp in declared)
-        found.append(Case(name, simulation, shown, values, problems[0] if problems else None))
-    return found
+    """The cases ``exam`` names, in its order, with its bindings; none if it names none."""
+    return [_case(exam, use, registry.simulations[use.case]) for use in exam.cases]
 
 
 def simulate(exam: Exam, registry: Registry, limit: float = DEFAULT_LIMIT) -> list[Simulated]:
     """Every case of ``exam``, run here (the build runs them in the process pool)."""
-    return [
-        Simulated(c.name, c.simulation, c.inputs, run_case(c, limit)) for c in cases(exam, registry)
-    ]
+    return [Simulated(c, run_case(c, limit)) for c in cases(exam, registry)]
 
 
 def unfinished(reason: str) -> Outcome:

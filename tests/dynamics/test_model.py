@@ -87,7 +87,7 @@ def test_without_air_a_kepler_arc_keeps_its_energy() -> None:
 
 
 def test_every_result_of_the_exam_is_explained_by_its_switched_off_rerun(registry) -> None:  # type: ignore[no-untyped-def]
-    cases = {c.simulation.ref: c for c in simulate(read_document(EXAM, registry), registry)}
+    cases = {c.ref: c for c in simulate(read_document(EXAM, registry), registry)}
     assert sorted(cases) == ["1j", "2d", "3f", "4b"]
     assert len(cases["4b"].outcome.comparisons) == 6
     assert len(cases["3f"].outcome.comparisons) == 3
@@ -129,7 +129,7 @@ def test_dynamics_json_is_written_beside_verification_json(real_build) -> None: 
 
 
 def test_the_claim_of_1j_holds_without_weight_and_not_quite_with_it(registry) -> None:  # type: ignore[no-untyped-def]
-    cases = {c.simulation.ref: c for c in simulate(read_document(EXAM, registry), registry)}
+    cases = {c.ref: c for c in simulate(read_document(EXAM, registry), registry)}
     light, heavy = cases["1j"].outcome.comparisons
     # Allen-Eggers: the same peak at both coefficients, and the integration agrees.
     assert light.analytic == heavy.analytic
@@ -195,7 +195,7 @@ def _said(capsys) -> str:  # type: ignore[no-untyped-def]
     [
         {"V_E": 1e30},
         {"H": 1e-9},
-        {"rho_p_doc": 0.0},
+        {"rho_p": 0.0},
         {"LD": -1.0},
         {"gamma_E": math.radians(30)},
         {"V_E": float("nan")},
@@ -219,38 +219,40 @@ def test_a_glide_from_a_slow_entry_compares_only_the_ends_below_it(registry) -> 
     (case,) = [
         c for c in cases(read_document(EXAM, registry), registry) if c.name.startswith("gliding")
     ]
-    slow = dataclasses.replace(case, values={**case.values, "ve_over_vc": 0.3})
+    slow = dataclasses.replace(case, values={**case.values, "V_E_over_V_c": 0.3})
     outcome = run_case(slow, 20.0)
     assert outcome.error is None
     assert [c.quantity for c in outcome.comparisons] == [
         "range to V = 0.2 V_c",
         "range to V = 0.1 V_c",
     ]
-    json.loads(dynamics_json("x", [Simulated(case.name, case.simulation, case.inputs, outcome)]))
+    json.loads(dynamics_json("x", [Simulated(case, outcome)]))
 
 
 @pytest.mark.parametrize(
-    ("row", "wrong", "message"),
+    ("row", "wrong", "directive", "message"),
     [
         (
             "gamma_E_1j | -20 deg |",
             "gamma_E_1j | -20 |",
-            "the input gamma_E_1j is an angle and needs its unit (deg or rad): the simulated "
-            "case ballistic_dynamics.peak of 1j integrates it",
+            "```{simulation} peak",
+            "simulation peak: gamma_E=gamma_E_1j: the input gamma_E_1j is an angle and needs "
+            "its unit (deg or rad)",
         ),
         (
             "h_open | 3 km |",
             "h_open | 3 km/s |",
-            "the input h_open is a speed (m/s), where the case needs a length (m): the "
-            "simulated case parachute_dynamics.descent of 3f integrates it",
+            "```{simulation} descent",
+            "simulation descent: h_open=h_open: the input h_open is a speed (m/s), where the "
+            "case needs a length (m)",
         ),
     ],
 )
-def test_an_input_row_of_another_dimension_than_a_case_needs_fails_verify(
-    tmp_path, capsys, row: str, wrong: str, message: str
+def test_an_input_of_another_dimension_than_a_role_needs_fails_verify(
+    tmp_path, capsys, row: str, wrong: str, directive: str, message: str
 ) -> None:  # type: ignore[no-untyped-def]
     # Issue 21, hole 4: verify integrates nothing, and used to pass what the build then
-    # failed. The row is refused as it is read, by both, at its line.
+    # failed. The binding is refused as it is read, by both, at the case's directive.
     from reentry_exams.cli import main
 
     from ..conftest import ROOT
@@ -259,7 +261,7 @@ def test_an_input_row_of_another_dimension_than_a_case_needs_fails_verify(
     text = EXAM.read_text("utf-8")
     copy.write_text(text.replace(row, wrong))
     copy.with_suffix(".bib").write_text(EXAM.with_suffix(".bib").read_text("utf-8"))
-    line = text[: text.index(row)].count("\n") + 1
+    line = text[: text.index(directive)].count("\n") + 1
     arguments = ["--root", str(ROOT), "--build-dir", str(tmp_path / "build"), "--no-cache"]
     assert main(["verify", "--quiet", *arguments, str(copy)]) == 2
     assert capsys.readouterr().err.startswith(f"reentry-exams: {copy}:{line}: {message}\n")
@@ -273,9 +275,7 @@ def test_an_exam_not_read_from_a_document_with_a_misfit_input_fails_its_case(reg
     assert angle is not None
     unitless = dataclasses.replace(angle, unit=dataclasses.replace(angle.unit, text=""))
     inputs = tuple(unitless if i is angle else i for i in exam.inputs)
-    found = {
-        c.simulation.ref: c for c in simulate(dataclasses.replace(exam, inputs=inputs), registry)
-    }
+    found = {c.ref: c for c in simulate(dataclasses.replace(exam, inputs=inputs), registry)}
     assert (
         found["1j"].outcome.error
         == "the input gamma_E_1j is an angle and needs its unit (deg or rad)"

@@ -198,7 +198,7 @@ def _check_in(
     cannot = [
         *(f"figure {d.name}: {d.error}" for d in done.drawn[variant.id].values() if d.error),
         *(
-            f"{s.simulation.title}: {s.outcome.error}"
+            f"{s.title}: {s.outcome.error}"
             for s in done.simulated.get(variant.id, [])
             if s.outcome.error
         ),

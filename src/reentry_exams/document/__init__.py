@@ -13,6 +13,7 @@ from ..errors import DocumentError
 from ..latex.symbols import SymbolTable
 from .arguments import with_named_arguments
 from .bibliography import check_citations
+from .cases import check_cases
 from .context import Context
 from .dimensions import check_dimensions
 from .ending import with_ending_numbers
@@ -43,6 +44,7 @@ def read_document(path: Path, registry: Registry) -> Exam:
     context.blocks[:] = with_named_arguments(context.blocks, context.inputs, registry)
     check_references(context)
     check_dimensions(context)
+    check_cases(context)
     table = SymbolTable(tuple(context.symbols))
     context.blocks[:] = with_ending_numbers(context.blocks, table)
     context.blocks[:] = with_inferred_numbers(context.blocks, context.inputs)
@@ -63,4 +65,5 @@ def read_document(path: Path, registry: Registry) -> Exam:
         tuple(context.blocks),
         derivations=derivations_used(context),
         bibliography=bibliography,
+        cases=tuple(context.cases),
     )

@@ -10,7 +10,7 @@ from pathlib import Path
 from ..derive.registry import Registry
 from ..errors import DocumentError
 from ..latex.symbols import SymbolEntry
-from .exam import Input
+from .exam import CaseUse, Input
 from .model import Block, Location
 
 __all__ = ("Context",)
@@ -26,6 +26,8 @@ class Context:
     symbols: list[SymbolEntry] = field(default_factory=list)
     inputs: list[Input] = field(default_factory=list)
     blocks: list[Block] = field(default_factory=list)
+    cases: list[CaseUse] = field(default_factory=list)
+    """The ``{simulation}`` directives read so far."""
     part: str = ""
     """The id of the heading read last: the part a number or claim belongs to."""
     relations: Counter[str] = field(default_factory=Counter)

@@ -82,7 +82,7 @@ def _check_erratum(context: Context, block: NumberBlock, line: int) -> None:
 
 
 def check_dimensions(context: Context) -> None:
-    """Each ``{number}``'s symbol, values and erratum, and each figure's and case's values
+    """Each ``{number}``'s symbol, values and erratum, and each figure's values
     (:mod:`.drawn_values`), agree with what they stand for."""
     check_drawn_values(context)
     for block in of_kind(context.blocks, NumberBlock):

@@ -1,13 +1,11 @@
-"""The values a figure is drawn with and a simulated case integrated with: checked ones only.
+"""The values a figure is drawn with: checked ones only.
 
-``build`` draws the figures and integrates the cases; ``verify`` does neither. So that
-``verify`` still checks every value they use, each must be one it checks anyway:
-
-- a figure's ``:with:`` binds an input of the inputs table (shown on the page with its kind
-  and provenance) or a quoted number whose check runs (``@id``; not one left
-  ``:unchecked:``), and each of the kind the plot says it takes (``@plot(LD="1")``: an L/D
-  cannot take a speed);
-- a case takes its inputs from the inputs table by name, each of the kind it declares.
+``build`` draws the figures; ``verify`` does not. So that ``verify`` still checks every
+value they use, each must be one it checks anyway: a figure's ``:with:`` binds an input of
+the inputs table (shown on the page with its kind and provenance) or a quoted number whose
+check runs (``@id``; not one left ``:unchecked:``), and each of the kind the plot says it
+takes (``@plot(LD="1")``: an L/D cannot take a speed). A simulated case's values follow
+the same rule, stricter (:mod:`.cases`).
 
 A literal in a figure (``LD=0.64``) is refused, not accepted as a declared constant: no
 check would ever hold it against anything, and the inputs table is already where a
@@ -15,20 +13,17 @@ document declares a value it does not compute, with its provenance, shown on the
 changed by ``solve --set`` and drawn anew by a variant. A second place to declare one
 would be followed by none of them; moving the value costs the author one row. A literal
 in a number's ``:with:`` (``gamma=0 rad``) stays: the number's check uses it, and its
-verdict names it. Each broken rule is a malformed document (exit 2), at the figure's line
-or the input's row.
+verdict names it. Each broken rule is a malformed document (exit 2), at the figure's line.
 """
 
 from __future__ import annotations
 
-from ..dynamics.simulation import SimulationInput
 from ..quantities.named import dimension_name
-from ..quantities.units import Unit, parse_unit, same_dimension
+from ..quantities.units import Unit, same_dimension
 from .context import Context
-from .exam import Input
 from .model import FigureBlock, NumberBlock, of_kind
 
-__all__ = ("case_misfit", "check_drawn_values", "check_figure_value")
+__all__ = ("check_drawn_values", "check_figure_value", "kind_name")
 
 _LITERAL_START = tuple("+-0123456789.")
 
@@ -89,7 +84,7 @@ def _unit_of(context: Context, block: FigureBlock, name: str, bound: str) -> Uni
 def _kind_problem(has: Unit, wanted: Unit) -> str | None:
     """Why a value in unit ``has`` cannot be used where ``wanted`` (SI) is, or None."""
     if not same_dimension(has.dimension, wanted.dimension):
-        return f"is {_kind(has)}"
+        return f"is {kind_name(has)}"
     if wanted.text == "rad" and has.text in ("", "1"):
         return "is a pure number without the unit an angle needs (deg or rad)"
     return None
@@ -107,48 +102,18 @@ def _check_figure_kinds(context: Context, block: FigureBlock) -> None:
             raise context.error(
                 block.location.line,
                 f"figure {block.name}: {name}={bound} {problem}, but {name} of plot "
-                f"{block.plot} is {_kind(wanted)}: bind a value of that kind",
+                f"{block.plot} is {kind_name(wanted)}: bind a value of that kind",
             )
 
 
-def _kind(unit: Unit) -> str:
+def kind_name(unit: Unit) -> str:
     """``a speed (m/s)``, ``dimensionless``; an angle is named one (``an angle (deg)``)."""
     return (
         f"an angle ({unit.text})" if unit.text in ("deg", "rad") else dimension_name(unit.dimension)
     )
 
 
-def case_misfit(wanted: SimulationInput, inp: Input) -> str | None:
-    """Why input ``inp`` cannot be used where a case wants ``wanted``, or None if it can."""
-    unit = parse_unit(wanted.unit)
-    if not same_dimension(unit.dimension, inp.unit.dimension):
-        return (
-            f"the input {inp.name} is {dimension_name(inp.unit.dimension)}, where the case "
-            f"needs {dimension_name(unit.dimension)}"
-        )
-    if wanted.unit == "rad" and inp.unit.text in ("", "1"):
-        return f"the input {inp.name} is an angle and needs its unit (deg or rad)"
-    return None
-
-
-def _check_cases(context: Context) -> None:
-    """Each case the inputs table declares every input of takes each of the kind it needs."""
-    inputs = {i.name: i for i in context.inputs}
-    for name, simulation in sorted(context.registry.simulations.items()):
-        if not all(wanted.name in inputs for wanted in simulation.inputs):
-            continue  # the case does not apply to this exam
-        for wanted in simulation.inputs:
-            inp = inputs[wanted.name]
-            problem = case_misfit(wanted, inp)
-            if problem is not None:
-                raise context.error(
-                    inp.location.line,
-                    f"{problem}: the simulated case {name} of {simulation.ref} integrates it",
-                )
-
-
 def check_drawn_values(context: Context) -> None:
-    """Every figure's values, and every case's inputs, of the kinds they are used as."""
+    """Every figure's values of the kinds they are used as."""
     for block in of_kind(context.blocks, FigureBlock):
         _check_figure_kinds(context, block)
-    _check_cases(context)

@@ -11,7 +11,7 @@ from ..quantities.units import Unit
 from .location import Location
 from .model import Block, Heading, NumberBlock, of_kind
 
-__all__ = ("Drawn", "Exam", "Follows", "Input")
+__all__ = ("CaseUse", "Drawn", "Exam", "Follows", "Input")
 
 
 @dataclass(frozen=True, slots=True)
@@ -58,6 +58,24 @@ class Input:
 
 
 @dataclass(frozen=True, slots=True)
+class CaseUse:
+    """``{simulation} name``: a simulated case of ``derivations/`` that the exam runs, beside
+    the analytic answers of the part the directive stands in, each role bound to an input."""
+
+    name: str
+    """The document's name for this run: its box and figure on the page (``dynamics-NAME``)."""
+    case: str
+    """``module.name`` of the case in a module's ``SIMULATIONS``."""
+    bindings: tuple[tuple[str, str], ...]
+    """``(role, input name)`` pairs of ``:with:``."""
+    ref: str
+    """The part it stands in, ``4b``: whose answers it tests."""
+    location: Location
+    title: str = ""
+    """The document's title for it (``:title:``); the case's own if empty."""
+
+
+@dataclass(frozen=True, slots=True)
 class Exam:
     """One solution document, read whole, every name in it resolved."""
 
@@ -71,6 +89,8 @@ class Exam:
     """The derivations its checks rest on, in the order the document first uses them."""
     bibliography: Path | None = None
     """Its ``.bib`` file, when it has one."""
+    cases: tuple[CaseUse, ...] = ()
+    """The simulated cases it runs, in the order it names them."""
 
     def input(self, name: str) -> Input | None:
         return next((i for i in self.inputs if i.name == name), None)

@@ -8,7 +8,7 @@ the document's eqs. (1)/(19), in full or with named terms switched off.
 from __future__ import annotations
 
 from .model import Earth, Flight, Terms, Vehicle, fly
-from .simulation import Comparison, Derived, Outcome, Simulation, SimulationInput
+from .simulation import Comparison, Derived, Outcome, Role, Simulation
 
 __all__ = (
     "Comparison",
@@ -16,8 +16,8 @@ __all__ = (
     "Earth",
     "Flight",
     "Outcome",
+    "Role",
     "Simulation",
-    "SimulationInput",
     "Terms",
     "Vehicle",
     "fly",

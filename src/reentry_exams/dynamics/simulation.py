@@ -1,9 +1,11 @@
 """A simulated case: what it integrates, from which inputs, and what it compares.
 
-A derivation module names its cases in ``SIMULATIONS``. A case reads its values from the
-document's inputs table (by name, in SI units), integrates, and returns one
-:class:`Comparison` per analytic result it tests, each with the term whose neglect
-explains the difference and the integration with that term switched off.
+A derivation module names its cases in ``SIMULATIONS``. A case takes its values by role
+(``V_E``, ``B_1``, ``h_open``: physics, no exam's names); a document runs it with a
+``{simulation}`` directive that binds each role to an input of its table. It integrates
+with those values (in SI units) and returns one :class:`Comparison` per analytic result
+it tests, each with the term whose neglect explains the difference and the integration
+with that term switched off.
 """
 
 from __future__ import annotations
@@ -18,19 +20,20 @@ __all__ = (
     "Derived",
     "Outcome",
     "Simulation",
-    "SimulationInput",
+    "Role",
     "as_record",
     "from_record",
 )
 
 
 @dataclass(frozen=True, slots=True)
-class SimulationInput:
-    """An input of the document that a case uses: its name in the inputs table, how the
-    page writes it, and the SI unit of its dimension (a row of another dimension, such as
-    an angle without a unit, is refused)."""
+class Role:
+    """A value a case takes: the name a document binds it by, how the page writes it, and
+    the SI unit of its dimension (an input of another dimension, such as an angle without
+    a unit, is refused)."""
 
     name: str
+    """The role, ``V_E``: what ``:with: V_E=...`` of a ``{simulation}`` binds."""
     symbol: str
     """LaTeX, as the document writes the quantity (``V_E``)."""
     unit: str = "1"
@@ -106,16 +109,15 @@ class Outcome:
 
 @dataclass(frozen=True)
 class Simulation:
-    """A case of the exam integrated with the full equations of motion."""
+    """A case integrated with the full equations of motion; the document that runs it says
+    in which part (its ``{simulation}`` directive stands there)."""
 
-    id: str
-    ref: str
-    """The part of the exam whose analytic answers it tests, e.g. ``4b``."""
     title: str
-    inputs: tuple[SimulationInput, ...]
+    """The page's title of it, unless the document gives its own (``:title:``)."""
+    roles: tuple[Role, ...]
     end_condition: str
     run: Callable[[Mapping[str, float]], Outcome]
-    """From the SI values of :attr:`inputs` by name, the outcome."""
+    """From the SI values of :attr:`roles` by name, the outcome."""
     remainder: str = ""
     """What is left of a difference with the cause's terms switched off, where that is
     not nothing: an assumption about the solution that no term of the equations is."""

@@ -24,9 +24,9 @@ def dynamics_json(exam: str, simulated: Sequence[Simulated]) -> str:
         simulation = case.simulation
         cases.append(
             {
-                "id": simulation.id,
-                "ref": simulation.ref,
-                "title": simulation.title,
+                "id": case.id,
+                "ref": case.ref,
+                "title": case.title,
                 "inputs": [
                     {
                         "symbol": symbol,
@@ -49,7 +49,7 @@ def dynamics_json(exam: str, simulated: Sequence[Simulated]) -> str:
         for comparison in case.outcome.comparisons:
             results.append(
                 {
-                    "case": simulation.id,
+                    "case": case.id,
                     "quantity": comparison.quantity,
                     "unit": comparison.unit,
                     "analytic": _number(comparison.analytic),

@@ -84,8 +84,8 @@ def _with_dynamics(
     """``entries`` with each simulated case on the last entry of the part it tests."""
     out = list(entries)
     for case in simulated:
-        at = last.get(case.simulation.ref, len(out) - 1)  # no such part: shown at the end
-        view = DynamicsView(case, drawn.get(dynamics_figure(case.simulation.id)))
+        at = last.get(case.ref, len(out) - 1)  # no such part: shown at the end
+        view = DynamicsView(case, drawn.get(dynamics_figure(case.id)))
         out[at] = dataclasses.replace(out[at], dynamics=(*out[at].dynamics, view))
     return tuple(out)
 

@@ -176,12 +176,12 @@ def figure_tasks(
             tasks.append(FigureTask(exam.id, block.name, drawing, block.plot, values, formats))
     for case in cases(exam, registry):  # the full dynamics beside the analytic answers
         if case.simulation.plot is not None:
-            name = dynamics_figure(case.simulation.id)
+            name = dynamics_figure(case.id)
             drawing = functools.partial(draw, name, case.simulation.plot, case.values, formats)
             tasks.append(FigureTask(exam.id, name, drawing, case.name, case.values, formats))
     return tasks
 
 
 def dynamics_figure(case: str) -> str:
-    """The name of the figure of simulated case ``case``."""
+    """The name of the figure of the simulated case the document names ``case``."""
     return f"dynamics-{case}"

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from ..options import Spec
-from . import claim, equation, exam, figure, inputs, missing, number, symbols
+from . import claim, equation, exam, figure, inputs, missing, number, simulation, symbols
 
 __all__ = ("DIRECTIVES",)
 
@@ -18,5 +18,6 @@ DIRECTIVES: dict[str, Spec] = {
         claim.SPEC,
         missing.SPEC,
         figure.SPEC,
+        simulation.SPEC,
     )
 }
