@@ -90,7 +90,7 @@ def _run(values: Mapping[str, float]) -> Outcome:
             "L/D",
             vehicle.lift_to_drag,
             "1",
-            f"recomputed from eq. (12) for $R = {values['R'] / 1000:g}$ km, "
+            f"recomputed from the glide's range law for $R = {values['R'] / 1000:g}$ km, "
             r"$L/D = -2 (R/R_e)/\ln(1 - V_E^2/V_c^2)$",
         ),
     )
@@ -117,12 +117,12 @@ def glide_versus_analytic(**values: float) -> Plot:
         axes.axvline(values["R"] / 1000, color="grey", linestyle=":", linewidth=1)
     height.legend(fontsize="small")
     caption = (
-        f"The glide of 2d from equilibrium at $V_E = {values['V_E_over_V_c']:g} V_c$ with the "
+        f"The glide from equilibrium at $V_E = {values['V_E_over_V_c']:g} V_c$ with the "
         f"recomputed $L/D$, to $V = {ENDS[-1]:g} V_c$: in full (solid) and with the weight "
         r"along the path dropped and $g$, $r$ constant (dashed). The dotted line is the "
         f"{values['R'] / 1000:g} km the analytic glide flies to rest."
     )
-    alt = "Altitude and speed against range for the glide of 2d, full and analytic."
+    alt = "Altitude and speed against range for the glide, full and analytic."
     return Plot(figure, caption, {}, alt)
 
 

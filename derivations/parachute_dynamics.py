@@ -28,7 +28,7 @@ from reentry_exams.dynamics import (
 
 SPEEDS = ("V_f_1", "V_f_2", "V_f_3")
 CAUSE = (
-    "density taken constant in eq. (15): the parachute falls from thinner air, where its "
+    "density taken constant in the sizing law: the parachute falls from thinner air, where its "
     "terminal speed is higher, and its speed lags the terminal speed of the air it is in"
 )
 
@@ -53,9 +53,9 @@ def _run(values: Mapping[str, float]) -> Outcome:
         full = _descent(values, design)
         within = full.events["within-1%"]
         note = (
-            f"within 1 % of (15) only below {within[-1][2]:.0f} m"
+            f"within 1 % of the sizing law only below {within[-1][2]:.0f} m"
             if within
-            else "never within 1 % of (15) before the ground"
+            else "never within 1 % of the sizing law before the ground"
         )
         comparisons.append(
             Comparison(
@@ -93,13 +93,14 @@ def descent_versus_steady(**values: float) -> Plot:
     axes.grid(alpha=0.3)
     axes.legend(fontsize="small")
     caption = (
-        r"The descents of 3f from the assumed opening (solid), the terminal speed of the "
-        r"air they are in, $V_f \sqrt{\rho_0/\rho(h)}$ (dotted), and eq. (15) at sea level "
-        r"(dashed), for each parachute sized by it."
+        r"The descents from the assumed opening (solid), the terminal speed of the air they "
+        r"are in, $V_f \sqrt{\rho_0/\rho(h)}$ (dotted), and the sizing law's speed at sea "
+        r"level (dashed), for each parachute sized by it."
     )
     alt = (
         "Descent speed against altitude for the three parachutes: each slows quickly to the "
-        "terminal speed of the thin air, which falls to the eq. (15) value only near the ground."
+        "terminal speed of the thin air, which falls to the sizing law's value only near the "
+        "ground."
     )
     return Plot(figure, caption, {}, alt)
 

@@ -143,7 +143,7 @@ def _run(values: Mapping[str, float]) -> Outcome:
         r"(W/S)/C_L",
         loading,
         "N/m^2",
-        r"the lift loading that gives the document's $\rho_p$ through eq. (33), "
+        r"the lift loading that gives the document's $\rho_p$ through the pull-up law, "
         r"$\frac{W/S}{C_L} = \frac{\rho_p g}{4 \beta \sin^2(\gamma_E/2)}$ with "
         r"$\beta = 1/H$",
     )
@@ -184,7 +184,7 @@ def skip_versus_full(**values: float) -> Plot:
     height.legend(loc="upper right", fontsize="small")
     data = {"skip-1-exit-angle-full": float(full.at("exit")[1])}
     caption = (
-        r"Both skips of 4b: the analytic laws (dashed, weight neglected) and the full planar "
+        r"Both skips: the analytic laws (dashed, weight neglected) and the full planar "
         f"equations of motion (solid), from $V_E = {values['V_E']:g}$ m/s, "
         f"$\\gamma_E = {math.degrees(entry):g}^\\circ$, $L/D = {ld:g}$ at the assumed "
         r"interface altitude $h_i$, with the lift loading that gives the document's $\rho_p$. "
