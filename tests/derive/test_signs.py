@@ -37,9 +37,11 @@ gamma_E = sp.Symbol("gamma_E", real=True)  # as derivations/symbols.py declares 
 DOWN = Assumption("entry from above", r"$\gamma_E < 0$, $\sin\gamma_E < 0$")
 
 
-def _heat(angle: sp.Symbol, positive: tuple[sp.Expr, ...], load: sp.Expr) -> Derivation:
-    """The heat load of a ballistic entry, from ``dQ`` in the density, to ``rho`` and to
-    infinity; ``load`` is what the step to ``rho`` states."""
+def _heat(
+    angle: sp.Symbol, positive: tuple[sp.Expr, ...], load: sp.Expr, infinity: bool = True
+) -> Derivation:
+    """The heat load of a ballistic entry, from ``dQ`` in the density, to ``rho`` and (with
+    ``infinity``) to infinity; ``load`` is what the step to ``rho`` states."""
     s = sp.sin(sp.Abs(angle))
     a = B * beta * s
     start = Step("rate", Given("heating"), system((d(Q), q_E * sp.exp(-rho / a) / a * d(rho))))
@@ -51,7 +53,8 @@ def _heat(angle: sp.Symbol, positive: tuple[sp.Expr, ...], load: sp.Expr) -> Der
         Integrate((Q, 0, Q), (rho, 0, sp.oo)),
         system((Q, q_E * sp.sqrt(sp.pi * rho_0 / a))),
     )
-    return Derivation("heat", "heat", (DOWN,), (start, partial, root, total), positive=positive)
+    steps = (start, partial, root, total) if infinity else (start, partial)
+    return Derivation("heat", "heat", (DOWN,), steps, positive=positive)
 
 
 def _load(angle: sp.Symbol) -> sp.Expr:
@@ -102,10 +105,11 @@ def test_a_symbol_declared_negative_decides_its_absolute_value() -> None:
     """``negative("gamma_E")`` of derivations/symbols.py: |gamma_E| is -gamma_E by itself,
     and the integral to ``rho`` holds. (SymPy's integral to infinity of a negative symbol's
     sine is a branch it states for another branch of the argument: not decided, so that
-    step is not proven; a real ``gamma_E`` with both signs declared is, above.)"""
+    step is not proven, after its whole time limit; a real ``gamma_E`` with both signs
+    declared is, above. The step is left out here.)"""
     down = negative("gamma_E")
     assert sp.Abs(down) == -down
-    statuses = _statuses(_heat(down, assuming(sp.sin(down) < 0), _load(down)))
+    statuses = _statuses(_heat(down, assuming(sp.sin(down) < 0), _load(down), infinity=False))
     assert (statuses["rate"], statuses["partial"]) == ("verified", "verified")
 
 
