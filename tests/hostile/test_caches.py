@@ -84,10 +84,10 @@ cache.put_mathml(json.loads(sys.argv[2]))
 _FORGE_RECORD = """
 import sys
 from pathlib import Path
-from reentry_exams.cli.main import _parser
+from reentry_exams.cli.command_line import command_line
 from reentry_exams.cli.unchanged import Run, record
 
-args = _parser().parse_args(["build", "--no-pdf", "--quiet"])
+args = command_line().parse_args(["build", "--no-pdf", "--quiet"])
 root = args.root.resolve()
 run = Run.of(args, root, sorted((root / "solutions").glob("*.md")))
 written = [root / "build" / "index.html", root / "build" / "poisoned" / "index.html"]

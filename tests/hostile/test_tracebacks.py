@@ -14,6 +14,8 @@ import pytest
 
 from reentry_exams.cli import main
 from reentry_exams.derive.registry import Registry
+from reentry_exams.document.exam import CaseUse
+from reentry_exams.document.location import Location
 from reentry_exams.dynamics.simulation import Simulation
 from reentry_exams.errors import NumberError
 from reentry_exams.quantities.numbers import Number
@@ -88,12 +90,18 @@ def test_solve_refuses_a_value_of_too_many_digits_in_one_line(
     assert len(err) < 300
 
 
+#: Where the test's case stands: no document, this file.
+HERE = Location(Path(__file__), 1)
+
+
 def _skip(registry: Registry, **changed: float) -> Case:
-    """The skip of 4b with the real exam's values, some changed."""
-    values = dict(V_E=7500.0, gamma_E=-0.1, LD=1.0, rho_p_doc=1e-4, h_i=120_000.0)
+    """The dual skip with the real exam's values, some changed."""
+    values = dict(V_E=7500.0, gamma_E=-0.1, LD=1.0, rho_p=1e-4, h_i=120_000.0)
     values |= dict(H=7000.0, rho_0=1.225, R_e=6_378_137.0, g_0=9.81)
     values |= changed
-    return Case("skip_dynamics.skip", registry.simulations["skip_dynamics.skip"], (), values)
+    name = "skip_dynamics.dual_skip"
+    use = CaseUse("skip", name, tuple((role, role) for role in values), "4b", HERE)
+    return Case(use, registry.simulations[name], (), values)
 
 
 def test_a_stiff_case_says_when_and_what_went_out_of_range(registry: Registry) -> None:
@@ -111,7 +119,7 @@ def _overflowing(values: object) -> object:
 
 def test_an_overflow_in_a_cases_own_code_names_its_line(registry: Registry) -> None:
     case = _skip(registry)
-    broken = Case(case.name, _with_run(case, _overflowing), (), case.values)
+    broken = Case(case.use, _with_run(case, _overflowing), (), case.values)
     error = run_case(broken, limit=60).error
     assert error is not None and "a number grew past the largest a float holds" in error
     assert "in test_tracebacks.py, line " in error and "(_overflowing)" in error
