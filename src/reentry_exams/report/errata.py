@@ -20,7 +20,7 @@ from ..latex.difference import Marked, marked, pair_text
 from ..latex.text import Math, Text, joined, text
 from ..latex.tokens import split_chain
 
-__all__ = ("Erratum", "errata", "place", "said_changes")
+__all__ = ("Erratum", "bare", "errata", "mistake_of", "place", "said_changes")
 
 _ORDINALS = ("first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth")
 
@@ -68,21 +68,21 @@ def said_changes(changes: str) -> Text:
     parts: list[Text] = []
     for change in filter(None, (c.strip() for c in changes.split(";"))):
         if change.startswith("+ "):
-            parts.append(text(Math(_bare(change[2:])), " missing"))
+            parts.append(text(Math(bare(change[2:])), " missing"))
         elif change.startswith("- "):
-            parts.append(text(Math(_bare(change[2:])), " too many"))
+            parts.append(text(Math(bare(change[2:])), " too many"))
         elif "→" in change:
-            old, new = (_bare(side) for side in change.split("→", 1))
+            old, new = (bare(side) for side in change.split("→", 1))
             parts.append(text(Math(old), " written for ", Math(new)))
     return text(*joined(parts, "; ")) if parts else ()
 
 
-def _bare(latex: str) -> str:
+def bare(latex: str) -> str:
     """A change's TeX on its own: a sized delimiter without its partner loses ``\\left``."""
     return re.sub(r"\\(?:left|right)\s*", "", latex.strip())
 
 
-def _mistake(check: Check) -> str:
+def mistake_of(check: Check) -> str:
     """What an equation's erratum changes, numbers aside: the quoted number's change is the
     number's own erratum."""
     kept = [
@@ -138,7 +138,7 @@ def errata(checks: Iterable[Check], blocks: Mapping[str, Block]) -> tuple[Erratu
             continue
         key: tuple[str, ...] = (check.id,)
         if check.kind == "equation" and check.status is Status.ERRATUM:
-            mistake = _mistake(check)  # only numbers changed: each = is its own mistake
+            mistake = mistake_of(check)  # only numbers changed: each = is its own mistake
             key = ("equation", check.block or "", str(check.line), mistake or str(check.pair))
         groups.setdefault(key, []).append(check)
     return tuple(_entry(g, blocks) for g in groups.values()) + tuple(
