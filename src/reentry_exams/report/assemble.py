@@ -23,7 +23,9 @@ from ..simulate import Simulated
 from .calculators import Calculator, calculators
 from .errata import errata
 from .figures import Drawn, dynamics_figure
+from .graph import upstream_of
 from .model import DerivationView, DynamicsView, Entry, LineView, Report, StepView
+from .wrong import overview
 
 __all__ = ("make_report",)
 
@@ -145,13 +147,15 @@ def make_report(
     # Every exam's document may be called "Exam Solution": the title names the exam, the
     # document's own title stays beside it (metadata "title").
     title = f"{exam.metadata.get('course', exam.id)}: exam of {exam.metadata.get('date', '?')}"
+    listed = errata(checks, blocks)
     return Report(
         exam=exam,
         title=title,
         entries=entries,
-        errata=errata(checks, blocks),
+        errata=listed,
         derivations=derivations,
         counts=counts(checks),
         checks=tuple(checks),
         script=script,
+        wrong=overview(listed, checks, exam.blocks, upstream_of(registry)),
     )

@@ -14,6 +14,7 @@ from ..simulate import Simulated
 from .calculators import Calculator
 from .errata import Erratum
 from .figures import Drawn
+from .wrong import Overview
 
 __all__ = ("DerivationView", "DynamicsView", "Entry", "LineView", "Report", "StepView")
 
@@ -100,6 +101,8 @@ class Report:
     checks: tuple[Check, ...] = ()
     script: str | None = None
     """``calculators.js``, when a part has a calculator; a page without one loads no script."""
+    wrong: Overview = Overview()
+    """The errata ranked: the mistakes that change an answer first, then the slips."""
 
     @property
     def summary(self) -> str:
@@ -108,9 +111,16 @@ class Report:
 
     @property
     def totals(self) -> tuple[tuple[Status, int], ...]:
-        """Each status with its count over all checks, in the order of :class:`Status`
-        (statuses no check has left out)."""
-        found = [(s, sum(c.status is s for c in self.checks)) for s in Status]
+        """Each status with its count, in the order of :class:`Status` (statuses with none
+        left out): of the checks, but errata and failures as the errata list names them, a
+        mistake once however many checks find it."""
+        listed = (Status.ERRATUM, Status.FAILED)
+        found = [
+            (s, sum(e.check.status is s for e in self.errata))
+            if s in listed
+            else (s, sum(c.status is s for c in self.checks))
+            for s in Status
+        ]
         return tuple((s, n) for s, n in found if n)
 
     @property
