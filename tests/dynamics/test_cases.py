@@ -98,3 +98,12 @@ def test_one_case_run_twice_is_two_runs_each_cached_by_its_values(
     cache = CheckCache(tmp_path / "cache", ROOT, 20.0)
     keys = {cache.simulation_key(c.name, c.values) for c in (first, second)}
     assert len(keys) == 2
+
+
+def test_a_role_the_directive_leaves_out_takes_the_input_of_its_name(registry) -> None:  # type: ignore[no-untyped-def]
+    """The real exam's dual skip binds only rho_p (to rho_p_doc): V_E, gamma_E, LD, H, rho_0,
+    R_e, g_0 and h_i are inputs of those names, and the case takes them."""
+    (skip,) = [use for use in read_document(EXAM, registry).cases if use.name == "skip"]
+    bound = dict(skip.bindings)
+    assert bound["rho_p"] == "rho_p_doc"
+    assert all(bound[role] == role for role in ("V_E", "gamma_E", "LD", "h_i", "H", "g_0"))

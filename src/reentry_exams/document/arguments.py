@@ -1,9 +1,10 @@
-"""What the reader infers, so that a document need not write it: a formula's arguments
-that are inputs of the same name.
+"""What the reader infers, so that a document need not write it: a formula's arguments,
+and a simulated case's roles, that are inputs of the same name.
 
 ``:formula: ballistic.q_peak`` with no ``:with:`` for ``k``, ``beta``, ``H`` ... takes the
 inputs ``k``, ``beta``, ``H`` ... of the table, as ``:with: k=k, beta=beta, H=H`` would
-write them. An argument that no input names still needs its ``:with:`` value; one the
+write them; so does a ``{simulation}``'s case for its roles (``H``, ``rho_0``, ``g_0``).
+An argument or role that no input names still needs its ``:with:`` value; one the
 directive binds keeps its binding.
 """
 
@@ -12,10 +13,11 @@ from __future__ import annotations
 from dataclasses import replace
 
 from ..derive.registry import Registry
-from .exam import Input
+from ..dynamics.simulation import Simulation
+from .exam import CaseUse, Input
 from .model import Block, NumberBlock
 
-__all__ = ("with_named_arguments",)
+__all__ = ("with_named_arguments", "with_named_roles")
 
 
 def with_named_arguments(
@@ -38,3 +40,12 @@ def with_named_arguments(
         )
         out.append(replace(block, arguments=block.arguments + added) if added else block)
     return out
+
+
+def with_named_roles(use: CaseUse, simulation: Simulation, names: set[str]) -> CaseUse:
+    """``use`` with each role its ``:with:`` leaves out bound to the input of its name."""
+    given = {role for role, _ in use.bindings}
+    added = tuple(
+        (r.name, r.name) for r in simulation.roles if r.name not in given and r.name in names
+    )
+    return replace(use, bindings=use.bindings + added) if added else use

@@ -13,6 +13,7 @@ from __future__ import annotations
 from ..dynamics.simulation import Role, Simulation
 from ..quantities.named import dimension_name
 from ..quantities.units import parse_unit, same_dimension
+from .arguments import with_named_roles
 from .context import Context
 from .drawn_values import kind_name
 from .exam import CaseUse, Input
@@ -80,7 +81,8 @@ def check_cases(context: Context) -> None:
                 f"simulation name {use.name!r} is already used at line {seen[use.name]}",
             )
         seen[use.name] = use.location.line
-    for use in context.cases:
+    names = {i.name for i in context.inputs}
+    for index, use in enumerate(context.cases):
         line = use.location.line
         simulation = context.registry.simulations.get(use.case)
         if simulation is None:
@@ -88,5 +90,6 @@ def check_cases(context: Context) -> None:
             raise context.error(
                 line, f"no simulated case {use.case!r} in derivations/ (known: {known})"
             )
+        use = context.cases[index] = with_named_roles(use, simulation, names)
         _check_roles(context, use, simulation)
         _check_values(context, use, simulation)
