@@ -129,6 +129,6 @@ def quotes_factor(inp: Input) -> Text:
 
 
 def ends_line() -> Text:
-    """How a line holds whose last number is recomputed from the side before it: as that
-    number does (its own verdict)."""
-    return text("ends in a number recomputed from the side before it, and holds as it does")
+    """A line whose last number is recomputed from the side before it: it holds as that
+    number does, and a number that fails is named after it (:func:`number_is`)."""
+    return text("ends in a number recomputed from the side before it")
