@@ -109,3 +109,27 @@ def test_the_pdf_shows_report_tex_verdicts_and_nothing_foreign(site: Path) -> No
     from ..hostile.harness import assert_pdf_honest
 
     assert_pdf_honest(site / EXAM_ID)
+
+
+def test_report_pdf_metadata_has_the_exams_title_and_authors(site: Path) -> None:
+    if not pdf.tex_available():
+        pytest.skip("pdflatex is not installed: the build writes no report.pdf")
+    pdfinfo = shutil.which("pdfinfo")
+    if pdfinfo is None:
+        pytest.skip("pdfinfo is not installed: cannot read the PDF's metadata")
+    report = site / EXAM_ID / "report.pdf"
+    assert report.is_file(), "the build wrote no report.pdf although TeX is installed"
+    info = subprocess.run(
+        [pdfinfo, "-enc", "UTF-8", str(report)],
+        capture_output=True,
+        text=True,
+        timeout=60,
+        check=True,
+    ).stdout
+    fields = dict(re.findall(r"^(\w+):\s*(.*?)\s*$", info, re.M))
+    source = EXAM.read_text("utf-8")
+    course = re.search(r"^:course: (.+)$", source, re.M)
+    authors = re.search(r"^:authors: (.+)$", source, re.M)
+    assert course is not None and authors is not None
+    assert fields.get("Title") == f"{course[1]}: exam of {_exam_date()}", info
+    assert fields.get("Author") == authors[1], info

@@ -25,7 +25,7 @@ from markupsafe import Markup
 from ..checks.verdict import Check, Status
 from ..latex.text import Text, authored
 from ..report.errata import place
-from .escape import latex_escape
+from .escape import latex_escape, pdf_string_escape
 from .prose import (
     marked_html,
     marked_latex,
@@ -105,6 +105,7 @@ def environment(templates: Path, kind: str) -> jinja2.Environment:
         )
         env.filters.update(
             tex=latex_escape,
+            pdfstring=pdf_string_escape,
             prose=prose_latex,
             text=text_latex,
             note=lambda value: text_latex(authored(value)),

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-__all__ = ("html_escape", "latex_escape")
+__all__ = ("html_escape", "latex_escape", "pdf_string_escape")
 
 _TEX_SPECIALS = {
     "\\": r"\textbackslash{}",
@@ -63,3 +63,11 @@ def latex_escape(text: str) -> str:
         else:
             out.append(char)
     return "".join(out)
+
+
+def pdf_string_escape(text: str) -> str:
+    """``text`` for a field of the PDF's metadata (``\\hypersetup{pdftitle=...}``): TeX's
+    special characters escaped as outside math, every other character kept as it is, for
+    hyperref turns it into the metadata's Unicode (a command such as ``\\ensuremath`` it
+    would drop)."""
+    return "".join(_TEX_SPECIALS.get(char, char) for char in text)
