@@ -24,6 +24,7 @@ from markupsafe import Markup
 
 from ..checks.verdict import Check, Status
 from ..latex.text import Text, authored
+from ..report.contents import contents
 from ..report.errata import place
 from .escape import latex_escape, pdf_string_escape
 from .prose import (
@@ -111,7 +112,9 @@ def environment(templates: Path, kind: str) -> jinja2.Environment:
             note=lambda value: text_latex(authored(value)),
             marked=marked_latex,
         )
-    env.globals.update(Status=Status, relative_difference=relative_difference, place=place)
+    env.globals.update(
+        Status=Status, relative_difference=relative_difference, place=place, contents=contents
+    )
     return env
 
 
