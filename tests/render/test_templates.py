@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from reentry_exams.render.environment import DEFAULT_TEMPLATES, environment, stylesheet
+from reentry_exams.render.escape import pdf_string_escape
 
 
 def test_a_project_without_templates_renders_with_the_engines(tmp_path: Path) -> None:
@@ -25,3 +26,8 @@ def test_a_projects_template_of_the_same_name_is_used_first(tmp_path: Path) -> N
     # The templates it does not override are still the engine's.
     assert Path(html.get_template("exam.html.j2").filename or "").is_relative_to(DEFAULT_TEMPLATES)
     assert stylesheet(tmp_path / "templates") == "body { color: teal }\n"
+
+
+def test_a_pdf_metadata_string_escapes_tex_and_keeps_unicode() -> None:
+    written = "γ ≈ 100% of a_b & {c} \\input#"
+    assert pdf_string_escape(written) == r"γ ≈ 100\% of a\_b \& \{c\} \textbackslash{}input\#"
