@@ -56,7 +56,7 @@ def test_a_good_document_builds_its_page_and_report(write_doc, tmp_path: Path) -
     assert _build(write_doc(GOOD), build) == 0
     page = (build / "test-exam" / "index.html").read_text()
     assert 'id="part-1a"' in page and 'id="eq-1"' in page
-    assert "<math" in page and "\\frac" not in page.split("<main>")[1].split('id="derivations"')[0]
+    assert "<math" in page and "\\frac" not in page.split("<main ")[1].split('id="derivations"')[0]
     assert (build / "index.html").is_file() and (build / "test-exam" / "report.tex").is_file()
     assert "\\begin{equation*}" in (build / "test-exam" / "report.tex").read_text()
 
@@ -277,7 +277,7 @@ def test_tex_cannot_touch_the_site(write_doc, tmp_path: Path) -> None:  # type: 
         ]
     )
     page = (build / "test-exam" / "index.html").read_text()
-    assert page.startswith("<!DOCTYPE html>") and "pwned" not in page.split("<main>")[0]
+    assert page.startswith("<!DOCTYPE html>") and "pwned" not in page.split("<main ")[0]
     assert (build / "test-exam" / "report.pdf").is_file()
     # nothing TeX wrote came back: only the PDF
     assert sorted(p.name for p in (build / "test-exam").iterdir()) == [
