@@ -5,6 +5,7 @@ or Playwright is not installed."""
 
 from __future__ import annotations
 
+import os
 import re
 import shutil
 import subprocess
@@ -241,3 +242,27 @@ def test_an_equations_verdicts_are_beside_it_when_wide_and_below_it_when_narrow(
         where = "beside" if width > 1200 else "below"
         wrong = [b for b in boxes if not b[where]]
         assert not wrong, f"at {width} px {len(wrong)} of {len(boxes)} verdicts are not {where}"
+
+
+def _axe() -> str:
+    """axe-core's ``axe.min.js`` (npm's axe-core), named by REENTRY_EXAMS_AXE; skips without."""
+    named = os.environ.get("REENTRY_EXAMS_AXE", "")
+    if not named or not Path(named).is_file():
+        pytest.skip("REENTRY_EXAMS_AXE does not name axe-core's axe.min.js")
+    return Path(named).read_text("utf-8")
+
+
+@pytest.mark.parametrize("width", [320, 390, 1280])
+@pytest.mark.parametrize("scheme", ["light", "dark"])
+def test_axe_finds_nothing_with_every_detail_opened(
+    browser: Any, site: Path, width: int, scheme: str
+) -> None:
+    axe = _axe()
+    for page in _open(browser, site, viewport={"width": width, "height": 900}, color_scheme=scheme):
+        page.evaluate(OPEN_ALL)
+        page.add_script_tag(content=axe)
+        found = page.evaluate(
+            "async () => (await axe.run(document, {resultTypes: ['violations']})).violations"
+            ".map(v => `${v.id} (${v.impact}): ${v.nodes.map(n => n.target.join(' '))}`)"
+        )
+        assert not found, f"axe at {width} px, {scheme}:\n" + "\n".join(found)
