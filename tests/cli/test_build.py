@@ -100,7 +100,9 @@ def test_prose_cannot_inject_markup(write_doc, tmp_path: Path) -> None:  # type:
     build = tmp_path / "build"
     assert _build(write_doc(hostile), build) == 0
     page = (build / "test-exam" / "index.html").read_text()
-    assert "<script" not in page and "javascript:" not in page.replace("[x](javascript:", "")
+    # the one script is the engine's print.js, the same file for every exam
+    assert re.findall(r"<script\b[^>]*>", page) == ['<script src="print.js" defer>']
+    assert "javascript:" not in page.replace("[x](javascript:", "")
     assert "&lt;script&gt;" in page and "<img src=x" not in page
 
 
@@ -282,6 +284,7 @@ def test_tex_cannot_touch_the_site(write_doc, tmp_path: Path) -> None:  # type: 
     # nothing TeX wrote came back: only the PDF
     assert sorted(p.name for p in (build / "test-exam").iterdir()) == [
         "index.html",
+        "print.js",
         "report.pdf",
         "report.tex",
         "style.css",

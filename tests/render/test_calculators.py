@@ -5,6 +5,7 @@ and the page without JavaScript stays complete. Skips only without chromium or P
 from __future__ import annotations
 
 import json
+import re
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -104,9 +105,9 @@ def test_without_javascript_each_calculator_shows_the_exams_answers(browser, sit
 
 def test_a_page_without_calculators_loads_no_script(site: Path) -> None:
     page = (site / EXAM_ID / "index.html").read_text("utf-8")
-    # the one script file it loads; the other, inline, opens every detail for printing
-    assert page.count("<script src=") == 1 and '<script src="calculators.js" defer>' in page
-    assert page.count("<script") == 2 and 'addEventListener("beforeprint"' in page
+    # besides the engine's print.js, which opens every detail for printing
+    scripts = re.findall(r"<script\b[^>]*>", page)
+    assert scripts == ['<script src="calculators.js" defer>', '<script src="print.js" defer>']
     assert (site / EXAM_ID / "calculators.js").stat().st_size < 20_000
     index = (site / "index.html").read_text("utf-8")
     assert "<script" not in index

@@ -6,6 +6,7 @@ from pathlib import Path
 
 from ..report.model import Report
 from .bibliography import references
+from .environment import DEFAULT_TEMPLATES
 from .pages import render_html, render_tex
 
 __all__ = ("site_files",)
@@ -29,5 +30,7 @@ def site_files(report: Report, templates: Path, stylesheet: str) -> dict[str, st
         files["calculators.js"] = report.script
     files["index.html"] = render_html(report, refs, templates, svg)
     files["style.css"] = stylesheet
+    # the engine's own, which opens every detail for printing: the same for every exam
+    files["print.js"] = (DEFAULT_TEMPLATES / "html" / "print.js").read_text(encoding="utf-8")
     files["report.tex"] = render_tex(report, refs, templates, pdf)
     return files
