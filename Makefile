@@ -21,9 +21,16 @@ report: $(STAMP)
 verify: $(STAMP)
 	$(BIN)/reentry-exams verify
 
+# axe-core, from npm, for the accessibility test of the page (tests/render/test_layout.py);
+# without npm the test says so and skips.
+AXE_VERSION := 4.10.3
+AXE := $(VENV)/axe/node_modules/axe-core/axe.min.js
+$(AXE):
+	npm install --prefix $(VENV)/axe --no-audit --no-fund --silent axe-core@$(AXE_VERSION)
+
 # The whole suite on every core, quiet, with the 15 slowest tests listed.
-test: $(STAMP)
-	$(BIN)/python -m pytest -q --durations=15
+test: $(STAMP) $(if $(shell command -v npm),$(AXE))
+	REENTRY_EXAMS_AXE=$(abspath $(AXE)) $(BIN)/python -m pytest -q --durations=15
 
 # Hostile documents built whole, builds killed at random, the readers fuzzed (tests/hostile/).
 hostile: $(STAMP)

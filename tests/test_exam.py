@@ -90,7 +90,8 @@ def test_every_inline_relation_has_a_verdict(result, registry) -> None:  # type:
 def _errata_entries(real_build: Path) -> list[tuple[str, str]]:
     """(where, entry markup) of each item of the page's errata list."""
     page = (real_build / EXAM.stem / "index.html").read_text(encoding="utf-8")
-    section = page[page.index('<section id="errata"') : page.index("</section>")]
+    start = page.index('<section id="errata"')
+    section = page[start : page.index("</section>", start)]
     items = re.findall(
         r'<li class="\w+"><a href="#check-[\w-]+">(.*?)</a>(.*?)</li>', section, re.S
     )

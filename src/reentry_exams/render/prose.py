@@ -66,9 +66,19 @@ def math_latex(latex: str, display: bool = False) -> str:
     return f"\\[\n{latex}\n\\]" if display else f"${latex}$"
 
 
+#: Inline math longer than this (in TeX characters) may be wider than a phone's line: it
+#: scrolls in a box of its own, which the keyboard can reach.
+WIDE_INLINE = 40
+
+
 def _math_rule(display: bool) -> Any:
     def render(self: Any, tokens: Sequence[Token], idx: int, options: Any, env: Any) -> str:
-        return math_html(tokens[idx].content, display=display) + ("\n" if display else "")
+        latex = tokens[idx].content
+        if display:
+            return math_html(latex, display=True) + "\n"
+        if len(latex) > WIDE_INLINE:
+            return f'<span class="wide-math" tabindex="0">{math_html(latex)}</span>'
+        return math_html(latex)
 
     return render
 
