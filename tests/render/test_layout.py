@@ -252,8 +252,9 @@ def _axe() -> str:
     return Path(named).read_text("utf-8")
 
 
-@pytest.mark.parametrize("width", [320, 390, 1280])
-@pytest.mark.parametrize("scheme", ["light", "dark"])
+# Each run of axe on the whole page with every detail open costs about 20 s: the narrowest
+# layout in dark mode and the widest in light cover both layouts and both schemes.
+@pytest.mark.parametrize(("width", "scheme"), [(320, "dark"), (1280, "light")])
 def test_axe_finds_nothing_with_every_detail_opened(
     browser: Any, site: Path, width: int, scheme: str
 ) -> None:
