@@ -63,8 +63,10 @@ SLOW_FIRST = (
     "cli/test_build.py",
     "derive/test_derivations.py",
     "test_authoring.py",
+    "test_example_mistakes.py",
     "test_mutation.py",
     # Reading the session's build, or a copy of its cache.
+    "render/test_layout.py",
     "checks/test_cache.py",
     "cli/test_variant.py",
     "cli/test_pre_commit.py",
