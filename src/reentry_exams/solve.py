@@ -143,9 +143,12 @@ def _solve(exam: Exam, registry: Registry, part: str | None, settings: Sequence[
     said = {name: _said(v, u) for name, (v, u) in shown.items()}
     """How each input and each earlier number is shown where it is substituted."""
     answers = []
+    bound: set[str | None] = {b.input for b in numbers}
+    """What the numbers are computed from: inputs, numbers and literals."""
     for block in numbers:
         computed = computation(exam, registry, block)
         if computed is not None:
+            bound.update(b for _, b in computed.bound)
             answer, values[block.id] = _answer(
                 block, computed, (inputs, values, said), notation, settings
             )
@@ -163,18 +166,7 @@ def _solve(exam: Exam, registry: Registry, part: str | None, settings: Sequence[
             values[block.id] = si_value(block.number, block.unit)
             said[f"@{block.id}"] = block.quoted
     used = tuple((name, *shown[name]) for name in inputs)
-    bound = {b for block in numbers for _, b in block.arguments} | {b.input for b in numbers}
-    bound |= {
-        b for block in numbers if block.ends for _, b in _bound_by_line(exam, registry, block)
-    }
     return Solution(exam.id, part, used, tuple(answers), _unused(exam, bound, settings))
-
-
-def _bound_by_line(
-    exam: Exam, registry: Registry, block: NumberBlock
-) -> tuple[tuple[sp.Symbol, str], ...]:
-    computed = computation(exam, registry, block)
-    return () if computed is None else computed.bound
 
 
 def _unused(exam: Exam, bound: set[str | None], settings: Sequence[str]) -> tuple[str, ...]:

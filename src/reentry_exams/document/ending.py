@@ -27,7 +27,7 @@ from ..quantities.units import Unit
 from .inferred import unit_written_after
 from .location import Location
 from .model import Block, ClaimBlock, EquationBlock, NumberBlock, Prose, slug
-from .quoted import quoted_number
+from .quoted import named_after, quoted_number
 
 __all__ = ("ending_number", "with_ending_numbers")
 
@@ -54,16 +54,6 @@ def ending_number(side: str, table: SymbolTable) -> tuple[Number, Unit, str] | N
         return None
     digits = ("-" if written.startswith("-") else "") + quoted_number(written)
     return Number(digits), unit, side[match.start("n") : end].strip()
-
-
-def _named(blocks: Sequence[Block], index: int) -> set[str]:
-    """The digits the ``{number}`` directives after block ``index`` quote."""
-    named = set()
-    for following in blocks[index + 1 :]:
-        if not isinstance(following, NumberBlock):
-            break
-        named.add(quoted_number(following.number.text))
-    return named
 
 
 def _ending(
@@ -118,7 +108,7 @@ def with_ending_numbers(blocks: Sequence[Block], table: SymbolTable) -> list[Blo
     out: list[Block] = []
     index = 0
     while index < len(blocks):
-        block, inferred = _with_endings(blocks[index], table, _named(blocks, index))
+        block, inferred = _with_endings(blocks[index], table, named_after(blocks, index))
         out.append(block)
         index += 1
         while index < len(blocks) and isinstance(blocks[index], NumberBlock):

@@ -35,6 +35,7 @@ __all__ = (
     "BINDING",
     "LABEL",
     "block_lines",
+    "named_after",
     "quoted_number",
     "quoted_spans",
     "Unnamed",
@@ -132,6 +133,17 @@ class Unnamed:
     """The number, a match of ``text``."""
 
 
+def named_after(blocks: Sequence[Block], index: int) -> set[str]:
+    """The numbers the ``{number}`` directives right after block ``index`` quote, as
+    :func:`quoted_number` writes them."""
+    named = set()
+    for following in blocks[index + 1 :]:
+        if not isinstance(following, NumberBlock):
+            break
+        named.add(quoted_number(following.number.text))
+    return named
+
+
 def unnamed(blocks: Sequence[Block], inputs: frozenset[str] = frozenset()) -> Iterator[Unnamed]:
     """Each quoted number that no ``{number}`` directive after its block names and no
     binding checks (``inputs`` are the names of the exam's inputs)."""
@@ -141,11 +153,7 @@ def unnamed(blocks: Sequence[Block], inputs: frozenset[str] = frozenset()) -> It
             part = block.id
         if isinstance(block, NumberBlock) or part == REFERENCES:
             continue
-        named = []
-        for following in blocks[index + 1 :]:
-            if not isinstance(following, NumberBlock):
-                break
-            named.append(quoted_number(following.number.text))
+        named = named_after(blocks, index)
         for text, line in _quoting(block, inputs):
             for match in quoted_spans(text):
                 digits = quoted_number(match.group())

@@ -59,7 +59,7 @@ def recipe(exam: Exam, registry: Registry, block: NumberBlock) -> Recipe | None:
     side = reading.sides[-2]
     before = _before(exam, block)
     quoted = _quoted(exam, before)
-    repeats = _repeats(exam, block, before, reading)
+    repeats = _repeats(before, reading)
     bound: list[tuple[sp.Symbol, str]] = []
     written: list[tuple[sp.Symbol, Quantity]] = []
     for symbol, quantity in reading.numbers.items():
@@ -122,15 +122,13 @@ def repeated_numbers(exam: Exam, block: NumberBlock) -> tuple[str, ...]:
     """The ids of the numbers quoted before ``block`` that the side it is recomputed from
     writes again (``4737 \\cdot 0.966 = 4576``: 4737 is the quoted V)."""
     reading = read_equation(block.ends or "", exam.symbols)
-    return tuple(dict.fromkeys(_repeats(exam, block, _before(exam, block), reading).values()))
+    return tuple(dict.fromkeys(_repeats(_before(exam, block), reading).values()))
 
 
-def _repeats(
-    exam: Exam, block: NumberBlock, before: list[NumberBlock], reading: Reading | None = None
-) -> dict[sp.Symbol, str]:
-    """Each number written in the side before ``block`` that repeats an earlier quoted one
-    (the same digits, in the same unit or none), with that one's id: the last such."""
-    reading = reading or read_equation(block.ends or "", exam.symbols)
+def _repeats(before: list[NumberBlock], reading: Reading) -> dict[sp.Symbol, str]:
+    """Each number written in the side before the last of ``reading`` that repeats one
+    quoted ``before`` (the same digits, in the same unit or none), with that one's id: the
+    last such."""
     side = reading.sides[-2]
     found = {}
     for symbol, quantity in reading.numbers.items():
