@@ -270,8 +270,9 @@ def test_an_edited_input_reruns_only_what_reads_it(write_doc, tmp_path: Path, ca
     capsys.readouterr()
     assert _verify(path, build) == 1
     err = capsys.readouterr().err
-    # From the cache: the steps of every derivation (5) and (31); not (30), not the number.
-    assert "(6 of 8 parts from the cache)" in err
+    # From the cache: the steps of the derivations it names (skipping, 1 part) and (31);
+    # not (30), not the number.
+    assert "(3 of 5 parts from the cache)" in err
     statuses = _statuses(build)
     assert statuses["answer-v-low-1"] == "failed"
     assert statuses["equation-30-2-1"] == "failed"  # 8000 is no longer V_E

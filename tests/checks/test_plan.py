@@ -6,7 +6,7 @@ import json
 from pathlib import Path
 
 from reentry_exams.checks.cache import CheckCache
-from reentry_exams.checks.plan import plan
+from reentry_exams.checks.plan import plan, resting
 from reentry_exams.cli import main
 from reentry_exams.pipeline import load
 
@@ -39,6 +39,19 @@ def test_several_processes_give_the_bytes_of_one(write_doc, tmp_path: Path) -> N
     assert {c["kind"] for c in checks} == {"equation", "relation", "answer", "claim", "step"}
     used = {c["ref"].split("/")[0] for c in checks if c["kind"] == "step"}
     assert used == {"gliding", "skipping", "ballistic"}
+
+
+def test_only_the_steps_a_check_may_rest_on_are_planned(write_doc, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    """Every line bound: the steps of the derivations the document names, no others. One
+    line bound to no step in particular: every derivation's (its search may find any)."""
+    named = write_doc(BODY, "named.md")
+    searched = write_doc(BODY + "\n```{equation} (2)\nL = L\n```\n", "searched.md")
+    registry, exams = load(ROOT, [named, searched])
+    assert resting(exams[:1], registry) == ["ballistic", "gliding", "skipping"]
+    assert resting(exams, registry) == list(registry.derivations)
+    assert len(registry.derivations) > 3
+    steps = [t for t in plan(exams[:1], registry, ROOT, 10.0).parts if t.owner[0] == "steps"]
+    assert [p.owner[1] for p in steps] == ["ballistic", "gliding", "skipping"]
 
 
 def test_a_copy_in_the_same_run_is_computed_once(write_doc, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]

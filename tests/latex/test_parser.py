@@ -28,7 +28,7 @@ from reentry_exams.errors import ReadingError
 from reentry_exams.latex import reading
 from reentry_exams.latex.grammar import NoParse
 from reentry_exams.latex.lexer import LexingError
-from reentry_exams.latex.parser import NotRead, read_latex
+from reentry_exams.latex.parser import NotRead, Unbalanced, read_latex
 
 from . import oracle
 
@@ -228,7 +228,19 @@ LEFT_TO_SYMPY = [
     r"\langle x|",
     r"|x\rangle",
     r"\begin{matrix}1\end{matrix}",
+    r"\left( x",
+    r"(a))",  # SymPy reads the first part, (a)
+    r") x",
+    r"x(",  # SymPy reads the first part, x: the port leaves it to SymPy
 ]
+#: The texts of :data:`LEFT_TO_SYMPY` the port refuses itself, and what it says: no first
+#: part of their tokens closes every parenthesis it opens (SymPy refuses them too).
+UNBALANCED = {
+    r"(x": "opens a parenthesis it never closes",
+    r")": "closes a parenthesis it never opened",
+    r"\left( x": "opens a parenthesis it never closes",
+    r") x": "closes a parenthesis it never opened",
+}
 
 
 def _same_as_sympy(text: str) -> bool:
@@ -237,6 +249,9 @@ def _same_as_sympy(text: str) -> bool:
     expected = oracle.sympy_reading(text)
     try:
         got = sp.srepr(read_latex(text))
+    except Unbalanced:  # refused without asking SymPy: SymPy refuses it too
+        assert expected == "LaTeXParsingError", f"{text!r}: SymPy reads {expected}"
+        return False
     except NotRead as declined:
         if isinstance(declined.__cause__, NoParse | LexingError):
             assert not oracle.sympy_reads_whole(text), f"{text!r}: SymPy reads it whole"
@@ -266,6 +281,8 @@ def test_what_the_port_leaves_the_reader_reads_with_sympy(text: str) -> None:
         expected = sp.srepr(parse_latex(text, backend="antlr"))
     except LaTeXParsingError as error:  # refused, in SymPy's words
         expected = str(error).splitlines()[0]
+    if text in UNBALANCED:  # refused in the port's words, SymPy's parser not imported
+        expected = UNBALANCED[text]
     try:
         got = sp.srepr(reading._parse.__wrapped__(text))
     except ReadingError as error:

@@ -22,10 +22,11 @@ from ..document.model import Block, EquationBlock, NumberBlock
 from . import pool
 from .cache import CheckCache
 from .exam import Traced, check_block, check_numbers, checked, stand_in
+from .search import SEARCHED
 from .steps import check_derivation, unfinished_steps
 from .verdict import Check
 
-__all__ = ("CheckPlan", "Checked", "plan")
+__all__ = ("CheckPlan", "Checked", "plan", "resting")
 
 Result = list[tuple[int, list[Check]]]
 #: Runs tasks, each with whose checks it computes, on the pool; gives their results in order.
@@ -189,10 +190,10 @@ def plan(
     limit: float,
     cache: CheckCache | None = None,
 ) -> CheckPlan:
-    """The tasks of every check not in the cache: the steps of every derivation (a line
-    bound to no step may state a step of any), each exam's numbers, and each of its blocks
-    with equations, relations or a claim."""
-    derivations = list(registry.derivations)
+    """The tasks of every check not in the cache: the steps of the derivations the exams'
+    checks may rest on (:func:`resting`), each exam's numbers, and each of its blocks with
+    equations, relations or a claim."""
+    derivations = resting(exams, registry)
     result = CheckPlan(exams, derivations, cache=cache)
     grace = max(2.0, limit / 4)
     for name in derivations:
@@ -234,6 +235,33 @@ def plan(
                 (index,),
             )
     return result
+
+
+def resting(exams: Sequence[Exam], registry: Registry) -> list[str]:
+    """The derivations whose steps the checks of ``exams`` may rest on, in the registry's
+    order: every one when a line is bound to no step in particular (its search may find it
+    in any); else those the exams name, and those whose steps theirs substitute from."""
+    if any(_searches(exam) for exam in exams):
+        return list(registry.derivations)
+    wanted = {name for exam in exams for name in exam.derivations}
+    waiting = list(wanted)
+    while waiting:
+        derivation = registry.derivations.get(waiting.pop())
+        for step in derivation.steps if derivation is not None else ():
+            for used in getattr(step.operation, "uses", ()):
+                if used.owner is not None and used.owner.name not in wanted:
+                    wanted.add(used.owner.name)
+                    waiting.append(used.owner.name)
+    return [name for name in registry.derivations if name in wanted]
+
+
+def _searches(exam: Exam) -> bool:
+    """Whether a line of ``exam`` is bound to no step in particular."""
+    for block in exam.blocks:
+        lines = block.lines if isinstance(block, EquationBlock) else getattr(block, "relations", ())
+        if any(SEARCHED in line.bindings for line in lines):
+            return True
+    return False
 
 
 def _unfinished_steps(derivation: Derivation, reason: str) -> Result:

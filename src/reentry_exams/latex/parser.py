@@ -10,6 +10,7 @@ the port never gives another reading than SymPy's (``tests/latex/test_parser.py`
 
 from __future__ import annotations
 
+import itertools
 from typing import Any
 
 from .convert import Unsupported
@@ -17,9 +18,11 @@ from .functions import Converter
 from .grammar import NoParse, parse_tokens
 from .lexer import LexingError, lex
 
-__all__ = ("NotRead", "read_latex")
+__all__ = ("NotRead", "Unbalanced", "read_latex")
 
 
+#: What each parenthesis adds to the count of those left open.
+_PAREN = {"L_PAREN": 1, "R_PAREN": -1}
 #: Only the rules ``bra`` and ``ket`` take these.
 _ANGLES = frozenset({"L_ANGLE", "R_ANGLE"})
 #: SymPy's own parser runs out of stack (RecursionError) on parses from about 115 deep (16
@@ -33,6 +36,13 @@ _LONGEST = 400
 
 class NotRead(ValueError):
     """The port does not read this text (or SymPy's parser would refuse it): ask SymPy."""
+
+
+class Unbalanced(NotRead):
+    """SymPy's parser refuses this text for certain, without being asked: no first part of
+    its tokens closes as many parentheses as it opens. Every rule of the grammar that takes
+    a ``(`` takes its ``)`` too, and SymPy's parse is of the whole text or of a first part
+    of it (``x(`` reads as ``x``), so no parse can be made of such a text."""
 
 
 def read_latex(text: str) -> Any:
@@ -51,6 +61,13 @@ def read_latex(text: str) -> Any:
 def _read(text: str) -> Any:
     source = text.strip()
     tokens = lex(source)
+    balance = list(itertools.accumulate(_PAREN.get(t.type, 0) for t in tokens))
+    if balance and 0 not in balance:
+        raise Unbalanced(
+            "opens a parenthesis it never closes"
+            if balance[-1] > 0
+            else "closes a parenthesis it never opened"
+        )
     if any(t.type in _ANGLES for t in tokens):
         raise NotRead("an angle bracket: a bra or a ket, which the port does not read")
     if len(tokens) > _LONGEST:
@@ -66,5 +83,5 @@ def _reread(text: str) -> Any:
     takes the whole of it, SymPy's may take a first part, so the port does not say."""
     try:
         return _read(text)
-    except (LexingError, NoParse) as error:
+    except (LexingError, NoParse, Unbalanced) as error:
         raise Unsupported(f"the numerator of a derivative: {error}") from error

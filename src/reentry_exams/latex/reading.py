@@ -45,7 +45,7 @@ from ..quantities.units import same_dimension
 from .dimensions import dimension_of, name_of
 from .normalise import Normaliser, Placeholders, Quantity
 from .notation import Notation
-from .parser import NotRead, read_latex
+from .parser import NotRead, Unbalanced, read_latex
 from .symbols import SymbolTable, differential
 from .tokens import split_chain
 
@@ -92,6 +92,8 @@ def _parse(text: str) -> sp.Expr:
         raise ReadingError("an empty side")
     try:
         return read_latex(text)
+    except Unbalanced as error:  # SymPy would refuse it: no need to import it to hear so
+        raise ReadingError(str(error)) from error
     except NotRead:  # a text SymPy refuses, or one the port leaves to it
         return _sympy_parse(text)
 
