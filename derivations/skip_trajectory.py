@@ -20,6 +20,7 @@ from derivations import pull_up, skipping
 from derivations.symbols import LD, V_E, H, V, W, gamma, gamma_E, h, rho, rho_0, rho_p, t
 from reentry_exams.derive import Substitute
 from reentry_exams.derive import differential as d
+from reentry_exams.derive.solutions import solutions
 
 #: Sample points per curve: enough for smooth lines, few enough for small SVGs.
 SAMPLES = 300
@@ -35,20 +36,20 @@ def skip_laws() -> dict[str, Callable[..., Any]]:
     """
     # Path curvature d(gamma)/ds = L/(m V^2), from m V d(gamma)/dt = L with ds = V dt.
     turn = skipping.weightless.result[1]
-    curvature = sp.solve(turn, d(gamma))[0] / (V * d(t))
+    curvature = solutions(turn, d(gamma))[0] / (V * d(t))
     for step in (skipping.lift_law, skipping.weight):
         substitution = step.operation
         if not isinstance(substitution, Substitute):
             raise TypeError(f"{step.ref} is no longer a substitution")
         curvature = curvature.subs(substitution.mapping)
     # rho(gamma) from the angle law, with W/S C_L eliminated by the pull-up density.
-    angle_law = sp.solve(skipping.angle_law.result[0], rho)[0]
-    weight = sp.solve(pull_up.solved.result[0], W)[0]
+    angle_law = solutions(skipping.angle_law.result[0], rho)[0]
+    weight = solutions(pull_up.solved.result[0], W)[0]
     density = sp.simplify(angle_law.subs(W, weight))
     # W/S and C_L cancel: d(gamma)/ds = beta (cos(gamma) - cos(gamma_E)), beta = 1/H.
     curvature = sp.simplify(curvature.subs(rho, angle_law)).subs(skipping.DEFINITIONS)
     cosine = sp.Symbol("c")
-    angle = sp.acos(sp.solve(sp.Eq(rho, density.subs(sp.cos(gamma), cosine)), cosine)[0])
+    angle = sp.acos(solutions(sp.Eq(rho, density.subs(sp.cos(gamma), cosine)), cosine)[0])
     altitude = pull_up.FORMULAS["altitude"].expression
     velocity = skipping.FORMULAS["velocity"].expression
     scale = pull_up.scale_height.result[0].rhs

@@ -123,3 +123,24 @@ def test_a_wrong_solve_step_still_fails() -> None:
     outcome = Derivation("fall", "fall", (), (law, wrong)).check_step(1, 20)
     assert not outcome.holds and outcome.line == 1
     assert outcome.produced == right.result
+
+
+def test_the_figures_laws_solve_as_sympy_does(monkeypatch: pytest.MonkeyPatch) -> None:
+    """The dual skip's laws (``derivations/skip_trajectory.py``) solve with the cheap path
+    too: each equation they solve gives SymPy's own expressions, so the figure is drawn
+    from what ``sympy.solve`` would have given."""
+    from derivations import skip_trajectory
+
+    asked: list[tuple[sp.Eq | sp.Expr, sp.Expr]] = []
+
+    def recorded(equation: sp.Eq | sp.Expr, symbol: sp.Expr) -> list[sp.Expr]:
+        asked.append((equation, symbol))
+        return solutions(equation, symbol)
+
+    monkeypatch.setattr(skip_trajectory, "solutions", recorded)
+    skip_trajectory.skip_laws.__wrapped__()
+    assert len(asked) == 4
+    for said, symbol in asked:
+        assert sp.srepr(solutions(said, symbol)) == sp.srepr(sp.solve(said, symbol))
+    cheap = [(e, s) for e, s in asked if _linear(e.lhs - e.rhs, s) is not None]
+    assert len(cheap) == 3  # the angle's equation, a product, goes to sympy.solve itself
