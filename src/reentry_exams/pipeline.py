@@ -21,6 +21,7 @@ from .checks import pool
 from .checks.budget import Budget
 from .checks.cache import CheckCache
 from .checks.plan import Checked, plan
+from .derive.equivalence import before_workers
 from .derive.registry import Registry, load_registry
 from .document import read_document
 from .document.exam import Exam
@@ -137,6 +138,8 @@ def verify(
         if tick is not None:
             tick(finished[0], len(whose), whose[index])
 
+    if jobs > 1 and len(tasks) > 1:
+        before_workers()
     results = pool.run(tasks, jobs, told, budget)
     cases_end = groups + len(runs)
     drawn = figures.collect(results[:groups])

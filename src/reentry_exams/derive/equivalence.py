@@ -27,6 +27,7 @@ from .timelimit import DEFAULT_LIMIT, within
 
 __all__ = (
     "Positive",
+    "before_workers",
     "doubtful_factor",
     "equivalent",
     "identical",
@@ -34,6 +35,14 @@ __all__ = (
     "says_nothing",
     "vanishes",
 )
+
+
+def before_workers() -> None:
+    """Import what the proofs import the first time they integrate (manualintegrate and
+    risch, 0.15 s), here, once, before several check workers fork: else each of them
+    imports it. A run that checks nothing, or checks on one process, is spared it."""
+    import sympy.integrals.manualintegrate  # noqa: F401
+    import sympy.integrals.risch  # noqa: F401
 
 
 def carry_out(expr: sp.Expr) -> sp.Expr:
