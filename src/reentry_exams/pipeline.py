@@ -21,10 +21,11 @@ from .checks import pool
 from .checks.budget import Budget
 from .checks.cache import CheckCache
 from .checks.plan import Checked, plan
-from .derive.equivalence import before_workers
+from .derive.equivalence import before_workers as proofs_before_workers
 from .derive.registry import Registry, load_registry
 from .document import read_document
 from .document.exam import Exam
+from .dynamics.model import before_workers as integrators_before_workers
 from .dynamics.simulation import as_record as outcome_record
 from .dynamics.simulation import from_record as outcome_from
 from .errors import DocumentError
@@ -138,8 +139,10 @@ def verify(
         if tick is not None:
             tick(finished[0], len(whose), whose[index])
 
-    if jobs > 1 and len(tasks) > 1:
-        before_workers()
+    if jobs > 1 and len(tasks) > 1:  # imported once here, not in each worker
+        proofs_before_workers()
+        if len(runs) > 1:
+            integrators_before_workers()
     results = pool.run(tasks, jobs, told, budget)
     cases_end = groups + len(runs)
     drawn = figures.collect(results[:groups])

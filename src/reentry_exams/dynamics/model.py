@@ -25,7 +25,7 @@ import numpy as np
 
 from ..errors import IntegrationError
 
-__all__ = ("Earth", "Flight", "Terms", "Vehicle", "equations", "fly")
+__all__ = ("Earth", "Flight", "Terms", "Vehicle", "before_workers", "equations", "fly")
 
 #: Relative tolerance of every integration; the absolute one is per state component.
 RTOL = 1e-10
@@ -209,3 +209,9 @@ def fly(
         None,
     )
     return Flight(solution.t, solution.y, found, ended)
+
+
+def before_workers() -> None:
+    """Import SciPy's integrators (0.5 s and more) here, once, before several workers fork to
+    integrate cases: else each worker that integrates one imports them."""
+    import scipy.integrate  # noqa: F401
