@@ -14,7 +14,7 @@ import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from .atomic import write_file
 from .checks import pool
@@ -33,15 +33,13 @@ from .output.dynamics import dynamics_json
 from .output.folder import write_build
 from .output.guard import SCRATCH, claimed, refuse_links
 from .output.verification import verification_json
-from .render.environment import stylesheet
-from .render.pages import render_index
 from .render.pdf import PdfResult, compile_pdf, tex_available
-from .render.site import site_files
-from .report.assemble import make_report
 from .report.drawing import FigurePlan, plan_figures
 from .report.figures import Drawn
-from .report.model import Report
 from .simulate import Case, Simulated, cases, run_case, unfinished
+
+if TYPE_CHECKING:  # imported by a build only, in build()
+    from .report.model import Report
 
 __all__ = ("Built", "Tick", "Verified", "build", "load", "verify")
 
@@ -241,6 +239,13 @@ def build(
         tick=tick,
         budget=budget,
     )
+    # The renderers (Jinja, the bibliography, the report's model: 0.1 s) are imported by
+    # a build, not by every run: verify, solve and lint render nothing.
+    from .render.environment import stylesheet
+    from .render.pages import render_index
+    from .render.site import site_files
+    from .report.assemble import make_report
+
     templates = root / "templates"  # the project's overrides, if any
     css = stylesheet(templates)
     rendered = []
