@@ -81,7 +81,9 @@ def test_report_tex_compiles_cleanly(
     )
 
 
-def test_report_pdf_has_the_exam_sections(site: Path) -> None:
+def _pdf_text(site: Path) -> str:
+    """The text of the session build's report.pdf, as pdftotext reads it (skips without TeX
+    or pdftotext)."""
     if not pdf.tex_available():
         pytest.skip("pdflatex is not installed: the build writes no report.pdf")
     pdftotext = shutil.which("pdftotext")
@@ -89,16 +91,25 @@ def test_report_pdf_has_the_exam_sections(site: Path) -> None:
         pytest.skip("pdftotext is not installed: cannot read the PDF's text")
     report = site / EXAM_ID / "report.pdf"
     assert report.is_file(), "the build wrote no report.pdf although TeX is installed"
-    text = subprocess.run(
+    return subprocess.run(
         [pdftotext, "-enc", "UTF-8", str(report), "-"],
         capture_output=True,
         text=True,
         timeout=120,
         check=True,
     ).stdout
-    flat = _squash(text)
+
+
+def test_report_pdf_has_the_exam_sections(site: Path) -> None:
+    flat = _squash(_pdf_text(site))
     for title in [*_exam_titles(), "Errata"]:
         assert _squash(title) in flat, f"the PDF text lacks the heading {title!r}"
+
+
+def test_the_pdfs_paragraphs_keep_their_breaks(site: Path) -> None:
+    """No sentence runs into the next paragraph's first word ("relative).Impact speed")."""
+    joined = re.findall(r"\S*[a-z)]\.[A-Z][a-z]+", _pdf_text(site))
+    assert not joined, f"paragraphs run together in the PDF: {joined}"
 
 
 def test_the_pdf_shows_report_tex_verdicts_and_nothing_foreign(site: Path) -> None:
