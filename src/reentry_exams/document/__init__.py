@@ -20,6 +20,7 @@ from .ending import with_ending_numbers
 from .exam import Exam
 from .inferred import with_inferred_numbers
 from .math import check_math
+from .questions import check_questions
 from .quoted import unaccounted_numbers
 from .reader import read_blocks
 from .references import check_references, derivations_used
@@ -45,6 +46,7 @@ def read_document(path: Path, registry: Registry) -> Exam:
     check_references(context)
     check_dimensions(context)
     check_cases(context)
+    check_questions(context)
     table = SymbolTable(tuple(context.symbols))
     context.blocks[:] = with_ending_numbers(context.blocks, table)
     context.blocks[:] = with_inferred_numbers(context.blocks, context.inputs)

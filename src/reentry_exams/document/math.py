@@ -14,7 +14,7 @@ from ..latex.mathml import to_mathml
 from ..latex.tokens import split_chain
 from .context import Context
 from .converters import excerpt
-from .model import Block, ClaimBlock, Prose
+from .model import Block, ClaimBlock, Prose, QuestionBlock
 from .prose import math_of, stray_bindings
 
 __all__ = ("check_math",)
@@ -43,7 +43,8 @@ def check_math(context: Context) -> None:
                     block.location.line + offset,
                     "a binding {=...} belongs right after a $relation$, with nothing between",
                 )
-        if not isinstance(block, Prose | ClaimBlock):
+        # A question's relations are what the exam gives ($V_E = 7.9$ km/s): nothing to check.
+        if not isinstance(block, Prose | ClaimBlock | QuestionBlock):
             _refuse_relations(context, block)
 
 

@@ -27,6 +27,7 @@ __all__ = (
     "MissingBlock",
     "NumberBlock",
     "Prose",
+    "QuestionBlock",
     "Relation",
     "input_named",
     "of_kind",
@@ -264,6 +265,34 @@ class MissingBlock(_Writes):
 
 
 @dataclass(frozen=True, slots=True)
+class QuestionBlock(_Writes):
+    """``{question}``: the exam's question of a part, as a TA copies it; shown first in the part.
+
+    Its numbers are the exam's data as the question states them: nothing in it is checked."""
+
+    kind: ClassVar[str] = "question"
+    noun: ClassVar[str | None] = "question"
+    part: str
+    """The part it asks, ``2d``: the heading's above it, or the claim's it names."""
+    text: str
+    location: Location
+    """Its text's first line: where an error in its math is."""
+    line: int
+    """The directive's line, which names its part."""
+
+    @property
+    def anchor(self) -> str:
+        return f"question-{slug(self.part)}"
+
+    @property
+    def called(self) -> str:
+        return f"question {self.part}"
+
+    def markdown(self) -> Iterator[tuple[str, bool]]:
+        yield self.text, False
+
+
+@dataclass(frozen=True, slots=True)
 class FigureBlock(_Writes):
     """A figure: plotted by ``derivations/`` (``plot``), or one the seed lost (``missing``).
 
@@ -302,8 +331,20 @@ class FigureBlock(_Writes):
             yield self.caption, True
 
 
-Block = Heading | Prose | EquationBlock | NumberBlock | ClaimBlock | MissingBlock | FigureBlock
-B = TypeVar("B", Heading, Prose, EquationBlock, NumberBlock, ClaimBlock, MissingBlock, FigureBlock)
+Block = (
+    Heading | Prose | EquationBlock | NumberBlock | ClaimBlock | MissingBlock | QuestionBlock
+) | FigureBlock
+B = TypeVar(
+    "B",
+    Heading,
+    Prose,
+    EquationBlock,
+    NumberBlock,
+    ClaimBlock,
+    MissingBlock,
+    QuestionBlock,
+    FigureBlock,
+)
 
 
 def of_kind(blocks: Iterable[Block], kind: type[B]) -> list[B]:

@@ -3,7 +3,18 @@
 from __future__ import annotations
 
 from ..options import Spec
-from . import claim, equation, exam, figure, inputs, missing, number, simulation, symbols
+from . import (
+    claim,
+    equation,
+    exam,
+    figure,
+    inputs,
+    missing,
+    number,
+    question,
+    simulation,
+    symbols,
+)
 
 __all__ = ("DIRECTIVES",)
 
@@ -17,6 +28,7 @@ DIRECTIVES: dict[str, Spec] = {
         number.SPEC,
         claim.SPEC,
         missing.SPEC,
+        question.SPEC,
         figure.SPEC,
         simulation.SPEC,
     )
