@@ -27,7 +27,8 @@ def test_a_question_asks_the_part_of_the_heading_above_it(write_doc, registry) -
     assert question.part == "1b" and question.anchor == "question-1b"
     # the body whole, its paragraphs kept; its numbers are the exam's and need no {number}
     assert question.text == (
-        "A capsule enters at 7900 m/s, at $\\gamma_E = -2$ deg.\n\nCompute its velocity at the peak."
+        "A capsule enters at 7900 m/s, at $\\gamma_E = -2$ deg.\n\n"
+        "Compute its velocity at the peak."
     )
     assert question.location.line == HEADER.count("\n") + 4  # its text's first line
 

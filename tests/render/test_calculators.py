@@ -105,9 +105,13 @@ def test_without_javascript_each_calculator_shows_the_exams_answers(browser, sit
 
 def test_a_page_without_calculators_loads_no_script(site: Path) -> None:
     page = (site / EXAM_ID / "index.html").read_text("utf-8")
-    # besides the engine's print.js, which opens every detail for printing
+    # besides the engine's print.js, which opens every detail for printing, and study.js
     scripts = re.findall(r"<script\b[^>]*>", page)
-    assert scripts == ['<script src="calculators.js" defer>', '<script src="print.js" defer>']
+    assert scripts == [
+        '<script src="calculators.js" defer>',
+        '<script src="print.js" defer>',
+        '<script src="study.js" defer>',
+    ]
     assert (site / EXAM_ID / "calculators.js").stat().st_size < 20_000
     index = (site / "index.html").read_text("utf-8")
     assert "<script" not in index

@@ -32,5 +32,7 @@ def site_files(report: Report, templates: Path, stylesheet: str) -> dict[str, st
     files["style.css"] = stylesheet
     # the engine's own, which opens every detail for printing: the same for every exam
     files["print.js"] = (DEFAULT_TEMPLATES / "html" / "print.js").read_text(encoding="utf-8")
+    if report.studied:  # the engine's own, as print.js: "Try it first" on each part
+        files["study.js"] = (DEFAULT_TEMPLATES / "html" / "study.js").read_text(encoding="utf-8")
     files["report.tex"] = render_tex(report, refs, templates, pdf)
     return files

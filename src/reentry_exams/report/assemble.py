@@ -15,7 +15,7 @@ from ..checks.verdict import Check
 from ..derive.derivation import Derivation
 from ..derive.registry import Registry
 from ..document.exam import Exam
-from ..document.model import Block, ClaimBlock, EquationBlock, FigureBlock
+from ..document.model import Block, ClaimBlock, EquationBlock, FigureBlock, QuestionBlock
 from ..latex.notation import Notation
 from ..latex.symbols import SymbolTable
 from ..latex.upright import upright_units
@@ -108,6 +108,8 @@ def _last_of_parts(exam: Exam) -> dict[str, int]:
     parts = exam.parts()
     last: dict[str, int] = {}
     for index, block in enumerate(exam.blocks):
+        if isinstance(block, QuestionBlock):
+            continue  # shown first in its part: its answers' boxes go after the answers
         last[parts[block.anchor]] = index
         if isinstance(block, ClaimBlock):
             last[block.part] = index

@@ -14,6 +14,7 @@ from ..simulate import Simulated
 from .calculators import Calculator
 from .errata import Erratum
 from .figures import Drawn
+from .study import StudyPart, study_items
 from .wrong import Overview
 
 __all__ = ("DerivationView", "DynamicsView", "Entry", "LineView", "Report", "StepView")
@@ -108,6 +109,16 @@ class Report:
     def summary(self) -> str:
         """One line: equations and numbers verified, errata, inputs, unchecked."""
         return summary(self.checks)
+
+    @property
+    def study(self) -> tuple[Entry | StudyPart, ...]:
+        """The entries, each part's gathered for the study view (:mod:`.study`)."""
+        return study_items(self.entries)
+
+    @property
+    def studied(self) -> bool:
+        """Whether a part has answers to hide: the page then loads ``study.js``."""
+        return any(isinstance(item, StudyPart) and item.hides for item in self.study)
 
     @property
     def totals(self) -> tuple[tuple[Status, int], ...]:
