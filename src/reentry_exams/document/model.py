@@ -334,17 +334,7 @@ class FigureBlock(_Writes):
 Block = (
     Heading | Prose | EquationBlock | NumberBlock | ClaimBlock | MissingBlock | QuestionBlock
 ) | FigureBlock
-B = TypeVar(
-    "B",
-    Heading,
-    Prose,
-    EquationBlock,
-    NumberBlock,
-    ClaimBlock,
-    MissingBlock,
-    QuestionBlock,
-    FigureBlock,
-)
+B = TypeVar("B", bound=_Writes)
 
 
 def of_kind(blocks: Iterable[Block], kind: type[B]) -> list[B]:
