@@ -100,8 +100,11 @@ def test_prose_cannot_inject_markup(write_doc, tmp_path: Path) -> None:  # type:
     build = tmp_path / "build"
     assert _build(write_doc(hostile), build) == 0
     page = (build / "test-exam" / "index.html").read_text()
-    # the one script is the engine's print.js, the same file for every exam
-    assert re.findall(r"<script\b[^>]*>", page) == ['<script src="print.js" defer>']
+    # the scripts are the engine's print.js and study.js, the same files for every exam
+    assert re.findall(r"<script\b[^>]*>", page) == [
+        '<script src="print.js" defer>',
+        '<script src="study.js" defer>',
+    ]
     assert "javascript:" not in page.replace("[x](javascript:", "")
     assert "&lt;script&gt;" in page and "<img src=x" not in page
 
@@ -287,6 +290,7 @@ def test_tex_cannot_touch_the_site(write_doc, tmp_path: Path) -> None:  # type: 
         "print.js",
         "report.pdf",
         "report.tex",
+        "study.js",
         "style.css",
         "verification.json",
     ]
