@@ -67,6 +67,7 @@ SLOW_FIRST = (
     "test_mutation.py",
     # Reading the session's build, or a copy of its cache.
     "render/test_layout.py",
+    "render/test_study.py",
     "checks/test_cache.py",
     "cli/test_variant.py",
     "cli/test_pre_commit.py",
