@@ -30,6 +30,22 @@ def _open(browser: Any, site: Path, width: int, **options: Any) -> Iterator[Any]
         context.close()
 
 
+@pytest.fixture(scope="module")
+def pages(browser: Any, site: Path) -> Iterator[dict[int, Any]]:
+    """One page a width, shared by the tests that hide a part and show it again (each leaves
+    the page as it found it, and the next asserts that it did)."""
+    opened: dict[int, Any] = {}
+    contexts = []
+    for width in (390, 1280):
+        context = browser.new_context(viewport={"width": width, "height": 900})
+        contexts.append(context)
+        opened[width] = context.new_page()
+        opened[width].goto((site / EXAM_ID / "index.html").as_uri(), wait_until="load")
+    yield opened
+    for context in contexts:
+        context.close()
+
+
 def _control(page: Any, part: str) -> Any:
     return page.locator(f".study-control:has(+ #answers-{part}) button")
 
@@ -45,31 +61,32 @@ def _seen(page: Any, part: str) -> tuple[list[bool], list[bool]]:
 @pytest.mark.parametrize("width", [390, 1280])
 @pytest.mark.parametrize("part", ["2d", "4b", "1f"])
 def test_try_it_first_hides_that_parts_answers_and_nothing_else(
-    browser: Any, site: Path, width: int, part: str
+    pages: dict[int, Any], width: int, part: str
 ) -> None:
-    for page in _open(browser, site, width):
-        own, others = _seen(page, part)
-        assert len(own) >= 3 and all(own), f"part {part} before: {own}"
-        button = _control(page, part)
-        assert button.text_content() == f"Try it first: part {part}"
-        assert button.get_attribute("aria-expanded") == "true"
-        # by the keyboard, as a student who tabs to it would
-        button.focus()
-        page.keyboard.press("Enter")
-        hidden, others_now = _seen(page, part)
-        assert not any(hidden), f"part {part}: {sum(hidden)} of {len(hidden)} answers still seen"
-        assert others_now == others, "hiding one part changed what another shows"
-        assert button.get_attribute("aria-expanded") == "false"
-        assert button.text_content() == f"Check this part: part {part}"
-        # what stays: the part's heading or label, the note on its question, the control
-        note = page.locator(f'.part[data-part="{part}"] > .no-question')
-        assert note.text_content() == f"The text of question {part} is not in the source."
-        assert note.is_visible() and button.is_visible()
-        wide, shown = page.evaluate("[document.documentElement.scrollWidth, innerWidth]")
-        assert wide <= shown, f"at {width} px with {part} hidden the page is {wide} px wide"
-        page.keyboard.press("Space")
-        assert _seen(page, part) == (own, others), "check this part did not show it all again"
-        assert button.text_content() == f"Try it first: part {part}"
+    page = pages[width]
+    assert page.locator(".answers[hidden]").count() == 0, "a test before left a part hidden"
+    own, others = _seen(page, part)
+    assert len(own) >= 3 and all(own), f"part {part} before: {own}"
+    button = _control(page, part)
+    assert button.text_content() == f"Try it first: part {part}"
+    assert button.get_attribute("aria-expanded") == "true"
+    # by the keyboard, as a student who tabs to it would
+    button.focus()
+    page.keyboard.press("Enter")
+    hidden, others_now = _seen(page, part)
+    assert not any(hidden), f"part {part}: {sum(hidden)} of {len(hidden)} answers still seen"
+    assert others_now == others, "hiding one part changed what another shows"
+    assert button.get_attribute("aria-expanded") == "false"
+    assert button.text_content() == f"Check this part: part {part}"
+    # what stays: the part's heading or label, the note on its question, the control
+    note = page.locator(f'.part[data-part="{part}"] > .no-question')
+    assert note.text_content() == f"The text of question {part} is not in the source."
+    assert note.is_visible() and button.is_visible()
+    wide, shown = page.evaluate("[document.documentElement.scrollWidth, innerWidth]")
+    assert wide <= shown, f"at {width} px with {part} hidden the page is {wide} px wide"
+    page.keyboard.press("Space")
+    assert _seen(page, part) == (own, others), "check this part did not show it all again"
+    assert button.text_content() == f"Try it first: part {part}"
 
 
 @pytest.mark.parametrize("width", [390, 1280])
@@ -83,8 +100,8 @@ def test_without_javascript_every_answer_shows_and_there_is_no_control(
         assert page.locator(".answers[hidden]").count() == 0
 
 
-def test_each_part_with_answers_has_one_control(browser: Any, site: Path) -> None:
-    for page in _open(browser, site, 1280):
+def test_each_part_with_answers_has_one_control(pages: dict[int, Any]) -> None:
+    for page in [pages[1280]]:
         parts = page.eval_on_selector_all(
             ".answers[data-study]", "els => els.map(e => e.dataset.study)"
         )
@@ -126,11 +143,12 @@ SHOTS = {
 
 
 @pytest.mark.parametrize("width", [390, 1280])
-def test_screenshots_for_review(browser: Any, real_build: Path, width: int) -> None:
+def test_screenshots_for_review(pages: dict[int, Any], real_build: Path, width: int) -> None:
     """The top, parts 2d and 4b, and a calculator, into ``build/screenshots/`` (not compared)."""
     folder = real_build / "screenshots"
     folder.mkdir(exist_ok=True)
-    for page in _open(browser, real_build, width):
+    for page in [pages[width]]:
+        page.evaluate("scrollTo(0, 0)")
         for name, selector in SHOTS.items():
             path = folder / f"{name}-{width}.png"
             if name == "top":
