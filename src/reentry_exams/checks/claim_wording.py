@@ -22,20 +22,30 @@ def claim_fails(error: object) -> Text:
     return sentence(f"the computation behind the claim fails: {error}")
 
 
+def _capital(statement: str) -> Text:
+    """An author's statement quoted at the start of a sentence: its first letter a capital."""
+    return authored(statement[:1].upper() + statement[1:])
+
+
 def claim_outcome(claim: Claim, result: ClaimResult, answer: str | None, right: bool) -> Text:
-    """What the claim's test found and, for a true/false ``answer``, whether it is ``right``."""
-    verdict = "it holds" if result.holds else "it does not hold"
-    said: Text = ()
-    if answer is not None:
-        said = (
-            f"the document answers “{answer.lower()}”, which is {'right' if right else 'wrong'}",
-        )
+    """What the claim's test found and, for a true/false ``answer``, whether it is ``right``,
+    in one sentence that says what is true: ``“...” is false, as the document answers``,
+    never ``it does not hold ... which is right``."""
+    truth = "true" if result.holds else "false"
+    if answer is None:
+        found = text(authored(claim.statement), ": it holds" if result.holds else ": it is false")
+    elif right:
+        found = text("“", _capital(claim.statement), f"” is {truth}, as the document answers")
+    else:
+        found = text(
+            "“", _capital(claim.statement), f"” is {truth}, not {answer.lower()} as the document "
+            "answers",
+        )  # fmt: skip
     assumptions = [
         text(authored(a.statement), " (", authored(a.name), ")") for a in claim.assumptions
     ]
     return sentences(
-        text(authored(claim.statement), f": {verdict}"),
-        said,
+        found,
         authored(result.detail),
         text("assumptions: ", *joined(assumptions, "; ")) if assumptions else (),
     )
@@ -63,14 +73,18 @@ def with_reason_unchecked(detail: Text, why: str) -> Text:
 
 
 def _says(holds: bool) -> str:
-    return "holds" if holds else "does not hold"
+    return "is true" if holds else "is false"
 
 
 def with_reason(detail: Text, reason: str, holds: bool) -> Text:
     """A claim's verdict, and what the reason the document gives says of its statement."""
     return sentences(
         detail,
-        text("the document's reason, “", authored(reason.strip()), f"”, says it {_says(holds)}"),
+        text(
+            "the document's reason, “",
+            authored(reason.strip()),
+            f"”, says the statement {_says(holds)}",
+        ),
     )
 
 
