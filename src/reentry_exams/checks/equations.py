@@ -11,7 +11,7 @@ import sympy as sp
 from ..derive.timelimit import within
 from ..document.model import ClaimBlock, EquationBlock, EquationLine, Prose, input_named, slug
 from ..errors import CheckTimeout, ReadingError
-from ..latex.difference import changes, pair_text, same_changes, shown
+from ..latex.difference import changes, pair_text, replaced, same_changes, shown
 from ..latex.misreading import rewrites
 from ..latex.reading import Reading, read_equation
 from ..latex.suggest import nearest
@@ -148,10 +148,11 @@ def _verdict(
     binding: str,
     error: str | None,
     correction: bool = False,
+    meant: dict[str, str] | None = None,
 ) -> Outcome:
     if error is not None or reading is None or index >= len(reading.pairs()):
         return Outcome(False, (error or wording.unreadable(),))
-    problem = _misreading(checker, reading, index, binding)
+    problem = _misreading(checker, reading, index, binding, meant or {})
     if problem is not None:
         return problem
     try:
@@ -163,14 +164,17 @@ def _verdict(
         return Outcome(False, wording.equivalence_timed_out(timeout))
 
 
-def _misreading(checker: Checker, reading: Reading, index: int, binding: str) -> Outcome | None:
+def _misreading(
+    checker: Checker, reading: Reading, index: int, binding: str, meant: dict[str, str]
+) -> Outcome | None:
     """What keeps a line from being checked as read: a symbol the nomenclature does not
-    declare, or sides of different dimensions (with the parentheses that would make them
+    declare (with the symbols it may be a typo of, or the one its correction writes,
+    ``meant``), or sides of different dimensions (with the parentheses that would make them
     agree, if some do); None if nothing does."""
     if reading.undeclared:
         expected = expected_symbols(checker, binding)
         table = checker.exam.symbols
-        near = [(name, nearest(name, table, expected)) for name in reading.undeclared]
+        near = [(name, nearest(name, table, expected, meant=meant)) for name in reading.undeclared]
         return Outcome(False, wording.undeclared(near))
     if reading.dimension_error:
         said = _consistent_if(checker, reading, index, binding)
@@ -262,7 +266,7 @@ def _check_pair(
     if name is not None:
         if reading is None:
             return Check(status=Status.FAILED, detail=(error or wording.unreadable(),), **common)
-        problem = _misreading(checker, reading, index, binding)
+        problem = _misreading(checker, reading, index, binding, {})
         if problem is not None:
             return Check(
                 status=Status.FAILED, detail=wording.line(common["kind"], problem.detail), **common
@@ -278,10 +282,11 @@ def _check_pair(
             return Check(status=Status.FAILED, detail=(error,) if error else detail, **common)
         binding = step.binding
     common = dict(common, **bound_to(checker, binding))
-    status, detail, corrected = _with_number(
-        checker, _verdict(checker, reading, index, binding, error)
-    )
     correction = line.corrections.get(index)
+    meant = {} if correction is None else replaced(pair_text(line.latex, index), correction)
+    status, detail, corrected = _with_number(
+        checker, _verdict(checker, reading, index, binding, error, meant=meant)
+    )
     if correction is None:
         said = wording.line(common["kind"], detail)
         return Check(status=status, detail=said, corrected=corrected, **common)

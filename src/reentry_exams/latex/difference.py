@@ -14,7 +14,16 @@ from dataclasses import dataclass
 
 from .tokens import latex_tokens, split_chain
 
-__all__ = ("Change", "Marked", "changes", "marked", "pair_text", "same_changes", "shown")
+__all__ = (
+    "Change",
+    "Marked",
+    "changes",
+    "marked",
+    "pair_text",
+    "replaced",
+    "same_changes",
+    "shown",
+)
 
 
 @dataclass(frozen=True, slots=True)
@@ -30,6 +39,11 @@ class Change:
         if not self.new:
             return f"- {self.old}"
         return f"{self.old} → {self.new}"
+
+
+def replaced(written: str, corrected: str) -> dict[str, str]:
+    """What ``corrected`` writes for each part of ``written`` it replaces: ``{"q": "g"}``."""
+    return {c.old: c.new for c in changes(written, corrected) if c.old and c.new}
 
 
 def _significant(latex: str) -> list[str]:

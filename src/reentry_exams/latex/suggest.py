@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Collection
+from collections.abc import Collection, Mapping
 
 import sympy as sp
 
@@ -28,11 +28,20 @@ def _distance(a: str, b: str) -> int:
 
 
 def nearest(
-    written: str, table: SymbolTable, expected: Collection[sp.Symbol] = (), most: int = 2
+    written: str,
+    table: SymbolTable,
+    expected: Collection[sp.Symbol] = (),
+    most: int = 2,
+    meant: Mapping[str, str] = {},  # noqa: B006 (read only)
 ) -> list[SymbolEntry]:
     """The declared symbols ``written`` is likeliest a typo of: the nearest by edit distance
     (at most half its length, and at least one), those the matching derivation step uses
-    (``expected``) first."""
+    (``expected``) first. When a recorded correction writes a declared symbol in its place
+    (``meant``, written to corrected), that symbol alone: a one-letter typo is one edit from
+    every one-letter symbol, and the guess should not contradict the correction."""
+    instead = {_plain(old): _plain(new) for old, new in meant.items()}
+    if _plain(written) in instead:
+        return [e for e in table.entries if _plain(e.latex) == instead[_plain(written)]][:most]
     mine = _plain(written)
     limit = max(1, len(mine) // 2)
     names = {str(s) for s in expected}  # by name: a table's symbol may carry other assumptions
