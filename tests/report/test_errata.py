@@ -27,9 +27,9 @@ def test_the_same_change_at_two_equals_signs_is_one_mistake() -> None:
     found = errata(
         [_erratum(1, "+ \\left(; + \\right)"), _erratum(2, "+ \\left(; + \\right); 1.5 → 1.6")], {}
     )
-    assert [e.where for e in found] == ["(12), first and second ="]
+    assert [e.where for e in found] == ["(12), first and second equalities"]
 
 
 def test_two_numbers_changed_at_two_equals_signs_are_two_mistakes() -> None:
     found = errata([_erratum(1, "1.5 → 1.6"), _erratum(3, "2.5 → 2.6")], {})
-    assert [e.where for e in found] == ["(12), first =", "(12), third ="]
+    assert [e.where for e in found] == ["(12), first equality", "(12), third equality"]

@@ -19,10 +19,9 @@ from ..document.model import Block, EquationBlock, NumberBlock
 from ..latex.difference import Marked, marked, pair_text
 from ..latex.text import Math, Text, joined, text
 from ..latex.tokens import split_chain
+from .equalities import ordinal, said_place
 
 __all__ = ("Erratum", "bare", "errata", "mistake_of", "place", "said_changes")
-
-_ORDINALS = ("first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth")
 
 
 @dataclass(frozen=True)
@@ -31,7 +30,7 @@ class Erratum:
 
     check: Check
     where: str
-    """``(12), first and second =``, ``(2), line 2``, ``(12): 1.922``, ``1f``."""
+    """``(12), first and second equalities``, ``(2), second line``, ``(12): 1.922``, ``1f``."""
     written: Marked | None = None
     """What the document wrote, the changed parts marked (an equation's or a number's)."""
     corrected: Marked | None = None
@@ -43,20 +42,17 @@ class Erratum:
         return said_changes(self.check.changes or "")
 
 
-def _ordinal(number: int) -> str:
-    return _ORDINALS[number - 1] if number <= len(_ORDINALS) else f"{number}th"
-
-
 def place(check: Check, lines: int = 1, pairs: Sequence[int] = ()) -> str:
     """Where on its block an equation's check is: ``line 2``, ``second =``, ``line 2,
     first and third =`` (for the same mistake at ``pairs``, the check's own by default);
-    nothing for the only equation of a one-line block."""
+    nothing for the only equation of a one-line block. The terminal's words; the page says
+    :func:`.equalities.said_place`."""
     parts = []
     if lines > 1 and check.line is not None:
         parts.append(f"line {check.line}")
     at = list(pairs) or ([check.pair] if check.pair is not None else [])
     if check.latex is not None and at and len(split_chain(check.latex)) > 2:
-        ordinals = [_ordinal(pair) for pair in at]
+        ordinals = [ordinal(pair) for pair in at]
         listed = ", ".join(ordinals[:-1]) + " and " if len(ordinals) > 1 else ""
         parts.append(f"{listed}{ordinals[-1]} =")
     return ", ".join(parts)
@@ -109,7 +105,7 @@ def _entry(checks: list[Check], blocks: Mapping[str, Block]) -> Erratum:
     block = blocks.get(lead.block or "")
     lines = len(block.lines) if isinstance(block, EquationBlock) else 1
     if lead.kind in ("equation", "relation") and lead.latex is not None:
-        at = place(lead, lines, [c.pair for c in checks if c.pair is not None])
+        at = said_place(lead, lines, [c.pair for c in checks if c.pair is not None])
         where = f"{lead.ref}, {at}" if at else lead.ref
         if lead.corrected and lead.pair is not None:
             written, corrected = marked(pair_text(lead.latex, lead.pair - 1), lead.corrected)

@@ -12,6 +12,7 @@ from ..document.model import Block, EquationLine
 from ..latex.text import Text, dollars
 from ..simulate import Simulated
 from .calculators import Calculator
+from .equalities import numbered
 from .errata import Erratum
 from .figures import Drawn
 from .study import StudyPart, study_items
@@ -26,6 +27,11 @@ class LineView:
     checks: tuple[Check, ...]
     shown: str = ""
     """The line as the page sets it: as written, its units upright."""
+
+    @property
+    def numbered(self) -> str:
+        """:attr:`shown` with each ``=`` numbered, when a verdict below names one of several."""
+        return numbered(self.shown, self.checks)
 
 
 @dataclass(frozen=True)
@@ -104,6 +110,12 @@ class Report:
     """``calculators.js``, when a part has a calculator; a page without one loads no script."""
     wrong: Overview = Overview()
     """The errata ranked: the mistakes that change an answer first, then the slips."""
+
+    @property
+    def listed(self) -> dict[str, int]:
+        """The number (1-based) of the errata list's entry each check of an erratum is
+        listed under, by the check's id: where its "back to the list" link leads."""
+        return {c.id: n for n, e in enumerate(self.errata, 1) for c in (e.check, *e.also)}
 
     @property
     def summary(self) -> str:
