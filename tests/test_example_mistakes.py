@@ -33,7 +33,8 @@ MISTAKES = [
      "should be 13.7e6"),
     ("a wrong number in prose", "13.7 MW/m^2.\n\n```{number} 13.7MW/m^2",
      "17.3 MW/m^2.\n\n```{number} 17.3MW/m^2", "answer-q-peak", "should be 13.7"),
-    ("a wrong true/false answer", ":answer: false", ":answer: true", None, "which is wrong"),
+    ("a wrong true/false answer", ":answer: false", ":answer: true", None,
+     "not true as the document answers"),
     ("a quoted symbol's wrong value carried on", "= 0.143kg/m^3", "= 0.134kg/m^3",
      "answer-value-11-2", "should be 0.143"),
 ]  # fmt: skip

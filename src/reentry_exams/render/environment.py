@@ -25,7 +25,7 @@ from markupsafe import Markup
 from ..checks.verdict import Check, Status
 from ..latex.text import Text, authored
 from ..report.contents import contents
-from ..report.errata import place
+from ..report.equalities import landing, line_anchor, said_place
 from .escape import latex_escape, pdf_string_escape
 from .prose import (
     marked_html,
@@ -113,7 +113,12 @@ def environment(templates: Path, kind: str) -> jinja2.Environment:
             marked=marked_latex,
         )
     env.globals.update(
-        Status=Status, relative_difference=relative_difference, place=place, contents=contents
+        Status=Status,
+        relative_difference=relative_difference,
+        said_place=said_place,
+        landing=landing,
+        line_anchor=line_anchor,
+        contents=contents,
     )
     return env
 

@@ -42,9 +42,10 @@ def math_html(latex: str, display: bool = False) -> str:
 
 
 def marked_html(pieces: Marked, mark: str) -> str:
-    """A marked formula (see :func:`..latex.difference.marked`) as MathML, its changes in colour."""
+    """A marked formula (see :func:`..latex.difference.marked`) as display MathML, its
+    changes in colour (the stylesheet boxes them too)."""
     try:
-        return to_mathml(marked_tex(pieces, mark), marked=True)
+        return to_mathml(marked_tex(pieces, mark), display=True, marked=True)
     except MathMLError:
         return "<code>" + html_escape("".join(p for p, _ in pieces)) + "</code>"
 
