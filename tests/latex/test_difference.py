@@ -41,6 +41,14 @@ def test_sized_delimiters_lose_left_and_right_so_a_mark_never_splits_a_pair() ->
     assert 'mathcolor="teal"' in to_mathml(tex, marked=True)
 
 
+def test_report_tex_boxes_what_was_written_and_underlines_what_corrects_it() -> None:
+    # The PDF has no stylesheet to box a change: the rule is in the TeX, beside the colour.
+    written, corrected = marked(r"\frac{-L}{\rho q m V} = 1", r"\frac{-L}{\rho g m V} = 1")
+    assert r"\boxed{{\color{Red}q}}" in marked_tex(written, "written", ruled=True)
+    assert r"\underline{{\color{teal}g}}" in marked_tex(corrected, "corrected", ruled=True)
+    assert r"\boxed" not in marked_tex(written, "written")  # the page's MathML: CSS boxes it
+
+
 def test_a_colour_in_a_document_is_still_refused() -> None:
     # The marks are the engine's: the gate refuses the same \color written in a document,
     # and in the pieces to be marked.

@@ -23,7 +23,7 @@ from latex2mathml.converter import convert
 from ..errors import MathMLError
 from .allowed import refusal
 
-__all__ = ("MARKS", "MathMLError", "known", "marked_tex", "remember", "to_mathml")
+__all__ = ("MARKS", "RULES", "MathMLError", "known", "marked_tex", "remember", "to_mathml")
 
 _NS = "{http://www.w3.org/1998/Math/MathML}"
 _ELEMENTS = frozenset(
@@ -90,16 +90,27 @@ def _gate(latex: str) -> None:
         raise MathMLError(refused)
 
 
-def marked_tex(pieces: tuple[tuple[str, bool], ...], mark: str) -> str:
+#: How report.tex marks a change beside its colour, as the stylesheet does on the page: a
+#: box around what was written, a rule under what corrects it.
+RULES = {"written": "\\boxed", "corrected": "\\underline"}
+
+
+def marked_tex(pieces: tuple[tuple[str, bool], ...], mark: str, ruled: bool = False) -> str:
     """TeX in ``pieces`` (see :func:`..difference.marked`), the marked ones coloured ``mark``
-    (a key of :data:`MARKS`), or :class:`MathMLError` when the pieces do not pass the gate.
+    (a key of :data:`MARKS`) and, ``ruled``, boxed or underlined as :data:`RULES` says; or
+    :class:`MathMLError` when the pieces do not pass the gate.
 
     The colour is the engine's, put in after the gate, which refuses ``\\color`` in a
     document: the result is for :func:`to_mathml` with ``marked=True`` and for report.tex.
     """
     _gate("".join(piece for piece, _ in pieces))
     colour = MARKS[mark]
-    return "".join(f"{{\\color{{{colour}}}{p}}}" if on else p for p, on in pieces)
+    shown = [f"{{\\color{{{colour}}}{p}}}" if on else p for p, on in pieces]
+    if ruled:
+        shown = [
+            f"{RULES[mark]}{{{t}}}" if on else t for t, (_, on) in zip(shown, pieces, strict=True)
+        ]
+    return "".join(shown)
 
 
 #: Conversions that passed the gate in this process, by ``(display, marked) + latex``.

@@ -51,9 +51,9 @@ def marked_html(pieces: Marked, mark: str) -> str:
 
 
 def marked_latex(pieces: Marked, mark: str) -> str:
-    """A marked formula as LaTeX math, its changes in colour."""
+    """A marked formula as LaTeX math, its changes in colour and boxed or underlined."""
     try:
-        return f"$\\displaystyle {marked_tex(pieces, mark)}$"
+        return f"$\\displaystyle {marked_tex(pieces, mark, ruled=True)}$"
     except MathMLError:
         return "\\texttt{" + latex_escape("".join(p for p, _ in pieces)) + "}"
 
