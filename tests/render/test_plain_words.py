@@ -6,6 +6,7 @@ and labels aside)."""
 
 from __future__ import annotations
 
+import json
 import re
 from html.parser import HTMLParser
 from pathlib import Path
@@ -128,3 +129,42 @@ def test_the_pdfs_report_tex_says_nothing_in_the_engines_words(site: Path) -> No
         pytest.skip("the session build wrote no report.tex")
     found = engine_words(typeset_text(tex.read_text(encoding="utf-8")))
     assert not found, "engine words in report.tex:\n" + "\n".join(found)
+
+
+#: A verdict that says a statement does not hold and then that the answer is right (or
+#: holds and is wrong) makes the reader undo a negation to know what is true.
+DOUBLE_NEGATIVE = re.compile(
+    r"does not hold\b[^.]*\.\s*The document answers [^.]*, which is (?:right|wrong)"
+    r"|\bit holds\.\s*The document answers [^.]*, which is (?:right|wrong)",
+    re.IGNORECASE,
+)
+
+
+def double_negatives(details: list[tuple[str, str]]) -> list[str]:
+    return [f"{where}: {said[:120]!r}" for where, said in details if DOUBLE_NEGATIVE.search(said)]
+
+
+def test_the_double_negative_scan_catches_the_old_claim_wording() -> None:
+    old = "X depends on Y: it does not hold. The document answers “false”, which is right."
+    assert double_negatives([("claim-1j", old)]) == [f"claim-1j: {old[:120]!r}"]
+    new = "“X depends on Y” is false, as the document answers."
+    assert double_negatives([("claim-1j", new)]) == []
+
+
+def test_no_verdict_makes_the_reader_undo_a_negation(site: Path) -> None:
+    checks = json.loads((site / EXAM_ID / "verification.json").read_text("utf-8"))["checks"]
+    found = double_negatives([(c["id"], c["detail"]) for c in checks])
+    assert not found, "verdicts with a double negative:\n" + "\n".join(found)
+
+
+def test_a_guess_at_a_symbol_names_what_the_correction_writes(site: Path) -> None:
+    """(26) writes q where g is meant: its verdict may not ask whether L or V was meant."""
+    checks = json.loads((site / EXAM_ID / "verification.json").read_text("utf-8"))["checks"]
+    guessed = [c for c in checks if "did you mean" in c["detail"] and c.get("changes")]
+    assert any(c["ref"] == "(26)" for c in guessed), "no verdict of (26) guesses: tests nothing"
+    for check in guessed:
+        meant = {new.strip() for old, new in re.findall(r"(\S+) → (\S+)", check["changes"])}
+        asked = re.search(r"did you mean (.*?)\?", check["detail"])
+        assert asked is not None
+        named = set(re.findall(r"\$([^$]+)\$", asked[1]))
+        assert named and named <= meant, f"{check['id']}: asks for {named}, corrected {meant}"
