@@ -168,3 +168,15 @@ def test_a_guess_at_a_symbol_names_what_the_correction_writes(site: Path) -> Non
         assert asked is not None
         named = set(re.findall(r"\$([^$]+)\$", asked[1]))
         assert named and named <= meant, f"{check['id']}: asks for {named}, corrected {meant}"
+
+
+#: Badges side by side in a sentence: the verdicts of one relation's ``=`` signs.
+_BADGES = re.compile(r'(?:<a class="badge mark [a-z]+" href="[^"]*">[^<]*</a>){2,}')
+
+
+def test_a_row_of_badges_in_a_sentence_names_the_equality_of_each(site: Path) -> None:
+    page = (site / EXAM_ID / "index.html").read_text(encoding="utf-8")
+    rows = [re.findall(r">([^<]*)</a>", row[0]) for row in _BADGES.finditer(page)]
+    assert rows, "no relation with several = on the page: the test tests nothing"
+    for said in rows:
+        assert all(re.match(r"\w+ equality \w+$", one) for one in said), f"bare words: {said}"

@@ -19,6 +19,7 @@ from ..errors import MathMLError
 from ..latex.difference import Marked
 from ..latex.mathml import marked_tex, to_mathml
 from ..latex.text import Text
+from ..report.equalities import equalities_said
 from .escape import html_escape, latex_escape
 
 __all__ = (
@@ -94,10 +95,12 @@ def _relation_checks(checks: Sequence[Check]) -> dict[int, list[Check]]:
 
 
 def _binding_html(self: Any, tokens: Sequence[Token], idx: int, options: Any, env: Any) -> str:
-    """Where a relation's binding was written, its verdict: a badge per ``=``, linked."""
+    """Where a relation's binding was written, its verdict: a badge per ``=``, linked, each
+    named by its equality when the relation has several (``first equality verified``)."""
     env["relation"] = env.get("relation", 0) + 1
     return "".join(
-        f'<a class="badge mark {c.status}" href="#check-{c.id}">{c.status}</a>'
+        f'<a class="badge mark {c.status}" href="#check-{c.id}">'
+        f"{html_escape(equalities_said(c) + ' ') if equalities_said(c) else ''}{c.status}</a>"
         for c in env.get("relations", {}).get(env["relation"], ())
     )
 
@@ -184,6 +187,9 @@ def _inline_latex(
         if child.type == BINDING:
             seen[0] += 1
             for check in relations.get(seen[0], ()):
+                said = equalities_said(check)
+                if said:  # which = of the relation, as the page's badge names it
+                    out.append("\\,{\\footnotesize " + latex_escape(said) + "}")
                 out.append("\\ReexRelationVerdict{" + str(check.status) + "}")
         elif child.type == "text":
             out.append(latex_escape(child.content))
