@@ -93,7 +93,7 @@ def _errata_entries(real_build: Path) -> list[tuple[str, str]]:
     start = page.index('<section id="errata"')
     section = page[start : page.index("</section>", start)]
     items = re.findall(
-        r'<li class="\w+"><a href="#check-[\w-]+">(.*?)</a>(.*?)</li>', section, re.S
+        r'<li class="\w+" id="erratum-\d+"><a href="#[\w-]+">(.*?)</a>(.*?)</li>', section, re.S
     )
     return [(where, body) for where, body in items]
 
@@ -103,16 +103,16 @@ def test_the_errata_name_each_mistake_once_at_its_place(real_build: Path) -> Non
     # another; the 2d line that repeats 1.922, and the (11) line that quotes 0.9408, are not.
     assert [where for where, _ in _errata_entries(real_build)] == [
         "1f",
-        "(2), line 2",
+        "(2), second line",
         "(10)",
-        "(11), first =",
+        "(11), first equality",
         "(11): 0.9408",
-        "(12), first and second =",
+        "(12), first and second equalities",
         "(12): 1.922",
-        "(26), line 2",
-        "(27), line 3",
-        "(28), line 1",
-        "(28), line 2",
+        "(26), second line",
+        "(27), third line",
+        "(28), first line",
+        "(28), second line",
         "4c: 35392",
     ]
 
@@ -133,6 +133,6 @@ def test_each_erratum_shows_the_written_and_the_corrected_form_with_the_change_m
 
 def test_each_equation_erratum_names_its_change_in_words(real_build: Path) -> None:
     named = {where: body for where, body in _errata_entries(real_build)}
-    assert "written for" in named["(2), line 2"]  # V_e for V_c
-    assert "missing" in named["(12), first and second ="]  # the parentheses
-    assert "too many" in named["(27), line 3"]  # the density that cancels
+    assert "written for" in named["(2), second line"]  # V_e for V_c
+    assert "missing" in named["(12), first and second equalities"]  # the parentheses
+    assert "too many" in named["(27), third line"]  # the density that cancels

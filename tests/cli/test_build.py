@@ -125,8 +125,8 @@ def test_failed_checks_are_shown_and_exit_1(write_doc, tmp_path: Path) -> None: 
     assert _build(write_doc(wrong), build) == 1
     page = (build / "test-exam" / "index.html").read_text()
     errata = page.split('id="errata"')[1].split("</section>")[0]
-    assert 'href="#check-equation-1-1-1"' in errata and "failed" in errata
-    assert 'id="check-equation-1-1-1"' in page
+    assert 'href="#eq-1-line-1"' in errata and "failed" in errata  # lands on the line
+    assert 'id="eq-1-line-1"' in page and 'id="check-equation-1-1-1"' in page
 
 
 def test_without_tex_the_pdf_is_skipped_with_the_way_to_install_it(
