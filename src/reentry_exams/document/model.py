@@ -205,6 +205,9 @@ class NumberBlock(_Writes):
     ends: str | None = None
     """The line (its LaTeX) that the number ends, when nothing but that line says how it is
     checked: it is then recomputed from the side before it (:mod:`.ending`)."""
+    about: str | None = None
+    """What the number is, in the document's words (``:about:``): a calculator's name of
+    its result ("speed at the lowest point of the first skip")."""
 
     @property
     def anchor(self) -> str:

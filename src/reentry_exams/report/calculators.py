@@ -6,8 +6,11 @@ the checks and ``solve`` use, or the side a number ends (:mod:`..document.recipe
 (its inputs, its numbers' ids, what each formula is given) enters the script in one JSON
 value, serialised once, and is read in the browser into ``Map`` objects: no name is code,
 an object key or a property of ``Object.prototype`` (``__proto__``, ``constructor``), and
-nothing is evaluated from text. The code around it is the formulas' and this module's own.
-The page without JavaScript shows each calculator filled in with the exam's values.
+nothing is evaluated from text. The code around it is the formulas' and the engine's own
+(``calculators.js``, which writes only values and text, never markup). Fields and results
+are named in the exam's words (:mod:`.labels`), and an input the document ties to another
+is set from it (:mod:`.ties`). The page without JavaScript shows each calculator filled in
+with the exam's values, to the same 4 digits as the script writes them.
 """
 
 from __future__ import annotations
@@ -16,6 +19,8 @@ import json
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
+from decimal import ROUND_HALF_UP, Decimal
+from pathlib import Path
 from typing import Any
 
 import sympy as sp
@@ -26,7 +31,9 @@ from ..document.exam import Exam
 from ..document.model import NumberBlock, of_kind
 from ..document.recipes import computation
 from ..latex.notation import Notation
-from ..solve import SolveError, literal_si, solve
+from ..solve import Answer, SolveError, literal_si, solve
+from .labels import Label, at_value, distinct, exam_value, field_label, result_label
+from .ties import Tie, leader, ties
 
 __all__ = ("Calculator", "Field", "Result", "calculators")
 
@@ -34,22 +41,28 @@ __all__ = ("Calculator", "Field", "Result", "calculators")
 @dataclass(frozen=True)
 class Field:
     name: str
-    """The input's name in the inputs table: the field's ``name``."""
-    label: str
-    """LaTeX: the symbol the formulas give it."""
+    """The input's name in the inputs table: the field's ``name``, never shown."""
+    label: Label
+    about: str
+    """The inputs table's description of it (authored text)."""
     value: str
     unit: str
+    tie: str | None = None
+    """Authored text, for a field the document ties to another: how (``$= -\\gamma_E$``).
+    The field is then read-only, and set from the other."""
 
 
 @dataclass(frozen=True)
 class Result:
     id: str
-    """The number's ``:id:``: the output's ``data-number``."""
-    label: str
+    """The number's ``:id:``: the output's ``data-number``, never shown."""
+    label: Label
     value: str
-    """At the exam's own inputs, for the page without JavaScript."""
+    """At the exam's own inputs, to 4 significant digits, for the page without JavaScript."""
     unit: str
     original: str
+    change: str
+    """From the document's value to ``value``, in % (``\u22124.2 %``); empty without one."""
 
 
 @dataclass(frozen=True)
@@ -57,6 +70,22 @@ class Calculator:
     part: str
     fields: tuple[Field, ...]
     results: tuple[Result, ...]
+
+
+def four_digits(value: float) -> str:
+    """``value`` to 4 significant digits in plain decimals, as the script writes it
+    (``String(Number(x.toPrecision(4)))``): 35396 is ``35400``, 0.6400 is ``0.64``."""
+    return format(Decimal(f"{value:.4g}"), "f")
+
+
+def change(value: float, document: float | None) -> str:
+    """The change from ``document`` to ``value`` in %, to a tenth, as the script says it."""
+    if document is None or document == 0 or not math.isfinite(value):
+        return ""
+    percent = 100 * (value - document) / abs(document)
+    tenth = Decimal(abs(percent)).quantize(Decimal("0.1"), rounding=ROUND_HALF_UP)
+    sign = "" if tenth == 0 else "\u2212" if percent < 0 else "+"
+    return f"{sign}{tenth} %"
 
 
 def calculators(exam: Exam, registry: Registry) -> tuple[tuple[Calculator, ...], str | None]:
@@ -73,11 +102,15 @@ def calculators(exam: Exam, registry: Registry) -> tuple[tuple[Calculator, ...],
         answers = {a.id: a for a in solve(exam, registry).answers}
     except SolveError:  # a number its checks fail (overflowing, say): no page to compute
         return (), None
-    needs: dict[str, dict[str, str]] = {}
+    tied = ties(exam)
+    needs: dict[str, dict[str, sp.Symbol | None]] = {}
     """Per number, the inputs it rests on, each with the symbol a formula gives it."""
+    direct: dict[str, dict[str, sp.Symbol | None]] = {}
+    """Per number, the inputs its own ``:with:`` (or line) binds, not those of its numbers."""
     code, computed = [], []
     for block in numbers:
-        needs[block.id] = {block.input: block.input} if block.input else {}
+        needs[block.id] = {block.input: None} if block.input else {}
+        direct[block.id] = {}
         if block.id not in computations:
             continue
         recipe = computations[block.id]
@@ -86,9 +119,14 @@ def calculators(exam: Exam, registry: Registry) -> tuple[tuple[Calculator, ...],
         for symbol, bound in recipe.bound:
             references.append(_reference(bound, by_id, computations, exam))
             if bound.startswith("@"):
-                needs[block.id].update(needs.get(bound[1:], {}))
+                quoted = by_id[bound[1:]]
+                if quoted.input is not None and quoted.id not in computations:
+                    needs[block.id].setdefault(quoted.input, symbol)
+                for name, given in needs.get(bound[1:], {}).items():
+                    needs[block.id].setdefault(name, given)
             elif exam.input(bound) is not None:
-                needs[block.id].setdefault(bound, notation.name(symbol))
+                needs[block.id].setdefault(bound, symbol)
+                direct[block.id].setdefault(bound, symbol)
         checks = "".join(
             f"if (!(({jscode(c.xreplace(local))}) > 0)) throw new RangeError({_json(why)});"
             for c, why in recipe.domain
@@ -97,26 +135,108 @@ def calculators(exam: Exam, registry: Registry) -> tuple[tuple[Calculator, ...],
         body = f"{checks}return {jscode(recipe.expression.xreplace(local))};"
         code.append(f"function ({params}) {{{body}}}")
         unit = float(block.unit.factor) if block.unit.text else 1.0
-        computed.append({"id": block.id, "unit": _finite(unit), "with": references})
+        edited = sorted({leader(tied, name) for name in needs[block.id]})
+        computed.append(
+            {
+                "id": block.id,
+                "unit": _finite(unit),
+                "with": references,
+                "document": _finite(float(block.number.rational())),
+                "needs": edited,
+            }
+        )
     parts = exam.parts()
     built = []
     for part in dict.fromkeys(parts[b.anchor] for b in formulas):
         mine = [b for b in formulas if parts[b.anchor] == part]
-        inputs: dict[str, str] = {}
+        inputs: dict[str, sp.Symbol | None] = {}
         for block in mine:
-            inputs.update({k: v for k, v in needs[block.id].items() if k not in inputs})
-        fields = []
-        for name, label in inputs.items():
-            inp = exam.input(name)
-            assert inp is not None
-            fields.append(Field(name, label, inp.number.text, inp.unit.text))
-        results = tuple(
-            Result(b.id, answers[b.id].symbol_latex, f"{answers[b.id].value:.10g}",
-                   answers[b.id].unit, b.quoted)
-            for b in mine
+            for name, symbol in needs[block.id].items():
+                for each in _chain(tied, name):
+                    inputs.setdefault(each, symbol if each == name else None)
+                if inputs[name] is None:
+                    inputs[name] = symbol
+        built.append(
+            Calculator(
+                part,
+                _fields(exam, notation, inputs, tied),
+                _results(exam, notation, mine, answers, direct),
+            )
+        )
+    return tuple(built), _script(exam, code, computed, tied)
+
+
+def _chain(tied: Mapping[str, Tie], name: str) -> list[str]:
+    """``name`` after the inputs it is tied to, the first of them first."""
+    chain = [name]
+    while chain[0] in tied and tied[chain[0]].leader not in chain:
+        chain.insert(0, tied[chain[0]].leader)
+    return chain
+
+
+def _fields(
+    exam: Exam, notation: Notation, inputs: Mapping[str, sp.Symbol | None], tied: Mapping[str, Tie]
+) -> tuple[Field, ...]:
+    labels = [field_label(exam, notation, name, symbol) for name, symbol in inputs.items()]
+    labels = distinct(labels, [exam_value(exam, name) for name in inputs])
+    fields = []
+    for (name, _), label in zip(inputs.items(), labels, strict=True):
+        inp = exam.input(name)
+        assert inp is not None
+        tie = tied.get(name)
+        how = None
+        if tie is not None:
+            of = field_label(exam, notation, tie.leader, inputs.get(tie.leader)).symbol
+            sign = "-" if tie.sign < 0 else ""
+            if not of:
+                how = "set from another field, as the document ties them"
+            elif tie.decimals is not None:
+                how = (
+                    f"${sign}{of}$ in {inp.unit.text}, rounded to {tie.decimals} decimals, as "
+                    "the document writes it"
+                )
+            else:
+                how = f"$= {sign}{of}$, as the document ties them"
+        fields.append(Field(name, label, inp.provenance, inp.number.text, inp.unit.text, how))
+    return tuple(fields)
+
+
+def _results(
+    exam: Exam,
+    notation: Notation,
+    mine: list[NumberBlock],
+    answers: Mapping[str, Answer],
+    direct: Mapping[str, Mapping[str, sp.Symbol | None]],
+) -> tuple[Result, ...]:
+    labels = [result_label(exam, notation, b, answers[b.id].symbol_latex) for b in mine]
+    apart = []
+    for block, label in zip(mine, labels, strict=True):
+        # the input its own binding names that those alike do not
+        alike = [o for o, other in zip(mine, labels, strict=True) if other == label]
+        own = [
+            n
+            for n in direct[block.id]
+            if all(n not in direct[o.id] for o in alike if o is not block)
+        ]
+        if own and (inp := exam.input(own[0])) is not None:
+            symbol = direct[block.id][own[0]]
+            shown = field_label(exam, notation, own[0], symbol)
+            value = float(inp.number.rational())
+            apart.append(at_value(shown, value, inp.unit.text))
+        elif len({answers[o.id].unit for o in alike}) == len(alike):
+            apart.append(f"in {answers[block.id].unit}")  # one quantity, in two units
+        else:
+            apart.append(f"the number of {block.ref}")
+    labels = distinct(labels, apart)
+    results = []
+    for block, label in zip(mine, labels, strict=True):
+        answer = answers[block.id]
+        document = float(block.number.rational())
+        results.append(
+            Result(block.id, label, four_digits(answer.value), answer.unit, block.quoted,
+                   change(answer.value, document))
         )  # fmt: skip
-        built.append(Calculator(part, tuple(fields), results))
-    return tuple(built), _script(exam, code, computed)
+    return tuple(results)
 
 
 def _reference(
@@ -149,7 +269,9 @@ def _json(value: object) -> str:
     return text.replace("<", "\\u003c")
 
 
-def _script(exam: Exam, code: list[str], computed: list[dict[str, Any]]) -> str:
+def _script(
+    exam: Exam, code: list[str], computed: list[dict[str, Any]], tied: Mapping[str, Tie]
+) -> str:
     inputs = [
         [
             i.name,
@@ -160,11 +282,13 @@ def _script(exam: Exam, code: list[str], computed: list[dict[str, Any]]) -> str:
         ]
         for i in exam.inputs
     ]
-    data = _json({"inputs": inputs, "numbers": computed})
+    ties = [
+        [t.name, {"leader": t.leader, "sign": t.sign, "decimals": t.decimals}]
+        for t in tied.values()
+    ]
+    data = _json({"inputs": inputs, "ties": ties, "numbers": computed})
     formulas = "".join(f"  {function},\n" for function in code)
-    return (
-        f"{_PROLOGUE}const EXAM = {data};\n{_TABLES}const FORMULAS = [\n{formulas}];\n{_EPILOGUE}"
-    )
+    return f"{_PROLOGUE}const EXAM = {data};\nconst FORMULAS = [\n{formulas}];\n{_PAGE}"
 
 
 _PROLOGUE = """"use strict";
@@ -173,59 +297,5 @@ _PROLOGUE = """"use strict";
 // into Maps; nothing is evaluated from text.
 """
 
-_TABLES = """const INPUTS = new Map(EXAM.inputs);
-const UNIT_OF = new Map(EXAM.numbers.map((number) => [number.id, number.unit]));
-"""
-
-_EPILOGUE = """function finite(x) {
-  if (!Number.isFinite(x)) throw new RangeError("undefined for these values");
-  return x;
-}
-function argument([kind, what], v, n) {
-  if (kind === "input") return v.get(what);
-  if (kind === "number") return n.get(what);
-  return what === null ? NaN : what;
-}
-function compute(v) {
-  const n = new Map();
-  EXAM.numbers.forEach((number, i) => {
-    const values = number.with.map((reference) => argument(reference, v, n));
-    n.set(number.id, finite(FORMULAS[i](...values)));
-  });
-  return n;
-}
-function update(form, edited) {
-  const v = new Map();
-  for (const [name, input] of INPUTS) v.set(name, input.si === null ? NaN : input.si);
-  let bad = null;
-  for (const field of form.querySelectorAll("input[name]")) {
-    const message = form.querySelector(`[data-for="${CSS.escape(field.name)}"]`);
-    if (message) message.textContent = "";
-    const input = INPUTS.get(field.name);
-    if (input === undefined) continue;
-    const text = field.value.trim();
-    const value = Number(text);
-    if (text === "" || !Number.isFinite(value)) {
-      bad = [field, text === "" ? "a value is needed" : "not a number"];
-      continue;
-    }
-    v.set(field.name, value * input.factor);
-  }
-  let n = null;
-  if (bad === null) {
-    try { n = compute(v); } catch (error) { bad = [edited, error.message]; }
-  }
-  for (const output of form.querySelectorAll("output[data-number]")) {
-    const id = output.dataset.number;
-    output.value = n === null ? "\\u2014" : (n.get(id) / UNIT_OF.get(id)).toPrecision(10);
-  }
-  if (bad !== null && bad[0]) {
-    const message = form.querySelector(`[data-for="${CSS.escape(bad[0].name)}"]`);
-    if (message) message.textContent = bad[1];
-  }
-}
-for (const form of document.querySelectorAll("form.calculator")) {
-  form.addEventListener("input", (event) => update(form, event.target));
-  form.addEventListener("submit", (event) => event.preventDefault());
-}
-"""
+_PAGE = (Path(__file__).parent / "calculators.js").read_text(encoding="utf-8")
+"""The engine's code that runs the calculators of every page, the same for every exam."""

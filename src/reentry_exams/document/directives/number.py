@@ -117,6 +117,7 @@ def read(directive: Directive, context: Context) -> None:
             location=context.at(line),
             symbol=directive.get("symbol"),
             changes=directive.get("changes"),
+            about=directive.get("about"),
         )
     )
 
@@ -135,5 +136,6 @@ SPEC = Spec(
         "erratum": note,
         "symbol": text,
         "changes": text,
+        "about": note,
     },
 )
