@@ -57,7 +57,8 @@ def test_a_field_is_named_by_the_nomenclature_and_a_result_by_its_about(real) ->
         "exit velocity of the first skip",
     )  # its :symbol:, and the nomenclature's meaning of it
     parachute = [r.label.meaning for r in by_part["3f"].results]
-    assert parachute == [f"radius of the parachute (at $V$ = {v} m/s)" for v in (8, 10, 12)]
+    expected = [f"radius of the parachute (from $V$, the exam's {v} m/s)" for v in (8, 10, 12)]
+    assert parachute == expected
 
 
 def test_the_heating_example_is_named_by_its_own_nomenclature(example_builds) -> None:  # type: ignore[no-untyped-def]

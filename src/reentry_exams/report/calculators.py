@@ -218,11 +218,9 @@ def _results(
             for n in direct[block.id]
             if all(n not in direct[o.id] for o in alike if o is not block)
         ]
-        if own and (inp := exam.input(own[0])) is not None:
-            symbol = direct[block.id][own[0]]
-            shown = field_label(exam, notation, own[0], symbol)
-            value = float(inp.number.rational())
-            apart.append(at_value(shown, value, inp.unit.text))
+        if own:
+            shown = field_label(exam, notation, own[0], direct[block.id][own[0]])
+            apart.append(at_value(exam, shown, own[0]))
         elif len({answers[o.id].unit for o in alike}) == len(alike):
             apart.append(f"in {answers[block.id].unit}")  # one quantity, in two units
         else:

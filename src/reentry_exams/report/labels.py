@@ -32,11 +32,6 @@ class Label:
     """Authored text (math between ``$``): what the quantity is."""
 
 
-def _plain(value: float, unit: str) -> str:
-    shown = f"{value:.4g}"
-    return f"{shown} {unit}" if unit not in ("", "1") else shown
-
-
 def field_label(exam: Exam, notation: Notation, name: str, symbol: sp.Symbol | None) -> Label:
     """The label of the field of input ``name``, which a formula gives ``symbol``."""
     inp = exam.input(name)
@@ -82,7 +77,9 @@ def exam_value(exam: Exam, name: str) -> str:
     return f"the exam's {inp.number.text}{unit}"
 
 
-def at_value(label: Label, value: float, unit: str) -> str:
-    """``at $V$ = 8 m/s``: what sets a result apart, the input it is computed at."""
+def at_value(exam: Exam, label: Label, name: str) -> str:
+    """``from $V$, the exam's 8 m/s``: what sets a result apart, the field of input
+    ``name`` (labelled ``label``) it is computed from, named as that field is: the value in
+    it is the reader's, not always the exam's."""
     symbol = f"${label.symbol}$" if label.symbol else label.meaning
-    return f"at {symbol} = {_plain(value, unit)}"
+    return f"from {symbol}, {exam_value(exam, name)}"
