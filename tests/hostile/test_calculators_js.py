@@ -92,10 +92,14 @@ def test_every_name_reaches_the_script_as_data_in_its_one_json_value(built: Path
                 ["input", "gamma_E_rad"],
                 ["input", "constructor"],
             ],
+            "document": 6158.0,
+            # the fields a reader edits: gamma_E_rad is set from gamma_E, which it rounds
+            "needs": ["__proto__", "constructor", "gamma_E"],
         }
     ]
+    assert payload["ties"] == [["gamma_E_rad", {"leader": "gamma_E", "sign": 1, "decimals": 3}]]
     # Nowhere else: not a key, a property or a word of the code.
-    assert script.count("__proto__") == 2 and script.count('"constructor"') == 2
+    assert script.count("__proto__") == 3 and script.count('"constructor"') == 3
     assert "@" not in script
 
 
@@ -116,9 +120,11 @@ def test_prototype_names_compute_on_the_page(browser: Any, built: Path) -> None:
         form = page.locator('form.calculator[data-part="1a"]')
         form.locator('input[name="__proto__"]').fill("9000")
         form.locator('input[name="constructor"]').fill("2")
-        shown = form.locator('output[data-number="low"]').text_content()
+        output = form.locator('output[data-number="low"]')
+        shown, exact = output.text_content(), output.get_attribute("data-value")
     finally:
         context.close()
     assert errors == []
-    assert shown is not None and shown != "\u2014"
-    assert float(shown) == pytest.approx(9000 * math.exp(-0.262 / 2), rel=1e-9)
+    assert shown == "7895"  # to 4 digits; the value itself in data-value
+    assert exact is not None
+    assert float(exact) == pytest.approx(9000 * math.exp(-0.262 / 2), rel=1e-9)
