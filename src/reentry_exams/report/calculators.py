@@ -61,6 +61,7 @@ class Result:
     """At the exam's own inputs, to 4 significant digits, for the page without JavaScript."""
     unit: str
     original: str
+    """The document's value: its digits as written and its unit (``6157 m/s``)."""
     change: str
     """From the document's value to ``value``, in % (``\u22124.2 %``); empty without one."""
 
@@ -230,9 +231,11 @@ def _results(
     for block, label in zip(mine, labels, strict=True):
         answer = answers[block.id]
         document = float(block.number.rational())
+        # its digits and unit, as the result beside it is written (not the TeX it is quoted in)
+        unit = f" {block.unit.text}" if block.unit.text not in ("", "1") else ""
         results.append(
-            Result(block.id, label, four_digits(answer.value), answer.unit, block.quoted,
-                   change(answer.value, document))
+            Result(block.id, label, four_digits(answer.value), answer.unit,
+                   f"{block.number.text}{unit}", change(answer.value, document))
         )  # fmt: skip
     return tuple(results)
 
