@@ -43,13 +43,14 @@ def read_document(path: Path, registry: Registry) -> Exam:
         raise DocumentError(path, 1, "the document has nothing but its {exam}, symbols and inputs")
     check_math(context)  # first: a command TeX must not see is the first thing to say
     context.blocks[:] = with_named_arguments(context.blocks, context.inputs, registry)
+    table = SymbolTable(tuple(context.symbols))
+    context.blocks[:] = with_ending_numbers(context.blocks, table)
+    # Before the references are resolved: a directive may name an inferred number's id.
+    context.blocks[:] = with_inferred_numbers(context.blocks, context.inputs)
     check_references(context)
     check_dimensions(context)
     check_cases(context)
     check_questions(context)
-    table = SymbolTable(tuple(context.symbols))
-    context.blocks[:] = with_ending_numbers(context.blocks, table)
-    context.blocks[:] = with_inferred_numbers(context.blocks, context.inputs)
     inputs = frozenset(i.name for i in context.inputs)
     for quoted, line in unaccounted_numbers(context.blocks, inputs):
         raise context.error(

@@ -5,9 +5,10 @@ A number of two or more digits that no directive names, written with a unit (or 
 that is exactly an input of the table, the same digits in the same unit (``Minimum range
 to cover: 6000 km.`` with ``R_min | 6000 km``), is that input: the reader adds the
 ``{number}`` directive a document would write for it (``:input: R_min``), with the id
-``data-R_min`` (``data-R_min-2`` for its second quote, and so on). Its verdict is the
-input's, as for the written directive. A number that is no input's, or is several inputs'
-at once, still needs its directive.
+``data-R_min`` (``data-R_min-2`` for its second quote, and so on), which a directive
+after it may name (``:with: R=@data-R_min``). Its verdict is the input's, as for the
+written directive. A number that is no input's, or is several inputs' at once, still
+needs its directive.
 """
 
 from __future__ import annotations
@@ -63,8 +64,8 @@ def _pure(unit: Unit) -> str:
 
 
 def with_inferred_numbers(blocks: Sequence[Block], inputs: Sequence[Input]) -> list[Block]:
-    """``blocks`` with a ``{number} … :input:`` directive after each block (and after the
-    directives it has) for each of its unnamed numbers that is exactly one input."""
+    """``blocks`` with a ``{number} … :input:`` directive right after each block (before the
+    directives written after it) for each of its unnamed numbers that is exactly one input."""
     inferred: dict[int, list[NumberBlock]] = {}
     quotes: dict[str, int] = {}
     for number in unnamed(blocks, frozenset(i.name for i in inputs)):
@@ -95,14 +96,9 @@ def with_inferred_numbers(blocks: Sequence[Block], inputs: Sequence[Input]) -> l
             )
         )
     out: list[Block] = []
-    index = 0
-    while index < len(blocks):
-        quoting = index
-        out.append(blocks[index])
-        index += 1
-        if quoting in inferred:
-            while index < len(blocks) and isinstance(blocks[index], NumberBlock):
-                out.append(blocks[index])
-                index += 1
-            out += inferred[quoting]
+    for index, block in enumerate(blocks):
+        out.append(block)
+        # Right after the block, before the directives written after it: one of those may
+        # take an inferred number as an argument (``:with: rho_p=@data-rho_p``).
+        out += inferred.get(index, [])
     return out

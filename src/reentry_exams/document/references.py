@@ -175,7 +175,8 @@ def _bound(context: Context) -> Iterator[tuple[tuple[str, ...], int]]:
 
 
 def _check_bindings(context: Context) -> None:
-    formulas = {b.id for b in of_kind(context.blocks, NumberBlock) if b.formula}
+    # A number a line ends in is bound by the reader to its own line (``NumberBlock.ends``).
+    formulas = {b.id for b in of_kind(context.blocks, NumberBlock) if b.formula or b.ends}
     inputs = {i.name for i in context.inputs}
     for bindings, line in _bound(context):
         for binding in bindings:
