@@ -35,9 +35,15 @@ _UNIT = re.compile(
 )
 
 
+#: The first word of a ``\\text{}`` that goes on in words (``\\text{ m/s gives }``).
+_FIRST_WORD = re.compile(r"\\(?:text|mathrm)\{\s*(?P<word>[^\s{}]+)")
+
+
 def unit_written_after(text: str, end: int) -> tuple[Unit, int]:
     """The unit written at ``end`` of ``text`` and where it ends: a pure number's when
-    there is none that the vocabulary knows."""
+    there is none that the vocabulary knows. A ``\\text{}`` that is a unit and then words,
+    as a sentence set in math writes it (``8 \\text{ m/s gives } R_p``), is the unit its
+    first word is, ending there."""
     match = _UNIT.match(text, end)
     if match is not None:
         written = "deg" if match["unit"] == "°" else match["unit"]
@@ -45,6 +51,12 @@ def unit_written_after(text: str, end: int) -> tuple[Unit, int]:
             return parse_unit(written), match.end()
         except UnitError:
             pass
+        first = _FIRST_WORD.match(text, match.start("unit"))
+        if first is not None:
+            try:
+                return parse_unit(first["word"]), first.end()
+            except UnitError:
+                pass
     return DIMENSIONLESS, end
 
 
