@@ -10,8 +10,11 @@ the candidates most like the line as written first (a side in common; the rule's
 stage for all of them before its whole for any), and of those the
 ones of the derivations that the line's neighbours in its part name. The first proven
 candidate is the line's step: any proven one states the same thing.
-None proven: the line fails, and the verdict names the candidate nearest to it, the one
-sharing the most symbols with it.
+None proven, the line may still hold for every value of its symbols (the chain rule
+``\\frac{dV}{dt} = \\frac{dV}{ds}\\frac{ds}{dt}``, ``\\rho_0 e^{-\\beta h} =
+\\rho_0 e^{-h/H}`` with ``H = 1/\\beta`` defined): it is then checked as an identity, as the
+binding ``identity`` would check it, and needs none. Otherwise the line fails, and the
+verdict names the candidate nearest to it, the one sharing the most symbols with it.
 """
 
 from __future__ import annotations
@@ -21,8 +24,9 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ..derive.derivation import Derivation
-from ..derive.equivalence import equivalent, plainly_equivalent
+from ..derive.equivalence import equivalent, plainly_equivalent, vanishes
 from ..document.exam import Exam
+from ..errors import CheckTimeout
 from ..document.model import ClaimBlock, EquationBlock, EquationLine, Heading, Prose, Relation
 from .context import Checker
 
@@ -30,6 +34,8 @@ __all__ = ("SEARCHED", "Found", "nearby", "search_step")
 
 #: The binding that asks for the search.
 SEARCHED = "step"
+#: What a searched line that no step states but that holds identically is checked as.
+IDENTITY = "identity"
 
 
 @dataclass(frozen=True, slots=True)
@@ -150,4 +156,18 @@ def search_step(
             return found
         if near is not None and (nearest is None or near[0] > nearest[0]):
             nearest = near
+    if _identically(checker, pair):  # no step states it, and it needs none
+        return Found(IDENTITY)
     return Found(None, None if nearest is None else nearest[1])
+
+
+def _identically(checker: Checker, pair: Pair) -> bool:
+    """Whether the two sides are equal for every value of their symbols, as the binding
+    ``identity`` proves it (every derivation's definitions put in); a proof that runs out
+    of time proves nothing."""
+    registry = checker.registry
+    difference = (pair[0] - pair[1]).subs(registry.all_definitions).doit()
+    try:
+        return vanishes(difference, checker.limit, registry.all_positive)
+    except CheckTimeout:
+        return False
