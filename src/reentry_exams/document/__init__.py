@@ -23,6 +23,7 @@ from .math import check_math
 from .questions import check_questions
 from .quoted import unaccounted_numbers
 from .reader import read_blocks
+from .repeats import with_repeated_numbers
 from .references import check_references, derivations_used
 from .source import exam_id, read_source
 
@@ -47,6 +48,7 @@ def read_document(path: Path, registry: Registry) -> Exam:
     context.blocks[:] = with_ending_numbers(context.blocks, table)
     # Before the references are resolved: a directive may name an inferred number's id.
     context.blocks[:] = with_inferred_numbers(context.blocks, context.inputs)
+    context.blocks[:] = with_repeated_numbers(context.blocks, context.inputs)
     check_references(context)
     check_dimensions(context)
     check_cases(context)

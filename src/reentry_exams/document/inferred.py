@@ -24,7 +24,7 @@ from .location import Location
 from .model import Block, NumberBlock
 from .quoted import quoted_number, unnamed
 
-__all__ = ("unit_written_after", "with_inferred_numbers")
+__all__ = ("same_unit", "unit_written_after", "with_inferred_numbers")
 
 #: The unit a sentence writes after a number: TeX's spellings, a degree, or a plain unit
 #: up to the space or punctuation that ends it (``6000 km.``, ``8 m/s gives``).
@@ -64,10 +64,17 @@ def _same(inp: Input, digits: str, unit: Unit) -> bool:
     return (
         quoted_number(inp.number.text) == quoted_number(digits)
         and inp.number.text.startswith("-") == digits.startswith("-")
-        and inp.unit.factor == unit.factor
-        and inp.unit.dimension == unit.dimension
-        # A pure number is not an angle in radians, though both are dimensionless.
-        and (not unit.dimension.dimensionless or _pure(inp.unit) == _pure(unit))
+        and same_unit(inp.unit, unit)
+    )
+
+
+def same_unit(one: Unit, other: Unit) -> bool:
+    """Whether two units are the same, as a number is written in them: ``km`` is not
+    ``m``, and a pure number is not an angle in radians, though both are dimensionless."""
+    return (
+        one.factor == other.factor
+        and one.dimension == other.dimension
+        and (not one.dimension.dimensionless or _pure(one) == _pure(other))
     )
 
 
