@@ -98,9 +98,12 @@ def with_inferred_numbers(blocks: Sequence[Block], inputs: Sequence[Input]) -> l
         (inp,) = found
         quotes[inp.name] = quotes.get(inp.name, 0) + 1
         count = quotes[inp.name]
+        quoted = number.text[match.start() : end].strip()
+        if quoted.count("{") != quoted.count("}"):  # a unit cut out of its \text{...}
+            quoted = f"{signed} {unit.text}"
         inferred.setdefault(number.index, []).append(
             NumberBlock(
-                quoted=number.text[match.start() : end].strip(),
+                quoted=quoted,
                 number=Number(digits),
                 unit=unit,
                 id=f"data-{inp.name}" + (f"-{count}" if count > 1 else ""),
