@@ -19,6 +19,7 @@ from ..errors import MathMLError
 from ..latex.difference import Marked
 from ..latex.mathml import marked_tex, to_mathml
 from ..latex.text import Text
+from ..latex.tokens import split_chain
 from ..report.equalities import equalities_said
 from .escape import html_escape, latex_escape
 
@@ -73,14 +74,41 @@ def math_latex(latex: str, display: bool = False) -> str:
 WIDE_INLINE = 40
 
 
+def _is_relation(tokens: Sequence[Token], idx: int) -> bool:
+    """Whether math token ``idx`` is an inline relation, as the reader counts them
+    (:func:`..document.prose.relations`): an ``=`` outside braces, or a binding after it."""
+    bound = idx + 1 < len(tokens) and tokens[idx + 1].type == BINDING
+    return bound or len(split_chain(tokens[idx].content)) > 1
+
+
+def _unbound(tokens: Sequence[Token], idx: int) -> bool:
+    return not (idx + 1 < len(tokens) and tokens[idx + 1].type == BINDING)
+
+
+def _badges(env: Any) -> str:
+    """The badges of the relation counted last: one per ``=``, linked, each named by its
+    equality when the relation has several (``first equality verified``)."""
+    return "".join(
+        f'<a class="badge mark {c.status}" href="#check-{c.id}">'
+        f"{html_escape(equalities_said(c) + ' ') if equalities_said(c) else ''}{c.status}</a>"
+        for c in env.get("relations", {}).get(env.get("relation", 0), ())
+    )
+
+
 def _math_rule(display: bool) -> Any:
     def render(self: Any, tokens: Sequence[Token], idx: int, options: Any, env: Any) -> str:
         latex = tokens[idx].content
+        # Every relation counts, bound or not: the checks are numbered so. One with no
+        # binding (its steps searched) has its verdict right after its math.
+        relation = _is_relation(tokens, idx)
+        if relation:
+            env["relation"] = env.get("relation", 0) + 1
+        badges = _badges(env) if relation and _unbound(tokens, idx) else ""
         if display:
-            return math_html(latex, display=True) + "\n"
+            return math_html(latex, display=True) + badges + "\n"
         if len(latex) > WIDE_INLINE:
-            return f'<span class="wide-math" tabindex="0">{math_html(latex)}</span>'
-        return math_html(latex)
+            return f'<span class="wide-math" tabindex="0">{math_html(latex)}</span>' + badges
+        return math_html(latex) + badges
 
     return render
 
@@ -95,14 +123,9 @@ def _relation_checks(checks: Sequence[Check]) -> dict[int, list[Check]]:
 
 
 def _binding_html(self: Any, tokens: Sequence[Token], idx: int, options: Any, env: Any) -> str:
-    """Where a relation's binding was written, its verdict: a badge per ``=``, linked, each
-    named by its equality when the relation has several (``first equality verified``)."""
-    env["relation"] = env.get("relation", 0) + 1
-    return "".join(
-        f'<a class="badge mark {c.status}" href="#check-{c.id}">'
-        f"{html_escape(equalities_said(c) + ' ') if equalities_said(c) else ''}{c.status}</a>"
-        for c in env.get("relations", {}).get(env["relation"], ())
-    )
+    """Where a relation's binding was written, its verdict: a badge per ``=``, linked (the
+    relation was counted at its math)."""
+    return _badges(env)
 
 
 _HTML = markdown()
@@ -166,6 +189,7 @@ def prose_latex(text: str, inline: bool = False, checks: Sequence[Check] = ()) -
         elif token.type in _BLOCK_TEX:
             out.append(_BLOCK_TEX[token.type])
         elif token.type == "math_block":
+            seen[0] += len(split_chain(token.content)) > 1  # a relation, as the reader counts
             out.append(math_latex(token.content.strip(), display=True) + "\n\n")
         elif token.type in ("fence", "code_block"):
             # Escaped line by line: a verbatim block would end at a "\end{verbatim}" inside it.
@@ -183,20 +207,19 @@ def _inline_latex(
 ) -> str:
     """The inline tokens of one paragraph; ``seen`` counts the relations met so far."""
     out = []
-    for child in children:
+    for index, child in enumerate(children):
         if child.type == BINDING:
-            seen[0] += 1
-            for check in relations.get(seen[0], ()):
-                said = equalities_said(check)
-                if said:  # which = of the relation, as the page's badge names it
-                    out.append("\\,{\\footnotesize " + latex_escape(said) + "}")
-                out.append("\\ReexRelationVerdict{" + str(check.status) + "}")
+            out.append(_verdicts_latex(relations, seen[0]))
         elif child.type == "text":
             out.append(latex_escape(child.content))
         elif child.type == "code_inline":
             out.append("\\texttt{" + latex_escape(child.content) + "}")
         elif child.type in ("math_inline", "math_single"):
             out.append(math_latex(child.content))
+            if _is_relation(children, index):
+                seen[0] += 1
+                if _unbound(children, index):
+                    out.append(_verdicts_latex(relations, seen[0]))
         elif child.type == "link_open":
             href = str(child.attrs.get("href", ""))
             out.append("\\href{" + latex_escape(href) + "}{")
@@ -204,4 +227,15 @@ def _inline_latex(
             out.append(_INLINE_TEX[child.type])
         else:
             out.append(latex_escape(child.content))
+    return "".join(out)
+
+
+def _verdicts_latex(relations: dict[int, list[Check]], relation: int) -> str:
+    """The verdicts of one relation, each named by its equality when it has several."""
+    out = []
+    for check in relations.get(relation, ()):
+        said = equalities_said(check)
+        if said:  # which = of the relation, as the page's badge names it
+            out.append("\\,{\\footnotesize " + latex_escape(said) + "}")
+        out.append("\\ReexRelationVerdict{" + str(check.status) + "}")
     return "".join(out)
