@@ -21,7 +21,7 @@ from ..quantities.numbers import Number
 from ..quantities.units import DIMENSIONLESS, Unit, parse_unit
 from .exam import Input
 from .location import Location
-from .model import Block, NumberBlock
+from .model import Block, EquationBlock, NumberBlock
 from .quoted import quoted_number, unnamed
 
 __all__ = ("same_unit", "unit_written_after", "with_inferred_numbers")
@@ -78,6 +78,11 @@ def same_unit(one: Unit, other: Unit) -> bool:
     )
 
 
+def _ref(block: Block, part: str) -> str:
+    """What a number belongs to: the equation it stands in (``(18)``), or its part."""
+    return block.label if isinstance(block, EquationBlock) else part
+
+
 def _pure(unit: Unit) -> str:
     return "" if unit.text in ("", "1") else unit.text
 
@@ -107,7 +112,7 @@ def with_inferred_numbers(blocks: Sequence[Block], inputs: Sequence[Input]) -> l
                 number=Number(digits),
                 unit=unit,
                 id=f"data-{inp.name}" + (f"-{count}" if count > 1 else ""),
-                ref=number.part,
+                ref=_ref(blocks[number.index], number.part),
                 formula=None,
                 arguments=(),
                 input=inp.name,
