@@ -26,8 +26,8 @@ import sympy as sp
 from ..derive.derivation import Derivation
 from ..derive.equivalence import equivalent, plainly_equivalent, vanishes
 from ..document.exam import Exam
-from ..errors import CheckTimeout
 from ..document.model import ClaimBlock, EquationBlock, EquationLine, Heading, Prose, Relation
+from ..errors import CheckTimeout
 from .context import Checker
 
 __all__ = ("SEARCHED", "Found", "nearby", "search_step")

@@ -23,8 +23,8 @@ from .math import check_math
 from .questions import check_questions
 from .quoted import unaccounted_numbers
 from .reader import read_blocks
-from .repeats import with_repeated_numbers
 from .references import check_references, derivations_used
+from .repeats import with_repeated_numbers
 from .source import exam_id, read_source
 
 __all__ = ("read_document",)
