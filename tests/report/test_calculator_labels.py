@@ -47,9 +47,9 @@ def test_a_field_is_named_by_the_nomenclature_and_a_result_by_its_about(real) ->
     fields = {f.name: f.label for f in by_part["4b"].fields}
     assert (fields["V_E"].symbol, fields["V_E"].meaning) == ("V_E", "entry velocity")
     assert fields["gamma_E"].meaning.startswith("flight-path angle at entry")
-    assert by_part["4c"].fields[-1].label.meaning == (
-        "atmospheric density at the lowest point of a skip"
-    )  # rho_p_doc, which a number quotes: named by the formula's symbol
+    density = {f.name: f.label.meaning for f in by_part["4c"].fields}
+    assert density["rho_p_doc"] == "atmospheric density at the lowest point of a skip"
+    assert density["rho_0"] == "atmospheric density at sea level"
     results = {r.id: r.label for r in by_part["4b"].results}
     assert results["v-low-1"].meaning == "velocity at the lowest point of the first skip"
     assert (results["v-exit-1"].symbol, results["v-exit-1"].meaning) == (
