@@ -5,13 +5,12 @@ in view, and the line's "back to the list" link returns to the entry."""
 
 from __future__ import annotations
 
-from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
 import pytest
 
-from .conftest import EXAM_ID
+from .conftest import exam_page
 from .test_layout import _contrast, _rgb
 
 #: An erratum of a line deep in the page, of a block of several lines: (28), its first line.
@@ -22,21 +21,11 @@ IN_VIEW = """e => { const r = e.getBoundingClientRect();
     return r.top >= 0 && r.bottom <= innerHeight && r.height > 0; }"""
 
 
-def _page(browser: Any, site: Path, **options: Any) -> Iterator[Any]:
-    context = browser.new_context(**options)
-    try:
-        page = context.new_page()
-        page.goto((site / EXAM_ID / "index.html").as_uri(), wait_until="load")
-        yield page
-    finally:
-        context.close()
-
-
 @pytest.mark.parametrize("width", [390, 1280])
 def test_an_erratum_link_lands_on_its_line_and_the_back_link_returns(
     browser: Any, site: Path, width: int
 ) -> None:
-    for page in _page(browser, site, viewport={"width": width, "height": 800}):
+    for page in exam_page(browser, site, viewport={"width": width, "height": 800}):
         link = page.locator("#errata > ol > li > a", has_text=ENTRY).first
         entry = link.evaluate("a => a.parentElement.id")
         target = link.get_attribute("href")
@@ -56,7 +45,7 @@ def test_an_erratum_link_lands_on_its_line_and_the_back_link_returns(
 def test_the_two_forms_are_display_math_one_above_the_other_on_a_phone(
     browser: Any, site: Path
 ) -> None:
-    for page in _page(browser, site, viewport={"width": 390, "height": 800}):
+    for page in exam_page(browser, site, viewport={"width": 390, "height": 800}):
         pairs = page.locator("#errata .side-by-side")
         assert pairs.count() > 5
         for index in range(pairs.count()):
@@ -86,7 +75,9 @@ BORDERS = """els => els.map(e => {
 def test_the_changed_part_is_boxed_or_underlined_at_aa_contrast(
     browser: Any, site: Path, scheme: str
 ) -> None:
-    for page in _page(browser, site, color_scheme=scheme, viewport={"width": 1280, "height": 900}):
+    for page in exam_page(
+        browser, site, color_scheme=scheme, viewport={"width": 1280, "height": 900}
+    ):
         marks = page.eval_on_selector_all("#errata .side-by-side mstyle[mathcolor]", BORDERS)
         assert len(marks) > 10, "too few marks: the test tests nothing"
         for mark in marks:

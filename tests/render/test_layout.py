@@ -16,25 +16,15 @@ from typing import Any
 import pytest
 
 from ..conftest import EXAM
-from .conftest import EXAM_ID
+from .conftest import EXAM_ID, exam_page
 
 #: Opens every <details> of the page, as a student reading all of it would.
 OPEN_ALL = "document.querySelectorAll('details').forEach(d => { d.open = true; })"
 
 
-def _open(browser: Any, site: Path, **options: Any) -> Iterator[Any]:
-    context = browser.new_context(**options)
-    try:
-        page = context.new_page()
-        page.goto((site / EXAM_ID / "index.html").as_uri(), wait_until="load")
-        yield page
-    finally:
-        context.close()
-
-
 @pytest.fixture
 def phone(browser: Any, site: Path) -> Iterator[Any]:
-    yield from _open(browser, site, viewport={"width": 390, "height": 844})
+    yield from exam_page(browser, site, viewport={"width": 390, "height": 844})
 
 
 def _luminance(rgb: tuple[float, ...]) -> float:
@@ -70,7 +60,7 @@ def _rgb(css: str) -> tuple[float, ...]:
 def test_the_page_never_scrolls_sideways(
     browser: Any, site: Path, width: int, opened: bool
 ) -> None:
-    for page in _open(browser, site, viewport={"width": width, "height": 800}):
+    for page in exam_page(browser, site, viewport={"width": width, "height": 800}):
         if opened:
             page.evaluate(OPEN_ALL)
         wide = page.evaluate("document.documentElement.scrollWidth")
@@ -111,7 +101,9 @@ def test_figure_text_is_at_least_9_px_on_a_phone(phone: Any, site: Path) -> None
 def test_text_and_the_written_and_corrected_marks_meet_aa_contrast(
     browser: Any, site: Path, scheme: str
 ) -> None:
-    for page in _open(browser, site, color_scheme=scheme, viewport={"width": 1280, "height": 900}):
+    for page in exam_page(
+        browser, site, color_scheme=scheme, viewport={"width": 1280, "height": 900}
+    ):
         body = page.eval_on_selector_all("body", COLOURS)[0]
         if scheme == "dark":
             assert _luminance(_rgb(body["back"])) < 0.05, f"not dark: {body}"
@@ -151,7 +143,7 @@ _HIDDEN_DETAILS = """() => [...document.querySelectorAll('details')].filter(d =>
 
 
 def test_printing_shows_every_detail(browser: Any, site: Path) -> None:
-    for page in _open(browser, site):
+    for page in exam_page(browser, site):
         count = page.evaluate("document.querySelectorAll('details').length")
         assert count > 50, f"only {count} details"
         assert page.evaluate(_HIDDEN_DETAILS), "on screen every detail is open already"
@@ -228,7 +220,7 @@ def test_headings_go_down_one_level_at_a_time_and_every_aside_is_labelled(site: 
 def test_an_equations_verdicts_are_beside_it_when_wide_and_below_it_when_narrow(
     browser: Any, site: Path, width: int
 ) -> None:
-    for page in _open(browser, site, viewport={"width": width, "height": 800}):
+    for page in exam_page(browser, site, viewport={"width": width, "height": 800}):
         boxes = page.eval_on_selector_all(
             ".eq-line",
             """els => els.filter(e => e.querySelector('.verdicts > li')).map(e => {
@@ -259,7 +251,9 @@ def test_axe_finds_nothing_with_every_detail_opened(
     browser: Any, site: Path, width: int, scheme: str
 ) -> None:
     axe = _axe()
-    for page in _open(browser, site, viewport={"width": width, "height": 900}, color_scheme=scheme):
+    for page in exam_page(
+        browser, site, viewport={"width": width, "height": 900}, color_scheme=scheme
+    ):
         page.evaluate(OPEN_ALL)
         page.add_script_tag(content=axe)
         found = page.evaluate(

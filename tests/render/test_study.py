@@ -10,7 +10,7 @@ from typing import Any
 
 import pytest
 
-from .conftest import EXAM_ID
+from .conftest import EXAM_ID, exam_page
 
 #: What a part shows of its answers: verdicts, numbers' verdicts, errata marks, calculators.
 ANSWERS = ".verdict, .number, .badge, form.calculator output, .dynamics, .claim .answer"
@@ -21,13 +21,7 @@ SEEN = f"""() => [...document.querySelectorAll({ANSWERS!r})].map(e => ({{
 
 
 def _open(browser: Any, site: Path, width: int, **options: Any) -> Iterator[Any]:
-    context = browser.new_context(viewport={"width": width, "height": 900}, **options)
-    try:
-        page = context.new_page()
-        page.goto((site / EXAM_ID / "index.html").as_uri(), wait_until="load")
-        yield page
-    finally:
-        context.close()
+    yield from exam_page(browser, site, viewport={"width": width, "height": 900}, **options)
 
 
 @pytest.fixture(scope="module")
