@@ -37,6 +37,7 @@ from .verdict import Check, Status
 __all__ = (
     "PARTS",
     "Traced",
+    "bound_lines",
     "check_block",
     "check_exam",
     "check_numbers",
@@ -97,11 +98,16 @@ def check_numbers(exam: Exam, registry: Registry, root: Path, limit: float) -> R
     ]
 
 
+def bound_lines(block: Block) -> tuple[Any, ...]:
+    """The lines of ``block`` that carry bindings: an equation's lines, or the relations of
+    a paragraph or a claim's reason (none for any other block)."""
+    return block.lines if isinstance(block, EquationBlock) else getattr(block, "relations", ())
+
+
 def _quoted_ids(block: Block) -> set[str]:
     if isinstance(block, FigureBlock):
         return drawn_ids(block)
-    lines = block.lines if isinstance(block, EquationBlock) else getattr(block, "relations", ())
-    return {b[1:] for line in lines for b in line.bindings if b.startswith("@")}
+    return {b[1:] for line in bound_lines(block) for b in line.bindings if b.startswith("@")}
 
 
 @dataclass(frozen=True)

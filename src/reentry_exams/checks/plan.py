@@ -18,10 +18,10 @@ from pathlib import Path
 from ..derive.derivation import Derivation
 from ..derive.registry import Registry
 from ..document.exam import Exam
-from ..document.model import Block, EquationBlock, NumberBlock
+from ..document.model import Block, NumberBlock
 from . import pool
 from .cache import CheckCache
-from .exam import Traced, check_block, check_numbers, checked, stand_in
+from .exam import Traced, bound_lines, check_block, check_numbers, checked, stand_in
 from .search import SEARCHED
 from .steps import check_derivation, unfinished_steps
 from .verdict import Check
@@ -55,8 +55,7 @@ def _steps(derivation: Derivation, limit: float) -> Result:
 def _operations(block: Block) -> int:
     """How many SymPy proofs a block's check may make, about: one more, and two per ``=``
     (a wrong one is tried again for a misreading and a factor that might be zero)."""
-    lines = block.lines if isinstance(block, EquationBlock) else getattr(block, "relations", ())
-    return 1 + 2 * sum(len(line.bindings) for line in lines)
+    return 1 + 2 * sum(len(line.bindings) for line in bound_lines(block))
 
 
 #: Whose checks a task computes: ("steps", derivation name) or ("exam", exam index).
@@ -257,11 +256,7 @@ def resting(exams: Sequence[Exam], registry: Registry) -> list[str]:
 
 def _searches(exam: Exam) -> bool:
     """Whether a line of ``exam`` is bound to no step in particular."""
-    for block in exam.blocks:
-        lines = block.lines if isinstance(block, EquationBlock) else getattr(block, "relations", ())
-        if any(SEARCHED in line.bindings for line in lines):
-            return True
-    return False
+    return any(SEARCHED in line.bindings for b in exam.blocks for line in bound_lines(b))
 
 
 def _unfinished_steps(derivation: Derivation, reason: str) -> Result:
