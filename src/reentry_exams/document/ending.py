@@ -27,7 +27,7 @@ from ..quantities.units import Unit
 from .inferred import unit_written_after
 from .location import Location
 from .model import Block, ClaimBlock, EquationBlock, NumberBlock, Prose, slug
-from .quoted import named_after, quoted_number
+from .quoted import named_after, quoted_number, signed_digits
 
 __all__ = ("ending_number", "with_ending_numbers")
 
@@ -52,7 +52,7 @@ def ending_number(side: str, table: SymbolTable) -> tuple[Number, Unit, str] | N
     written = match["n"]
     if re.fullmatch(r"[+-]?\d", written):  # 0 or 1: a condition or a factor, not a quote
         return None
-    digits = ("-" if written.startswith("-") else "") + quoted_number(written)
+    digits = signed_digits(written)
     return Number(digits), unit, side[match.start("n") : end].strip()
 
 

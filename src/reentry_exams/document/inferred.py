@@ -22,9 +22,9 @@ from ..quantities.units import DIMENSIONLESS, Unit, parse_unit
 from .exam import Input
 from .location import Location
 from .model import Block, EquationBlock, NumberBlock
-from .quoted import quoted_number, unnamed
+from .quoted import quoted_number, signed_digits, unnamed
 
-__all__ = ("same_unit", "unit_written_after", "with_inferred_numbers")
+__all__ = ("placed_after", "same_unit", "unit_written_after", "with_inferred_numbers")
 
 #: The unit a sentence writes after a number: TeX's spellings, a degree, or a plain unit
 #: up to the space or punctuation that ends it (``6000 km.``, ``8 m/s gives``).
@@ -96,7 +96,7 @@ def with_inferred_numbers(blocks: Sequence[Block], inputs: Sequence[Input]) -> l
         match = number.match
         unit, end = unit_written_after(number.text, match.end())
         signed = match.group()
-        digits = ("-" if signed.startswith("-") else "") + quoted_number(signed)
+        digits = signed_digits(signed)
         found = [i for i in inputs if _same(i, digits, unit)]
         if len(found) != 1:
             continue
@@ -122,10 +122,15 @@ def with_inferred_numbers(blocks: Sequence[Block], inputs: Sequence[Input]) -> l
                 location=Location(blocks[number.index].location.path, number.line),
             )
         )
+    # Right after the block, before the directives written after it: one of those may
+    # take an inferred number as an argument (``:with: rho_p=@data-rho_p``).
+    return placed_after(blocks, inferred)
+
+
+def placed_after(blocks: Sequence[Block], added: dict[int, list[NumberBlock]]) -> list[Block]:
+    """``blocks`` with the numbers ``added`` for a block right after it, by its index."""
     out: list[Block] = []
     for index, block in enumerate(blocks):
         out.append(block)
-        # Right after the block, before the directives written after it: one of those may
-        # take an inferred number as an argument (``:with: rho_p=@data-rho_p``).
-        out += inferred.get(index, [])
+        out += added.get(index, [])
     return out

@@ -38,6 +38,7 @@ __all__ = (
     "named_after",
     "quoted_number",
     "quoted_spans",
+    "signed_digits",
     "Unnamed",
     "unaccounted_numbers",
     "unnamed",
@@ -116,6 +117,12 @@ def quoted_number(text: str) -> str:
     if mantissa is not None and (powered := scientific(mantissa[0], bare[mantissa.end() :])):
         return powered[0]
     return bare
+
+
+def signed_digits(text: str) -> str:
+    """A number as written (``-0.262``, ``1.988 \\times 10^{6}``), its sign kept: the digits
+    a :class:`~reentry_exams.quantities.numbers.Number` of it holds."""
+    return ("-" if text.startswith("-") else "") + quoted_number(text)
 
 
 @dataclass(frozen=True, slots=True)

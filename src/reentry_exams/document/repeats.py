@@ -17,10 +17,10 @@ from collections.abc import Sequence
 from dataclasses import replace
 
 from .exam import Input
-from .inferred import same_unit, unit_written_after
+from .inferred import placed_after, same_unit, unit_written_after
 from .location import Location
 from .model import Block, Heading, NumberBlock, Prose
-from .quoted import quoted_number, unnamed
+from .quoted import signed_digits, unnamed
 
 __all__ = ("with_repeated_numbers",)
 
@@ -47,7 +47,7 @@ def with_repeated_numbers(blocks: Sequence[Block], inputs: Sequence[Input]) -> l
         match = number.match
         unit, end = unit_written_after(number.text, match.end())
         signed = match.group()
-        digits = ("-" if signed.startswith("-") else "") + quoted_number(signed)
+        digits = signed_digits(signed)
         found = [
             b
             for b in _earlier(blocks, number.index, number.part)
@@ -79,8 +79,4 @@ def with_repeated_numbers(blocks: Sequence[Block], inputs: Sequence[Input]) -> l
                 location=Location(blocks[number.index].location.path, number.line),
             )
         )
-    out: list[Block] = []
-    for index, block in enumerate(blocks):
-        out.append(block)
-        out += repeats.get(index, [])
-    return out
+    return placed_after(blocks, repeats)
