@@ -81,23 +81,28 @@ def test_report_tex_compiles_cleanly(
     )
 
 
-def _pdf_text(site: Path) -> str:
-    """The text of the session build's report.pdf, as pdftotext reads it (skips without TeX
-    or pdftotext)."""
+def _poppler(site: Path, tool: str, *arguments: str) -> str:
+    """What poppler's ``tool`` (pdftotext, pdfinfo) prints of the session build's report.pdf
+    (skips without TeX or the tool)."""
     if not pdf.tex_available():
         pytest.skip("pdflatex is not installed: the build writes no report.pdf")
-    pdftotext = shutil.which("pdftotext")
-    if pdftotext is None:
-        pytest.skip("pdftotext is not installed: cannot read the PDF's text")
+    found = shutil.which(tool)
+    if found is None:
+        pytest.skip(f"{tool} is not installed: cannot read the PDF")
     report = site / EXAM_ID / "report.pdf"
     assert report.is_file(), "the build wrote no report.pdf although TeX is installed"
     return subprocess.run(
-        [pdftotext, "-enc", "UTF-8", str(report), "-"],
+        [found, "-enc", "UTF-8", str(report), *arguments],
         capture_output=True,
         text=True,
         timeout=120,
         check=True,
     ).stdout
+
+
+def _pdf_text(site: Path) -> str:
+    """The text of the session build's report.pdf, as pdftotext reads it."""
+    return _poppler(site, "pdftotext", "-")
 
 
 def test_report_pdf_has_the_exam_sections(site: Path) -> None:
@@ -123,20 +128,7 @@ def test_the_pdf_shows_report_tex_verdicts_and_nothing_foreign(site: Path) -> No
 
 
 def test_report_pdf_metadata_has_the_exams_title_and_authors(site: Path) -> None:
-    if not pdf.tex_available():
-        pytest.skip("pdflatex is not installed: the build writes no report.pdf")
-    pdfinfo = shutil.which("pdfinfo")
-    if pdfinfo is None:
-        pytest.skip("pdfinfo is not installed: cannot read the PDF's metadata")
-    report = site / EXAM_ID / "report.pdf"
-    assert report.is_file(), "the build wrote no report.pdf although TeX is installed"
-    info = subprocess.run(
-        [pdfinfo, "-enc", "UTF-8", str(report)],
-        capture_output=True,
-        text=True,
-        timeout=60,
-        check=True,
-    ).stdout
+    info = _poppler(site, "pdfinfo")
     fields = dict(re.findall(r"^(\w+):\s*(.*?)\s*$", info, re.M))
     source = EXAM.read_text("utf-8")
     course = re.search(r"^:course: (.+)$", source, re.M)
