@@ -89,10 +89,15 @@ def _badges(env: Any) -> str:
     """The badges of the relation counted last: one per ``=``, linked, each named by its
     equality when the relation has several (``first equality verified``)."""
     return "".join(
-        f'<a class="badge mark {c.status}" href="#check-{c.id}">'
-        f"{html_escape(equalities_said(c) + ' ') if equalities_said(c) else ''}{c.status}</a>"
+        f'<a class="badge mark {c.status}" href="#check-{c.id}">{_named(c)}{c.status}</a>'
         for c in env.get("relations", {}).get(env.get("relation", 0), ())
     )
+
+
+def _named(check: Check) -> str:
+    """``second equality `` before a badge's status, or nothing for a single ``=``."""
+    said = equalities_said(check)
+    return html_escape(said + " ") if said else ""
 
 
 def _math_rule(display: bool) -> Any:
